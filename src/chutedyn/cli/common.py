@@ -1,0 +1,57 @@
+"""Options shared by several subcommands: choosing a scenario, units, output format."""
+
+from __future__ import annotations
+
+import json
+import math
+
+from ..config import load_scenario
+from ..errors import ChutedynError
+from ..presets import CASES, preset
+from ..params import Scenario
+
+
+def add_scenario_options(parser, *, units=True, fmt=True):
+    """Add ``[CONFIG] [--case X]`` and optionally ``--units`` and ``--format``."""
+    parser.add_argument("config", nargs="?", metavar="CONFIG",
+                        help="scenario TOML file (see `chutedyn config --case a`)")
+    parser.add_argument("--case", choices=CASES, help="a preset case of Table 3 instead of CONFIG")
+    if units:
+        parser.add_argument("--units", choices=("us", "si"), default="us",
+                            help="unit system of the output (default: us, as in the paper)")
+    if fmt:
+        parser.add_argument("--format", choices=("table", "json"), default="table",
+                            help="output format (default: table)")
+
+
+def scenario_from_args(args) -> Scenario:
+    """The scenario named by ``CONFIG`` or ``--case`` (exactly one of them)."""
+    if args.config and args.case:
+        raise ChutedynError("give either CONFIG or --case, not both")
+    if args.case:
+        return preset(args.case)
+    if args.config:
+        return load_scenario(args.config)
+    raise ChutedynError("no scenario: give a CONFIG file or --case a..f")
+
+
+def dumps_json(obj) -> str:
+    """JSON text with non-finite floats written as null (JSON has no inf or NaN)."""
+    return json.dumps(_clean(obj), indent=2)
+
+
+def _clean(obj):
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def format_quantity_table(rows) -> str:
+    """Align ``(name, value, unit, note)`` rows as a plain-text table."""
+    rows = [(n, "-" if v is None else f"{v:.6g}", u, d) for n, v, u, d in rows]
+    w = [max(len(r[i]) for r in rows) for i in range(3)]
+    return "\n".join(f"{n:<{w[0]}}  {v:>{w[1]}}  {u:<{w[2]}}  {d}".rstrip() for n, v, u, d in rows)

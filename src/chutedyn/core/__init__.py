@@ -1,0 +1,12 @@
+"""The numeric core: pure functions of floats and NumPy arrays, SI units inside.
+
+One module per part of the paper's Sec. III:
+
+- :mod:`.kinematics` -- Table 1 and Eqs. 1-8 (points fixed on the dumbbell line);
+- :mod:`.dynamics` -- Eqs. 3-4 and 9-16 (forces, translation of B*, rotation);
+- :mod:`.aerodynamics` -- Eqs. 17-28 (axial and normal force, angle of attack);
+- :mod:`.linear` -- Eqs. 29-36 (small-angle equation, its regimes and closed form);
+- :mod:`.pivot` -- Eqs. 37-46 (the pivot point Q and its acceleration).
+
+Nothing here knows about units, files or plots; every function broadcasts.
+"""

@@ -1,0 +1,74 @@
+"""Parachute aerodynamics of the dumbbell (paper Eqs. 17-28).
+
+Coefficients are those of one parachute; ``n_p`` parachutes act together (the paper's
+factor 2 is ``n_p = 2``). Dynamic pressure ``q`` in Pa, forces in N, angles in rad.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def axial_force(q, S_ref, C_A, n_p=2):
+    """Resultant axial force magnitude ``A_x = n_p q S_ref C_A`` (Eq. 17) [N]."""
+    return n_p * q * S_ref * C_A
+
+
+def normal_force(q, S_ref, C_N, n_p=2):
+    """Resultant normal force ``A_z = -n_p q S_ref C_N`` along b3 (Eq. 18) [N]."""
+    return -n_p * q * S_ref * C_N
+
+
+def normal_force_coefficient(alpha, alpha_dot_Q, C_N_alpha, C_N_alpha_dot, alpha_0):
+    """Linear normal force coefficient about trim (Eq. 19).
+
+    ``C_N = C_N_alpha (alpha - alpha_0) + C_N_alpha_dot alpha_dot_Q``; alpha in rad,
+    alpha_dot_Q in rad/s, C_N_alpha in 1/rad, C_N_alpha_dot in s/rad.
+    """
+    return C_N_alpha * (alpha - alpha_0) + C_N_alpha_dot * alpha_dot_Q
+
+
+def angle_of_attack(alpha_Q, theta_dot, L_C, V_inf):
+    """Angle of attack at P_C from the pivot's (Eq. 22), without small-angle step [rad].
+
+    ``tan(alpha) = (V sin(alpha_Q) + L_C theta_dot) / (V cos(alpha_Q))``.
+    """
+    return np.arctan2(V_inf * np.sin(alpha_Q) + L_C * theta_dot, V_inf * np.cos(alpha_Q))
+
+
+def angle_of_attack_small(alpha_Q, theta_dot, L_C, V_inf):
+    """Small-angle angle of attack at P_C, ``alpha_Q + L_C theta_dot / V`` (Eq. 23) [rad]."""
+    return alpha_Q + L_C * theta_dot / V_inf
+
+
+def total_damping(C_N_alpha_dot, C_N_alpha, L_C, V_inf):
+    """Total aerodynamic damping ``C_N_alpha_dot + C_N_alpha L_C / V_inf`` (Eq. 25) [s/rad]."""
+    return C_N_alpha_dot + C_N_alpha * L_C / V_inf
+
+
+def unsteady_derivative(damping_total, C_N_alpha, L_C, V_inf):
+    """The unsteady derivative C_N_alpha_dot that gives a total damping (Eq. 25 solved) [s/rad]."""
+    return damping_total - C_N_alpha * L_C / V_inf
+
+
+def normal_force_linear(theta, theta_dot, q, S_ref, C_N_alpha, damping_total, n_p=2):
+    """Normal force of the linearised model (Eq. 26) [N].
+
+    ``A_z = -n_p q S_ref [(C_N_alpha_dot)_tot theta_dot + C_N_alpha theta]``.
+    """
+    return -n_p * q * S_ref * (damping_total * theta_dot + C_N_alpha * theta)
+
+
+def equilibrium_dynamic_pressure(W_tot, S_ref, C_A, n_p=2):
+    """Dynamic pressure of equilibrium descent from ``W_tot = n_p q S_ref C_A`` (Sec. III.E) [Pa]."""
+    return W_tot / (n_p * S_ref * C_A)
+
+
+def theta_ddot_nonlinear(theta, theta_dot, m_C, g, W_C, L, W_tot, C_A, C_N_alpha, damping_total):
+    """Angular acceleration of Eq. 28 (sin(theta) kept, aerodynamics linear) [rad/s^2].
+
+    ``theta_ddot = -(W_tot/(m_C L C_A)) (C_N_alpha_dot)_tot theta_dot
+    - [(m_C g - W_C) sin(theta) + (W_tot/C_A) C_N_alpha theta] / (m_C L)``.
+    """
+    return -(W_tot / (m_C * L * C_A)) * damping_total * theta_dot - (
+        (m_C * g - W_C) * np.sin(theta) + W_tot / C_A * C_N_alpha * theta) / (m_C * L)

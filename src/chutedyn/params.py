@@ -1,0 +1,201 @@
+"""Validated, frozen parameter dataclasses (SI inside).
+
+Each dataclass is one section of a scenario TOML file; each field is one key and
+carries in its metadata the *kind* of quantity (see :data:`chutedyn.units.SI_UNITS`),
+the check it must pass, the paper's symbol and a one-line description. The same
+metadata drive validation here, the TOML reader (:mod:`chutedyn.config`), the TOML
+writer and the documentation, so that they cannot drift.
+
+Fields may hold NumPy arrays instead of floats: every check is element-wise, and
+the analysis functions broadcast (a sweep is ``dataclasses.replace`` with an array).
+Values are SI: m, kg, N, s, rad.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+
+from .errors import ChutedynError
+
+#: Checks a field can carry, with the words that say what they allow.
+CHECKS = {
+    "positive": "a finite number > 0",
+    "nonnegative": "a finite number >= 0",
+    "finite": "a finite number",
+    "count": "a whole number >= 1",
+    "trim": "an angle in [0, 90) deg",
+}
+
+
+class ParameterError(ChutedynError):
+    """A parameter value is not allowed.
+
+    Attributes
+    ----------
+    section : str
+        The dataclass' TOML section (``"system"``, ``"aero"``, ...).
+    key : str
+        The field name, which is also the TOML key.
+    value : object
+        The rejected value (SI).
+    allowed : str
+        What values are allowed.
+    """
+
+    def __init__(self, section: str, key: str, value, allowed: str):
+        self.section, self.key, self.value, self.allowed = section, key, value, allowed
+        super().__init__(f"{section}.{key} = {value!r} is not allowed: must be {allowed}")
+
+
+def qfield(kind: str, check: str, symbol: str, doc: str, **kw):
+    """Declare a parameter field with its quantity kind, check, paper symbol and doc."""
+    return field(metadata={"kind": kind, "check": check, "symbol": symbol, "doc": doc}, **kw)
+
+
+def _check_value(section: str, name: str, value, check: str):
+    """Return ``value`` as float or read-only float array, or raise ParameterError."""
+    if isinstance(value, bool):
+        raise ParameterError(section, name, value, CHECKS[check])
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(section, name, value, CHECKS[check]) from None
+    ok = np.isfinite(arr)
+    if check == "positive":
+        ok &= arr > 0
+    elif check == "nonnegative":
+        ok &= arr >= 0
+    elif check == "count":
+        ok &= (arr >= 1) & (arr == np.round(arr))
+    elif check == "trim":
+        ok &= (arr >= 0) & (arr < np.pi / 2)
+    if not np.all(ok):
+        bad = arr if arr.ndim == 0 else arr[~ok].flat[0]
+        raise ParameterError(section, name, float(bad), CHECKS[check])
+    if arr.ndim == 0:
+        return int(arr) if check == "count" else float(arr)
+    arr.setflags(write=False)
+    return arr
+
+
+class _Validated:
+    """Mixin: validate every :func:`qfield` on construction."""
+
+    SECTION = ""
+
+    def __post_init__(self):
+        for f in fields(self):
+            if "check" not in f.metadata:
+                continue
+            value = _check_value(self.SECTION, f.name, getattr(self, f.name), f.metadata["check"])
+            object.__setattr__(self, f.name, value)
+        self._check_relations()
+
+    def _check_relations(self):
+        """Cross-field checks; overridden where a section has them."""
+
+    def replace(self, **changes):
+        """Return a copy with ``changes`` applied (validated again)."""
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True, eq=False)
+class SystemParameters(_Validated):
+    """Mass and geometry of the capsule-parachute system (paper Sec. III.A, Table 2).
+
+    All values SI: m, m^2, N, kg, m/s^2.
+    """
+
+    SECTION = "system"
+
+    parachute_count: int = qfield("dimensionless", "count", "N_p",
+                                  "number of parachutes in the cluster (the paper: 2)")
+    reference_area: float = qfield("area", "positive", "S_ref",
+                                   "reference area of one parachute [m^2]")
+    riser_length: float = qfield("length", "positive", "L",
+                                 "distance from P_C to P_L [m]")
+    capsule_weight: float = qfield("force", "positive", "W_L", "capsule weight [N]")
+    parachute_dry_weight: float = qfield("force", "nonnegative", "W_C",
+                                         "dry weight of all parachutes together [N]")
+    parachute_mass: float = qfield("mass", "positive", "m_C",
+                                   "mass of all parachutes, dry plus entrapped air [kg]")
+    gravity: float = qfield("acceleration", "positive", "g",
+                            "gravitational acceleration [m/s^2]")
+
+    def _check_relations(self):
+        # m_C includes the dry mass W_C/g: the entrapped-air mass cannot be negative.
+        air = np.asarray(self.parachute_mass) * np.asarray(self.gravity) - np.asarray(
+            self.parachute_dry_weight)
+        if np.any(air < 0):
+            raise ParameterError(
+                self.SECTION, "parachute_mass", self.parachute_mass,
+                "at least the dry mass parachute_dry_weight/gravity (entrapped air >= 0)")
+
+
+@dataclass(frozen=True, eq=False)
+class AeroParameters(_Validated):
+    """Parachute aerodynamics about trim (paper Sec. III.E, Eqs. 17-19, 25).
+
+    Coefficients are those of one parachute; angles in rad, damping in s/rad.
+    """
+
+    SECTION = "aero"
+
+    axial_force_coefficient: float = qfield("dimensionless", "positive", "C_A",
+                                            "axial force coefficient of one parachute")
+    normal_force_slope: float = qfield("per_angle", "finite", "C_N_alpha",
+                                       "normal force slope at trim [1/rad]")
+    damping_total: float = qfield("time_per_angle", "finite", "(C_N_alpha_dot)_tot",
+                                  "total aerodynamic damping, Eq. 25 [s/rad]")
+    trim_angle: float = qfield("angle", "trim", "alpha_0", "trim angle of attack [rad]")
+
+
+@dataclass(frozen=True, eq=False)
+class FlightParameters(_Validated):
+    """Flight condition of the simulations (paper Sec. IV.B); optional section [flight].
+
+    The air density of a constant-density run follows from equilibrium,
+    ``rho = 2 q_inf / V_inf^2`` with ``q_inf`` from ``W_tot = n_p q_inf S_ref C_A``.
+    """
+
+    SECTION = "flight"
+
+    airspeed: float = qfield("velocity", "positive", "V_inf",
+                             "speed of the pivot point Q in steady descent, Eq. 20 [m/s]")
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A complete scenario: the sections of one TOML file.
+
+    Attributes
+    ----------
+    system : SystemParameters
+    aero : AeroParameters
+    flight : FlightParameters or None
+        Optional [flight] section (needed by the simulations).
+    name : str
+        A label (the preset letter or the file name).
+    """
+
+    system: SystemParameters
+    aero: AeroParameters
+    flight: FlightParameters | None = None
+    name: str = ""
+
+    def replace(self, **changes):
+        """Return a copy with whole sections (or the name) replaced."""
+        return replace(self, **changes)
+
+
+#: The scenario sections, in file order: TOML section name -> dataclass.
+SECTIONS: dict[str, type] = {
+    "system": SystemParameters,
+    "aero": AeroParameters,
+    "flight": FlightParameters,
+}
+
+#: Sections a file may leave out (the scenario then has ``None`` there).
+OPTIONAL_SECTIONS = frozenset({"flight"})

@@ -1,0 +1,212 @@
+"""Units at the edge: parse quantities with pint, convert once to SI, format outputs.
+
+Everything inside :mod:`chutedyn.core` is plain floats and arrays in SI units
+(m, kg, s, N, rad). This module is the only place that knows about unit strings.
+
+Two output unit systems are offered: ``"us"`` (US customary, the paper's: ft, slug,
+lbf, s) and ``"si"`` (m, kg, N, s). Each physical *kind* of quantity has one display
+unit per system, listed in :data:`DISPLAY_UNITS`.
+"""
+
+from __future__ import annotations
+
+import math
+import numpy as np
+import pint
+
+from .errors import ChutedynError
+
+ureg = pint.UnitRegistry()
+"""The package's one unit registry (pint)."""
+
+UNIT_SYSTEMS = ("us", "si")
+
+#: SI unit of each kind of quantity (the unit of the numeric core).
+SI_UNITS: dict[str, str] = {
+    "length": "m",
+    "area": "m**2",
+    "mass": "kg",
+    "force": "N",
+    "acceleration": "m/s**2",
+    "velocity": "m/s",
+    "pressure": "Pa",
+    "density": "kg/m**3",
+    "time": "s",
+    "frequency": "rad/s",
+    "rate": "1/s",
+    "angle": "rad",
+    "angular_rate": "rad/s",
+    "per_angle": "1/rad",
+    "time_per_angle": "s/rad",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "inertia": "kg*m**2",
+    "dimensionless": "",
+}
+
+#: Display unit of each kind of quantity in each output unit system.
+DISPLAY_UNITS: dict[str, dict[str, str]] = {
+    "si": dict(SI_UNITS),
+    "us": {
+        **SI_UNITS,
+        "length": "ft",
+        "area": "ft**2",
+        "mass": "slug",
+        "force": "lbf",
+        "acceleration": "ft/s**2",
+        "velocity": "ft/s",
+        "pressure": "lbf/ft**2",
+        "density": "slug/ft**3",
+        "stiffness": "lbf/ft",
+        "damping": "lbf*s/ft",
+        "inertia": "slug*ft**2",
+    },
+}
+
+#: Short, human spelling of display units (for tables, JSON and column names).
+_PRETTY = {
+    "m**2": "m^2",
+    "ft**2": "ft^2",
+    "m/s**2": "m/s^2",
+    "ft/s**2": "ft/s^2",
+    "kg/m**3": "kg/m^3",
+    "slug/ft**3": "slug/ft^3",
+    "lbf/ft**2": "lbf/ft^2",
+    "kg*m**2": "kg*m^2",
+    "slug*ft**2": "slug*ft^2",
+    "": "-",
+}
+
+
+def pretty_unit(unit: str) -> str:
+    """Return the printable spelling of a pint unit string (``"ft**2"`` -> ``"ft^2"``)."""
+    return _PRETTY.get(unit, unit)
+
+
+def check_unit_system(units: str) -> str:
+    """Validate an output unit system name; return it.
+
+    Raises
+    ------
+    ChutedynError
+        If ``units`` is not ``"us"`` or ``"si"``.
+    """
+    if units not in UNIT_SYSTEMS:
+        raise ChutedynError(f"unit system {units!r} is not known; use one of {UNIT_SYSTEMS}")
+    return units
+
+
+def display_unit(kind: str, units: str) -> str:
+    """Display unit (pint spelling) of quantity kind ``kind`` in unit system ``units``."""
+    return DISPLAY_UNITS[check_unit_system(units)][kind]
+
+
+def from_si(value, kind: str, units: str):
+    """Convert ``value`` (float or array) of kind ``kind`` from SI to unit system ``units``."""
+    target = display_unit(kind, units)
+    source = SI_UNITS[kind]
+    if target == source:
+        return value
+    return ureg.Quantity(np.asarray(value, dtype=float), source).to(target).magnitude
+
+
+def to_si_value(value, unit: str, kind: str):
+    """Convert ``value`` given in pint unit ``unit`` to the SI unit of ``kind``."""
+    return ureg.Quantity(np.asarray(value, dtype=float), unit).to(SI_UNITS[kind]).magnitude
+
+
+class QuantityError(ValueError):
+    """Raised by :func:`parse_quantity` with a message that says what is allowed."""
+
+
+def parse_quantity(raw, kind: str) -> float:
+    """Parse a configuration value of kind ``kind`` and return it in SI units.
+
+    Parameters
+    ----------
+    raw : str, int or float
+        A string holding a number and a unit (``"235 ft"``, ``"71.63 m"``,
+        ``"0.85 1/rad"``), or a bare number for dimensionless kinds.
+    kind : str
+        A key of :data:`SI_UNITS`.
+
+    Returns
+    -------
+    float
+        The value in the SI unit of ``kind``.
+
+    Raises
+    ------
+    QuantityError
+        If the text is not a quantity, has no unit where one is needed, or has the
+        wrong dimension.
+    """
+    si_unit = SI_UNITS[kind]
+    if isinstance(raw, bool):
+        raise QuantityError("a boolean is not a quantity")
+    if isinstance(raw, int | float):
+        if kind == "dimensionless":
+            return float(raw)
+        raise QuantityError(f"a bare number has no unit; write it with a unit of {_expected(kind)}")
+    if not isinstance(raw, str):
+        raise QuantityError(f"expected a string such as '1.0 {pretty_unit(si_unit)}'")
+    try:
+        q = ureg.Quantity(raw)
+    except Exception as exc:  # pint raises several kinds of errors on bad text
+        raise QuantityError(f"cannot read it as a number with a unit ({exc.__class__.__name__})")
+    if not isinstance(q, pint.Quantity):  # a plain number in a string
+        q = ureg.Quantity(float(q), "")
+    if kind == "dimensionless":
+        if not q.dimensionless or "radian" in str(q.units) or "degree" in str(q.units):
+            raise QuantityError("expected a plain number")
+        return float(q.to("").magnitude)
+    if q.unitless and si_unit:
+        raise QuantityError(f"it has no unit; write it with a unit of {_expected(kind)}")
+    if not q.is_compatible_with(si_unit):
+        raise QuantityError(f"its unit {q.units:~} is not a unit of {_expected(kind)}")
+    if kind in ("angle", "per_angle", "time_per_angle", "angular_rate", "frequency"):
+        # radian is dimensionless in pint; insist that an angle unit is written
+        text = str(q.units)
+        if not any(a in text for a in ("radian", "degree", "arcminute", "arcsecond",
+                                        "revolution", "turn", "gradian")):
+            raise QuantityError(f"it needs an angle unit, e.g. {pretty_unit(si_unit)}")
+    return float(q.to(si_unit).magnitude)
+
+
+_EXPECTED = {
+    "length": "length (e.g. ft, m)",
+    "area": "area (e.g. ft^2, m^2)",
+    "mass": "mass (e.g. slug, kg)",
+    "force": "force (e.g. lbf, N)",
+    "acceleration": "acceleration (e.g. ft/s^2, m/s^2)",
+    "velocity": "velocity (e.g. ft/s, m/s)",
+    "pressure": "pressure (e.g. lbf/ft^2, Pa)",
+    "density": "density (e.g. slug/ft^3, kg/m^3)",
+    "time": "time (e.g. s)",
+    "frequency": "angular frequency (e.g. rad/s)",
+    "rate": "rate (e.g. 1/s)",
+    "angle": "angle (e.g. deg, rad)",
+    "angular_rate": "angular rate (e.g. rad/s, deg/s)",
+    "per_angle": "per angle (e.g. 1/rad, 1/deg)",
+    "time_per_angle": "time per angle (e.g. s/rad)",
+    "stiffness": "stiffness (e.g. lbf/ft, N/m)",
+    "damping": "damping (e.g. lbf*s/ft, N*s/m)",
+    "inertia": "moment of inertia (e.g. slug*ft^2, kg*m^2)",
+}
+
+
+def _expected(kind: str) -> str:
+    return _EXPECTED.get(kind, kind)
+
+
+def format_si(value_si: float, kind: str, units: str = "si", digits: int = 6) -> str:
+    """Format an SI value as ``"<number> <unit>"`` in unit system ``units`` (for TOML output)."""
+    v = float(from_si(value_si, kind, units))
+    unit = display_unit(kind, units)
+    if not unit:
+        return f"{v:.{digits}g}"
+    if math.isfinite(v) and v == int(v) and abs(v) < 1e15:
+        num = f"{int(v)}"
+    else:
+        num = f"{v:.{digits}g}"
+    return f"{num} {pretty_unit(unit)}"
