@@ -1,0 +1,137 @@
+"""Immutable, labelled time-series results (SI inside) and their writers.
+
+Every simulation and closed-form response of chutedyn returns a :class:`TimeSeries`:
+named columns of equal length, each with a *kind* of quantity (see
+:data:`chutedyn.units.SI_UNITS`) so that it converts to either unit system, a
+description, and metadata (scenario, model, options). Column names in pandas, CSV
+and Parquet carry their unit: ``"theta [rad]"``, ``"x_L [ft]"``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from .errors import ChutedynError
+from .units import display_unit, from_si, pretty_unit
+
+
+def _readonly(a) -> np.ndarray:
+    arr = np.array(a, dtype=float)
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class TimeSeries:
+    """Named columns sampled at times ``t``; all values SI and read-only.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], increasing.
+    columns : mapping
+        ``name -> (kind, values, description)``; ``values`` has the length of ``t``.
+    meta : mapping, optional
+        Free metadata (scenario name, model, solver options); JSON-serialisable values.
+    """
+
+    t: np.ndarray
+    columns: Mapping[str, tuple[str, np.ndarray, str]]
+    meta: Mapping[str, object] = field(default_factory=dict)
+
+    def __post_init__(self):
+        t = _readonly(self.t)
+        cols = {}
+        for name, (kind, values, doc) in self.columns.items():
+            v = _readonly(values)
+            if v.shape != t.shape:
+                raise ValueError(f"column {name!r} has shape {v.shape}, t has {t.shape}")
+            display_unit(kind, "si")  # raises KeyError on an unknown kind
+            cols[name] = (kind, v, doc)
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "columns", MappingProxyType(cols))
+        object.__setattr__(self, "meta", MappingProxyType(dict(self.meta)))
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """Column ``name`` in SI."""
+        try:
+            return self.columns[name][1]
+        except KeyError:
+            raise KeyError(f"no column {name!r}; columns are {list(self.columns)}") from None
+
+    def __contains__(self, name) -> bool:
+        return name in self.columns
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    @property
+    def names(self) -> list[str]:
+        """Column names, in order."""
+        return list(self.columns)
+
+    def kind(self, name: str) -> str:
+        """Kind of quantity of column ``name``."""
+        return self.columns[name][0]
+
+    def unit(self, name: str, units: str = "si") -> str:
+        """Printable unit of column ``name`` in unit system ``units``."""
+        return pretty_unit(display_unit(self.kind(name), units))
+
+    def value(self, name: str, units: str = "si") -> np.ndarray:
+        """Column ``name`` converted to unit system ``units``."""
+        return from_si(self[name], self.kind(name), units)
+
+    def label(self, name: str, units: str = "si") -> str:
+        """``"name [unit]"``, the column label used in tables and files."""
+        return f"{name} [{self.unit(name, units)}]"
+
+    def with_columns(self, columns: Mapping[str, tuple[str, np.ndarray, str]]) -> TimeSeries:
+        """A new result with ``columns`` added (or replaced)."""
+        return TimeSeries(self.t, {**self.columns, **columns}, self.meta)
+
+    def to_pandas(self, units: str = "us"):
+        """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns."""
+        import pandas as pd
+
+        data = {"t [s]": self.t}
+        data.update({self.label(n, units): self.value(n, units) for n in self.columns})
+        df = pd.DataFrame(data)
+        df.attrs.update({k: v for k, v in self.meta.items()})
+        return df
+
+    def to_xarray(self, units: str = "us"):
+        """An :class:`xarray.Dataset` on dimension ``t``; units and descriptions as attrs."""
+        import xarray as xr
+
+        data = {n: ("t", self.value(n, units),
+                    {"units": self.unit(n, units), "description": self.columns[n][2]})
+                for n in self.columns}
+        return xr.Dataset(data, coords={"t": ("t", self.t, {"units": "s"})},
+                          attrs={k: str(v) for k, v in self.meta.items()})
+
+    def write(self, path, units: str = "us") -> Path:
+        """Write CSV or Parquet, chosen by the suffix of ``path`` (``.csv``, ``.parquet``)."""
+        path = Path(path)
+        df = self.to_pandas(units)
+        suffix = path.suffix.lower()
+        if suffix == ".csv":
+            df.to_csv(path, index=False)
+        elif suffix in (".parquet", ".pq"):
+            import json
+
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            table = pa.Table.from_pandas(df, preserve_index=False)
+            meta = dict(table.schema.metadata or {})
+            meta[b"chutedyn"] = json.dumps({k: str(v) for k, v in self.meta.items()}).encode()
+            pq.write_table(table.replace_schema_metadata(meta), path)
+        else:
+            raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
+        return path
