@@ -1,0 +1,31 @@
+"""``chutedyn reproduce``: Table 3, the figures of Sec. IV and a report, in one command."""
+
+from __future__ import annotations
+
+import time
+
+
+def register(sub):
+    p = sub.add_parser("reproduce", help="reproduce the paper's Table 3 and figures",
+                       description="Write table3.csv/.md, the figures of Sec. IV (PNG) and "
+                                   "report.md/report.html into DIR.")
+    p.add_argument("--out", default="report", metavar="DIR",
+                   help="output folder (default: report)")
+    p.add_argument("--t-end", type=float, default=60.0, metavar="SECONDS",
+                   help="time span of Figs. 4-10 (default: 60)")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    from ..errors import ChutedynError
+    from ..reproduce import reproduce
+
+    if not args.t_end > 0:
+        raise ChutedynError(f"--t-end = {args.t_end}: must be a number of seconds > 0")
+    start = time.perf_counter()
+    paths = reproduce(args.out, t_end=args.t_end)
+    for f in paths["findings"]:
+        print(f"Fig. {f.figure}: {'shows' if f.holds else 'DOES NOT show'} the paper's claim")
+    print(f"wrote {paths['report_md']} and {paths['report_html']} "
+          f"({len(paths['figures'])} figures) in {time.perf_counter() - start:.1f} s")
+    return 0

@@ -1,0 +1,94 @@
+"""``chutedyn reproduce``: every table and figure of the paper's Sec. IV, one command.
+
+Writes Table 3 (CSV and Markdown), Figs. 4-10 (PNG) and ``report.md``/``report.html``.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..analysis import analyze
+from ..presets import preset
+from ..response import closed_form_response
+from ..units import ureg
+from .figures import CAPTIONS, FIGURES
+from .findings import findings
+from .report import write_report
+from .table3 import table3_frame, table3_markdown
+
+#: Sec. IV.A initial conditions in the paper's units.
+THETA0 = 0.0
+THETA_DOT0 = 0.0873  # rad/s
+R0_FT = (-10.0, -4270.0)
+V0_FT_S = (-20.0, 20.0)
+
+#: Cases of Figs. 4-10.
+CASES_IV_A = ("a", "b", "c", "d", "e")
+
+
+def sec4a_responses(t_end: float = 60.0, dt: float = 0.02) -> dict:
+    """Closed-form responses of cases a-e with Sec. IV.A's initial conditions."""
+    t = np.arange(0.0, t_end + dt / 2, dt)
+    r0 = tuple(ureg.Quantity(v, "ft").to("m").magnitude for v in R0_FT)
+    v0 = tuple(ureg.Quantity(v, "ft/s").to("m/s").magnitude for v in V0_FT_S)
+    return {c: closed_form_response(preset(c), t, theta0=THETA0, theta_dot0=THETA_DOT0,
+                                    r0=r0, v0=v0) for c in CASES_IV_A}
+
+
+NOTES = [
+    "**Gravity.** Table 2 does not state g. The printed L_L of every case and R_L = 114.43 ft "
+    "are reproduced to two decimals only for 32.16999 ≤ g ≤ 32.17243 ft/s²; the standard "
+    "32.174 ft/s² would print 174.03 and 135.53 ft for cases b and f. chutedyn's presets use "
+    "g = 32.17 ft/s².",
+    "**Dynamic pressure.** Our q∞ follows from equilibrium, W_tot = 2 q∞ S_ref C_A "
+    "(Sec. III.E): 1.196 lbf/ft² for C_A = 0.85 and 2.391 lbf/ft² for C_A = 0.425. The paper's "
+    "printed q∞ for case f agrees; for cases a-e it differs by -0.5 % to +1.6 % and varies with "
+    "C_Nα, which no equation of the paper does: those values presumably come from the "
+    "simulations of Sec. IV.B. q∞ does not enter Eq. 41, so L_L is unaffected; chutedyn keeps "
+    "the equilibrium value, which is the one the analysis (Eqs. 27-28) uses.",
+    "**Figures 4-10.** θ0 = 0, θ̇0 = 0.0873 rad/s, r(0) = −(10 n1 + 4270 n3) ft, "
+    "v(0) = −20 n1 + 20 n3 ft/s; the paper does not print its time span, we show 0-60 s "
+    "(four to five periods). θ, θ̇, θ̈ from the closed form (Eqs. 33, 44, 29); "
+    "A_x = W_tot, A_z from Eq. 26.",
+]
+
+
+def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
+    """Write Table 3, Figs. 4-10 and the report into ``out_dir``; return the paths.
+
+    Parameters
+    ----------
+    out_dir : path
+        Output folder (created if needed).
+    t_end : float
+        Time span of Figs. 4-10 [s].
+
+    Returns
+    -------
+    dict
+        ``{"table3_csv", "table3_md", "figures": {num: path}, "report_md", "report_html",
+        "findings"}``.
+    """
+    start = time.perf_counter()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    df = table3_frame()
+    csv_path = out / "table3.csv"
+    df.to_csv(csv_path, index=False)
+    table_md = table3_markdown(df)
+    md_path = out / "table3.md"
+    md_path.write_text(table_md + "\n", encoding="utf-8")
+
+    responses = sec4a_responses(t_end)
+    figures = {num: draw(responses, out / f"fig{num:02d}.png") for num, draw in FIGURES.items()}
+    L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
+    L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
+    found = findings(responses, L_L, L_ft)
+    report_md, report_html = write_report(
+        out, table_md=table_md, figures=figures, captions=CAPTIONS, findings=found,
+        notes=NOTES, elapsed_s=time.perf_counter() - start)
+    return {"table3_csv": csv_path, "table3_md": md_path, "figures": figures,
+            "report_md": report_md, "report_html": report_html, "findings": found}

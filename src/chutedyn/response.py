@@ -1,0 +1,123 @@
+"""Closed-form small-angle response and the kinematics of B*, Q, P_C, P_L (paper Sec. IV.A).
+
+θ(t), θ̇(t) and θ̈(t) come from the closed form of Eq. 29 (Eqs. 33-36, 44;
+:func:`chutedyn.core.linear.closed_form`, valid in every regime). The aerodynamic forces
+are those of the linear analysis: ``A_x = W_tot`` (Eq. 17 at the equilibrium dynamic
+pressure) and ``A_z`` from Eq. 26. The acceleration of B* follows from Eq. 12, those of
+Q, P_C and P_L from Eqs. 37, 7 and 8. The trajectory of B* integrates Eq. 13 from r(0),
+v(0); the points' positions and velocities follow from Eqs. 5-6 and Table 1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .analysis import analyze
+from .core import kinematics, linear
+from .core.aerodynamics import normal_force_linear
+from .core.dynamics import acceleration_mass_centre_b, acceleration_mass_centre_n
+from .errors import ChutedynError
+from .params import Scenario
+from .results import TimeSeries
+
+#: Points on the dumbbell line, in the order of the paper's figures, with descriptions.
+POINTS = {
+    "Bstar": "mass centre B*",
+    "Q": "pivot point Q",
+    "PC": "parachute particle P_C",
+    "PL": "capsule particle P_L",
+}
+
+
+def point_offsets(scenario: Scenario) -> dict[str, float]:
+    """Signed offset ``d`` of each point from B* along b1 [m] (Eqs. 3-4, 37)."""
+    la = analyze(scenario)
+    R_L, R_C, L_L = float(la.R_L), float(la.R_C), float(la.L_L)
+    return {"Bstar": 0.0, "Q": R_L - L_L, "PC": -R_C, "PL": R_L}
+
+
+def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
+                         theta_dot0: float = 0.0873, r0=(-3.048, -1301.496),
+                         v0=(-6.096, 6.096), rtol: float = 1e-11) -> TimeSeries:
+    """Swing angle, accelerations, velocities and trajectories of the dumbbell's points.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The system and its linear aerodynamics.
+    t : array_like
+        Increasing sample times [s], starting at 0.
+    theta0, theta_dot0 : float
+        Initial swing angle [rad] and rate [rad/s] (the paper: 0 and 0.0873 rad/s).
+    r0, v0 : pair of float
+        Initial position [m] and velocity [m/s] of B* in N, components ``(n1, n3)``; the
+        defaults are Sec. IV.A's ``-(10 n1 + 4270 n3) ft`` and ``-20 n1 + 20 n3 ft/s``.
+    rtol : float
+        Relative tolerance of the integration of Eq. 13 for the trajectory.
+
+    Returns
+    -------
+    TimeSeries
+        Columns ``theta``, ``theta_dot``, ``theta_ddot``, ``A_x``, ``A_z``; for each point
+        P in :data:`POINTS` the acceleration ``a_P_b1``, ``a_P_b3``, ``a_P_n1``,
+        ``a_P_n3``, ``a_P_mag``, velocity ``v_P_n1``, ``v_P_n3`` and position ``x_P``
+        (along n1), ``z_P`` (along n3, down), all SI.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
+        raise ChutedynError("t must be increasing sample times starting at 0 s")
+    la = analyze(scenario)
+    sysp, aero = scenario.system, scenario.aero
+    b, omega_n2 = float(la.b), float(la.omega_n2)
+    W_tot, m_tot = float(la.W_tot), float(la.m_L) + sysp.parachute_mass
+    q, S, n_p = float(la.q_inf), sysp.reference_area, sysp.parachute_count
+
+    def state(tt):
+        th, thd, thdd = linear.closed_form(tt, theta0, theta_dot0, omega_n2, b)
+        A_z = normal_force_linear(th, thd, q, S, aero.normal_force_slope, aero.damping_total, n_p)
+        return th, thd, thdd, A_z
+
+    def trajectory_rhs(tt, y):
+        th, _, _, A_z = state(tt)
+        a1, a3 = acceleration_mass_centre_n(th, W_tot, A_z, W_tot, m_tot)  # Eq. 13
+        return [y[2], y[3], a1, a3]
+
+    sol = solve_ivp(trajectory_rhs, (t[0], t[-1]), [r0[0], r0[1], v0[0], v0[1]],
+                    method="DOP853", t_eval=t, rtol=rtol, atol=1e-9)
+    if not sol.success:
+        raise ChutedynError(f"integration of Eq. 13 failed: {sol.message}")
+    xB, zB, vxB, vzB = sol.y
+
+    th, thd, thdd, A_z = state(t)
+    A_x = np.full_like(t, W_tot)  # Eq. 17 at the equilibrium dynamic pressure
+    aB1, aB3 = acceleration_mass_centre_b(th, A_x, A_z, W_tot, m_tot)  # Eq. 12
+    vB1, vB3 = kinematics.n_to_b(th, vxB, vzB)
+    b1_n1, b1_n3 = kinematics.b1_in_n(th)
+
+    cols = {
+        "theta": ("angle", th, "swing angle, Eq. 33"),
+        "theta_dot": ("angular_rate", thd, "swing rate, Eq. 44"),
+        "theta_ddot": ("angular_acceleration", thdd, "swing acceleration, Eq. 29"),
+        "A_x": ("force", A_x, "axial force resultant, Eq. 17"),
+        "A_z": ("force", A_z, "normal force resultant, Eq. 26"),
+    }
+    for name, d in point_offsets(scenario).items():
+        desc = POINTS[name]
+        a1, a3 = kinematics.point_acceleration_b(aB1, aB3, d, thd, thdd)  # Eqs. 7, 8, 37
+        an1, an3 = kinematics.b_to_n(th, a1, a3)
+        v1, v3 = kinematics.b_to_n(th, *kinematics.point_velocity_b(vB1, vB3, d, thd))
+        cols.update({
+            f"a_{name}_b1": ("acceleration", a1, f"acceleration of {desc} . b1"),
+            f"a_{name}_b3": ("acceleration", a3, f"acceleration of {desc} . b3"),
+            f"a_{name}_n1": ("acceleration", an1, f"acceleration of {desc} . n1"),
+            f"a_{name}_n3": ("acceleration", an3, f"acceleration of {desc} . n3"),
+            f"a_{name}_mag": ("acceleration", np.hypot(a1, a3), f"|acceleration of {desc}|"),
+            f"v_{name}_n1": ("velocity", v1, f"velocity of {desc} . n1 (Eqs. 5-6)"),
+            f"v_{name}_n3": ("velocity", v3, f"velocity of {desc} . n3 (Eqs. 5-6)"),
+            f"x_{name}": ("length", xB + d * b1_n1, f"position of {desc} . n1"),
+            f"z_{name}": ("length", zB + d * b1_n3, f"position of {desc} . n3 (down)"),
+        })
+    meta = {"scenario": scenario.name, "model": "closed form (Sec. IV.A)",
+            "theta0 [rad]": theta0, "theta_dot0 [rad/s]": theta_dot0}
+    return TimeSeries(t, cols, meta)
