@@ -200,3 +200,8 @@ def test_cli_derive_text_has_one_labelled_line_per_equation(capsys):
     labels = [line.split(":")[0] for line in lines[1:]]
     assert labels == ["Eq. 13 (n1)", "Eq. 13 (n3)", "Eq. 16", "Eq. 29", "Eq. 31", "Eq. 32"]
     assert lines[3] == "Eq. 16: theta'' = (A_z + W_C*sin(theta) - g*m_C*sin(theta))/(L*m_C)"
+
+
+def test_render_equations_rejects_an_unknown_format():
+    with pytest.raises(ValueError, match="'html'"):
+        S.render_equations("html")
