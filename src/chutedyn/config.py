@@ -16,7 +16,7 @@ from pathlib import Path
 
 from .errors import ConfigError
 from .params import CHECKS, OPTIONAL_SECTIONS, SECTIONS, ParameterError, Scenario
-from .units import QuantityError, format_si, parse_quantity, pretty_unit, SI_UNITS
+from .units import SI_UNITS, QuantityError, format_si, parse_quantity, pretty_unit
 
 
 def _section_fields(cls):

@@ -11,6 +11,7 @@ unit per system, listed in :data:`DISPLAY_UNITS`.
 from __future__ import annotations
 
 import math
+
 import numpy as np
 import pint
 
@@ -154,7 +155,8 @@ def parse_quantity(raw, kind: str) -> float:
     try:
         q = ureg.Quantity(raw)
     except Exception as exc:  # pint raises several kinds of errors on bad text
-        raise QuantityError(f"cannot read it as a number with a unit ({exc.__class__.__name__})")
+        raise QuantityError(
+            f"cannot read it as a number with a unit ({exc.__class__.__name__})") from None
     if not isinstance(q, pint.Quantity):  # a plain number in a string
         q = ureg.Quantity(float(q), "")
     if kind == "dimensionless":

@@ -7,8 +7,8 @@ import math
 
 from ..config import load_scenario
 from ..errors import ChutedynError
-from ..presets import CASES, preset
 from ..params import Scenario
+from ..presets import CASES, preset
 
 
 def add_scenario_options(parser, *, units=True, fmt=True):

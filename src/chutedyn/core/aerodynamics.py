@@ -60,7 +60,7 @@ def normal_force_linear(theta, theta_dot, q, S_ref, C_N_alpha, damping_total, n_
 
 
 def equilibrium_dynamic_pressure(W_tot, S_ref, C_A, n_p=2):
-    """Dynamic pressure of equilibrium descent from ``W_tot = n_p q S_ref C_A`` (Sec. III.E) [Pa]."""
+    """Equilibrium dynamic pressure from ``W_tot = n_p q S_ref C_A`` (Sec. III.E) [Pa]."""
     return W_tot / (n_p * S_ref * C_A)
 
 

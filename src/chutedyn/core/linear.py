@@ -72,7 +72,7 @@ def regime_code(omega_n2, b):
 
 
 def characteristic_roots(omega_n2, b):
-    """Roots ``-b +/- sqrt(b^2 - omega_n^2)`` of Eq. 30's characteristic equation [1/s] (complex)."""
+    """Roots ``-b +/- sqrt(b^2 - omega_n^2)`` of Eq. 30's characteristic equation [1/s]."""
     disc = np.sqrt(np.asarray(b * b - omega_n2, dtype=complex))
     return -b + disc, -b - disc
 

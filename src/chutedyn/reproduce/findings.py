@@ -12,7 +12,6 @@ from dataclasses import dataclass
 import numpy as np
 
 
-
 @dataclass(frozen=True)
 class Finding:
     """One statement of the paper about a figure, and what our reproduction shows.
