@@ -57,7 +57,11 @@ def damped_frequency(omega_n2, b):
 
 
 def regime_code(omega_n2, b):
-    """Integer code into :data:`REGIMES` of each parameter set (broadcasts)."""
+    """Integer code into :data:`REGIMES` of each parameter set (broadcasts).
+
+    From the signs of ``omega_n^2`` (Eq. 32) and ``b`` (Eq. 31) and the discriminant of
+    Eq. 30; Eq. 34 is real only where ``omega_n^2 > b^2``.
+    """
     omega_n2 = np.asarray(omega_n2, dtype=float)
     b = np.asarray(b, dtype=float)
     b2 = b * b
