@@ -84,3 +84,13 @@ def test_result_converts_to_tables(responses, tmp_path):
 
     back = pd.read_parquet(path)
     np.testing.assert_allclose(back["x_PL [ft]"], df["x_PL [ft]"])
+
+
+@pytest.mark.parametrize("case", "ae")
+def test_velocity_bases_agree(case, responses):
+    r = responses[case]
+    for p in POINTS:
+        np.testing.assert_allclose(np.hypot(r[f"v_{p}_n1"], r[f"v_{p}_n3"]), r[f"v_{p}_mag"],
+                                   rtol=1e-12)
+        np.testing.assert_allclose(np.hypot(r[f"a_{p}_n1"], r[f"a_{p}_n3"]), r[f"a_{p}_mag"],
+                                   rtol=1e-12, atol=1e-15)

@@ -61,7 +61,8 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
     TimeSeries
         Columns ``theta``, ``theta_dot``, ``theta_ddot``, ``A_x``, ``A_z``; for each point
         P in :data:`POINTS` the acceleration ``a_P_b1``, ``a_P_b3``, ``a_P_n1``,
-        ``a_P_n3``, ``a_P_mag``, velocity ``v_P_n1``, ``v_P_n3`` and position ``x_P``
+        ``a_P_n3``, ``a_P_mag``, velocity ``v_P_b1``, ``v_P_b3``, ``v_P_n1``, ``v_P_n3``,
+        ``v_P_mag`` and position ``x_P``
         (along n1), ``z_P`` (along n3, down), all SI.
     """
     t = np.asarray(t, dtype=float)
@@ -106,13 +107,17 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
         desc = POINTS[name]
         a1, a3 = kinematics.point_acceleration_b(aB1, aB3, d, thd, thdd)  # Eqs. 7, 8, 37
         an1, an3 = kinematics.b_to_n(th, a1, a3)
-        v1, v3 = kinematics.b_to_n(th, *kinematics.point_velocity_b(vB1, vB3, d, thd))
+        vb1, vb3 = kinematics.point_velocity_b(vB1, vB3, d, thd)  # Eqs. 5-6
+        v1, v3 = kinematics.b_to_n(th, vb1, vb3)
         cols.update({
             f"a_{name}_b1": ("acceleration", a1, f"acceleration of {desc} . b1"),
             f"a_{name}_b3": ("acceleration", a3, f"acceleration of {desc} . b3"),
             f"a_{name}_n1": ("acceleration", an1, f"acceleration of {desc} . n1"),
             f"a_{name}_n3": ("acceleration", an3, f"acceleration of {desc} . n3"),
             f"a_{name}_mag": ("acceleration", np.hypot(a1, a3), f"|acceleration of {desc}|"),
+            f"v_{name}_b1": ("velocity", vb1, f"velocity of {desc} . b1 (Eqs. 5-6)"),
+            f"v_{name}_b3": ("velocity", vb3, f"velocity of {desc} . b3 (Eqs. 5-6)"),
+            f"v_{name}_mag": ("velocity", np.hypot(vb1, vb3), f"|velocity of {desc}|"),
             f"v_{name}_n1": ("velocity", v1, f"velocity of {desc} . n1 (Eqs. 5-6)"),
             f"v_{name}_n3": ("velocity", v3, f"velocity of {desc} . n3 (Eqs. 5-6)"),
             f"x_{name}": ("length", xB + d * b1_n1, f"position of {desc} . n1"),

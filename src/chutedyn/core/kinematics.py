@@ -55,7 +55,7 @@ def point_velocity_b(vB_b1, vB_b3, d, theta_dot):
     ``v = v^{B*} + omega x (d b1) = v^{B*} - d theta_dot b3`` with ``omega = theta_dot b2``
     (Eq. 1).
     """
-    return vB_b1 + 0.0 * d, vB_b3 - d * theta_dot
+    return np.broadcast_to(vB_b1, np.broadcast(vB_b1, d).shape), vB_b3 - d * theta_dot
 
 
 def point_acceleration_b(aB_b1, aB_b3, d, theta_dot, theta_ddot):
