@@ -1,0 +1,251 @@
+"""Right-hand sides of the planar dumbbell (paper Eqs. 5, 13, 16, 19, 22-26, 29).
+
+State ``y = (x, z, v_x, v_z, theta, theta_dot)``: position and velocity of the mass
+centre B* along n1 (horizontal) and n3 (down), in m and m/s, then the swing angle
+[rad] and its rate [rad/s] (Table 1 conventions, see :mod:`.kinematics`). Every
+function here is pure and broadcasts: ``y`` may be a ``(6,)`` state or a ``(6, n)``
+stack of states.
+
+Two models share the state:
+
+- :func:`rhs`, the *nonlinear* dumbbell: Eq. 13 for B* and Eq. 16 for theta, with
+  ``A_x = n_p q S_ref C_A`` (Eq. 17) and ``A_z = -n_p q S_ref C_N`` (Eq. 18) evaluated at
+  the instantaneous state. C_N is linear about trim with the unsteady term (Eq. 19),
+  ``C_N = C_N_alpha (alpha - alpha_0) + C_N_alpha_dot theta_dot``, and alpha is the angle
+  of attack of the canopy particle P_C from its velocity relative to the air (Eq. 5
+  for the velocity, Eq. 22's first equality without the small-angle step of Eq. 23):
+  ``alpha = atan2(v_rel . b3, v_rel . b1)``. In steady trim (theta = 0, velocity V_inf
+  along the flight path gamma = -alpha_0, Fig. 2c) this gives alpha = alpha_0, C_N = 0.
+  The dynamic pressure is ``q = rho |v_rel|^2 / 2``; rho is a constant of the parameters
+  or, when a ``density`` function is passed, that function of the canopy's altitude.
+- :func:`rhs_reduced`, the paper's reduced dumbbell of Sec. IV.B (black curves of
+  Figs. 11-12): theta from the linear Eq. 29 (b of Eq. 31, omega_n^2 of Eq. 32), B* from
+  Eq. 13 with ``A_x = W_tot`` (equilibrium, Sec. III.E) and A_z of Eq. 26 at q_inf.
+
+The capsule particle P_L carries no aerodynamic force (Sec. III.A); the entrapped-air
+mass in m_C is held constant (it does not follow a varying density here).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import aerodynamics, dynamics, kinematics, linear
+
+
+class DumbbellParams(NamedTuple):
+    """Parameters of the dumbbell right-hand sides: a plain tuple of floats, SI.
+
+    Attributes
+    ----------
+    m_C : float
+        Mass of all parachutes, dry plus entrapped air [kg].
+    W_L : float
+        Capsule weight [N] (capsule mass ``W_L / g``).
+    W_C : float
+        Dry weight of all parachutes [N].
+    g : float
+        Gravitational acceleration [m/s^2].
+    L : float
+        Distance from P_C to P_L [m].
+    n_p : float
+        Number of parachutes (the paper's factor 2 in Eqs. 17-18).
+    S_ref : float
+        Reference area of one parachute [m^2].
+    C_A : float
+        Axial force coefficient of one parachute.
+    C_N_alpha : float
+        Normal force slope at trim [1/rad].
+    C_N_alpha_dot : float
+        Unsteady derivative of Eq. 19 [s/rad] (not the total damping of Eq. 25).
+    alpha_0 : float
+        Trim angle of attack [rad].
+    rho : float
+        Air density of constant-density runs [kg/m^3].
+    L_C : float
+        Distance from the pivot point Q to P_C, ``L - L_L`` (Eq. 41) [m]; used by the
+        reduced model's total damping (Eq. 25).
+    V_inf : float
+        Speed of Q in steady descent (Eq. 20) [m/s]; used by the reduced model.
+    wind_x, wind_z : float
+        Constant wind velocity along n1 and n3 [m/s].
+    """
+
+    m_C: float
+    W_L: float
+    W_C: float
+    g: float
+    L: float
+    n_p: float
+    S_ref: float
+    C_A: float
+    C_N_alpha: float
+    C_N_alpha_dot: float
+    alpha_0: float
+    rho: float
+    L_C: float
+    V_inf: float
+    wind_x: float = 0.0
+    wind_z: float = 0.0
+
+
+def masses(p: DumbbellParams):
+    """``(W_tot, m_tot, R_L, R_C)``: total weight [N], total mass [kg], Eqs. 3-4 [m]."""
+    m_L = p.W_L / p.g
+    R_L, R_C = dynamics.mass_centre_distances(p.m_C, m_L, p.L)
+    return p.W_L + p.W_C, m_L + p.m_C, R_L, R_C
+
+
+def angle_of_attack(v_b1, v_b3):
+    """Angle of attack from a velocity relative to the air, ``atan2(v.b3, v.b1)`` [rad].
+
+    Eq. 22's first equality, ``tan(alpha) = v.b3 / v.b1``, taken on the whole circle
+    (no small-angle step): alpha is the angle from b1 to the air-relative velocity,
+    positive towards b3.
+    """
+    return np.arctan2(v_b3, v_b1)
+
+
+def canopy_air_velocity_b(y, p: DumbbellParams):
+    """Velocity of P_C relative to the air, components ``(b1, b3)`` (Eq. 5) [m/s].
+
+    ``v^{P_C} - w = v^{B*} - w + R_C theta_dot b3`` with the constant wind ``w``.
+    """
+    _, _, vx, vz, theta, theta_dot = y
+    _, _, _, R_C = masses(p)
+    vB_b1, vB_b3 = kinematics.n_to_b(theta, vx - p.wind_x, vz - p.wind_z)
+    return kinematics.point_velocity_b(vB_b1, vB_b3, -R_C, theta_dot)
+
+
+def canopy_altitude(y, p: DumbbellParams):
+    """Altitude of P_C above the origin, ``-(z - R_C cos(theta))`` [m] (n3 points down)."""
+    _, _, _, R_C = masses(p)
+    return -(y[1] - R_C * kinematics.b1_in_n(y[4])[1])
+
+
+def aerodynamics_state(y, p: DumbbellParams, density=None):
+    """Angle of attack, dynamic pressure and forces of the nonlinear dumbbell.
+
+    Parameters
+    ----------
+    y : array_like, shape (6,) or (6, n)
+        State (module docstring), SI.
+    p : DumbbellParams
+        Parameters, SI.
+    density : callable, optional
+        ``density(h)`` -> air density [kg/m^3] at altitude ``h`` [m] (:func:`canopy_altitude`);
+        ``None`` uses the constant ``p.rho``.
+
+    Returns
+    -------
+    alpha, q, A_x, A_z : ndarray
+        Angle of attack at P_C [rad] (Eq. 22), dynamic pressure ``rho |v_rel|^2 / 2`` [Pa],
+        axial force (Eq. 17) and normal force along b3 (Eqs. 18-19) [N].
+    """
+    v_b1, v_b3 = canopy_air_velocity_b(y, p)
+    alpha = angle_of_attack(v_b1, v_b3)
+    rho = p.rho if density is None else density(canopy_altitude(y, p))
+    q = 0.5 * rho * (v_b1 * v_b1 + v_b3 * v_b3)
+    C_N = aerodynamics.normal_force_coefficient(alpha, y[5], p.C_N_alpha, p.C_N_alpha_dot,
+                                                p.alpha_0)
+    A_x = aerodynamics.axial_force(q, p.S_ref, p.C_A, p.n_p)
+    A_z = aerodynamics.normal_force(q, p.S_ref, C_N, p.n_p)
+    return alpha, q, A_x, A_z
+
+
+def _translation_rhs(y, p: DumbbellParams, A_x, A_z):
+    """``(v_x, v_z, a_x, a_z)`` of B* from Eq. 13 [m/s, m/s^2]."""
+    W_tot, m_tot, _, _ = masses(p)
+    a_x, a_z = dynamics.acceleration_mass_centre_n(y[4], A_x, A_z, W_tot, m_tot)
+    return y[2], y[3], a_x, a_z
+
+
+def rhs(t, y, p: DumbbellParams, density=None):
+    """Time derivative of the nonlinear dumbbell's state (Eqs. 13, 16-19, 22).
+
+    Parameters
+    ----------
+    t : float
+        Time [s] (the system is autonomous; kept for ``solve_ivp``).
+    y : array_like, shape (6,) or (6, n)
+        ``(x, z, v_x, v_z, theta, theta_dot)`` [m, m, m/s, m/s, rad, rad/s].
+    p : DumbbellParams
+        Parameters, SI.
+    density : callable, optional
+        Density of altitude (see :func:`aerodynamics_state`); ``None``: constant ``p.rho``.
+
+    Returns
+    -------
+    ndarray
+        ``(v_x, v_z, a_x, a_z, theta_dot, theta_ddot)``, the shape of ``y``.
+    """
+    _, _, A_x, A_z = aerodynamics_state(y, p, density)
+    theta_ddot = dynamics.theta_ddot(y[4], A_z, p.m_C, p.g, p.W_C, p.L)
+    return np.array([*_translation_rhs(y, p, A_x, A_z), y[5], theta_ddot])
+
+
+def reduced_coefficients(p: DumbbellParams):
+    """``(q_inf, damping_total, b, omega_n2)`` of the reduced model, SI.
+
+    q_inf from equilibrium ``W_tot = n_p q_inf S_ref C_A`` (Sec. III.E), the total damping
+    ``C_N_alpha_dot + C_N_alpha L_C / V_inf`` (Eq. 25), b (Eq. 31) and omega_n^2 (Eq. 32).
+    """
+    W_tot = p.W_L + p.W_C
+    q_inf = aerodynamics.equilibrium_dynamic_pressure(W_tot, p.S_ref, p.C_A, p.n_p)
+    total = aerodynamics.total_damping(p.C_N_alpha_dot, p.C_N_alpha, p.L_C, p.V_inf)
+    b = linear.damping_rate(W_tot, p.m_C, p.L, p.C_A, total)
+    omega_n2 = linear.natural_frequency_squared(p.m_C, p.g, p.W_C, p.L, W_tot, p.C_A,
+                                                p.C_N_alpha)
+    return q_inf, total, b, omega_n2
+
+
+def reduced_aerodynamics_state(y, p: DumbbellParams):
+    """Angle of attack, dynamic pressure and forces of the reduced dumbbell.
+
+    Returns
+    -------
+    alpha, q, A_x, A_z : ndarray
+        ``alpha = alpha_0 + theta + L_C theta_dot / V_inf`` (Eqs. 23-24) [rad], ``q = q_inf``
+        [Pa], ``A_x = n_p q_inf S_ref C_A = W_tot`` (Eq. 17) and A_z of Eq. 26 [N].
+    """
+    theta, theta_dot = y[4], y[5]
+    q_inf, total, _, _ = reduced_coefficients(p)
+    alpha = aerodynamics.angle_of_attack_small(p.alpha_0 + theta, theta_dot, p.L_C, p.V_inf)
+    q = np.full_like(np.asarray(theta, dtype=float), q_inf)
+    A_x = aerodynamics.axial_force(q, p.S_ref, p.C_A, p.n_p)
+    A_z = aerodynamics.normal_force_linear(theta, theta_dot, q, p.S_ref, p.C_N_alpha, total,
+                                           p.n_p)
+    return alpha, q, A_x, A_z
+
+
+def rhs_reduced(t, y, p: DumbbellParams):
+    """Time derivative of the reduced dumbbell's state (Eqs. 13, 17, 26, 29).
+
+    Same state, parameters and return value as :func:`rhs`; theta obeys the linear
+    Eq. 29, ``theta_ddot = -2 b theta_dot - omega_n^2 theta``, independent of translation.
+    """
+    _, _, A_x, A_z = reduced_aerodynamics_state(y, p)
+    _, _, b, omega_n2 = reduced_coefficients(p)
+    rotation = linear.small_angle_rhs(t, (y[4], y[5]), b, omega_n2)
+    return np.array([*_translation_rhs(y, p, A_x, A_z), *rotation])
+
+
+def trim_velocity(p: DumbbellParams):
+    """Ground velocity ``(v_x, v_z)`` of B* in steady trim [m/s] (Eq. 20 at theta = 0).
+
+    Speed V_inf relative to the air along the flight path gamma = -alpha_0, i.e.
+    ``V_inf (cos(alpha_0) b1 + sin(alpha_0) b3)`` with b1 = n3, b3 = -n1, plus the wind.
+    """
+    v_x, v_z = kinematics.b_to_n(0.0, p.V_inf * np.cos(p.alpha_0), p.V_inf * np.sin(p.alpha_0))
+    return v_x + p.wind_x, v_z + p.wind_z
+
+
+def trim_state(p: DumbbellParams, x=0.0, z=0.0):
+    """Steady gliding trim ``(x, z, v_x, v_z, 0, 0)`` of both models (see :func:`trim_velocity`).
+
+    It is an equilibrium of :func:`rhs` (zero acceleration) when ``rho`` and ``V_inf`` satisfy
+    ``W_tot = n_p (rho V_inf^2 / 2) S_ref C_A``, and always of :func:`rhs_reduced`.
+    """
+    return np.array([x, z, *trim_velocity(p), 0.0, 0.0])

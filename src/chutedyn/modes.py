@@ -1,0 +1,375 @@
+"""Coupled modal analysis of the nonlinear planar dumbbell about its gliding trim.
+
+The paper's Eq. 29 governs theta alone: it decouples rotation from translation by
+assuming that the pivot point Q moves at the constant velocity V_inf (Eqs. 20-24).
+Here the whole nonlinear dumbbell (:func:`chutedyn.core.dumbbell_rhs.rhs`: Eqs. 13,
+16-19, 22) is linearised about its steady trim (theta = 0, theta_dot = 0, B* moving at
+V_inf relative to the air along gamma = -alpha_0; an equilibrium because rho is set from
+``W_tot = n_p q_inf S_ref C_A``) by a central-difference Jacobian, and the eigenvalues,
+eigenvectors and participation factors of that Jacobian are reported.
+
+The positions x, z of B* drop out: at constant density the right-hand side does not
+depend on them, so the Jacobian has two zero columns, two zero eigenvalues with
+eigenvectors e_x and e_z (neutral position modes). The other four eigenvalues are
+those of the 4 x 4 block of (v_x, v_z, theta, theta_dot); its modes are
+
+- the *pendulum* mode, the complex pair in which theta takes the largest part
+  (participation factor), whose ``b = -Re(lambda)`` and ``omega_d = |Im(lambda)|`` are
+  set beside the paper's Eqs. 31, 32 and 34;
+- two translational modes, real for the presets: a *speed* (descent-rate) subsidence,
+  in which the axial force A_x restores the speed along the riser, and a *flight-path*
+  mode of the horizontal velocity, restored by the normal force through the angle of
+  attack (neutral when C_N_alpha = 0).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .analysis import LinearAnalysis, analyze
+from .core import dumbbell_rhs
+from .dumbbell import STATE_NAMES, dumbbell_parameters
+from .errors import ChutedynError
+from .params import Scenario
+from .units import display_unit, from_si, pretty_unit
+
+#: Kind of quantity of each state component (:data:`chutedyn.dumbbell.STATE_NAMES`).
+STATE_KINDS = ("length", "length", "velocity", "velocity", "angle", "angular_rate")
+
+#: Indices of the dynamic states (v_x, v_z, theta, theta_dot) in the full state.
+DYNAMIC = (2, 3, 4, 5)
+
+#: Relative step of the central differences (about the cube root of machine epsilon).
+FD_STEP = 6e-6
+
+
+def jacobian(fun, y, scale, step=FD_STEP):
+    """Central-difference Jacobian ``d fun / d y`` at ``y``.
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(y)`` -> ndarray of the shape of ``y`` (a right-hand side at fixed t).
+    y : array_like, shape (n,)
+        Point of linearisation.
+    scale : array_like, shape (n,)
+        Typical magnitude of each component; the step of component j is ``step * scale[j]``.
+    step : float
+        Relative step; the truncation error is O(step^2), the rounding error
+        O(eps / step), both relative to the derivatives' size.
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        ``J[i, j] = (fun(y + h_j e_j)[i] - fun(y - h_j e_j)[i]) / (2 h_j)``.
+    """
+    y = np.asarray(y, dtype=float)
+    h = step * np.asarray(scale, dtype=float)
+    cols = []
+    for j in range(y.size):
+        e = np.zeros_like(y)
+        e[j] = h[j]
+        cols.append((fun(y + e) - fun(y - e)) / (2.0 * h[j]))
+    return np.stack(cols, axis=1)
+
+
+def participation_factors(vectors):
+    """Participation factors ``|v_ik w_ki|`` of state i in mode k, each column summing to 1.
+
+    ``vectors`` holds right eigenvectors as columns; the left eigenvectors ``w`` are the
+    rows of its inverse, so the factors do not depend on how the states are scaled.
+    """
+    p = np.abs(vectors * np.linalg.inv(vectors).T)
+    return p / p.sum(axis=0)
+
+
+@dataclass(frozen=True, eq=False)
+class Mode:
+    """One mode of the linearised dumbbell.
+
+    Attributes
+    ----------
+    name : str
+        ``"pendulum"``, ``"speed"``, ``"flight path"``, ``"position x"`` or ``"position z"``.
+    eigenvalue : complex
+        [1/s]; one of a complex-conjugate pair is listed with its ``Im >= 0`` member.
+    eigenvector : ndarray of complex, shape (6,)
+        Components along :data:`~chutedyn.dumbbell.STATE_NAMES`, SI, scaled so that the
+        component of the dominant state (:attr:`reference`) is 1. The position components
+        of the dynamic modes are the velocity components divided by the eigenvalue (0 for
+        a zero eigenvalue: a neutral velocity mode is then part of a Jordan chain).
+    participation : ndarray, shape (6,)
+        Participation factor of each state (sums to 1).
+    """
+
+    name: str
+    eigenvalue: complex
+    eigenvector: np.ndarray
+    participation: np.ndarray
+
+    @property
+    def b(self) -> float:
+        """Decay rate ``-Re(lambda)`` [1/s] (negative: growth)."""
+        return -self.eigenvalue.real
+
+    @property
+    def omega_d(self) -> float:
+        """Damped frequency ``|Im(lambda)|`` [rad/s] (0 for a real mode)."""
+        return abs(self.eigenvalue.imag)
+
+    @property
+    def reference(self) -> int:
+        """Index of the state with the largest participation (eigenvector component 1)."""
+        return int(np.argmax(self.participation))
+
+    def to_dict(self, units: str = "us") -> dict:
+        """``{"name", "eigenvalue", "b", "omega_d", "participation", "eigenvector"}``.
+
+        Eigenvector components are per unit of the reference state, in ``units``.
+        """
+        ref = self.reference
+        ref_unit = display_unit(STATE_KINDS[ref], units)
+        vector = {}
+        for name, kind, c in zip(STATE_NAMES, STATE_KINDS, self.eigenvector, strict=True):
+            factor = float(from_si(1.0, kind, units) / from_si(1.0, STATE_KINDS[ref], units))
+            unit = display_unit(kind, units)
+            vector[name] = {"real": c.real * factor, "imag": c.imag * factor,
+                            "unit": _ratio_unit(unit, ref_unit)}
+        return {"name": self.name, "eigenvalue": _complex(self.eigenvalue),
+                "b": _q(self.b, "rate", units), "omega_d": _q(self.omega_d, "frequency", units),
+                "participation": dict(zip(STATE_NAMES, map(float, self.participation),
+                                          strict=True)),
+                "reference_state": STATE_NAMES[ref], "eigenvector": vector}
+
+
+@dataclass(frozen=True, eq=False)
+class ModalAnalysis:
+    """Result of :func:`modal_analysis`; arrays SI and read-only.
+
+    Attributes
+    ----------
+    scenario : str
+        Scenario name.
+    trim : ndarray, shape (6,)
+        Trim state (x = z = 0) [m, m, m/s, m/s, rad, rad/s].
+    trim_residual : float
+        Largest ``|a_x|, |a_z|`` [m/s^2] or ``|theta_ddot|`` [rad/s^2] at trim (~0).
+    jacobian : ndarray, shape (6, 6)
+        Central-difference Jacobian of the nonlinear right-hand side at trim.
+    modes : tuple of Mode
+        Pendulum first, then the translational modes, then the position modes.
+    paper : LinearAnalysis
+        The single-equation values (Eqs. 31, 32, 34, 41).
+    """
+
+    scenario: str
+    trim: np.ndarray
+    trim_residual: float
+    jacobian: np.ndarray
+    modes: tuple
+    paper: LinearAnalysis
+
+    @property
+    def pendulum(self) -> Mode:
+        """The pendulum mode."""
+        return self.modes[0]
+
+    @property
+    def eigenvalues(self) -> np.ndarray:
+        """All six eigenvalues [1/s], conjugate pairs both listed, in mode order."""
+        out = []
+        for m in self.modes:
+            out.append(m.eigenvalue)
+            if m.eigenvalue.imag != 0:
+                out.append(m.eigenvalue.conjugate())
+        return np.array(out)
+
+    def to_dict(self, units: str = "us") -> dict:
+        """JSON-ready summary in unit system ``units``.
+
+        Keys: ``scenario``, ``coupled`` and ``paper`` (each ``b``, ``omega_d``, ``omega_n``,
+        ``period``, ``zeta`` as ``{"value", "unit"}``), ``difference`` (coupled minus paper;
+        omega_d also in percent), ``trim``, ``eigenvalues`` (list of ``{"real", "imag",
+        "unit", "mode"}``) and ``modes`` (:meth:`Mode.to_dict`).
+        """
+        pend = self.pendulum
+        pa = self.paper
+        coupled = _summary(pend.b, pend.omega_d, abs(pend.eigenvalue), units)
+        paper = _summary(float(pa.b), float(pa.omega_d), float(pa.omega_n), units)
+        eigen = []
+        for m in self.modes:
+            pair = [m.eigenvalue] + ([m.eigenvalue.conjugate()] if m.eigenvalue.imag else [])
+            eigen += [{**_complex(lam), "mode": m.name} for lam in pair]
+        return {
+            "scenario": self.scenario,
+            "coupled": coupled,
+            "paper": paper,
+            "difference": {
+                "b": _q(pend.b - float(pa.b), "rate", units),
+                "omega_d": _q(pend.omega_d - float(pa.omega_d), "frequency", units),
+                "omega_d_percent": 100.0 * (pend.omega_d / float(pa.omega_d) - 1.0)
+                if float(pa.omega_d) > 0 else None,
+            },
+            "trim": {"vx": _q(self.trim[2], "velocity", units),
+                     "vz": _q(self.trim[3], "velocity", units),
+                     "residual": self.trim_residual},
+            "eigenvalues": eigen,
+            "modes": [m.to_dict(units) for m in self.modes],
+        }
+
+
+def modal_analysis(scenario: Scenario) -> ModalAnalysis:
+    """Linearise the nonlinear dumbbell of ``scenario`` about trim and find its modes.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        One case with a [flight] section (see :func:`chutedyn.dumbbell.dumbbell_parameters`).
+
+    Returns
+    -------
+    ModalAnalysis
+
+    Raises
+    ------
+    ChutedynError
+        As :func:`~chutedyn.dumbbell.dumbbell_parameters`.
+    """
+    p = dumbbell_parameters(scenario)
+    y = dumbbell_rhs.trim_state(p)
+    paper = analyze(scenario)
+    scale = np.array([p.L, p.L, p.V_inf, p.V_inf, 1.0, p.V_inf / p.L])
+    J = jacobian(lambda s: dumbbell_rhs.rhs(0.0, s, p), y, scale)
+    J.setflags(write=False)
+    residual = float(np.max(np.abs(dumbbell_rhs.rhs(0.0, y, p)[2:])))
+    block = J[np.ix_(DYNAMIC, DYNAMIC)]
+    lam, vec = np.linalg.eig(block)
+    part = participation_factors(vec)
+    modes = [_mode(lam[k], vec[:, k], part[:, k]) for k in range(4) if lam[k].imag >= 0]
+    pendulum = max(modes, key=lambda m: m.participation[4] + m.participation[5])
+    others = sorted((m for m in modes if m is not pendulum), key=lambda m: m.b)
+    modes = [replace(pendulum, name="pendulum")] + [
+        replace(m, name="speed" if m.participation[3] >= m.participation[2] else "flight path")
+        for m in others]
+    for i, name in enumerate(("position x", "position z")):
+        e = np.zeros(6, dtype=complex)
+        e[i] = 1.0
+        modes.append(Mode(name, 0j, _frozen(e), _frozen(e.real)))
+    return ModalAnalysis(scenario.name, _frozen(y), residual, J, tuple(modes), paper)
+
+
+def _mode(lam, v4, p4) -> Mode:
+    """A dynamic mode from an eigenpair of the 4 x 4 block, extended to the full state."""
+    v = np.zeros(6, dtype=complex)
+    v[list(DYNAMIC)] = v4
+    v[:2] = v4[:2] / lam if lam != 0 else 0.0
+    ref = DYNAMIC[int(np.argmax(p4))]
+    part = np.zeros(6)
+    part[list(DYNAMIC)] = p4
+    return Mode("", complex(lam), _frozen(v / v[ref]), _frozen(part))
+
+
+@dataclass(frozen=True)
+class DampedSinusoidFit:
+    """Least-squares fit ``y = exp(-b t') (A cos(omega_d t') + B sin(omega_d t')) + c``.
+
+    ``t'`` is time from the first sample. Attributes: ``b`` [1/s], ``omega_d`` [rad/s],
+    ``amplitude`` ``sqrt(A^2 + B^2)`` at the first sample, ``offset`` c, and ``rms`` of
+    the residual (units of y).
+    """
+
+    b: float
+    omega_d: float
+    amplitude: float
+    offset: float
+    rms: float
+
+
+def fit_damped_sinusoid(t, y) -> DampedSinusoidFit:
+    """Fit one damped sinusoid plus a constant to samples ``y(t)``.
+
+    The start values come from the signal itself: omega_d from the mean spacing of its
+    zero crossings (about its mean), b from the trend of the log of its half-cycle peaks.
+    A, B and c are then solved linearly for each (b, omega_d), which
+    :func:`scipy.optimize.least_squares` refines (variable projection).
+
+    Parameters
+    ----------
+    t, y : array_like, shape (n,)
+        Sample times [s] (increasing) and values; at least three zero crossings.
+
+    Returns
+    -------
+    DampedSinusoidFit
+
+    Raises
+    ------
+    ChutedynError
+        If the signal has fewer than three zero crossings about its mean.
+    """
+    from scipy.optimize import least_squares
+
+    t = np.asarray(t, dtype=float) - float(t[0])
+    y = np.asarray(y, dtype=float)
+    yc = y - y.mean()
+    i = np.flatnonzero(np.signbit(yc[:-1]) != np.signbit(yc[1:]))
+    if i.size < 3:
+        raise ChutedynError(f"cannot fit a damped sinusoid: the signal has {i.size} zero "
+                            "crossings about its mean; at least 3 are needed")
+    tc = t[i] - yc[i] * (t[i + 1] - t[i]) / (yc[i + 1] - yc[i])
+    omega0 = math.pi / np.mean(np.diff(tc))
+    peaks = [(t[a + np.argmax(np.abs(yc[a:c]))], np.max(np.abs(yc[a:c])))
+             for a, c in zip(i[:-1], i[1:], strict=True)]
+    tp, ap = np.array(peaks).T
+    b0 = -np.polyfit(tp, np.log(ap), 1)[0]
+
+    def basis(x):
+        decay = np.exp(-x[0] * t)
+        return np.stack([decay * np.cos(x[1] * t), decay * np.sin(x[1] * t),
+                         np.ones_like(t)], axis=1)
+
+    def residual(x):
+        M = basis(x)
+        return M @ np.linalg.lstsq(M, y, rcond=None)[0] - y
+
+    sol = least_squares(residual, [b0, omega0], x_scale=[omega0, omega0], xtol=1e-14,
+                        ftol=1e-14, gtol=1e-14)
+    A, B, c = np.linalg.lstsq(basis(sol.x), y, rcond=None)[0]
+    return DampedSinusoidFit(b=float(sol.x[0]), omega_d=float(sol.x[1]),
+                             amplitude=float(math.hypot(A, B)), offset=float(c),
+                             rms=float(np.sqrt(np.mean(sol.fun**2))))
+
+
+def _ratio_unit(unit, ref_unit) -> str:
+    """Printable unit of ``unit`` per ``ref_unit`` (``"-"`` if they are the same)."""
+    if unit == ref_unit:
+        return "-"
+    num, den = pretty_unit(unit), pretty_unit(ref_unit)
+    return f"{f'({num})' if '/' in num else num}/{f'({den})' if '/' in den else den}"
+
+
+def _summary(b, omega_d, omega_n, units):
+    period = 2 * math.pi / omega_d if omega_d > 0 else math.inf
+    zeta = b / omega_n if omega_n > 0 else math.nan
+    return {"b": _q(b, "rate", units), "omega_d": _q(omega_d, "frequency", units),
+            "omega_n": _q(omega_n, "frequency", units), "period": _q(period, "time", units),
+            "zeta": _q(zeta, "dimensionless", units)}
+
+
+def _q(value, kind, units):
+    v = float(from_si(value, kind, units))
+    return {"value": v if math.isfinite(v) else None,
+            "unit": pretty_unit(display_unit(kind, units))}
+
+
+def _complex(lam) -> dict:
+    return {"real": float(lam.real), "imag": float(lam.imag), "unit": "1/s"}
+
+
+def _frozen(a) -> np.ndarray:
+    arr = np.array(a)
+    arr.setflags(write=False)
+    return arr
