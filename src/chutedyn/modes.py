@@ -25,7 +25,7 @@ those of the 4 x 4 block of (v_x, v_z, theta, theta_dot); its modes are
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,6 +41,9 @@ STATE_KINDS = ("length", "length", "velocity", "velocity", "angle", "angular_rat
 
 #: Indices of the dynamic states (v_x, v_z, theta, theta_dot) in the full state.
 DYNAMIC = (2, 3, 4, 5)
+
+#: Index of theta in the full state.
+THETA = 4
 
 #: Relative step of the central differences (about the cube root of machine epsilon).
 FD_STEP = 6e-6
@@ -98,17 +101,21 @@ class Mode:
         [1/s]; one of a complex-conjugate pair is listed with its ``Im >= 0`` member.
     eigenvector : ndarray of complex, shape (6,)
         Components along :data:`~chutedyn.dumbbell.STATE_NAMES`, SI, scaled so that the
-        component of the dominant state (:attr:`reference`) is 1. The position components
+        component of the state :attr:`reference` is 1. The position components
         of the dynamic modes are the velocity components divided by the eigenvalue (0 for
         a zero eigenvalue: a neutral velocity mode is then part of a Jordan chain).
     participation : ndarray, shape (6,)
         Participation factor of each state (sums to 1).
+    reference : int
+        Index of the state whose eigenvector component is 1: theta for the pendulum,
+        the state with the largest participation for the other modes.
     """
 
     name: str
     eigenvalue: complex
     eigenvector: np.ndarray
     participation: np.ndarray
+    reference: int
 
     @property
     def b(self) -> float:
@@ -119,11 +126,6 @@ class Mode:
     def omega_d(self) -> float:
         """Damped frequency ``|Im(lambda)|`` [rad/s] (0 for a real mode)."""
         return abs(self.eigenvalue.imag)
-
-    @property
-    def reference(self) -> int:
-        """Index of the state with the largest participation (eigenvector component 1)."""
-        return int(np.argmax(self.participation))
 
     def to_dict(self, units: str = "us") -> dict:
         """``{"name", "eigenvalue", "b", "omega_d", "participation", "eigenvector"}``.
@@ -248,28 +250,29 @@ def modal_analysis(scenario: Scenario) -> ModalAnalysis:
     block = J[np.ix_(DYNAMIC, DYNAMIC)]
     lam, vec = np.linalg.eig(block)
     part = participation_factors(vec)
-    modes = [_mode(lam[k], vec[:, k], part[:, k]) for k in range(4) if lam[k].imag >= 0]
-    pendulum = max(modes, key=lambda m: m.participation[4] + m.participation[5])
-    others = sorted((m for m in modes if m is not pendulum), key=lambda m: m.b)
-    modes = [replace(pendulum, name="pendulum")] + [
-        replace(m, name="speed" if m.participation[3] >= m.participation[2] else "flight path")
-        for m in others]
+    pairs = [k for k in range(4) if lam[k].imag >= 0]
+    k_pend = max(pairs, key=lambda k: part[2, k] + part[3, k])
+    others = sorted((k for k in pairs if k != k_pend), key=lambda k: -lam[k].real)
+    modes = [_mode("pendulum", lam[k_pend], vec[:, k_pend], part[:, k_pend], THETA)]
+    for k in others:
+        name = "speed" if part[1, k] >= part[0, k] else "flight path"
+        modes.append(_mode(name, lam[k], vec[:, k], part[:, k],
+                           DYNAMIC[int(np.argmax(part[:, k]))]))
     for i, name in enumerate(("position x", "position z")):
         e = np.zeros(6, dtype=complex)
         e[i] = 1.0
-        modes.append(Mode(name, 0j, _frozen(e), _frozen(e.real)))
+        modes.append(Mode(name, 0j, _frozen(e), _frozen(e.real), i))
     return ModalAnalysis(scenario.name, _frozen(y), residual, J, tuple(modes), paper)
 
 
-def _mode(lam, v4, p4) -> Mode:
+def _mode(name, lam, v4, p4, reference) -> Mode:
     """A dynamic mode from an eigenpair of the 4 x 4 block, extended to the full state."""
     v = np.zeros(6, dtype=complex)
     v[list(DYNAMIC)] = v4
     v[:2] = v4[:2] / lam if lam != 0 else 0.0
-    ref = DYNAMIC[int(np.argmax(p4))]
     part = np.zeros(6)
     part[list(DYNAMIC)] = p4
-    return Mode("", complex(lam), _frozen(v / v[ref]), _frozen(part))
+    return Mode(name, complex(lam), _frozen(v / v[reference]), _frozen(part), reference)
 
 
 @dataclass(frozen=True)
