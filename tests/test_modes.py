@@ -2,6 +2,7 @@
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -103,10 +104,34 @@ def test_case_c_pendulum_is_decoupled_and_equals_the_paper():
     assert abs(flight_path.eigenvalue) < 1e-9  # no normal force: the flight path is neutral
 
 
+@pytest.mark.parametrize("case", ["a", "b", "f"])
+def test_without_glide_the_undamped_coupled_mode_is_eq29(case):
+    # At alpha_0 = 0 and zero total damping, Eq. 41 places Q exactly where the coupled
+    # linear dynamics give it no transverse acceleration, so Eq. 29's assumption (Q at
+    # constant velocity) holds exactly: the coupled pendulum mode is the paper's.
+    s = preset(case)
+    ma = modal_analysis(s.replace(aero=replace(s.aero, trim_angle=0.0)))
+    assert abs(ma.pendulum.b) < 1e-9
+    assert ma.pendulum.omega_d == pytest.approx(float(ma.paper.omega_d), rel=1e-8)
+    # with the paper's 10 deg glide the mode is damped, by an amount ~ sin^2(alpha_0)
+    b10 = modal_analysis(s).pendulum.b
+    b5 = modal_analysis(s.replace(aero=replace(s.aero, trim_angle=math.radians(5)))).pendulum.b
+    assert b10 > 0 and b10 / b5 == pytest.approx(4.0, rel=0.03)
+
+
+@pytest.mark.parametrize("case, rel", [("a", 0.003), ("b", 0.001), ("c", 1e-9), ("f", 0.004)])
+def test_coupled_pivot_point_confirms_eq41(case, rel):
+    # the point with no sideways velocity in the coupled pendulum mode vs L_L of Eq. 41
+    ma = modal_analysis(preset(case))
+    assert ma.pivot_distance == pytest.approx(float(ma.paper.L_L), rel=rel)
+    L_L = ma.to_dict("us")["coupled"]["L_L"]
+    assert L_L["unit"] == "ft" and L_L["value"] == pytest.approx(ma.pivot_distance / 0.3048)
+
+
 #: Validation 2: the nonlinear dumbbell at small amplitude (theta_dot0 = 0.002 rad/s),
 #: theta fitted over 20-200 s (after the translational modes have decayed) with one
 #: damped sinusoid, vs the coupled pendulum mode: b and omega_d within 2 %. Found:
-#: omega_d within 2e-5 relative, b within 3e-4 relative (docs/modes.md).
+#: omega_d within 2e-5 relative, b within 5e-4 relative (docs/modes.md).
 @pytest.mark.parametrize("case", CASES)
 def test_small_amplitude_fit_matches_the_coupled_mode(case):
     s = preset(case)

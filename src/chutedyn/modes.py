@@ -180,6 +180,18 @@ class ModalAnalysis:
         return self.modes[0]
 
     @property
+    def pivot_distance(self) -> float:
+        """Distance from P_L to the point of the line that moves sideways least [m].
+
+        In the pendulum mode (theta = 1) the point at offset ``d`` from B* along b1 has the
+        horizontal velocity ``v_x + d lambda`` (Eqs. 5-6 at theta = 0); it vanishes for
+        ``d = -v_x / lambda``. The real part of that offset gives the coupled model's
+        counterpart of L_L (Eq. 41): ``R_L + Re(v_x / lambda)``.
+        """
+        pend = self.pendulum
+        return float(self.paper.R_L) + (pend.eigenvector[2] / pend.eigenvalue).real
+
+    @property
     def eigenvalues(self) -> np.ndarray:
         """All six eigenvalues [1/s], conjugate pairs both listed, in mode order."""
         out = []
@@ -193,14 +205,16 @@ class ModalAnalysis:
         """JSON-ready summary in unit system ``units``.
 
         Keys: ``scenario``, ``coupled`` and ``paper`` (each ``b``, ``omega_d``, ``omega_n``,
-        ``period``, ``zeta`` as ``{"value", "unit"}``), ``difference`` (coupled minus paper;
-        omega_d also in percent), ``trim``, ``eigenvalues`` (list of ``{"real", "imag",
+        ``period``, ``zeta``, ``L_L`` as ``{"value", "unit"}``), ``difference`` (coupled
+        minus paper; omega_d also in percent), ``trim``, ``eigenvalues`` (list of ``{"real", "imag",
         "unit", "mode"}``) and ``modes`` (:meth:`Mode.to_dict`).
         """
         pend = self.pendulum
         pa = self.paper
         coupled = _summary(pend.b, pend.omega_d, abs(pend.eigenvalue), units)
+        coupled["L_L"] = _q(self.pivot_distance, "length", units)
         paper = _summary(float(pa.b), float(pa.omega_d), float(pa.omega_n), units)
+        paper["L_L"] = _q(float(pa.L_L), "length", units)
         eigen = []
         for m in self.modes:
             pair = [m.eigenvalue] + ([m.eigenvalue.conjugate()] if m.eigenvalue.imag else [])

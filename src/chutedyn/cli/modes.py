@@ -26,7 +26,8 @@ def run(args):
     for key, note in (("b", "damping rate (paper: Eq. 31)"),
                       ("omega_d", "damped frequency (paper: Eq. 34)"),
                       ("omega_n", "|lambda| (paper: Eq. 32)"),
-                      ("period", "2 pi / omega_d"), ("zeta", "b / omega_n")):
+                      ("period", "2 pi / omega_d"), ("zeta", "b / omega_n"),
+                      ("L_L", "capsule to pivot point (paper: Eq. 41)")):
         c, p = result["coupled"][key], result["paper"][key]
         rows.append((f"{key} coupled", c["value"], c["unit"], note))
         rows.append((f"{key} paper", p["value"], p["unit"], ""))

@@ -120,7 +120,7 @@ def canopy_air_velocity_b(y, p: DumbbellParams):
 
 
 def canopy_altitude(y, p: DumbbellParams):
-    """Altitude of P_C above the origin, ``-(z - R_C cos(theta))`` [m] (n3 points down)."""
+    """Altitude of P_C above the origin, ``-(z - R_C cos(theta))`` [m] (Table 1; n3 down)."""
     _, _, _, R_C = masses(p)
     return -(y[1] - R_C * kinematics.b1_in_n(y[4])[1])
 
@@ -243,7 +243,9 @@ def trim_velocity(p: DumbbellParams):
 
 
 def trim_state(p: DumbbellParams, x=0.0, z=0.0):
-    """Steady gliding trim ``(x, z, v_x, v_z, 0, 0)`` of both models (see :func:`trim_velocity`).
+    """Steady gliding trim ``(x, z, v_x, v_z, 0, 0)`` of both models (Sec. IV.B, Eq. 20).
+
+    The velocity is :func:`trim_velocity`.
 
     It is an equilibrium of :func:`rhs` (zero acceleration) when ``rho`` and ``V_inf`` satisfy
     ``W_tot = n_p (rho V_inf^2 / 2) S_ref C_A``, and always of :func:`rhs_reduced`.
