@@ -164,11 +164,20 @@ def test_wind_only_translates_the_air_relative_motion():
 
 
 def test_non_finite_state_stops_with_time_and_cause():
-    s = preset("a")
-    with pytest.raises(ChutedynError, match=r"stopped at t = .* non-finite state derivative"
-                                            r" \(dvx/dt = nan"):
-        simulate_dumbbell(s, t_end=10.0, density=lambda h: np.nan if h < 1371.6 + 60.0
-                          else 1.0)
+    # a density that turns NaN below 1360 m: the canopy starts at 1408 m and sinks 10.3 m/s
+    rho = dumbbell_parameters(preset("a")).rho
+    with pytest.raises(ChutedynError, match=r"stopped at t = 4\.\d+ s: non-finite state "
+                                            r"derivative \(dvx/dt = nan.*z = -13"):
+        simulate_dumbbell(preset("a"), t_end=10.0,
+                          density=lambda h: np.where(h > 1360.0, rho, np.nan))
+
+
+def test_large_swing_past_90_deg_angle_of_attack_stops_with_time_and_cause():
+    with pytest.raises(ChutedynError, match=r"stopped at t = \d+\.\d+ s: the angle of attack "
+                                            r"at P_C reached \+/-90 deg"):
+        simulate_dumbbell(preset("a"), t_end=60.0, theta0=0.6)
+    with pytest.raises(ChutedynError, match=r"v0 = .* is not allowed: .*positive component"):
+        simulate_dumbbell(preset("a"), t_end=1.0, v0=(0.0, -10.0))
 
 
 def test_solver_failure_stops_with_time_and_cause(monkeypatch):

@@ -130,8 +130,9 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
     method : {"DOP853", "LSODA"}
         ``solve_ivp`` method.
     density : callable, optional
-        ``density(h)`` -> air density [kg/m^3] at the canopy's altitude ``h = -z`` [m]
-        (nonlinear variant only); ``None``: the constant equilibrium density.
+        ``density(h)`` -> air density [kg/m^3] at the canopy's altitude ``h = -z_C`` [m],
+        element-wise on arrays (nonlinear variant only); ``None``: the constant
+        equilibrium density.
 
     Returns
     -------
@@ -143,7 +144,9 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
     ------
     ChutedynError
         On invalid input (naming the argument, its value and what is allowed), a solver
-        failure or a non-finite state derivative (giving the time and the cause).
+        failure, a non-finite state derivative, or (nonlinear variant) an angle of attack
+        at P_C reaching +/-90 deg, past which the linear C_N of Eq. 19 is meaningless
+        (giving the time and the cause).
     """
     p = dumbbell_parameters(scenario, wind)
     if variant not in VARIANTS:
@@ -167,6 +170,12 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
                    _number("theta_dot0", theta_dot0)])
     fun, forces = VARIANTS[variant]
     args = (p, density) if variant == "nonlinear" else (p,)
+    if variant == "nonlinear":
+        if not dumbbell_rhs.canopy_air_velocity_b(y0, p)[0] > 0:
+            raise ChutedynError(f"v0 = {tuple(y0[2:4])!r} m/s with theta0 = {y0[4]!r} rad is "
+                                "not allowed: the canopy's air-relative velocity must have a "
+                                "positive component along b1 (|alpha| < 90 deg, Eq. 22)")
+        options["events"] = _backflow_event(p)
     sol = _integrate(fun, y0, t_end, args, method, rtol, atol, options)
     meta = {"scenario": scenario.name, "model": "dumbbell", "variant": variant,
             "method": method, "rtol": rtol, "atol": atol, "wind": f"{p.wind_x} {p.wind_z}",
@@ -181,6 +190,15 @@ class _NonFinite(Exception):
     def __init__(self, t, y, dy):
         super().__init__(t)
         self.t, self.y, self.dy = t, y, dy
+
+
+def _backflow_event(p: DumbbellParams):
+    """Terminal event ``v_rel . b1 = 0``: alpha at P_C reaches +/-90 deg (Eq. 22)."""
+    def backflow(t, y):
+        return dumbbell_rhs.canopy_air_velocity_b(y, p)[0]
+
+    backflow.terminal, backflow.direction = True, -1
+    return backflow
 
 
 def _integrate(fun, y0, t_end, args, method, rtol, atol, options):
@@ -204,6 +222,13 @@ def _integrate(fun, y0, t_end, args, method, rtol, atol, options):
         t_fail = sol.t[-1] if len(sol.t) else 0.0
         raise ChutedynError(f"dumbbell simulation stopped at t = {t_fail:.6g} s: solver "
                             f"{method} failed: {sol.message}")
+    if sol.status == 1:
+        t_event, y_event = sol.t_events[0][0], sol.y_events[0][0]
+        raise ChutedynError(f"dumbbell simulation stopped at t = {t_event:.6g} s: the angle of "
+                            "attack at P_C reached +/-90 deg (theta = "
+                            f"{y_event[4]:.4g} rad): the canopy's air-relative velocity turned "
+                            "across the riser, where the model (C_N linear about trim, Eq. 19) "
+                            "does not apply")
     return sol
 
 
