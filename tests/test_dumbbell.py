@@ -117,13 +117,13 @@ def test_undamped_period_matches_eq32(case):
 def _final(rtol, method="DOP853"):
     ts = simulate_dumbbell(preset("a"), t_end=60.0, t_eval=[60.0], rtol=rtol,
                            atol=rtol * 1e-2, method=method)
-    return np.array([ts["theta"][0], ts["x_L"][0], ts["vx_L"][0], ts["vz_L"][0]])
+    return np.array([ts["theta"][0], ts["x_PL"][0], ts["v_PL_n1"][0], ts["v_PL_n3"][0]])
 
 
 def test_results_converge_as_tolerances_tighten():
     # Validation 5, the sweep of docs/dumbbell.md: error at t = 60 s against rtol = 1e-13
     ref = _final(1e-13)
-    scale = np.array([0.05, 100.0, 10.0, 10.0])  # typical theta, x_L, vx_L, vz_L magnitudes
+    scale = np.array([0.05, 100.0, 10.0, 10.0])  # typical theta, x_PL, v_PL_n1, v_PL_n3
     errors = [np.max(np.abs(_final(r) - ref) / scale) for r in (1e-5, 1e-7, 1e-9, 1e-11)]
     assert all(e1 > e2 for e1, e2 in zip(errors, errors[1:], strict=False))
     assert errors[0] < 1e-3 and errors[-1] < 1e-10
@@ -136,21 +136,21 @@ def test_output_columns_are_consistent():
     t = np.linspace(0.0, 20.0, 4001)
     ts = simulate_dumbbell(s, t_end=20.0, t_eval=t, theta_dot0=0.05)
     L = s.system.riser_length
-    np.testing.assert_allclose(np.hypot(ts["x_L"] - ts["x_C"], ts["z_L"] - ts["z_C"]), L,
+    np.testing.assert_allclose(np.hypot(ts["x_PL"] - ts["x_PC"], ts["z_PL"] - ts["z_PC"]), L,
                                rtol=1e-12)
-    np.testing.assert_allclose(np.arctan2(ts["x_L"] - ts["x_C"], ts["z_L"] - ts["z_C"]),
+    np.testing.assert_allclose(np.arctan2(ts["x_PL"] - ts["x_PC"], ts["z_PL"] - ts["z_PC"]),
                                ts["theta"], atol=1e-12)
-    for point in ("", "_L", "_C", "_Q"):
-        for axis in ("x", "z"):
-            np.testing.assert_allclose(np.gradient(ts[f"{axis}{point}"], t)[1:-1],
-                                       ts[f"v{axis}{point}"][1:-1], atol=1e-4)
+    for point in ("Bstar", "PL", "PC", "Q"):
+        for axis, n in (("x", "n1"), ("z", "n3")):
+            np.testing.assert_allclose(np.gradient(ts[f"{axis}_{point}"], t)[1:-1],
+                                       ts[f"v_{point}_{n}"][1:-1], atol=1e-4)
     L_L = float(analyze(s).L_L)
-    np.testing.assert_allclose(np.hypot(ts["x_L"] - ts["x_Q"], ts["z_L"] - ts["z_Q"]), L_L,
+    np.testing.assert_allclose(np.hypot(ts["x_PL"] - ts["x_Q"], ts["z_PL"] - ts["z_Q"]), L_L,
                                rtol=1e-12)
     for name in ts.names:
         assert ts.kind(name) and ts.columns[name][2]
-    assert "Eq." in ts.columns["A_z"][2] and "Eq." in ts.columns["vx_L"][2]
-    assert from_si(ts["vx"][0], "velocity", "us") == pytest.approx(-5.937, abs=1e-3)
+    assert "Eq." in ts.columns["A_z"][2] and "Eq." in ts.columns["v_PL_n1"][2]
+    assert from_si(ts["v_Bstar_n1"][0], "velocity", "us") == pytest.approx(-5.937, abs=1e-3)
 
 
 def test_wind_only_translates_the_air_relative_motion():
@@ -159,8 +159,8 @@ def test_wind_only_translates_the_air_relative_motion():
     calm = simulate_dumbbell(s, t_end=30.0, t_eval=t)
     windy = simulate_dumbbell(s, t_end=30.0, t_eval=t, wind=(5.0, -0.5))
     np.testing.assert_allclose(windy["theta"], calm["theta"], atol=1e-9)
-    np.testing.assert_allclose(windy["x_L"] - 5.0 * t, calm["x_L"], atol=1e-6)
-    np.testing.assert_allclose(windy["z_C"] + 0.5 * t, calm["z_C"], atol=1e-6)
+    np.testing.assert_allclose(windy["x_PL"] - 5.0 * t, calm["x_PL"], atol=1e-6)
+    np.testing.assert_allclose(windy["z_PC"] + 0.5 * t, calm["z_PC"], atol=1e-6)
 
 
 def test_non_finite_state_stops_with_time_and_cause():

@@ -137,8 +137,10 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
     Returns
     -------
     TimeSeries
-        Columns (SI): positions and velocities along n1/n3 of B*, P_L, P_C and Q,
-        theta, theta_dot, alpha at P_C, q, A_x, A_z; ``meta`` holds the options.
+        Columns (SI): for each point P of ``Bstar``, ``PL``, ``PC``, ``Q`` (B*, P_L, P_C, Q)
+        the position ``x_P``, ``z_P`` and velocity ``v_P_n1``, ``v_P_n3`` along n1, n3 (the
+        names of :mod:`chutedyn.response`); ``theta``, ``theta_dot``, ``alpha`` at P_C,
+        ``q``, ``A_x``, ``A_z``. ``meta`` holds the options.
 
     Raises
     ------
@@ -239,14 +241,10 @@ def _columns(y, p: DumbbellParams, aero):
     L_L = p.L - p.L_C
     vB_b1, vB_b3 = kinematics.n_to_b(theta, vx, vz)
     b1_x, b1_z = kinematics.b1_in_n(theta)
-    cols = {
-        "x": ("length", y[0], "position of the mass centre B* along n1 (horizontal)"),
-        "z": ("length", y[1], "position of B* along n3 (down)"),
-        "vx": ("velocity", vx, "velocity of B* along n1, Eq. 13 integrated"),
-        "vz": ("velocity", vz, "velocity of B* along n3, Eq. 13 integrated"),
-    }
-    points = {"L": (R_L, "the capsule P_L", "Eq. 6"),
-              "C": (-R_C, "the parachute P_C", "Eq. 5"),
+    cols = {}
+    points = {"Bstar": (0.0, "the mass centre B*", "Eq. 13 integrated"),
+              "PL": (R_L, "the capsule P_L", "Eq. 6"),
+              "PC": (-R_C, "the parachute P_C", "Eq. 5"),
               "Q": (pivot.pivot_offset(R_L, L_L), "the pivot point Q (L_L of Eq. 41)",
                     "Eqs. 5-6 with r^{B*Q} = (R_L - L_L) b1")}
     for key, (d, what, eq) in points.items():
@@ -254,8 +252,8 @@ def _columns(y, p: DumbbellParams, aero):
                                                                          theta_dot))
         cols[f"x_{key}"] = ("length", y[0] + d * b1_x, f"position of {what} along n1")
         cols[f"z_{key}"] = ("length", y[1] + d * b1_z, f"position of {what} along n3 (down)")
-        cols[f"vx_{key}"] = ("velocity", v_x, f"velocity of {what} along n1, {eq}")
-        cols[f"vz_{key}"] = ("velocity", v_z, f"velocity of {what} along n3, {eq}")
+        cols[f"v_{key}_n1"] = ("velocity", v_x, f"velocity of {what} along n1, {eq}")
+        cols[f"v_{key}_n3"] = ("velocity", v_z, f"velocity of {what} along n3, {eq}")
     alpha, q, A_x, A_z = aero
     cols.update({
         "theta": ("angle", theta, "swing angle, Table 1"),
