@@ -16,8 +16,10 @@ except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.0.0"
 
 from .analysis import LinearAnalysis, analyze, linear_analysis
+from .dumbbell import simulate_dumbbell
 from .config import load_scenario, scenario_from_dict, scenario_to_toml
 from .errors import ChutedynError, ConfigError
+from .modes import ModalAnalysis, modal_analysis
 from .params import AeroParameters, FlightParameters, Scenario, SystemParameters
 from .presets import CASES, preset
 
@@ -28,13 +30,16 @@ __all__ = [
     "ConfigError",
     "FlightParameters",
     "LinearAnalysis",
+    "ModalAnalysis",
     "Scenario",
     "SystemParameters",
     "__version__",
     "analyze",
     "linear_analysis",
     "load_scenario",
+    "modal_analysis",
     "preset",
     "scenario_from_dict",
     "scenario_to_toml",
+    "simulate_dumbbell",
 ]
