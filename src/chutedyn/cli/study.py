@@ -1,0 +1,151 @@
+"""``chutedyn study``: the pivot-point conclusions, design maps and parameter sweeps."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .common import add_scenario_options, dumps_json, scenario_from_args
+
+DEFAULT_CASE = "a"
+
+
+def register(sub):
+    p = sub.add_parser("study", help="pivot-point conclusions, design maps, parameter sweeps",
+                       description="Studies on the linear analysis (Eqs. 31-34, 41). Without "
+                                   f"CONFIG or --case, the preset case {DEFAULT_CASE} "
+                                   "(Table 2, Table 3 row a) is used.")
+    studies = p.add_subparsers(dest="study", required=True, parser_class=type(p))
+
+    pv = studies.add_parser("pivot", help="the paper's four conclusions on L_L as figures",
+                            description="L_L and the period against C_N_alpha, C_A (with the "
+                                        "descent rate), payload weight and altitude; "
+                                        "the Table 2 point and the edges of validity marked.")
+    add_scenario_options(pv, fmt=False)
+    pv.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    pv.add_argument("--range", action="append", default=[], metavar="VAR=START:STOP:COUNT",
+                    help="range of a study variable (aero.normal_force_slope, "
+                         "aero.axial_force_coefficient, system.capsule_weight, altitude)")
+    pv.add_argument("--altitude", metavar="H",
+                    help="altitude of the Table 2 point, e.g. '5000 ft' (standard "
+                         "atmosphere); default: rho = 2 q_inf/V_inf^2 from [flight]")
+    pv.set_defaults(func=run_pivot)
+
+    mp = studies.add_parser("map", help="contour maps of L_L, period, damping; b = 0 boundary",
+                            description="Contours of L_L, period and damping ratio over two "
+                                        "keys, and b (Eq. 31) over C_N_alpha_dot x C_N_alpha "
+                                        "with the b = 0 boundary, on one figure.")
+    add_scenario_options(mp, fmt=False)
+    mp.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis "
+                    "(default aero.normal_force_slope=0:1.2:49)")
+    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis "
+                    "(default aero.axial_force_coefficient=0.3:1.2:46)")
+    mp.add_argument("--unsteady", metavar="START:STOP:COUNT",
+                    help="C_N_alpha_dot of the stability panel [s/rad] (default -8:8:41)")
+    mp.add_argument("--slope", metavar="START:STOP:COUNT",
+                    help="C_N_alpha of the stability panel [1/rad] (default -1:1.5:51)")
+    mp.add_argument("--hold", choices=("total", "unsteady"), default="total",
+                    help="damping held on the design grid: (C_N_alpha_dot)_tot or "
+                         "C_N_alpha_dot (Eq. 25) (default: total)")
+    mp.add_argument("--no-coupled", action="store_true",
+                    help="leave out the coupled modes even if chutedyn.modes is installed")
+    mp.set_defaults(func=run_map)
+
+    sw = studies.add_parser("sweep", help="sweep config keys; write a table",
+                            description="Linear analysis over the outer product of the sweeps, "
+                                        "vectorised; a table with units in the column names.")
+    add_scenario_options(sw, fmt=False)
+    sw.add_argument("--sweep", action="append", required=True, metavar="KEY=START:STOP:COUNT",
+                    help="e.g. aero.normal_force_slope=0:1.2:25 or "
+                         "system.capsule_weight=15000lbf:25000lbf:11 (repeatable)")
+    sw.add_argument("--out", required=True, metavar="TABLE", help="output .csv or .parquet")
+    sw.set_defaults(func=run_sweep)
+
+
+def _scenario(args):
+    if not args.config and not args.case:
+        print(f"chutedyn study: no CONFIG or --case; using preset case {DEFAULT_CASE} "
+              "(Table 2, Table 3 row a)", file=sys.stderr)
+        args.case = DEFAULT_CASE
+    return scenario_from_args(args)
+
+
+def run_pivot(args):
+    from ..errors import ChutedynError
+    from ..studies.atmosphere import standard_density
+    from ..studies.figures import FILE_NAMES, plot_pivot_study
+    from ..studies.output import write_table
+    from ..studies.pivot import pivot_study
+    from ..units import QuantityError, parse_quantity
+
+    scenario = _scenario(args)
+    ranges = {}
+    for spec in args.range:
+        var, _, rng = spec.partition("=")
+        ranges[var.strip()] = rng
+    rho = None
+    if args.altitude:
+        try:
+            rho = standard_density(parse_quantity(args.altitude, "length"))
+        except QuantityError as exc:
+            raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
+    study = pivot_study(scenario, ranges=ranges, reference_density=rho)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    figures = plot_pivot_study(study, out, args.units)
+    summary = {"scenario": study.scenario,
+               "reference_density [kg/m^3]": study.reference_density,
+               "reference_altitude [m]": study.reference_altitude, "conclusions": []}
+    for c in study.conclusions:
+        write_table(c.to_pandas(args.units), out / f"{FILE_NAMES[c.number]}.csv", scenario,
+                    "pivot")
+        summary["conclusions"].append({
+            "number": c.number, "statement": c.statement, "holds_for": c.holds_for,
+            "holds_at_scenario": c.holds,
+            "curves": [{"C_N_alpha [1/rad]": cu.normal_force_slope, "trend": cu.trend}
+                       for cu in c.curves]})
+        trends = ", ".join(f"{cu.label}: {cu.trend}" for cu in c.curves)
+        print(f"{c.number}) {c.statement}: {'holds' if c.holds else 'DOES NOT hold'} "
+              f"here [{trends}]; holds for {c.holds_for}")
+    (out / "pivot_summary.json").write_text(dumps_json(summary))
+    print(f"wrote {len(figures)} figures, tables and pivot_summary.json to {out}")
+    return 0
+
+
+def run_map(args):
+    from ..studies.figures import plot_design_map
+    from ..studies.maps import coupled_model, design_map
+    from ..studies.output import write_table
+    from ..studies.sweep import parse_range, parse_sweep
+
+    scenario = _scenario(args)
+    x = parse_sweep(args.x) if args.x else None
+    y = parse_sweep(args.y) if args.y else None
+    unsteady = parse_range("C_N_alpha_dot", args.unsteady, "time_per_angle") \
+        if args.unsteady else None
+    slope = parse_range("C_N_alpha", args.slope, "per_angle") if args.slope else None
+    coupled = None if args.no_coupled else coupled_model()
+    m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
+                   coupled=coupled)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    fig = plot_design_map(m, out / "design_map.png", args.units)
+    write_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
+    write_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
+    print(f"coupled modes: {'included' if coupled else 'not available (paper formulas only)'}")
+    print(f"wrote {fig}, design_map.csv and stability_map.csv to {out}")
+    return 0
+
+
+def run_sweep(args):
+    from ..studies.output import check_table_path, write_table
+    from ..studies.sweep import parse_sweep, sweep
+
+    scenario = _scenario(args)
+    path = check_table_path(args.out)
+    result = sweep(scenario, [parse_sweep(s) for s in args.sweep])
+    df = result.to_pandas(args.units)
+    write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
+    print(f"wrote {len(df)} rows x {len(df.columns)} columns to {path}")
+    return 0

@@ -1,0 +1,86 @@
+"""Air density for the studies: the paper's flight point and the standard atmosphere.
+
+The paper gives no altitude. Its simulations (Sec. IV.B) fix the speed V_inf of the pivot
+point, and the equilibrium of Sec. III.E fixes q_inf (``W_tot = n_p q_inf S_ref C_A``), so
+the density of the Table 2 point is ``rho = 2 q_inf / V_inf^2`` (about 1.05 kg/m^3, the
+standard atmosphere near 1.6 km, for cases a-e). Density against altitude is the
+US Standard Atmosphere 1976, through the ``ambiance`` package (its ICAO 1993 atmosphere
+is identical to the 1976 one below 32 km), valid from -5.004 km to 81.02 km geometric
+altitude.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..analysis import analyze
+from ..errors import ChutedynError
+from ..params import Scenario
+
+#: Altitude range of the standard atmosphere [m] (ambiance's limits).
+ALTITUDE_RANGE = (-5004.0, 81020.0)
+
+
+def _atmosphere():
+    try:
+        from ambiance import Atmosphere
+    except ImportError:  # pragma: no cover - ambiance is a dependency
+        raise ChutedynError("the standard atmosphere needs the 'ambiance' package "
+                            "(pip install ambiance)") from None
+    return Atmosphere
+
+
+def standard_density(altitude):
+    """US Standard Atmosphere 1976 density at geometric ``altitude`` [m] -> [kg/m^3].
+
+    Raises
+    ------
+    ChutedynError
+        If an altitude is outside :data:`ALTITUDE_RANGE`.
+    """
+    h = np.asarray(altitude, dtype=float)
+    lo, hi = ALTITUDE_RANGE
+    if np.any((h < lo) | (h > hi)):
+        raise ChutedynError(f"altitude must be within {lo:g} m .. {hi:g} m "
+                            "(the standard atmosphere's range)")
+    rho = _atmosphere()(h.ravel()).density
+    return rho.reshape(h.shape) if h.ndim else float(rho[0])
+
+
+def standard_altitude(density: float) -> float:
+    """Geometric altitude [m] at which the standard atmosphere has ``density`` [kg/m^3]."""
+    lo, hi = (standard_density(h) for h in ALTITUDE_RANGE)
+    if not hi <= density <= lo:
+        raise ChutedynError(f"air density {density:.6g} kg/m^3 is outside the standard "
+                            f"atmosphere's {hi:.4g} .. {lo:.4g} kg/m^3")
+    return float(_atmosphere().from_density(density).h[0])
+
+
+def flight_density(scenario: Scenario) -> float:
+    """Density of the scenario's flight point, ``2 q_inf / V_inf^2`` (Eqs. 17, 20) [kg/m^3].
+
+    Raises
+    ------
+    ChutedynError
+        If the scenario has no [flight] section.
+    """
+    if scenario.flight is None:
+        raise ChutedynError("the air density needs [flight] airspeed (rho = 2 q_inf/V_inf^2) "
+                            "or an altitude (standard atmosphere)")
+    return float(2.0 * analyze(scenario).q_inf / scenario.flight.airspeed**2)
+
+
+def descent_rate(W_tot, rho, n_p, S_ref, C_A):
+    """Steady descent speed ``sqrt(2 W_tot / (rho n_p S_ref C_A))`` (Eq. 17, q = rho V^2/2) [m/s]."""
+    return np.sqrt(2.0 * W_tot / (rho * n_p * S_ref * C_A))
+
+
+def air_mass_at_density(m_C, W_C, g, rho, rho_ref):
+    """Parachute mass with its entrapped air scaled by density [kg].
+
+    ``m_C(rho) = W_C/g + (m_C - W_C/g) rho / rho_ref``: the entrapped air fills the same
+    canopy volume at every altitude, so its mass is proportional to the density; the dry
+    mass W_C/g does not change.
+    """
+    dry = W_C / g
+    return dry + (m_C - dry) * rho / rho_ref

@@ -1,0 +1,139 @@
+"""Figures of the studies: they draw finished results, never compute physics."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import numpy as np
+
+from ..plotting import finish, new_figure
+from ..units import display_unit, from_si, pretty_unit
+from .pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
+
+#: Quantities drawn for each conclusion (descent rate where it changes and matters).
+PANELS = {1: ("L_L", "period"), 2: ("L_L", "period", "descent_rate"),
+          3: ("L_L", "period"), 4: ("L_L", "period", "descent_rate")}
+
+#: Short file names of the conclusions' figures.
+FILE_NAMES = {1: "pivot_1_normal_force_slope", 2: "pivot_2_axial_force_coefficient",
+              3: "pivot_3_payload_mass", 4: "pivot_4_altitude"}
+
+
+#: Vertical axes stop at this multiple of the Table 2 point's value.
+CAP = 5.0
+
+
+def _unit(kind, units):
+    return pretty_unit(display_unit(kind, units))
+
+
+def plot_conclusion(c: Conclusion, path, units: str = "us") -> Path:
+    """L_L, period (and descent rate) along the conclusion's variable; Table 2 point marked."""
+    panels = PANELS[c.number]
+    fig, axes = new_figure(len(panels), 1, width=8.0, height_per_row=2.6)
+    x = from_si(c.x, c.kind, units)
+    bx = float(from_si(c.base_x, c.kind, units))
+    for ax, name in zip(axes, panels, strict=True):
+        kind = CURVE_QUANTITIES[name][0]
+        for cu in c.curves:
+            style = dict(lw=2.0, color="black") if cu.base else dict(lw=1.2, ls="--")
+            ax.plot(x, from_si(cu.values[name], kind, units),
+                    label=f"{cu.label}: {cu.trend}", **style)
+        by = float(from_si(c.base_values[name], kind, units))
+        ax.plot([bx], [by], "r*", ms=12, label="Table 2 point", zorder=5)
+        top = max(np.nanmax(from_si(cu.values[name], kind, units)) for cu in c.curves)
+        if top > CAP * by:  # near static divergence L_L and the period grow without bound
+            ax.set_ylim(0.0, CAP * by)
+        for e in c.edges:
+            ex = float(from_si(e.value, c.kind, units))
+            ax.axvline(ex, color="tab:red", lw=1.0, ls=":")
+            ax.axvspan(min(x.min(), ex), ex, color="tab:red", alpha=0.08, label=e.label)
+        ax.set_ylabel(f"{name} [{_unit(kind, units)}]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7, loc="best")
+    axes[-1].set_xlabel(c.x_label(units))
+    axes[0].set_title(f"holds for {c.holds_for}", fontsize=8)
+    return finish(fig, path, textwrap.fill(f"Conclusion {c.number}: {c.statement}", 90))
+
+
+def plot_pivot_study(study: PivotStudy, out_dir, units: str = "us") -> list[Path]:
+    """One PNG per conclusion in ``out_dir``."""
+    out_dir = Path(out_dir)
+    return [plot_conclusion(c, out_dir / f"{FILE_NAMES[c.number]}.png", units)
+            for c in study.conclusions]
+
+
+def _levels(values, n=12, symmetric=False):
+    """Contour levels spanning the 2nd-98th percentile of the finite values (symmetric:
+    +/- the 80th percentile of their magnitude, so that a divergence does not wash out 0)."""
+    v = np.asarray(values)[np.isfinite(values)]
+    if v.size == 0:
+        return None
+    lo, hi = np.percentile(v, [2, 98])
+    if symmetric:
+        m = np.percentile(np.abs(v), 80)
+        lo, hi = -m, m
+    if hi <= lo:
+        return None
+    return np.linspace(lo, hi, n)
+
+
+def _contour(ax, x, y, z, label, base, *, symmetric=False, cmap="viridis", overlay=None):
+    levels = _levels(z, symmetric=symmetric)
+    if levels is None:
+        ax.text(0.5, 0.5, f"{label}: constant {np.nanmean(z):.4g}" if np.isfinite(z).any()
+                else f"{label}: undefined", ha="center", va="center", transform=ax.transAxes)
+        ax.set_xlim(np.min(x), np.max(x))
+        ax.set_ylim(np.min(y), np.max(y))
+    else:
+        cs = ax.contourf(x, y, z.T, levels=levels, cmap=cmap, extend="both")
+        ax.figure.colorbar(cs, ax=ax, label=label)
+        lines = ax.contour(x, y, z.T, levels=levels[::2], colors="k", linewidths=0.5)
+        ax.clabel(lines, fontsize=6, fmt="%.3g")
+        if overlay is not None:
+            ax.contour(x, y, overlay.T, levels=levels[::2], colors="white", linewidths=0.9,
+                       linestyles="--")
+    ax.plot(*base, "r*", ms=12)
+
+
+def plot_design_map(m, path, units: str = "us") -> Path:
+    """Four panels: L_L, period, damping ratio over x x y; b over C_N_alpha_dot x C_N_alpha.
+
+    Coupled-model values, when present, are dashed white contours over the paper's.
+    """
+    fig, axes = new_figure(2, 2, width=12.0, height_per_row=4.4, sharex=False)
+    x, y = m.x.display(units), m.y.display(units)
+    base = (float(from_si(m.base[0], m.x.parameter.kind, units)),
+            float(from_si(m.base[1], m.y.parameter.kind, units)))
+    has_coupled = any(f.source == "coupled" for f in m.fields)
+    for ax, name, cmap, sym in zip(axes[:3], ("L_L", "period", "zeta"),
+                                   ("viridis", "cividis", "RdBu"), (False, False, True),
+                                   strict=True):
+        f = m.field(name)
+        overlay = m.field(name, "coupled").values if has_coupled and name != "L_L" else None
+        label = f"{name} [{_unit(f.kind, units)}]"
+        _contour(ax, x, y, from_si(f.values, f.kind, units), label, base, symmetric=sym,
+                 cmap=cmap, overlay=None if overlay is None else from_si(overlay, f.kind, units))
+        ax.set_xlabel(m.x.label(units))
+        ax.set_ylabel(m.y.label(units))
+        ax.set_title(f"{name} (paper{' solid, coupled dashed' if overlay is not None else ''}"
+                     f"; hold {m.hold} damping)", fontsize=9)
+    ax = axes[3]
+    _contour(ax, m.unsteady, m.slope, m.b, "b [1/s]", m.base_stability, symmetric=True,
+             cmap="RdBu")
+    ax.plot(m.boundary, m.slope, color="black", lw=2.2, label="b = 0 (paper, Eqs. 25, 31)")
+    if m.b_coupled is not None and np.isfinite(m.b_coupled).any():
+        ax.contour(m.unsteady, m.slope, m.b_coupled.T, levels=[0.0], colors="magenta",
+                   linewidths=2.0, linestyles="--")
+        ax.plot([], [], color="magenta", ls="--", label="b = 0 (coupled modes)")
+    if m.slope.min() <= m.static_edge <= m.slope.max():
+        ax.axhspan(m.slope.min(), m.static_edge, color="grey", alpha=0.4,
+                   label="statically divergent (omega_n^2 <= 0)")
+    ax.set_xlim(m.unsteady.min(), m.unsteady.max())
+    ax.set_xlabel("C_N_alpha_dot [s/rad]")
+    ax.set_ylabel("C_N_alpha [1/rad]")
+    ax.set_title("stability: b > 0 right of the boundary (damped), b < 0 left (growing)",
+                 fontsize=9)
+    ax.legend(fontsize=7, loc="lower right")
+    return finish(fig, path, "Design map (red star: the scenario)")

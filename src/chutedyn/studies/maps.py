@@ -1,0 +1,275 @@
+"""Design maps: L_L, period and damping over two parameters, and the stability boundary.
+
+Two grids, both evaluated at once through :func:`chutedyn.analysis.linear_analysis`:
+
+- the *design grid*, two swept keys (default C_N_alpha x C_A), giving L_L (Eq. 41), the
+  period ``2 pi / omega_d`` (Eqs. 32, 34) and the damping ratio ``zeta = b / omega_n``
+  (Eqs. 31-32). The total damping is held at the scenario's (C_N_alpha_dot)_tot
+  (``hold="total"``, as in Table 3), or the canopy's unsteady derivative C_N_alpha_dot is
+  held and the total follows Eq. 25 at each point (``hold="unsteady"``: the induced part
+  ``C_N_alpha L_C / V_inf`` changes with C_N_alpha and L_C = L - L_L).
+- the *stability grid*, C_N_alpha_dot x C_N_alpha: with ``(C_N_alpha_dot)_tot =
+  C_N_alpha_dot + C_N_alpha L_C / V_inf`` (Eq. 25), ``b`` (Eq. 31) vanishes on the curve
+  ``C_N_alpha_dot = -C_N_alpha L_C(C_N_alpha) / V_inf``; below it the swing grows
+  (b < 0), and below ``C_N_alpha = -(m_C g - W_C) C_A / W_tot`` (omega_n^2 = 0) the
+  system is statically divergent.
+
+Coupled modes
+-------------
+A *coupled model* is a callable ``model(scenario) -> (b, omega_d)`` [1/s, rad/s] of a
+single scenario: the decay rate and damped frequency of the pendulum mode of a fuller
+model. When one is given (:func:`coupled_model` finds the one of :mod:`chutedyn.modes`
+when that module is importable), it is evaluated at every grid point and the map carries
+its period, damping ratio and b beside the paper's.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..analysis import LinearAnalysis, linear_analysis
+from ..core.aerodynamics import total_damping, unsteady_derivative
+from ..errors import ChutedynError
+from ..params import Scenario
+from ..units import display_unit, from_si, pretty_unit
+from .keys import apply_values, get_value, parameter_key
+from .sweep import SweepAxis, grid_values, parse_range, parse_sweep
+
+#: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
+CoupledModel = Callable[[Scenario], tuple[float, float]]
+
+#: Default axes of the design grid and the stability grid.
+DEFAULT_X = "aero.normal_force_slope=0:1.2:49"
+DEFAULT_Y = "aero.axial_force_coefficient=0.3:1.2:46"
+DEFAULT_UNSTEADY = "-8:8:41"    # C_N_alpha_dot [s/rad]
+DEFAULT_SLOPE = "-1:1.5:51"     # C_N_alpha [1/rad]
+
+HOLDS = ("total", "unsteady")
+
+
+def coupled_model() -> CoupledModel | None:
+    """The coupled pendulum mode of :mod:`chutedyn.modes`, or None if it is not installed.
+
+    The adapter takes ``modes.modal_analysis(scenario).pendulum`` and returns its ``b`` and
+    ``omega_d``.
+    """
+    try:
+        modes = importlib.import_module("chutedyn.modes")
+    except ImportError:
+        return None
+
+    def pendulum(scenario: Scenario) -> tuple[float, float]:
+        mode = modes.modal_analysis(scenario).pendulum
+        return float(mode.b), float(mode.omega_d)
+
+    return pendulum
+
+
+def _frozen(a):
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Field2D:
+    """Values on a grid, shape ``(len(x), len(y))``, SI; NaN where undefined."""
+
+    name: str
+    kind: str
+    values: np.ndarray
+    source: str  # "paper" or "coupled"
+
+
+@dataclass(frozen=True, eq=False)
+class DesignMap:
+    """Result of :func:`design_map`.
+
+    Attributes
+    ----------
+    x, y : SweepAxis
+        The design grid's axes.
+    fields : tuple of Field2D
+        ``L_L``, ``period``, ``zeta`` (paper), then ``period``, ``zeta`` (coupled) if a
+        coupled model was given; arrays indexed ``[i_x, i_y]``.
+    base : tuple of float
+        The scenario's (x, y) [SI].
+    hold : str
+        ``"total"`` or ``"unsteady"`` (see the module docstring).
+    unsteady, slope : ndarray
+        Stability grid axes: C_N_alpha_dot [s/rad] and C_N_alpha [1/rad].
+    b : ndarray
+        Eq. 31 on the stability grid, ``[i_unsteady, i_slope]`` [1/s]; NaN where
+        statically divergent.
+    boundary : ndarray
+        C_N_alpha_dot where b = 0 for each C_N_alpha of ``slope`` [s/rad]; NaN where
+        statically divergent.
+    static_edge : float
+        C_N_alpha where omega_n^2 = 0 [1/rad].
+    b_coupled : ndarray or None
+        The coupled model's b on the stability grid [1/s].
+    base_stability : tuple of float
+        The scenario's (C_N_alpha_dot, C_N_alpha).
+    """
+
+    x: SweepAxis
+    y: SweepAxis
+    fields: tuple
+    base: tuple
+    hold: str
+    unsteady: np.ndarray
+    slope: np.ndarray
+    b: np.ndarray
+    boundary: np.ndarray
+    static_edge: float
+    b_coupled: np.ndarray | None
+    base_stability: tuple
+
+    def field(self, name: str, source: str = "paper") -> Field2D:
+        for f in self.fields:
+            if f.name == name and f.source == source:
+                return f
+        raise KeyError(f"no field {name!r} from {source!r}")
+
+    def to_pandas(self, units: str = "us"):
+        """The design grid: one row per point, ``"key [unit]"`` and ``"name (source) [unit]"``."""
+        import pandas as pd
+
+        X, Y = np.meshgrid(self.x.display(units), self.y.display(units), indexing="ij")
+        cols = {self.x.label(units): X.ravel(), self.y.label(units): Y.ravel()}
+        for f in self.fields:
+            unit = pretty_unit(display_unit(f.kind, units))
+            cols[f"{f.name} ({f.source}) [{unit}]"] = from_si(f.values, f.kind, units).ravel()
+        return pd.DataFrame(cols)
+
+    def stability_to_pandas(self, units: str = "us"):
+        """The stability grid: C_N_alpha_dot, C_N_alpha, b (paper and coupled)."""
+        import pandas as pd
+
+        U, S = np.meshgrid(self.unsteady, self.slope, indexing="ij")
+        cols = {"C_N_alpha_dot [s/rad]": U.ravel(), "C_N_alpha [1/rad]": S.ravel(),
+                "b (paper) [1/s]": self.b.ravel()}
+        if self.b_coupled is not None:
+            cols["b (coupled) [1/s]"] = self.b_coupled.ravel()
+        return pd.DataFrame(cols)
+
+
+def _undefined_as_nan(la: LinearAnalysis):
+    valid = la.omega_n2 > 0
+    return {
+        "L_L": np.where(valid, la.L_L, np.nan),
+        "period": np.where(valid & np.isfinite(la.period), la.period, np.nan),
+        "zeta": np.where(valid, la.zeta, np.nan),
+    }
+
+
+def _coupled_on(scenario: Scenario, values: dict, shape, valid, coupled: CoupledModel):
+    """Evaluate ``coupled`` at each valid grid point; returns (b, omega_d) arrays."""
+    b = np.full(shape, np.nan)
+    w = np.full(shape, np.nan)
+    full = {k: np.broadcast_to(v, shape) for k, v in values.items()}
+    for idx in zip(*np.nonzero(valid), strict=True):
+        point = apply_values(scenario, {k: float(v[idx]) for k, v in full.items()})
+        b[idx], w[idx] = coupled(point)
+    return b, w
+
+
+def _airspeed(scenario: Scenario) -> float:
+    if scenario.flight is None:
+        raise ChutedynError("the design map needs [flight] airspeed: Eq. 25 relates "
+                            "C_N_alpha_dot and (C_N_alpha_dot)_tot through V_inf")
+    return scenario.flight.airspeed
+
+
+def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | None = None, *,
+               unsteady=None, slope=None, hold: str = "total",
+               coupled: CoupledModel | None = None) -> DesignMap:
+    """L_L, period and damping over ``x`` x ``y``, and b = 0 over C_N_alpha_dot x C_N_alpha.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The base case, with a [flight] section (V_inf of Eq. 25).
+    x, y : SweepAxis, optional
+        Design grid axes (defaults :data:`DEFAULT_X`, :data:`DEFAULT_Y`).
+    unsteady, slope : array_like, optional
+        Stability grid: C_N_alpha_dot [s/rad] and C_N_alpha [1/rad] values
+        (defaults :data:`DEFAULT_UNSTEADY`, :data:`DEFAULT_SLOPE`).
+    hold : {"total", "unsteady"}
+        What stays fixed on the design grid (see the module docstring).
+    coupled : CoupledModel, optional
+        Adds the coupled model's period, damping ratio and b.
+
+    Raises
+    ------
+    ChutedynError
+        On equal axes, a bad value, an unknown ``hold`` or a scenario without [flight].
+    """
+    if hold not in HOLDS:
+        raise ChutedynError(f"hold {hold!r} is not known; use one of {', '.join(HOLDS)}")
+    x = x or parse_sweep(DEFAULT_X)
+    y = y or parse_sweep(DEFAULT_Y)
+    if x.key == y.key:
+        raise ChutedynError(f"the map's two axes are both {x.key}")
+    V = _airspeed(scenario)
+    sysp, aero = scenario.system, scenario.aero
+    la0 = linear_analysis(sysp, aero)
+    C_Nad0 = float(unsteady_derivative(aero.damping_total, aero.normal_force_slope,
+                                       float(la0.L_C), V))
+
+    values = grid_values((x, y))
+    shape = (x.values.size, y.values.size)
+    grid = apply_values(scenario, values)
+    la = linear_analysis(grid.system, grid.aero)
+    if hold == "unsteady":
+        total = total_damping(C_Nad0, grid.aero.normal_force_slope, la.L_C, V)
+        values = {**values, "aero.damping_total": total}
+        grid = apply_values(scenario, values)
+        la = linear_analysis(grid.system, grid.aero)
+    paper = {k: np.broadcast_to(v, shape) for k, v in _undefined_as_nan(la).items()}
+    fields = [Field2D("L_L", "length", _frozen(paper["L_L"]), "paper"),
+              Field2D("period", "time", _frozen(paper["period"]), "paper"),
+              Field2D("zeta", "dimensionless", _frozen(paper["zeta"]), "paper")]
+    if coupled is not None:
+        valid = np.broadcast_to(la.omega_n2 > 0, shape)
+        bc, wc = _coupled_on(scenario, values, shape, valid, coupled)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            period_c = np.where(wc > 0, 2 * np.pi / wc, np.nan)
+            zeta_c = bc / np.hypot(bc, wc)
+        fields += [Field2D("period", "time", _frozen(period_c), "coupled"),
+                   Field2D("zeta", "dimensionless", _frozen(zeta_c), "coupled")]
+
+    U = _frozen(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
+                if unsteady is None else unsteady)
+    S = _frozen(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
+    la_s = linear_analysis(sysp, replace(aero, normal_force_slope=S))
+    stable = la_s.omega_n2 > 0
+    L_C = np.where(stable, la_s.L_C, np.nan)
+    boundary = np.where(stable, -S * L_C / V, np.nan)  # Eq. 25 = 0
+    total_s = total_damping(U[:, None], S[None, :], np.where(stable, la_s.L_C, 0.0)[None, :], V)
+    stab = apply_values(scenario, {"aero.normal_force_slope": S[None, :],
+                                   "aero.damping_total": total_s})
+    la_b = linear_analysis(stab.system, stab.aero)
+    b = np.where(stable[None, :], la_b.b, np.nan)
+    b_c = None
+    if coupled is not None:
+        shape_s = (U.size, S.size)
+        b_c, _ = _coupled_on(scenario, {"aero.normal_force_slope": S[None, :],
+                                        "aero.damping_total": total_s}, shape_s,
+                             np.broadcast_to(stable[None, :], shape_s), coupled)
+        b_c = _frozen(b_c)
+    W_tot = float(la0.W_tot)
+    static_edge = -(sysp.parachute_mass * sysp.gravity - sysp.parachute_dry_weight) * \
+        aero.axial_force_coefficient / W_tot
+    base = (float(get_value(scenario, x.key)), float(get_value(scenario, y.key)))
+    return DesignMap(x, y, tuple(fields), base, hold, U, S, _frozen(b), _frozen(boundary),
+                     float(static_edge), b_c, (C_Nad0, float(aero.normal_force_slope)))
+
+
+def check_axis_key(key: str):
+    """Raise a :class:`ChutedynError` naming ``key`` if it is not a scenario key."""
+    parameter_key(key, "map axis")
