@@ -1,0 +1,31 @@
+"""Monte Carlo landing dispersions, model-agnostic, serial or on Dask.
+
+- :mod:`.distributions` -- input distributions with units (normal, uniform, triangular,
+  truncated normal);
+- :mod:`.spec` -- the ``[montecarlo]`` config section: runner and inputs;
+- :mod:`.runners` -- the pluggable per-sample model ``run_sample(scenario, inputs, seed)``;
+  :mod:`.linear_landing` is the built-in one;
+- :mod:`.sampling` -- per-sample seeds (:class:`numpy.random.SeedSequence`), draws and
+  evaluation of a chunk;
+- :mod:`.store` -- the resumable Parquet dataset of results;
+- :mod:`.engine` -- chunks on a Dask cluster (or serially) into the store;
+- :mod:`.summary` -- percentiles and exceedance probabilities with confidence intervals;
+  :mod:`.plots` draws them.
+"""
+
+from .engine import RunReport, run_montecarlo
+from .runners import Quantity, Runner, resolve_runner
+from .spec import MonteCarloSpec, Study, load_study
+from .store import ResultStore
+
+__all__ = [
+    "MonteCarloSpec",
+    "Quantity",
+    "ResultStore",
+    "RunReport",
+    "Runner",
+    "Study",
+    "load_study",
+    "resolve_runner",
+    "run_montecarlo",
+]

@@ -1,0 +1,183 @@
+"""Input distributions of the Monte Carlo engine, with units, validated on construction.
+
+In a config, an input is a quantity (a fixed value) or an inline table naming a
+distribution and its parameters, each a quantity of the input's kind (a bare number for
+dimensionless inputs)::
+
+    "aero.normal_force_slope" = { distribution = "normal", mean = "0.85 1/rad", std = "0.1 1/rad" }
+    wind_speed = { distribution = "triangular", low = "0 ft/s", mode = "10 ft/s", high = "30 ft/s" }
+
+Distributions and their parameters:
+
+- ``normal``: ``mean``, ``std`` (> 0);
+- ``uniform``: ``low`` < ``high``;
+- ``triangular``: ``low`` <= ``mode`` <= ``high``, ``low`` < ``high``;
+- ``truncated_normal``: ``mean``, ``std`` (> 0), ``low`` < ``high`` (the normal restricted to
+  [low, high], drawn by inverting its CDF).
+
+Every draw takes one :class:`numpy.random.Generator`; the engine gives each sample its
+own, so a sample's values do not depend on which other samples are drawn.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import ndtr, ndtri
+
+from ..errors import ConfigError
+from ..units import QuantityError, parse_quantity
+
+
+@dataclass(frozen=True)
+class Fixed:
+    """A fixed value [SI]."""
+
+    value: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return self.value
+
+    def describe(self) -> dict:
+        return {"distribution": "fixed", "value": self.value}
+
+
+@dataclass(frozen=True)
+class Normal:
+    """Normal distribution: ``mean``, ``std`` [SI]."""
+
+    mean: float
+    std: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(rng.normal(self.mean, self.std))
+
+    def describe(self) -> dict:
+        return {"distribution": "normal", "mean": self.mean, "std": self.std}
+
+
+@dataclass(frozen=True)
+class Uniform:
+    """Uniform distribution on [low, high) [SI]."""
+
+    low: float
+    high: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(rng.uniform(self.low, self.high))
+
+    def describe(self) -> dict:
+        return {"distribution": "uniform", "low": self.low, "high": self.high}
+
+
+@dataclass(frozen=True)
+class Triangular:
+    """Triangular distribution on [low, high] with peak at ``mode`` [SI]."""
+
+    low: float
+    mode: float
+    high: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(rng.triangular(self.low, self.mode, self.high))
+
+    def describe(self) -> dict:
+        return {"distribution": "triangular", "low": self.low, "mode": self.mode,
+                "high": self.high}
+
+
+@dataclass(frozen=True)
+class TruncatedNormal:
+    """Normal(``mean``, ``std``) restricted to [low, high] [SI], by inverse CDF."""
+
+    mean: float
+    std: float
+    low: float
+    high: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        a = (self.low - self.mean) / self.std
+        b = (self.high - self.mean) / self.std
+        u = rng.uniform()
+        if a > 0:  # both bounds in the upper tail: invert the mirrored lower tail
+            z = -ndtri(ndtr(-a) - u * (ndtr(-a) - ndtr(-b)))
+        else:
+            z = ndtri(ndtr(a) + u * (ndtr(b) - ndtr(a)))
+        return float(np.clip(self.mean + self.std * z, self.low, self.high))
+
+    def describe(self) -> dict:
+        return {"distribution": "truncated_normal", "mean": self.mean, "std": self.std,
+                "low": self.low, "high": self.high}
+
+
+#: Distribution name -> (class, its parameters in order).
+DISTRIBUTIONS = {
+    "normal": (Normal, ("mean", "std")),
+    "uniform": (Uniform, ("low", "high")),
+    "triangular": (Triangular, ("low", "mode", "high")),
+    "truncated_normal": (TruncatedNormal, ("mean", "std", "low", "high")),
+}
+
+
+def _check(key, dist):
+    """Relations between parameters; returns an error text or None."""
+    d = dist.describe()
+    if "std" in d and not d["std"] > 0:
+        return f"{key}.std must be > 0"
+    if "low" in d and not d["low"] < d["high"]:
+        return f"{key}: low must be < high (the bounds are crossed or equal)"
+    if "mode" in d and not d["low"] <= d["mode"] <= d["high"]:
+        return f"{key}.mode must lie within [low, high]"
+    return None
+
+
+def parse_distribution(key: str, raw, kind: str, source: str):
+    """Parse a config value for input ``key`` of quantity ``kind`` into a distribution.
+
+    Parameters
+    ----------
+    key : str
+        The input's name in messages (``"montecarlo.inputs.wind_speed"``).
+    raw : str, number or dict
+        A quantity (a fixed value) or an inline table ``{distribution = ..., ...}``.
+    kind : str
+        Kind of quantity (:data:`chutedyn.units.SI_UNITS`).
+    source : str
+        The file name in messages.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file, the key, the value and what is allowed.
+    """
+    if not isinstance(raw, dict):
+        return Fixed(_quantity(source, key, raw, kind))
+    name = raw.get("distribution")
+    if name not in DISTRIBUTIONS:
+        raise ConfigError(f"{source}: {key}.distribution = {name!r} is not known; use one of "
+                          f"{', '.join(DISTRIBUTIONS)} (or a fixed value)")
+    cls, params = DISTRIBUTIONS[name]
+    extra = sorted(set(raw) - set(params) - {"distribution"})
+    if extra:
+        raise ConfigError(f"{source}: unknown key {key}.{extra[0]} of a {name} distribution; "
+                          f"it takes {', '.join(params)}")
+    missing = [p for p in params if p not in raw]
+    if missing:
+        raise ConfigError(f"{source}: {key}: a {name} distribution needs "
+                          f"{', '.join(params)}; {missing[0]} is missing")
+    dist = cls(*(_quantity(source, f"{key}.{p}", raw[p], kind) for p in params))
+    problem = _check(key, dist)
+    if problem:
+        raise ConfigError(f"{source}: {problem}; got {raw}")
+    return dist
+
+
+def _quantity(source, key, raw, kind) -> float:
+    try:
+        value = parse_quantity(raw, kind)
+    except QuantityError as exc:
+        raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+    if not np.isfinite(value):
+        raise ConfigError(f"{source}: {key} = {raw!r}: must be finite")
+    return value

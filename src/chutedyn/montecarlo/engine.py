@@ -1,0 +1,222 @@
+"""The Monte Carlo engine: chunks of samples, serially or on a Dask cluster, into a store.
+
+:func:`run_montecarlo` splits the samples no finished part holds into chunks of
+``chunk_size`` consecutive indices and evaluates each chunk
+(:func:`chutedyn.montecarlo.sampling.evaluate_chunk`):
+
+- ``scheduler="serial"``: in this process, one chunk after the other;
+- ``scheduler="local"`` (the default): on a :class:`distributed.LocalCluster` of
+  ``workers`` single-threaded worker processes on this machine;
+- ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
+
+At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
+its own part (:mod:`chutedyn.montecarlo.store`), so memory stays bounded whatever the
+number of samples. A worker that dies costs a retry of the chunks it held: the scheduler
+reruns them elsewhere, and since a chunk's key names its sample range and the client writes
+each range once, no sample is lost or duplicated. Ctrl-C stops the run with every finished
+chunk on disk; the same command continues it.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import time
+from dataclasses import dataclass
+
+from .. import __version__
+from ..errors import ChutedynError
+from .sampling import columns, evaluate_chunk
+from .spec import Study
+from .store import ResultStore, pending_chunks
+
+#: Each chunk is retried this many times if its task raises (a worker's death is handled
+#: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
+RETRIES = 2
+
+
+@dataclass(frozen=True)
+class RunReport:
+    """What :func:`run_montecarlo` did.
+
+    Attributes
+    ----------
+    path : str
+    samples : int
+        Samples requested.
+    done_before : int
+        Samples already in the store when the run started.
+    computed : int
+        Samples computed by this run.
+    chunks : int
+        Chunks computed by this run.
+    elapsed : float
+        Wall time [s], cluster start-up included.
+    compute_time : float
+        Wall time from the first submitted chunk to the last written one [s].
+    scheduler : str
+    workers : int
+        Worker threads that ran the chunks (1 for serial).
+    """
+
+    path: str
+    samples: int
+    done_before: int
+    computed: int
+    chunks: int
+    elapsed: float
+    compute_time: float
+    scheduler: str
+    workers: int
+
+
+def manifest_for(study: Study, seed: int) -> dict:
+    """The store manifest of a run of ``study`` with root ``seed``."""
+    spec = study.spec
+    return {
+        "seed": seed,
+        "runner": spec.runner.name,
+        "digest": study.digest(),
+        "package": f"chutedyn {__version__}",
+        "config": study.texts,
+        "study": study.describe(),
+        "outputs": {n: {"kind": q.kind, "doc": q.doc} for n, q in spec.runner.outputs.items()},
+        "inputs": {n: {"kind": spec.kind(n)} for n in spec.varied},
+        "columns": columns(study),
+    }
+
+
+def _check(samples, seed, chunk_size, workers):
+    if not (isinstance(samples, int) and samples >= 1):
+        raise ChutedynError(f"samples = {samples!r}: must be a whole number >= 1")
+    if not (isinstance(seed, int) and 0 <= seed < 2**128):
+        raise ChutedynError(f"seed = {seed!r}: must be a whole number >= 0")
+    if not (isinstance(chunk_size, int) and chunk_size >= 1):
+        raise ChutedynError(f"chunk size = {chunk_size!r}: must be a whole number >= 1")
+    if workers is not None and not (isinstance(workers, int) and workers >= 1):
+        raise ChutedynError(f"workers = {workers!r}: must be a whole number >= 1")
+
+
+def _progress_bar(total, initial, enabled):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="sample", unit_scale=True, smoothing=0.05,
+                disable=not enabled, file=sys.stderr, dynamic_ncols=True)
+
+
+def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: int = 200,
+                   scheduler: str = "local", workers: int | None = None,
+                   progress: bool = True, on_chunk=None) -> RunReport:
+    """Run (or continue) ``samples`` samples of ``study`` into the store ``out``.
+
+    Parameters
+    ----------
+    study : Study
+        Scenario, runner and input distributions.
+    out : str or Path
+        Results folder (:class:`~chutedyn.montecarlo.store.ResultStore`).
+    samples : int
+        Total number of samples wanted (those already in ``out`` count).
+    seed : int
+        Root seed (see :mod:`chutedyn.montecarlo.sampling`).
+    chunk_size : int
+        Samples per task and per part file.
+    scheduler : str
+        ``"serial"``, ``"local"`` or a Dask scheduler address.
+    workers : int, optional
+        Worker processes of the local cluster (default: the number of CPUs).
+    progress : bool
+        Show a progress bar (rate and ETA) on standard error.
+    on_chunk : callable, optional
+        ``on_chunk(start, stop)`` after each part is written (monitoring, tests).
+
+    Returns
+    -------
+    RunReport
+
+    Raises
+    ------
+    ChutedynError
+        On bad arguments or a store of another run.
+    KeyboardInterrupt
+        On Ctrl-C, after the cluster is shut down; finished parts stay on disk.
+    """
+    _check(samples, seed, chunk_size, workers)
+    t0 = time.perf_counter()
+    store = ResultStore.open(out, manifest_for(study, seed))
+    done = store.done_ranges()
+    done_before = sum(b - a for a, b in done)
+    chunks = pending_chunks(done, samples, chunk_size)
+    bar = _progress_bar(samples, min(done_before, samples), progress)
+
+    def write(start, stop, table):
+        store.write_part(table, start, stop)
+        bar.update(stop - start)
+        if on_chunk is not None:
+            on_chunk(start, stop)
+
+    try:
+        if scheduler == "serial" or not chunks:
+            t1 = time.perf_counter()
+            for start, stop in chunks:
+                write(start, stop, evaluate_chunk(study, seed, start, stop))
+            threads = 1
+        else:
+            t1, threads = _run_dask(study, seed, chunks, scheduler, workers, write)
+    finally:
+        bar.close()
+    t2 = time.perf_counter()
+    computed = sum(b - a for a, b in chunks)
+    return RunReport(str(out), samples, done_before, computed, len(chunks), t2 - t0, t2 - t1,
+                     scheduler, threads)
+
+
+def _run_dask(study, seed, chunks, scheduler, workers, write):
+    """Evaluate ``chunks`` on Dask; returns (start time of the computation, threads)."""
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler == "local":
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.ERROR)
+        client = Client(cluster)
+    elif "://" in scheduler:
+        try:
+            client = Client(scheduler, timeout="30s")
+        except OSError as exc:
+            raise ChutedynError(f"cannot reach the Dask scheduler {scheduler}: {exc}") from None
+    else:
+        raise ChutedynError(f"scheduler {scheduler!r}: use serial, local or an address "
+                            "such as tcp://HOST:PORT")
+    futures = []
+    try:
+        threads = max(1, sum(client.nthreads().values()))
+        study_f = client.scatter(study, broadcast=True)
+        tag = study.digest()[:16]
+        todo = iter(chunks)
+        ranges = {}
+        pending = as_completed()
+        t1 = time.perf_counter()
+
+        def submit():
+            for start, stop in todo:
+                f = client.submit(evaluate_chunk, study_f, seed, start, stop, retries=RETRIES,
+                                  key=f"chutedyn-chunk-{tag}-{seed}-{start}-{stop}")
+                ranges[f.key] = (start, stop)
+                futures.append(f)
+                pending.add(f)
+                return
+
+        for _ in range(2 * threads):
+            submit()
+        for f in pending:
+            start, stop = ranges.pop(f.key)
+            write(start, stop, f.result())
+            f.release()
+            submit()
+        return t1, threads
+    finally:
+        client.cancel(futures)
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,153 @@
+"""A cheap landing model from the paper's linear analysis: the built-in Monte Carlo runner.
+
+The swing follows the closed form of Eq. 29 (Eqs. 33-36, 44; every regime), and the pivot
+point Q moves in a straight line at constant speed (Sec. III.G): ``V_inf`` along the
+glide path ``gamma = -alpha_0`` (Sec. II), with ``V_inf = sqrt(2 q_inf / rho)`` from the
+equilibrium dynamic pressure ``W_tot = n_p q_inf S_ref C_A`` (Eq. 17) and the sample's air
+density. The capsule P_L hangs at ``L_L b1`` from Q (Eq. 41), so relative to the air it moves
+with ``v^Q - L_L theta_dot b3`` (Eqs. 5-6 about Q); a steady wind adds its velocity. The riser
+tension is ``T = W_L cos(theta) - m_L a^{P_L} . b1`` (the capsule's equation, Eqs. 9-10),
+with ``a^{P_L}`` from Eqs. 8 and 12 (A_x = W_tot, A_z from Eq. 26).
+
+Geometry: the swing plane's n1 axis points to azimuth ``swing_azimuth`` (clockwise from
+north); the wind blows *from* ``wind_direction`` (clockwise from north, as in weather
+reports). Touchdown is the first time the capsule has descended ``height``. The dumbbell's
+capsule is a particle on the riser line, so its tilt is the swing angle itself.
+
+The model is deterministic; it does not use the sample's seed.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..analysis import analyze
+from ..core import kinematics, linear
+from ..core.aerodynamics import normal_force_linear
+from ..core.dynamics import acceleration_mass_centre_b
+from ..errors import ChutedynError
+from .runners import Quantity, Runner
+
+INPUTS = {
+    "air_density": Quantity("density", "air density rho; V_inf = sqrt(2 q_inf/rho) (Eq. 17)"),
+    "height": Quantity("length", "height of the capsule above the ground at t = 0"),
+    "initial_swing_angle": Quantity("angle", "swing angle theta_0 at t = 0"),
+    "initial_swing_rate": Quantity("angular_rate", "swing rate theta_dot_0 at t = 0"),
+    "wind_speed": Quantity("velocity", "steady horizontal wind speed"),
+    "wind_direction": Quantity("angle", "direction the wind blows from, clockwise from north"),
+    "swing_azimuth": Quantity("angle", "azimuth of the swing plane's n1 axis, from north"),
+    "final_window": Quantity("time", "window before touchdown for max_swing_final"),
+}
+
+OUTPUTS = {
+    "time_to_ground": Quantity("time", "time from t = 0 to touchdown"),
+    "horizontal_speed": Quantity("velocity", "capsule speed over the ground at touchdown"),
+    "vertical_speed": Quantity("velocity", "capsule descent speed at touchdown (down > 0)"),
+    "swing_angle": Quantity("angle", "swing angle theta at touchdown (= capsule tilt)"),
+    "swing_rate": Quantity("angular_rate", "swing rate theta_dot at touchdown"),
+    "max_swing_final": Quantity("angle", "largest |theta| during the final window"),
+    "peak_riser_tension": Quantity("force", "largest riser tension T during the descent"),
+    "landing_east": Quantity("length", "touchdown point east of the start"),
+    "landing_north": Quantity("length", "touchdown point north of the start"),
+}
+
+#: Samples per period (or per e-folding time) of the swing on the evaluation grid.
+POINTS_PER_PERIOD = 100
+
+#: Samples of the final window.
+WINDOW_POINTS = 101
+
+
+def _swing(t, theta0, theta_dot0, omega_n2, b):
+    return linear.closed_form(t, theta0, theta_dot0, omega_n2, b)
+
+
+def landing(scenario, inputs: dict, seed: int) -> dict:
+    """Landing conditions of one descent (see the module docstring).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        One case (no array fields).
+    inputs : dict
+        SI values of every name in :data:`INPUTS`.
+    seed : int
+        Unused: the model is deterministic.
+
+    Returns
+    -------
+    dict
+        SI values of every name in :data:`OUTPUTS`.
+
+    Raises
+    ------
+    ChutedynError
+        If the case is statically divergent (Eq. 41 has no pivot point) or the capsule
+        does not descend.
+    """
+    la = analyze(scenario)
+    if not float(la.omega_n2) > 0:
+        raise ChutedynError("statically divergent (omega_n^2 <= 0): no pivot point, Eq. 41")
+    sysp, aero = scenario.system, scenario.aero
+    b, w2 = float(la.b), float(la.omega_n2)
+    L_L, R_L, m_L, W_tot = float(la.L_L), float(la.R_L), float(la.m_L), float(la.W_tot)
+    q = float(la.q_inf)
+    V = math.sqrt(2.0 * q / inputs["air_density"])
+    a0 = aero.trim_angle
+    vQ1, vQ3 = -V * math.sin(a0), V * math.cos(a0)  # gamma = -alpha_0
+    th0, thd0, h = inputs["initial_swing_angle"], inputs["initial_swing_rate"], inputs["height"]
+
+    def descended(t):
+        th = _swing(t, th0, thd0, w2, b)[0]
+        return vQ3 * t + L_L * (np.cos(th) - math.cos(th0)) - h
+
+    t_max = (h + 2.0 * L_L) / vQ3  # cos(theta) - cos(theta_0) >= -2
+    t_char = 2.0 * math.pi / math.sqrt(w2 + b * b)
+    n = max(2 * POINTS_PER_PERIOD, math.ceil(POINTS_PER_PERIOD * t_max / t_char))
+    t = np.linspace(0.0, t_max, n + 1)
+    f = descended(t)
+    after = np.nonzero(f >= 0.0)[0]
+    if after.size == 0 or after[0] == 0:
+        raise ChutedynError(f"the capsule does not descend {h:.6g} m")
+    k = after[0]
+    t_land = brentq(descended, t[k - 1], t[k], xtol=1e-9)
+
+    grid = np.append(t[:k], t_land)
+    th, thd, thdd = _swing(grid, th0, thd0, w2, b)
+    A_z = normal_force_linear(th, thd, q, sysp.reference_area, aero.normal_force_slope,
+                              aero.damping_total, sysp.parachute_count)
+    m_tot = m_L + sysp.parachute_mass
+    aB1, aB3 = acceleration_mass_centre_b(th, W_tot, A_z, W_tot, m_tot)  # Eq. 12, A_x = W_tot
+    aL1, _ = kinematics.point_acceleration_b(aB1, aB3, R_L, thd, thdd)  # Eq. 8
+    tension = sysp.capsule_weight * np.cos(th) - m_L * aL1
+
+    thL, thdL = th[-1], thd[-1]
+    vb = kinematics.point_velocity_b(*kinematics.n_to_b(thL, vQ1, vQ3), L_L, thdL)
+    v1, v3 = kinematics.b_to_n(thL, *vb)  # velocity of P_L relative to the air (n1, n3)
+    x1 = vQ1 * t_land + L_L * (math.sin(thL) - math.sin(th0))
+    chi, psi, W = inputs["swing_azimuth"], inputs["wind_direction"], inputs["wind_speed"]
+    e1 = np.array([math.sin(chi), math.cos(chi)])  # n1 in (east, north)
+    wind = -W * np.array([math.sin(psi), math.cos(psi)])  # blowing from psi
+    ground_v = v1 * e1 + wind
+    where = x1 * e1 + wind * t_land
+
+    start = max(0.0, t_land - inputs["final_window"])
+    th_w = _swing(np.linspace(start, t_land, WINDOW_POINTS), th0, thd0, w2, b)[0]
+    return {
+        "time_to_ground": t_land,
+        "horizontal_speed": float(np.hypot(*ground_v)),
+        "vertical_speed": float(v3),
+        "swing_angle": float(thL),
+        "swing_rate": float(thdL),
+        "max_swing_final": float(np.max(np.abs(th_w))),
+        "peak_riser_tension": float(np.max(tension)),
+        "landing_east": float(where[0]),
+        "landing_north": float(where[1]),
+    }
+
+
+#: The built-in runner.
+LINEAR_LANDING = Runner("linear-landing", landing, INPUTS, OUTPUTS)

@@ -1,0 +1,105 @@
+"""Per-sample models of the Monte Carlo engine, pluggable.
+
+A :class:`Runner` wraps a function ``run_sample(scenario, inputs, seed) -> dict`` with the
+declaration of what it needs and what it returns:
+
+- ``scenario`` is the base scenario with this sample's config-key values applied
+  (validated);
+- ``inputs`` maps each name of :attr:`Runner.inputs` (quantities that are not scenario
+  keys: wind, initial swing, ...) to this sample's SI value;
+- ``seed`` is the sample's own seed (an int < 2**64) for any randomness inside the model;
+- the result maps each name of :attr:`Runner.outputs` to an SI float (landing quantities).
+
+A run raises :class:`~chutedyn.errors.ChutedynError` for a sample it cannot evaluate; the
+engine records the message and keeps going. Runners are named in the config
+(``[montecarlo] runner = "linear-landing"``): a name of :data:`RUNNERS` or
+``"package.module:attribute"`` of any importable :class:`Runner`, which is how a model that
+lives elsewhere (the multibody descent) plugs in.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+from ..errors import ChutedynError
+from ..units import SI_UNITS
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A declared input or output: its kind (:data:`chutedyn.units.SI_UNITS`) and meaning."""
+
+    kind: str
+    doc: str
+
+    def __post_init__(self):
+        if self.kind not in SI_UNITS:
+            raise ValueError(f"unknown kind of quantity {self.kind!r}")
+
+
+@dataclass(frozen=True)
+class Runner:
+    """A per-sample model (see the module docstring).
+
+    Attributes
+    ----------
+    name : str
+        Recorded in the results; a resumed run must use the same runner.
+    function : callable
+        ``function(scenario, inputs, seed) -> dict`` of SI floats.
+    inputs : mapping
+        ``name -> Quantity`` the function needs in ``inputs``.
+    outputs : mapping
+        ``name -> Quantity`` the function returns.
+    """
+
+    name: str
+    function: Callable
+    inputs: Mapping[str, Quantity]
+    outputs: Mapping[str, Quantity]
+
+    def __call__(self, scenario, inputs, seed) -> dict:
+        result = self.function(scenario, inputs, seed)
+        missing = [k for k in self.outputs if k not in result]
+        if missing:
+            raise RuntimeError(f"runner {self.name} did not return {missing[0]!r}")
+        return {k: float(result[k]) for k in self.outputs}
+
+
+def _builtin() -> dict:
+    from .linear_landing import LINEAR_LANDING
+
+    return {LINEAR_LANDING.name: LINEAR_LANDING}
+
+
+def runner_names() -> list[str]:
+    """Names of the built-in runners."""
+    return list(_builtin())
+
+
+def resolve_runner(name: str) -> Runner:
+    """The runner called ``name``: a built-in name or ``"module:attribute"``.
+
+    Raises
+    ------
+    ChutedynError
+        If the name is unknown, the module cannot be imported, or the attribute is not a
+        :class:`Runner`.
+    """
+    builtin = _builtin()
+    if name in builtin:
+        return builtin[name]
+    if ":" not in name:
+        raise ChutedynError(f"runner {name!r} is not known; use one of "
+                            f"{', '.join(builtin)} or 'package.module:attribute'")
+    module, _, attr = name.partition(":")
+    try:
+        obj = getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise ChutedynError(f"runner {name!r} cannot be loaded: {exc}") from None
+    if not isinstance(obj, Runner):
+        raise ChutedynError(f"runner {name!r} is a {type(obj).__name__}, not a "
+                            "chutedyn.montecarlo.Runner")
+    return obj

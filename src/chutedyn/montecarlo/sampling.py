@@ -1,0 +1,78 @@
+"""Per-sample seeds, input draws and evaluation: the work of one chunk.
+
+Sample ``i`` of a run with seed ``S`` has its own seed
+``SeedSequence(S, spawn_key=(i,)).generate_state(1, uint64)[0]``; its inputs are drawn, in
+the sorted order of their names, from ``default_rng(SeedSequence(sample_seed,
+spawn_key=(0,)))``, and the runner receives ``sample_seed``. Nothing depends on which
+other samples a chunk holds, so results are identical for any chunk size, number of
+workers or scheduler, and a sample can be recomputed from its recorded seed alone.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import ChutedynError
+from ..studies.keys import KEYS, apply_values
+from ..units import SI_UNITS, pretty_unit
+from .spec import Study
+
+
+def sample_seed(seed: int, index: int) -> int:
+    """The seed of sample ``index`` of a run with root ``seed`` (an int < 2**64)."""
+    ss = np.random.SeedSequence(seed, spawn_key=(index,))
+    return int(ss.generate_state(1, dtype=np.uint64)[0])
+
+
+def draw_inputs(study: Study, seed_of_sample: int) -> dict:
+    """SI value of every input of ``study`` for the sample with seed ``seed_of_sample``."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed_of_sample, spawn_key=(0,)))
+    return {name: dist.draw(rng) for name, dist in study.spec.inputs.items()}
+
+
+def column(name: str, kind: str) -> str:
+    """The results column of a quantity, in SI: ``"name [unit]"``."""
+    return f"{name} [{pretty_unit(SI_UNITS[kind])}]"
+
+
+def columns(study: Study) -> list[str]:
+    """Results columns: sample, seed, varied inputs, runner outputs, status."""
+    spec = study.spec
+    return (["sample", "seed"] + [column(n, spec.kind(n)) for n in spec.varied]
+            + [column(n, q.kind) for n, q in spec.runner.outputs.items()] + ["status"])
+
+
+def evaluate(study: Study, seed: int, index: int) -> dict:
+    """One sample: ``{"sample", "seed", inputs, outputs, "status"}`` (SI, column names).
+
+    A sample whose values are not allowed (e.g. a negative C_A drawn from a normal) or that
+    the runner cannot evaluate gets NaN outputs and the reason as its status.
+    """
+    spec = study.spec
+    s = sample_seed(seed, index)
+    values = draw_inputs(study, s)
+    row = {"sample": index, "seed": s}
+    row.update({column(n, spec.kind(n)): values[n] for n in spec.varied})
+    try:
+        scenario = apply_values(study.scenario, {k: v for k, v in values.items() if k in KEYS})
+        result = spec.runner(scenario, {k: values[k] for k in spec.runner.inputs}, s)
+        status = "ok"
+    except ChutedynError as exc:
+        result = dict.fromkeys(spec.runner.outputs, math.nan)
+        status = str(exc)
+    row.update({column(n, q.kind): result[n] for n, q in spec.runner.outputs.items()})
+    row["status"] = status
+    return row
+
+
+def evaluate_chunk(study: Study, seed: int, start: int, stop: int):
+    """Samples ``start .. stop - 1`` as a :class:`pyarrow.Table` (columns of :func:`columns`)."""
+    import pyarrow as pa
+
+    rows = [evaluate(study, seed, i) for i in range(start, stop)]
+    names = columns(study)
+    data = {n: [r[n] for r in rows] for n in names}
+    types = {"sample": pa.int64(), "seed": pa.uint64(), "status": pa.string()}
+    return pa.table({n: pa.array(data[n], type=types.get(n, pa.float64())) for n in names})

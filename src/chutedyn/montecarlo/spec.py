@@ -1,0 +1,195 @@
+"""The ``[montecarlo]`` section: the runner and the distribution of each input.
+
+A Monte Carlo config is a scenario TOML file with one more section (or the section alone in
+a separate file, ``--distributions``)::
+
+    [montecarlo]
+    runner = "linear-landing"          # a built-in runner or "package.module:attribute"
+
+    [montecarlo.inputs]
+    height = "1000 ft"                 # fixed value
+    wind_speed = { distribution = "triangular", low = "0 ft/s", mode = "10 ft/s", high = "30 ft/s" }
+    "aero.normal_force_slope" = { distribution = "normal", mean = "0.85 1/rad", std = "0.1 1/rad" }
+
+An input is either a scenario key (``"section.key"``, quoted or as a dotted TOML key; it
+overrides the scenario's value sample by sample) or one of the runner's own inputs; every
+runner input must be given. Values and distribution parameters carry units
+(:mod:`chutedyn.montecarlo.distributions`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..config import scenario_from_dict
+from ..errors import ChutedynError, ConfigError
+from ..params import Scenario
+from ..studies.keys import KEYS, get_value
+from .distributions import Fixed, parse_distribution
+from .runners import Runner, resolve_runner
+
+SECTION = "montecarlo"
+
+
+@dataclass(frozen=True, eq=False)
+class MonteCarloSpec:
+    """The runner and the inputs of a Monte Carlo study.
+
+    Attributes
+    ----------
+    runner : Runner
+    inputs : dict
+        ``name -> distribution`` for scenario keys and runner inputs, in sorted order
+        (the order of the draws).
+    """
+
+    runner: Runner
+    inputs: dict
+
+    @property
+    def varied(self) -> list[str]:
+        """Names of the inputs that are not fixed, in draw order."""
+        return [k for k, d in self.inputs.items() if not isinstance(d, Fixed)]
+
+    def kind(self, name: str) -> str:
+        """Kind of quantity of input ``name``."""
+        return KEYS[name].kind if name in KEYS else self.runner.inputs[name].kind
+
+
+def _flatten(table: dict, prefix: str = "") -> dict:
+    """Dotted TOML keys become ``"a.b"``; an inline table with ``distribution`` is a leaf."""
+    out = {}
+    for k, v in table.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict) and "distribution" not in v:
+            out.update(_flatten(v, f"{name}."))
+        else:
+            out[name] = v
+    return out
+
+
+def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
+    """Validate a ``[montecarlo]`` table against the scenario schema and the runner.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file and the key: unknown keys or inputs, a missing runner input, a bad
+        distribution (unknown name, std <= 0, crossed bounds, mode outside them, wrong
+        unit), or a count (``system.parachute_count``) that is not fixed.
+    """
+    if not isinstance(section, dict):
+        raise ConfigError(f"{source}: [{SECTION}] must be a table")
+    extra = sorted(set(section) - {"runner", "inputs"})
+    if extra:
+        raise ConfigError(f"{source}: unknown key {SECTION}.{extra[0]}; allowed keys in "
+                          f"[{SECTION}] are runner, inputs")
+    if "runner" not in section:
+        raise ConfigError(f"{source}: missing key {SECTION}.runner (the per-sample model, "
+                          "e.g. \"linear-landing\")")
+    try:
+        runner = resolve_runner(section["runner"])
+    except ChutedynError as exc:
+        raise ConfigError(f"{source}: {SECTION}.runner: {exc}") from None
+    inputs = _flatten(section.get("inputs", {}))
+    allowed = list(KEYS) + list(runner.inputs)
+    out = {}
+    for name in sorted(inputs):
+        key = f"{SECTION}.inputs.{name}"
+        if name in KEYS:
+            p = KEYS[name]
+            if getattr(scenario, p.section) is None:
+                raise ConfigError(f"{source}: {key}: the scenario has no [{p.section}] section")
+            kind = p.kind
+        elif name in runner.inputs:
+            kind = runner.inputs[name].kind
+        else:
+            raise ConfigError(f"{source}: unknown input {key}; allowed are the scenario keys "
+                              f"and the inputs of runner {runner.name}: {', '.join(allowed)}")
+        dist = parse_distribution(key, inputs[name], kind, source)
+        if name in KEYS and KEYS[name].check == "count" and not isinstance(dist, Fixed):
+            raise ConfigError(f"{source}: {key} is a count and cannot follow a distribution")
+        out[name] = dist
+    missing = [n for n in runner.inputs if n not in out]
+    if missing:
+        q = runner.inputs[missing[0]]
+        raise ConfigError(f"{source}: missing input {SECTION}.inputs.{missing[0]} "
+                          f"({q.doc}); runner {runner.name} needs "
+                          f"{', '.join(runner.inputs)}")
+    return MonteCarloSpec(runner, out)
+
+
+def _read_toml(path: Path) -> tuple[dict, str]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the file ({exc.strerror})") from None
+    try:
+        return tomllib.loads(text), text
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+
+
+@dataclass(frozen=True, eq=False)
+class Study:
+    """A loaded Monte Carlo config.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    spec : MonteCarloSpec
+    texts : dict
+        ``{file name: text}`` of the files read (recorded with the results).
+    """
+
+    scenario: Scenario
+    spec: MonteCarloSpec
+    texts: dict
+
+    def describe(self) -> dict:
+        """JSON-ready identity of the study: runner, scenario values and distributions [SI]."""
+        return {"runner": self.spec.runner.name,
+                "scenario": {k: get_value(self.scenario, k) for k in KEYS
+                             if getattr(self.scenario, KEYS[k].section) is not None},
+                "inputs": {k: {"kind": self.spec.kind(k), **d.describe()}
+                           for k, d in self.spec.inputs.items()}}
+
+    def digest(self) -> str:
+        """SHA-256 of :meth:`describe` (a resumed run must have the same)."""
+        return hashlib.sha256(json.dumps(self.describe(), sort_keys=True).encode()).hexdigest()
+
+
+def load_study(config, distributions=None) -> Study:
+    """Read a scenario TOML with a ``[montecarlo]`` section, or the section from ``distributions``.
+
+    Raises
+    ------
+    ConfigError
+        As :func:`chutedyn.config.scenario_from_dict` and :func:`parse_spec`; also when
+        no file has a [montecarlo] section.
+    """
+    path = Path(config)
+    data, text = _read_toml(path)
+    section = data.pop(SECTION, None)
+    source = str(path)
+    texts = {path.name: text}
+    if distributions is not None:
+        dpath = Path(distributions)
+        ddata, dtext = _read_toml(dpath)
+        extra = sorted(set(ddata) - {SECTION})
+        if extra:
+            raise ConfigError(f"{dpath}: unknown section [{extra[0]}]; a distributions file "
+                              f"holds only [{SECTION}]")
+        if SECTION not in ddata:
+            raise ConfigError(f"{dpath}: missing section [{SECTION}]")
+        section, source = ddata[SECTION], str(dpath)
+        texts[dpath.name] = dtext
+    if section is None:
+        raise ConfigError(f"{path}: missing section [{SECTION}] (the runner and the input "
+                          "distributions); or give --distributions FILE")
+    scenario = scenario_from_dict(data, source=str(path), name=path.stem)
+    return Study(scenario, parse_spec(section, scenario, source), texts)
