@@ -11,7 +11,8 @@ with ``a^{P_L}`` from Eqs. 8 and 12 (A_x = W_tot, A_z from Eq. 26).
 
 Geometry: the swing plane's n1 axis points to azimuth ``swing_azimuth`` (clockwise from
 north); the wind blows *from* ``wind_direction`` (clockwise from north, as in weather
-reports). Touchdown is the first time the capsule has descended ``height``. The dumbbell's
+reports). Touchdown is the first time the capsule has descended ``height`` (on a grid of
+:data:`POINTS_PER_PERIOD` per period, refined by :data:`REFINE_POINTS` and interpolated). The dumbbell's
 capsule is a particle on the riser line, so its tilt is the swing angle itself.
 
 The model is deterministic; it does not use the sample's seed.
@@ -22,7 +23,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..analysis import analyze
 from ..core import kinematics, linear
@@ -61,8 +61,18 @@ POINTS_PER_PERIOD = 100
 WINDOW_POINTS = 101
 
 
+#: Samples of the grid step that brackets touchdown (linear interpolation between them).
+REFINE_POINTS = 65
+
+
 def _swing(t, theta0, theta_dot0, omega_n2, b):
     return linear.closed_form(t, theta0, theta_dot0, omega_n2, b)
+
+
+def _first_crossing(f):
+    """Index of the first ``f >= 0`` after a negative value, or None."""
+    after = np.flatnonzero(f >= 0.0)
+    return int(after[0]) if after.size and after[0] > 0 else None
 
 
 def landing(scenario, inputs: dict, seed: int) -> dict:
@@ -100,23 +110,28 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     vQ1, vQ3 = -V * math.sin(a0), V * math.cos(a0)  # gamma = -alpha_0
     th0, thd0, h = inputs["initial_swing_angle"], inputs["initial_swing_rate"], inputs["height"]
 
-    def descended(t):
-        th = _swing(t, th0, thd0, w2, b)[0]
+    def descended(t, th):
         return vQ3 * t + L_L * (np.cos(th) - math.cos(th0)) - h
 
     t_max = (h + 2.0 * L_L) / vQ3  # cos(theta) - cos(theta_0) >= -2
     t_char = 2.0 * math.pi / math.sqrt(w2 + b * b)
     n = max(2 * POINTS_PER_PERIOD, math.ceil(POINTS_PER_PERIOD * t_max / t_char))
     t = np.linspace(0.0, t_max, n + 1)
-    f = descended(t)
-    after = np.nonzero(f >= 0.0)[0]
-    if after.size == 0 or after[0] == 0:
+    th, thd, thdd = _swing(t, th0, thd0, w2, b)
+    k = _first_crossing(descended(t, th))
+    if k is None:
         raise ChutedynError(f"the capsule does not descend {h:.6g} m")
-    k = after[0]
-    t_land = brentq(descended, t[k - 1], t[k], xtol=1e-9)
+    fine = np.linspace(t[k - 1], t[k], REFINE_POINTS)
+    f = descended(fine, _swing(fine, th0, thd0, w2, b)[0])
+    j = _first_crossing(f)
+    t_land = fine[j - 1] + (fine[j] - fine[j - 1]) * f[j - 1] / (f[j - 1] - f[j])
 
-    grid = np.append(t[:k], t_land)
-    th, thd, thdd = _swing(grid, th0, thd0, w2, b)
+    # the final window ends at touchdown; the descent is the coarse grid, then the window
+    window = np.linspace(max(0.0, t_land - inputs["final_window"]), t_land, WINDOW_POINTS)
+    th_w, thd_w, thdd_w = _swing(window, th0, thd0, w2, b)
+    keep = t < window[0]
+    th, thd, thdd = (np.concatenate([a[keep], w]) for a, w in
+                     ((th, th_w), (thd, thd_w), (thdd, thdd_w)))
     A_z = normal_force_linear(th, thd, q, sysp.reference_area, aero.normal_force_slope,
                               aero.damping_total, sysp.parachute_count)
     m_tot = m_L + sysp.parachute_mass
@@ -134,10 +149,8 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     ground_v = v1 * e1 + wind
     where = x1 * e1 + wind * t_land
 
-    start = max(0.0, t_land - inputs["final_window"])
-    th_w = _swing(np.linspace(start, t_land, WINDOW_POINTS), th0, thd0, w2, b)[0]
     return {
-        "time_to_ground": t_land,
+        "time_to_ground": float(t_land),
         "horizontal_speed": float(np.hypot(*ground_v)),
         "vertical_speed": float(v3),
         "swing_angle": float(thL),

@@ -1,0 +1,119 @@
+"""``chutedyn montecarlo``: landing dispersions, serially or on Dask; and their summary.
+
+``chutedyn montecarlo CONFIG --samples N --seed S --out results.parquet`` runs (or
+continues) a study; ``chutedyn montecarlo summarize results.parquet [--limit ...]`` prints
+percentiles and exceedance probabilities and draws the figures.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from ..errors import ChutedynError
+from .common import dumps_json
+
+SUMMARIZE = "summarize"
+
+
+def register(sub):
+    p = sub.add_parser(
+        "montecarlo", help="Monte Carlo landing dispersions (Dask); summarize results",
+        usage="chutedyn montecarlo CONFIG --samples N --seed S --out RESULTS [options]\n"
+              "       chutedyn montecarlo summarize RESULTS [--limit NAME>VALUE ...] [options]",
+        description="Run the [montecarlo] study of CONFIG into the Parquet dataset folder "
+                    "RESULTS (rerun the same command to continue an interrupted run), or "
+                    "summarize a RESULTS folder.")
+    p.add_argument("config", metavar="CONFIG", help=f"scenario TOML with [montecarlo], or "
+                                                    f"'{SUMMARIZE}'")
+    p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
+    run = p.add_argument_group("run options")
+    run.add_argument("--samples", type=int, metavar="N", help="number of samples (required)")
+    run.add_argument("--seed", type=int, metavar="S", help="root seed (required)")
+    run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet")
+    run.add_argument("--distributions", metavar="FILE",
+                     help="TOML file with the [montecarlo] section (instead of CONFIG's)")
+    run.add_argument("--scheduler", default="local", metavar="ADDRESS",
+                     help="'local' (a LocalCluster of processes, the default), 'serial' "
+                          "(this process) or a Dask scheduler address tcp://HOST:PORT")
+    run.add_argument("--workers", type=int, metavar="W",
+                     help=f"worker processes of the local cluster (default {os.cpu_count()})")
+    run.add_argument("--chunk-size", type=int, default=200, metavar="K",
+                     help="samples per task and part file (default 200)")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    summ = p.add_argument_group("summarize options")
+    summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
+                      help="exceedance limit, e.g. horizontal_speed>10ft/s (repeatable)")
+    summ.add_argument("--confidence", type=float, default=0.95, help="default 0.95")
+    summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
+                      default="clopper-pearson", help="confidence interval (default exact)")
+    summ.add_argument("--plots", metavar="DIR",
+                      help="folder for the figures and tables (default RESULTS_summary)")
+    summ.add_argument("--units", choices=("us", "si"), default="us", help="default us")
+    summ.add_argument("--format", choices=("table", "json"), default="table")
+    p.set_defaults(func=run_command)
+
+
+def run_command(args):
+    if args.config == SUMMARIZE:
+        return _summarize(args)
+    if args.results is not None:
+        raise ChutedynError(f"unexpected argument {args.results!r}; did you mean "
+                            f"'chutedyn montecarlo {SUMMARIZE} {args.results}'?")
+    return _run(args)
+
+
+def _run(args):
+    from ..montecarlo import load_study, run_montecarlo
+
+    missing = [o for o, v in (("--samples", args.samples), ("--seed", args.seed),
+                              ("--out", args.out)) if v is None]
+    if missing:
+        raise ChutedynError(f"{missing[0]} is required to run a study")
+    if args.limit:
+        raise ChutedynError(f"--limit is an option of '{SUMMARIZE}'")
+    study = load_study(args.config, args.distributions)
+    report = run_montecarlo(study, args.out, args.samples, args.seed,
+                            chunk_size=args.chunk_size, scheduler=args.scheduler,
+                            workers=args.workers, progress=not args.no_progress)
+    rate = report.computed / report.compute_time if report.compute_time > 0 else float("nan")
+    print(f"{report.path}: {report.done_before + report.computed} samples "
+          f"({report.done_before} already done, {report.computed} computed in "
+          f"{report.chunks} chunks on {report.workers} workers, {report.scheduler}); "
+          f"{report.elapsed:.1f} s total, {rate:.0f} samples/s while computing")
+    return 0
+
+
+def _summarize(args):
+    from ..montecarlo.plots import plot_summary
+    from ..montecarlo.summary import summarize
+
+    if args.results is None:
+        raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
+    s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
+    table = s.percentiles_in(args.units)
+    out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"
+                                                   "_summary")
+    out.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out / "percentiles.csv", index_label="output")
+    figures = plot_summary(s, out, args.units)
+    result = {"results": str(args.results), "samples": s.samples, "failed": s.failed,
+              "failures": s.failures, "seed": s.manifest["seed"],
+              "runner": s.manifest["runner"], "package": s.manifest["package"],
+              "percentiles": table.reset_index(names="output").to_dict(orient="records"),
+              "exceedance": s.exceedance, "figures": [str(f) for f in figures]}
+    (out / "summary.json").write_text(dumps_json(result))
+    if args.format == "json":
+        print(dumps_json(result))
+        return 0
+    print(f"{args.results}: {s.samples} samples, {s.failed} failed "
+          f"(seed {s.manifest['seed']}, runner {s.manifest['runner']}, {s.manifest['package']})")
+    for msg, n in s.failures.items():
+        print(f"  failed x{n}: {msg}")
+    print(table.to_string(float_format=lambda v: f"{v:.5g}"))
+    for e in s.exceedance:
+        print(f"P({e['limit']}) = {e['p']:.4g}  ({e['k']}/{e['n']}; "
+              f"{100 * e['confidence']:g}% {e['interval']} interval "
+              f"[{e['low']:.4g}, {e['high']:.4g}])")
+    print(f"wrote percentiles.csv, summary.json and {len(figures)} figures to {out}")
+    return 0

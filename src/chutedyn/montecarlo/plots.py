@@ -1,0 +1,84 @@
+"""Figures of a Monte Carlo summary: they draw the stored samples, never compute physics."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..plotting import finish, new_figure
+from ..units import display_unit, pretty_unit
+from .summary import Summary
+
+#: Outputs drawn against each other, if the runner has them (first of each list found).
+SWING = ("max_swing_final", "swing_angle")
+SPEED = ("horizontal_speed",)
+FOOTPRINT = ("landing_east", "landing_north")
+
+
+def _label(s: Summary, name: str, units: str) -> str:
+    return f"{name} [{pretty_unit(display_unit(s.outputs[name]['kind'], units))}]"
+
+
+def _first(s: Summary, names):
+    return next((n for n in names if n in s.outputs), None)
+
+
+def plot_histograms(s: Summary, path, units: str = "us", bins: int = 50) -> Path:
+    """One histogram per output, the median and the 1st/99th percentiles marked."""
+    names = list(s.outputs)
+    ncols = 3
+    fig, axes = new_figure(math.ceil(len(names) / ncols), ncols, width=12.0, height_per_row=2.6,
+                           sharex=False)
+    for ax, name in zip(axes, names, strict=False):
+        v = s.values(name, units)
+        ax.hist(v, bins=bins, color="tab:blue", alpha=0.8)
+        if v.size:
+            for p, ls in ((50, "-"), (1, ":"), (99, ":")):
+                ax.axvline(np.percentile(v, p), color="black", ls=ls, lw=1.0)
+        ax.set_xlabel(_label(s, name, units), fontsize=8)
+        ax.tick_params(labelsize=7)
+    for ax in axes[len(names):]:
+        ax.set_visible(False)
+    return finish(fig, path, f"Landing conditions, {s.samples - s.failed} samples "
+                             "(median solid, 1st/99th percentiles dotted)")
+
+
+def plot_scatter(s: Summary, path, units: str = "us") -> Path | None:
+    """Swing against horizontal speed at touchdown; None if the runner lacks them."""
+    x, y = _first(s, SPEED), _first(s, SWING)
+    if x is None or y is None:
+        return None
+    fig, axes = new_figure(1, 1, width=7.0, height_per_row=5.0)
+    axes[0].scatter(s.values(x, units), np.abs(s.values(y, units)), s=3, alpha=0.4)
+    axes[0].set_xlabel(_label(s, x, units))
+    axes[0].set_ylabel(f"|{_label(s, y, units)}|")
+    axes[0].grid(alpha=0.3)
+    return finish(fig, path, "Swing against horizontal speed at touchdown")
+
+
+def plot_footprint(s: Summary, path, units: str = "us") -> Path | None:
+    """Touchdown points east and north of the start; None if the runner lacks them."""
+    if not all(n in s.outputs for n in FOOTPRINT):
+        return None
+    fig, axes = new_figure(1, 1, width=7.0, height_per_row=6.0)
+    ax = axes[0]
+    ax.scatter(s.values(FOOTPRINT[0], units), s.values(FOOTPRINT[1], units), s=3, alpha=0.4)
+    ax.plot([0], [0], "k+", ms=12, label="start")
+    ax.set_xlabel(_label(s, FOOTPRINT[0], units))
+    ax.set_ylabel(_label(s, FOOTPRINT[1], units))
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return finish(fig, path, "Landing footprint")
+
+
+def plot_summary(s: Summary, out_dir, units: str = "us") -> list[Path]:
+    """Histograms, scatter and footprint PNGs in ``out_dir`` (those the outputs allow)."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [plot_histograms(s, out_dir / "histograms.png", units),
+             plot_scatter(s, out_dir / "swing_vs_horizontal_speed.png", units),
+             plot_footprint(s, out_dir / "footprint.png", units)]
+    return [p for p in paths if p is not None]

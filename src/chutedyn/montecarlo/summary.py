@@ -1,0 +1,189 @@
+"""Summaries of Monte Carlo results: percentiles and exceedance probabilities.
+
+A *limit* is ``NAME OP VALUE``, e.g. ``horizontal_speed>10ft/s`` or ``max_swing_final>=15deg``
+(``OP`` one of ``>``, ``>=``, ``<``, ``<=``; ``VALUE`` a quantity of the output's kind). Its
+exceedance probability is estimated by the fraction ``k/n`` of the successful samples that
+meet it, with a two-sided confidence interval: Clopper-Pearson (exact, from the beta
+distribution; the default) or Wilson (score interval). Samples whose status is not ``ok``
+(values not allowed, or a model failure) are counted and reported, never silently dropped.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import beta, norm
+
+from ..errors import ChutedynError
+from ..units import QuantityError, display_unit, from_si, parse_quantity, pretty_unit
+from .sampling import column
+from .store import ResultStore
+
+INTERVALS = ("clopper-pearson", "wilson")
+DEFAULT_PERCENTILES = (1.0, 5.0, 50.0, 95.0, 99.0)
+_LIMIT = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(>=|<=|>|<)\s*(.+?)\s*$")
+_OPS = {">": np.greater, ">=": np.greater_equal, "<": np.less, "<=": np.less_equal}
+
+
+@dataclass(frozen=True)
+class Limit:
+    """``name op value`` with ``value`` in SI."""
+
+    name: str
+    op: str
+    value: float
+    text: str
+
+
+def parse_limit(text: str, outputs: dict) -> Limit:
+    """Parse a limit against the outputs ``{name: {"kind": ...}}`` of a results store.
+
+    Raises
+    ------
+    ChutedynError
+        On bad syntax, an unknown output (named, with the known ones) or a wrong unit.
+    """
+    m = _LIMIT.match(text)
+    if not m:
+        raise ChutedynError(f"limit {text!r}: expected NAME>VALUE (or >=, <, <=), "
+                            "e.g. horizontal_speed>10ft/s")
+    name, op, raw = m.groups()
+    if name not in outputs:
+        raise ChutedynError(f"limit {text!r}: unknown output {name!r}; the outputs are "
+                            f"{', '.join(outputs)}")
+    kind = outputs[name]["kind"]
+    try:
+        value = parse_quantity(raw if kind != "dimensionless" else float(raw), kind)
+    except (QuantityError, ValueError) as exc:
+        raise ChutedynError(f"limit {text!r}: {exc}") from None
+    return Limit(name, op, value, text.strip())
+
+
+def interval(k: int, n: int, confidence: float = 0.95, method: str = "clopper-pearson"):
+    """Two-sided confidence interval of a binomial proportion ``k/n``.
+
+    Returns
+    -------
+    (low, high) : tuple of float
+    """
+    if method not in INTERVALS:
+        raise ChutedynError(f"interval {method!r} is not known; use one of {INTERVALS}")
+    if not 0 < confidence < 1:
+        raise ChutedynError(f"confidence {confidence!r} must be in (0, 1)")
+    if n == 0:
+        return math.nan, math.nan
+    a = 1.0 - confidence
+    if method == "clopper-pearson":
+        lo = 0.0 if k == 0 else float(beta.ppf(a / 2, k, n - k + 1))
+        hi = 1.0 if k == n else float(beta.ppf(1 - a / 2, k + 1, n - k))
+        return lo, hi
+    z = float(norm.ppf(1 - a / 2))
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+@dataclass(frozen=True, eq=False)
+class Summary:
+    """Summary of a results store.
+
+    Attributes
+    ----------
+    manifest : dict
+    samples : int
+        Samples in the store.
+    failed : int
+        Samples whose status is not ``ok``.
+    failures : dict
+        ``status message -> count`` of the failed samples.
+    percentiles : pandas.DataFrame
+        One row per output: ``n``, ``mean``, ``std``, ``min``, the percentiles, ``max``,
+        in SI (see :meth:`percentiles_in`).
+    exceedance : list of dict
+        Per limit: ``limit``, ``k``, ``n``, ``p``, ``low``, ``high``, ``confidence``,
+        ``interval``.
+    data : pandas.DataFrame
+        The successful samples (SI columns).
+    """
+
+    manifest: dict
+    samples: int
+    failed: int
+    failures: dict
+    percentiles: object
+    exceedance: list
+    data: object
+
+    @property
+    def outputs(self) -> dict:
+        return self.manifest["outputs"]
+
+    def percentiles_in(self, units: str = "us"):
+        """:attr:`percentiles` converted to ``units``, with a ``unit`` column."""
+        df = self.percentiles.copy()
+        units_col = []
+        for name in df.index:
+            kind = self.outputs[name]["kind"]
+            cols = [c for c in df.columns if c != "n"]
+            df.loc[name, cols] = from_si(df.loc[name, cols].to_numpy(float), kind, units)
+            units_col.append(pretty_unit(display_unit(kind, units)))
+        df.insert(0, "unit", units_col)
+        return df
+
+    def values(self, name: str, units: str = "us") -> np.ndarray:
+        """Output ``name`` of the successful samples in ``units``."""
+        kind = self.outputs[name]["kind"]
+        return from_si(self.data[column(name, kind)].to_numpy(), kind, units)
+
+
+def summarize(path, limits=(), *, percentiles=DEFAULT_PERCENTILES, confidence: float = 0.95,
+              method: str = "clopper-pearson") -> Summary:
+    """Percentiles of every output and the exceedance probability of each limit.
+
+    Parameters
+    ----------
+    path : str or Path
+        A results store.
+    limits : sequence of str
+        Limits (see the module docstring).
+    percentiles : sequence of float
+        In percent.
+    confidence : float
+        Confidence level of the intervals.
+    method : {"clopper-pearson", "wilson"}
+    """
+    import pandas as pd
+
+    store = ResultStore(path)
+    manifest = store.manifest()
+    parsed = [parse_limit(t, manifest["outputs"]) for t in limits]
+    interval(0, 1, confidence, method)  # validate before the work
+    df = store.read()
+    ok = df["status"] == "ok"
+    failures = df.loc[~ok, "status"].value_counts().to_dict()
+    data = df.loc[ok].reset_index(drop=True)
+    pcts = [float(p) for p in percentiles]
+    if any(not 0 <= p <= 100 for p in pcts):
+        raise ChutedynError(f"percentiles {pcts} must lie in [0, 100]")
+    rows = {}
+    for name, q in manifest["outputs"].items():
+        v = data[column(name, q["kind"])].to_numpy(float)
+        row = {"n": v.size, "mean": np.mean(v) if v.size else math.nan,
+               "std": np.std(v, ddof=1) if v.size > 1 else math.nan,
+               "min": np.min(v) if v.size else math.nan}
+        row.update({f"p{p:g}": (np.percentile(v, p) if v.size else math.nan) for p in pcts})
+        row["max"] = np.max(v) if v.size else math.nan
+        rows[name] = row
+    table = pd.DataFrame.from_dict(rows, orient="index")
+    exceed = []
+    for lim in parsed:
+        v = data[column(lim.name, manifest["outputs"][lim.name]["kind"])].to_numpy(float)
+        k, n = int(np.count_nonzero(_OPS[lim.op](v, lim.value))), int(v.size)
+        lo, hi = interval(k, n, confidence, method)
+        exceed.append({"limit": lim.text, "k": k, "n": n, "p": k / n if n else math.nan,
+                       "low": lo, "high": hi, "confidence": confidence, "interval": method})
+    return Summary(manifest, len(df), int((~ok).sum()), failures, table, exceed, data)
