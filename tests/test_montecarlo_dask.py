@@ -92,7 +92,9 @@ def test_sigint_leaves_a_valid_partial_file_and_the_rerun_completes_it(tmp_path,
     assert partial["sample"].is_unique
     same = serial.set_index("sample").loc[partial["sample"]].reset_index()
     pd.testing.assert_frame_equal(partial, same, check_exact=True)
-    again = subprocess.run(cmd, env=env(), capture_output=True, timeout=120)
+    # the rerun continues serially: the scheduler does not change the results
+    again = subprocess.run(_command(config, out, "serial"), env=env(), capture_output=True,
+                           timeout=120)
     assert again.returncode == 0, again.stderr.decode()
     assert f"{len(partial)} already done" in again.stdout.decode()
     _assert_complete_and_equal(ResultStore(out).read(), serial)

@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import ndtr, ndtri
+from scipy.special import log_ndtr, ndtr, ndtri, ndtri_exp
 
 from ..errors import ConfigError
 from ..units import QuantityError, parse_quantity
@@ -89,7 +89,11 @@ class Triangular:
 
 @dataclass(frozen=True)
 class TruncatedNormal:
-    """Normal(``mean``, ``std``) restricted to [low, high] [SI], by inverse CDF."""
+    """Normal(``mean``, ``std``) restricted to [low, high] [SI], by inverse CDF.
+
+    Where both bounds lie in one tail the CDF is inverted in log space
+    (``log_ndtr``/``ndtri_exp``), so bounds far out in a tail (40 std) are drawn exactly.
+    """
 
     mean: float
     std: float
@@ -100,8 +104,10 @@ class TruncatedNormal:
         a = (self.low - self.mean) / self.std
         b = (self.high - self.mean) / self.std
         u = rng.uniform()
-        if a > 0:  # both bounds in the upper tail: invert the mirrored lower tail
-            z = -ndtri(ndtr(-a) - u * (ndtr(-a) - ndtr(-b)))
+        if b <= 0:
+            z = _lower_tail(a, b, u)
+        elif a >= 0:  # the mirror image of a lower tail
+            z = -_lower_tail(-b, -a, 1.0 - u)
         else:
             z = ndtri(ndtr(a) + u * (ndtr(b) - ndtr(a)))
         return float(np.clip(self.mean + self.std * z, self.low, self.high))
@@ -109,6 +115,12 @@ class TruncatedNormal:
     def describe(self) -> dict:
         return {"distribution": "truncated_normal", "mean": self.mean, "std": self.std,
                 "low": self.low, "high": self.high}
+
+
+def _lower_tail(a, b, u):
+    """Standard normal quantile at ``Phi(a) + u (Phi(b) - Phi(a))`` for ``a < b <= 0``."""
+    la, lb = log_ndtr(a), log_ndtr(b)
+    return ndtri_exp(lb + np.log(u + (1.0 - u) * np.exp(la - lb)))
 
 
 #: Distribution name -> (class, its parameters in order).

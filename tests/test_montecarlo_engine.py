@@ -1,0 +1,145 @@
+"""Engine and store without Dask: determinism, resumption, failed samples, identity checks."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+from mc_helpers import write_config
+
+from chutedyn.errors import ChutedynError
+from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
+from chutedyn.montecarlo.sampling import draw_inputs, evaluate, sample_seed
+from chutedyn.montecarlo.store import MANIFEST, pending_chunks
+
+
+@pytest.fixture
+def study(tmp_path):
+    return load_study(write_config(tmp_path))
+
+
+def _run(study, out, n=60, seed=11, **kw):
+    kw.setdefault("chunk_size", 16)
+    return run_montecarlo(study, out, n, seed, scheduler="serial", progress=False, **kw)
+
+
+def test_results_do_not_depend_on_the_chunk_size(tmp_path, study):
+    _run(study, tmp_path / "a", chunk_size=7)
+    _run(study, tmp_path / "b", chunk_size=60)
+    a, b = ResultStore(tmp_path / "a").read(), ResultStore(tmp_path / "b").read()
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+    assert a["sample"].tolist() == list(range(60))
+    assert a["seed"].is_unique
+
+
+def test_a_sample_is_recomputed_from_its_seed_alone(tmp_path, study):
+    _run(study, tmp_path / "a")
+    df = ResultStore(tmp_path / "a").read()
+    row = df.iloc[37]
+    assert int(row["seed"]) == sample_seed(11, 37)
+    again = evaluate(study, 11, 37)
+    for col in df.columns:
+        assert again[col] == row[col], col
+    values = draw_inputs(study, int(row["seed"]))
+    assert values["aero.normal_force_slope"] == row["aero.normal_force_slope [1/rad]"]
+
+
+def test_another_seed_gives_other_samples(tmp_path, study):
+    _run(study, tmp_path / "a", seed=1)
+    _run(study, tmp_path / "b", seed=2)
+    a, b = ResultStore(tmp_path / "a").read(), ResultStore(tmp_path / "b").read()
+    assert not np.any(a["wind_speed [m/s]"].to_numpy() == b["wind_speed [m/s]"].to_numpy())
+
+
+def test_interrupted_run_resumes_without_recomputing(tmp_path, study):
+    out = tmp_path / "r"
+
+    def stop_after_two(start, stop):
+        if start >= 16:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        _run(study, out, on_chunk=stop_after_two)
+    store = ResultStore(out)
+    assert store.done_ranges() == [(0, 16), (16, 32)]
+    before = {p.name: p.stat().st_mtime_ns for p in out.glob("part-*")}
+    report = _run(study, out, chunk_size=5)  # another chunk size continues the same run
+    assert (report.done_before, report.computed) == (32, 28)
+    assert {p.name: p.stat().st_mtime_ns for p in out.glob("part-*")
+            if p.name in before} == before  # finished parts are never rewritten
+    _run(study, tmp_path / "whole")
+    pd.testing.assert_frame_equal(store.read(), ResultStore(tmp_path / "whole").read(),
+                                  check_exact=True)
+    assert _run(study, out).computed == 0  # nothing left to do
+    assert _run(study, out, n=70).computed == 10  # more samples extend the run
+
+
+def test_the_store_records_config_seed_and_version(tmp_path, study):
+    import pyarrow.parquet as pq
+
+    from chutedyn import __version__
+
+    _run(study, tmp_path / "a")
+    manifest = json.loads((tmp_path / "a" / MANIFEST).read_text())
+    assert manifest["seed"] == 11 and manifest["version"] == __version__
+    assert "[montecarlo]" in manifest["config"]["mc.toml"]
+    part = next((tmp_path / "a").glob("part-*.parquet"))
+    assert json.loads(pq.read_schema(part).metadata[b"chutedyn"]) == manifest
+
+
+def test_a_store_of_another_run_is_refused(tmp_path, study):
+    _run(study, tmp_path / "a", seed=1)
+    with pytest.raises(ChutedynError, match="seed"):
+        _run(study, tmp_path / "a", seed=2)
+    other = load_study(write_config(tmp_path, extra='"aero.trim_angle" = "12 deg"\n',
+                                    name="other.toml"))
+    with pytest.raises(ChutedynError, match="digest"):
+        _run(other, tmp_path / "a", seed=1)
+    (tmp_path / "junk").mkdir()
+    (tmp_path / "junk" / "x.txt").write_text("x")
+    with pytest.raises(ChutedynError, match="not empty"):
+        _run(study, tmp_path / "junk")
+
+
+def test_stale_temporary_parts_are_ignored_and_removed(tmp_path, study):
+    out = tmp_path / "a"
+    _run(study, out, n=16)
+    (out / ".part-0000000016-0000000032.123.tmp").write_bytes(b"half a file")
+    assert ResultStore(out).done_count() == 16
+    _run(study, out, n=32)
+    assert not list(out.glob(".*.tmp"))
+    assert ResultStore(out).read()["sample"].tolist() == list(range(32))
+
+
+def test_samples_with_forbidden_values_are_recorded_not_dropped(tmp_path):
+    extra = 'aero.axial_force_coefficient = { distribution = "normal", mean = 0.1, std = 0.2 }\n'
+    study = load_study(write_config(tmp_path, extra=extra))
+    _run(study, tmp_path / "a", n=40)
+    df = ResultStore(tmp_path / "a").read()
+    bad = df["aero.axial_force_coefficient [-]"] <= 0
+    assert bad.any() and (~bad).any()
+    assert (df.loc[bad, "status"].str.contains("aero.axial_force_coefficient")).all()
+    assert df.loc[bad, "horizontal_speed [m/s]"].isna().all()
+    assert (df.loc[~bad, "status"] == "ok").all()
+
+
+@pytest.mark.parametrize("args, match", [
+    ({"samples": 0}, "samples"), ({"seed": -1}, "seed"), ({"chunk_size": 0}, "chunk size"),
+    ({"workers": 0}, "workers")])
+def test_bad_run_arguments(tmp_path, study, args, match):
+    kw = {"samples": 10, "seed": 1, "chunk_size": 5, **args}
+    with pytest.raises(ChutedynError, match=match):
+        run_montecarlo(study, tmp_path / "a", kw.pop("samples"), kw.pop("seed"),
+                       scheduler="serial", progress=False, **kw)
+
+
+def test_unknown_scheduler(tmp_path, study):
+    with pytest.raises(ChutedynError, match="scheduler"):
+        run_montecarlo(study, tmp_path / "a", 10, 1, scheduler="nowhere", progress=False)
+
+
+def test_pending_chunks_cover_the_gaps_exactly():
+    assert pending_chunks([], 10, 4) == [(0, 4), (4, 8), (8, 10)]
+    assert pending_chunks([(0, 4), (8, 10)], 10, 3) == [(4, 7), (7, 8)]
+    assert pending_chunks([(2, 4)], 12, 5) == [(0, 2), (4, 9), (9, 12)]
+    assert pending_chunks([(0, 4)], 3, 3) == []
