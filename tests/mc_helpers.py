@@ -53,7 +53,8 @@ air_density = "0.002036 slug/ft^3"
 height = "1000 ft"
 final_window = "5 s"
 swing_azimuth = { distribution = "uniform", low = "0 deg", high = "360 deg" }
-initial_swing_angle = { distribution = "truncated_normal", mean = "0 deg", std = "3 deg", low = "-10 deg", high = "10 deg" }
+initial_swing_angle = { distribution = "truncated_normal", mean = "0 deg", std = "3 deg", \
+low = "-10 deg", high = "10 deg" }
 initial_swing_rate = { distribution = "normal", mean = "0 deg/s", std = "3 deg/s" }
 wind_speed = { distribution = "triangular", low = "0 ft/s", mode = "10 ft/s", high = "30 ft/s" }
 wind_direction = { distribution = "uniform", low = "0 deg", high = "360 deg" }

@@ -7,9 +7,9 @@ import time
 
 import pandas as pd
 import pytest
-from mc_helpers import DaskProcesses, env, write_config
 
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
+from mc_helpers import DaskProcesses, env, write_config
 
 pytestmark = pytest.mark.slow
 

@@ -5,12 +5,12 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
-from mc_helpers import write_config
 
 from chutedyn.errors import ChutedynError
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
 from chutedyn.montecarlo.sampling import draw_inputs, evaluate, sample_seed
 from chutedyn.montecarlo.store import MANIFEST, pending_chunks
+from mc_helpers import write_config
 
 
 @pytest.fixture

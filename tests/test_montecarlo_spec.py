@@ -2,11 +2,10 @@
 
 import numpy as np
 import pytest
-from mc_helpers import write_config
 
 from chutedyn.montecarlo import load_study
-from chutedyn.montecarlo.distributions import (Fixed, Normal, Triangular, TruncatedNormal,
-                                               Uniform)
+from chutedyn.montecarlo.distributions import Fixed, Normal, Triangular, TruncatedNormal, Uniform
+from mc_helpers import write_config
 
 FT = 0.3048
 

@@ -5,11 +5,11 @@ import math
 
 import numpy as np
 import pytest
-from mc_helpers import write_config
 
 from chutedyn.errors import ChutedynError
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
 from chutedyn.montecarlo.summary import interval, parse_limit, summarize
+from mc_helpers import write_config
 
 OUTPUTS = {"horizontal_speed": {"kind": "velocity"}, "max_swing_final": {"kind": "angle"}}
 

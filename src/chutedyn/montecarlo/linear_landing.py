@@ -12,7 +12,8 @@ with ``a^{P_L}`` from Eqs. 8 and 12 (A_x = W_tot, A_z from Eq. 26).
 Geometry: the swing plane's n1 axis points to azimuth ``swing_azimuth`` (clockwise from
 north); the wind blows *from* ``wind_direction`` (clockwise from north, as in weather
 reports). Touchdown is the first time the capsule has descended ``height`` (on a grid of
-:data:`POINTS_PER_PERIOD` per period, refined by :data:`REFINE_POINTS` and interpolated). The dumbbell's
+:data:`POINTS_PER_PERIOD` per period, refined by :data:`REFINE_POINTS` and interpolated).
+The dumbbell's
 capsule is a particle on the riser line, so its tilt is the swing angle itself.
 
 The model is deterministic; it does not use the sample's seed.

@@ -71,7 +71,10 @@ def flight_density(scenario: Scenario) -> float:
 
 
 def descent_rate(W_tot, rho, n_p, S_ref, C_A):
-    """Steady descent speed ``sqrt(2 W_tot / (rho n_p S_ref C_A))`` (Eq. 17, q = rho V^2/2) [m/s]."""
+    """Steady descent speed ``sqrt(2 W_tot / (rho n_p S_ref C_A))`` [m/s].
+
+    Eq. 17 in equilibrium, ``W_tot = n_p q S_ref C_A``, with ``q = rho V^2 / 2``.
+    """
     return np.sqrt(2.0 * W_tot / (rho * n_p * S_ref * C_A))
 
 

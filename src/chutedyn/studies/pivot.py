@@ -36,8 +36,13 @@ from ..analysis import linear_analysis
 from ..errors import ChutedynError
 from ..params import Scenario
 from ..units import display_unit, from_si, pretty_unit
-from .atmosphere import (air_mass_at_density, descent_rate, flight_density, standard_altitude,
-                         standard_density)
+from .atmosphere import (
+    air_mass_at_density,
+    descent_rate,
+    flight_density,
+    standard_altitude,
+    standard_density,
+)
 from .keys import parameter_key
 from .sweep import parse_range
 

@@ -20,7 +20,7 @@ import numpy as np
 from ..analysis import LinearAnalysis, linear_analysis
 from ..errors import ChutedynError
 from ..params import Scenario
-from ..units import QuantityError, SI_UNITS, display_unit, from_si, parse_quantity, pretty_unit
+from ..units import SI_UNITS, QuantityError, display_unit, from_si, parse_quantity, pretty_unit
 from .keys import ParameterKey, apply_values, parameter_key
 
 _NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
@@ -159,7 +159,8 @@ def sweep(scenario: Scenario, axes) -> Sweep:
     """
     axes = tuple(axes)
     if not axes:
-        raise ChutedynError("give at least one sweep, e.g. --sweep aero.normal_force_slope=0:1.2:25")
+        raise ChutedynError("give at least one sweep, e.g. "
+                            "--sweep aero.normal_force_slope=0:1.2:25")
     keys = [a.key for a in axes]
     dup = sorted({k for k in keys if keys.count(k) > 1})
     if dup:

@@ -1,0 +1,112 @@
+"""Design maps: the b = 0 boundary, the hold choice, the coupled-model hook, the figure."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from chutedyn import analyze, preset
+from chutedyn.errors import ChutedynError
+from chutedyn.studies import design_map, parse_sweep
+from chutedyn.studies.maps import coupled_model
+
+
+@pytest.fixture(scope="module")
+def dmap():
+    return design_map(preset("d"), unsteady=np.linspace(-8, 8, 33),
+                      slope=np.linspace(-1, 1.5, 26))
+
+
+def test_the_boundary_is_where_b_vanishes(dmap):
+    s = preset("d")
+    for cna, cnad in zip(dmap.slope, dmap.boundary, strict=True):
+        if not np.isfinite(cnad):
+            assert cna <= dmap.static_edge
+            continue
+        la0 = analyze(s.replace(aero=s.aero.replace(normal_force_slope=cna)))
+        total = cnad + cna * float(la0.L_C) / s.flight.airspeed  # Eq. 25
+        assert total == pytest.approx(0.0, abs=1e-12)
+    # b changes sign across the boundary: positive to its right
+    j = np.argmin(np.abs(dmap.slope - 0.85))
+    right = dmap.unsteady > dmap.boundary[j]
+    assert (dmap.b[right, j] > 0).all() and (dmap.b[~right, j] < 0).all()
+
+
+def test_the_scenario_sits_on_its_own_map(dmap):
+    from chutedyn.studies import apply_values
+
+    i, j = 34, 20
+    point = apply_values(preset("d"), {dmap.x.key: dmap.x.values[i], dmap.y.key: dmap.y.values[j]})
+    pla = analyze(point)
+    assert dmap.field("L_L").values[i, j] == pytest.approx(float(pla.L_L), rel=1e-14)
+    assert dmap.field("zeta").values[i, j] == pytest.approx(float(pla.zeta), rel=1e-14)
+    assert dmap.base == (0.85, 0.85)
+    la = analyze(preset("d"))
+    cnad0, cna0 = dmap.base_stability
+    assert cna0 == 0.85
+    assert cnad0 + 0.85 * float(la.L_C) / preset("d").flight.airspeed == pytest.approx(-0.16)
+
+
+def test_holding_the_unsteady_derivative_changes_the_damping_only():
+    x = parse_sweep("aero.normal_force_slope=0.5:1.2:8")
+    y = parse_sweep("aero.axial_force_coefficient=0.6:1.0:5")
+    total = design_map(preset("d"), x, y, hold="total")
+    unsteady = design_map(preset("d"), x, y, hold="unsteady")
+    assert np.array_equal(total.field("L_L").values, unsteady.field("L_L").values)
+    assert not np.allclose(total.field("zeta").values, unsteady.field("zeta").values)
+    # at the scenario both agree (its own (C_N_alpha_dot)_tot)
+    i, j = 5, 4
+    assert total.x.values[i] == pytest.approx(1.0) and total.y.values[j] == pytest.approx(1.0)
+
+
+def test_a_coupled_model_is_evaluated_on_both_grids():
+    calls = []
+
+    def model(s):
+        calls.append(s)
+        la = analyze(s)
+        return 2.0 * float(la.b), 0.5 * float(la.omega_d)
+
+    x = parse_sweep("aero.normal_force_slope=0.2:1.2:4")
+    y = parse_sweep("aero.axial_force_coefficient=0.5:1.0:3")
+    m = design_map(preset("d"), x, y, unsteady=np.linspace(-4, 4, 5),
+                   slope=np.linspace(0.2, 1.2, 3), coupled=model)
+    assert len(calls) == 12 + 15
+    assert m.field("period", "coupled").values == pytest.approx(
+        2 * m.field("period").values)
+    assert m.b_coupled == pytest.approx(2 * m.b)
+    assert "zeta (coupled) [-]" in m.to_pandas().columns
+    assert "b (coupled) [1/s]" in m.stability_to_pandas().columns
+
+
+def test_coupled_model_hook_follows_the_modes_module():
+    try:
+        import chutedyn.modes  # noqa: F401
+    except ImportError:
+        assert coupled_model() is None
+    else:
+        b, w = coupled_model()(preset("d"))
+        assert w > 0 and b < 0  # case d's swing grows
+
+
+def test_map_errors():
+    with pytest.raises(ChutedynError, match=r"\[flight\]"):
+        design_map(preset("a").replace(flight=None))
+    with pytest.raises(ChutedynError, match="both"):
+        design_map(preset("a"), parse_sweep("aero.trim_angle=0:0.1:3"),
+                   parse_sweep("aero.trim_angle=0:0.2:3"))
+    with pytest.raises(ChutedynError, match="hold"):
+        design_map(preset("a"), hold="nothing")
+
+
+def test_map_command(tmp_path, cli):
+    code, out, _ = cli("study", "map", "--case", "d", "--out", tmp_path, "--x",
+                       "aero.normal_force_slope=0:1.2:13", "--y", "system.capsule_weight="
+                       "15000lbf:25000lbf:6", "--unsteady=-6:6:13", "--slope=-1:1.5:11",
+                       "--no-coupled")
+    assert code == 0 and "not available" in out
+    assert (tmp_path / "design_map.png").stat().st_size > 20_000
+    table = pd.read_csv(tmp_path / "design_map.csv")
+    assert len(table) == 78 and "L_L (paper) [ft]" in table.columns
+    assert len(pd.read_csv(tmp_path / "stability_map.csv")) == 143
+    code, _, err = cli("study", "map", "--x", "aero.nope=0:1:3", "--out", tmp_path)
+    assert code == 2 and "aero.nope" in err
