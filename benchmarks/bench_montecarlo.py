@@ -1,0 +1,116 @@
+"""Monte Carlo engine benchmark: per-sample cost, scheduling overhead, 100-node projection.
+
+Run from the repository root::
+
+    PYTHONPATH=src python benchmarks/bench_montecarlo.py [--samples 4000] [--workers 2]
+        [--chunk-size 200] [--cores-per-node 32] [--nodes 100]
+
+1. per-sample cost ``c``: one process evaluates chunks of the config serially
+   (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`: seeds, draws, runner, Arrow table);
+2. a local-cluster run of ``--samples`` samples into a results folder: wall time, start-up,
+   throughput, and the scheduling overhead per chunk
+   ``o = (W * t_compute - N * c) / chunks`` (what the workers spent beyond the samples);
+3. the Dask scheduler's own cost per task ``s``: many no-op tasks through the same cluster;
+4. projection for ``nodes x cores`` workers: each worker delivers ``K / (K c + o)`` samples/s
+   for chunks of K, the scheduler at most ``K / s``; the cluster gets the smaller of
+   ``nodes * cores * K / (K c + o)`` and ``K / s``.
+
+The store's bytes per sample give the disk a million samples take.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "tests"))  # the example config of the tests
+
+from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo  # noqa: E402
+from chutedyn.montecarlo.sampling import evaluate_chunk  # noqa: E402
+from mc_helpers import config_text  # noqa: E402
+
+
+def _noop(i):
+    return i
+
+
+def scheduler_cost(address: str, tasks: int = 2000) -> float:
+    """Seconds per no-op task through the scheduler (submission to result)."""
+    from distributed import Client, wait
+
+    with Client(address) as client:
+        client.submit(_noop, -1).result()
+        t = time.perf_counter()
+        futures = client.map(_noop, range(tasks), pure=False)
+        wait(futures)
+        return (time.perf_counter() - t) / tasks
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--samples", type=int, default=4000)
+    ap.add_argument("--workers", type=int, default=os.cpu_count())
+    ap.add_argument("--chunk-size", type=int, default=200)
+    ap.add_argument("--serial-samples", type=int, default=400)
+    ap.add_argument("--nodes", type=int, default=100)
+    ap.add_argument("--cores-per-node", type=int, default=32)
+    args = ap.parse_args(argv)
+
+    from distributed import LocalCluster
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cfg = Path(tmp) / "mc.toml"
+        cfg.write_text(config_text())
+        study = load_study(cfg)
+        evaluate_chunk(study, 1, 0, 10)  # warm-up (imports, caches)
+        t = time.perf_counter()
+        evaluate_chunk(study, 1, 0, args.serial_samples)
+        c = (time.perf_counter() - t) / args.serial_samples
+        print(f"per-sample cost (runner {study.spec.runner.name}, one process): "
+              f"{c * 1e3:.3f} ms  ({1 / c:.0f} samples/s per core)")
+
+        out = Path(tmp) / "results.parquet"
+        report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,
+                                scheduler="local", workers=args.workers, progress=False)
+        W, N, chunks = report.workers, report.computed, report.chunks
+        overhead = max(0.0, (W * report.compute_time - N * c) / chunks)
+        startup = report.elapsed - report.compute_time
+        print(f"local cluster, {W} workers, {N} samples in {chunks} chunks of "
+              f"{args.chunk_size}: {report.elapsed:.2f} s wall ({startup:.2f} s "
+              f"start-up + {report.compute_time:.2f} s computing), "
+              f"{N / report.compute_time:.0f} samples/s")
+        print(f"scheduling overhead per chunk (worker time beyond the samples): "
+              f"{overhead * 1e3:.1f} ms = {overhead / args.chunk_size * 1e6:.0f} us/sample "
+              f"({100 * overhead / (args.chunk_size * c + overhead):.1f}% of a chunk)")
+        size = sum(p.stat().st_size for p in out.glob("part-*.parquet"))
+        per_sample = size / len(ResultStore(out).read(columns=["sample"]))
+        print(f"store: {per_sample:.0f} bytes/sample -> 10^6 samples take "
+              f"{per_sample * 1e6 / 2**20:.0f} MiB on disk; memory stays at about "
+              f"2 x {W} chunks in flight")
+
+        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                          dashboard_address=None, silence_logs=logging.ERROR) as cluster:
+            s = scheduler_cost(cluster.scheduler_address)
+        print(f"scheduler cost per task (no-op round trip): {s * 1e3:.2f} ms")
+
+    K = args.chunk_size
+    workers = args.nodes * args.cores_per_node
+    per_worker = K / (K * c + overhead)
+    limit = K / s
+    rate = min(workers * per_worker, limit)
+    print(f"projection, {args.nodes} nodes x {args.cores_per_node} cores = {workers} workers, "
+          f"chunks of {K}: {workers * per_worker:.0f} samples/s from the workers, scheduler "
+          f"limit {limit:.0f} samples/s -> {rate:.0f} samples/s "
+          f"({'scheduler' if limit < workers * per_worker else 'worker'}-bound); "
+          f"10^6 samples in {1e6 / rate:.0f} s; "
+          f"10^6 samples here ({W} workers): {1e6 / (W * per_worker) / 60:.1f} min")
+
+
+if __name__ == "__main__":
+    main()
