@@ -188,13 +188,12 @@ def _run_dask(study, seed, chunks, scheduler, workers, write):
     else:
         raise ChutedynError(f"scheduler {scheduler!r}: use serial, local or an address "
                             "such as tcp://HOST:PORT")
-    futures = []
+    inflight = {}
     try:
         threads = max(1, sum(client.nthreads().values()))
         study_f = client.scatter(study, broadcast=True)
         tag = study.digest()[:16]
         todo = iter(chunks)
-        ranges = {}
         pending = as_completed()
         t1 = time.perf_counter()
 
@@ -202,21 +201,20 @@ def _run_dask(study, seed, chunks, scheduler, workers, write):
             for start, stop in todo:
                 f = client.submit(evaluate_chunk, study_f, seed, start, stop, retries=RETRIES,
                                   key=f"chutedyn-chunk-{tag}-{seed}-{start}-{stop}")
-                ranges[f.key] = (start, stop)
-                futures.append(f)
+                inflight[f.key] = (f, start, stop)
                 pending.add(f)
                 return
 
         for _ in range(2 * threads):
             submit()
         for f in pending:
-            start, stop = ranges.pop(f.key)
+            _, start, stop = inflight.pop(f.key)
             write(start, stop, f.result())
             f.release()
             submit()
         return t1, threads
     finally:
-        client.cancel(futures)
+        client.cancel([f for f, _, _ in inflight.values()])
         client.close()
         if cluster is not None:
             cluster.close()

@@ -36,7 +36,7 @@ from ..core.aerodynamics import total_damping, unsteady_derivative
 from ..errors import ChutedynError
 from ..params import Scenario
 from ..units import display_unit, from_si, pretty_unit
-from .keys import apply_values, get_value, parameter_key
+from .keys import apply_values, get_value
 from .sweep import SweepAxis, grid_values, parse_range, parse_sweep
 
 #: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
@@ -268,8 +268,3 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
     base = (float(get_value(scenario, x.key)), float(get_value(scenario, y.key)))
     return DesignMap(x, y, tuple(fields), base, hold, U, S, _frozen(b), _frozen(boundary),
                      float(static_edge), b_c, (C_Nad0, float(aero.normal_force_slope)))
-
-
-def check_axis_key(key: str):
-    """Raise a :class:`ChutedynError` naming ``key`` if it is not a scenario key."""
-    parameter_key(key, "map axis")

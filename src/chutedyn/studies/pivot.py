@@ -43,7 +43,6 @@ from .atmosphere import (
     standard_altitude,
     standard_density,
 )
-from .keys import parameter_key
 from .sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
@@ -357,8 +356,6 @@ def pivot_study(scenario: Scenario, *, ranges: dict | None = None,
 
 def _conclusion(number, statement, holds_for, variable, x, curves, base_x, base_values, edges):
     kind = STUDY_AXES[variable][0]
-    if variable != "altitude":
-        parameter_key(variable)  # the variable is a config key
     x = _frozen(x)
     lo, hi = float(np.min(x)), float(np.max(x))
     inside = tuple(e for e in edges if lo <= e.value <= hi)
