@@ -1,5 +1,7 @@
 """The engine on a real Dask cluster of processes started here, and interrupted runs."""
 
+import faulthandler
+import os
 import signal
 import subprocess
 import sys
@@ -14,6 +16,16 @@ from mc_helpers import DaskProcesses, env, write_config
 pytestmark = pytest.mark.slow
 
 N, SEED, CHUNK = 200, 2026, 10
+
+#: No test here may take longer [s]: a hang dumps every thread's traceback and exits.
+HARD_LIMIT = 240
+
+
+@pytest.fixture(autouse=True)
+def bounded_in_time():
+    faulthandler.dump_traceback_later(HARD_LIMIT, exit=True)
+    yield
+    faulthandler.cancel_dump_traceback_later()
 
 
 @pytest.fixture
@@ -74,17 +86,20 @@ def test_sigint_leaves_a_valid_partial_file_and_the_rerun_completes_it(tmp_path,
     cmd = _command(config, out, scheduler)
     if scheduler == "local":
         cmd += ["--workers", "2"]
-    proc = subprocess.Popen(cmd, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    # a session of its own: SIGINT goes to the whole process group, as Ctrl-C in a terminal
+    # does (the local cluster's worker processes get it too)
+    proc = subprocess.Popen(cmd, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            start_new_session=True)
     try:
         deadline = time.monotonic() + 90
         while _parts(out) < 3 and proc.poll() is None and time.monotonic() < deadline:
             time.sleep(0.02)
         assert proc.poll() is None, proc.communicate()
-        proc.send_signal(signal.SIGINT)
+        os.killpg(proc.pid, signal.SIGINT)
         _, err = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
-            proc.kill()
+            os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
     assert proc.returncode == 130, err.decode()
     partial = ResultStore(out).read()  # a valid dataset on its own
