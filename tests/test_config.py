@@ -129,3 +129,9 @@ def test_config_prints_a_loadable_preset(cli, tmp_path):
     assert code == 0 and "[aero]" in out and "0.425" in out
     s = load_scenario(write(tmp_path, out))
     assert round(float(analyze(s).value("L_L", "us")), 2) == 135.52
+
+
+def test_montecarlo_section_is_left_to_the_montecarlo_layer(tmp_path, cli):
+    path = write(tmp_path, GOOD + '\n[montecarlo]\nrunner = "linear-landing"\n')
+    code, out, err = cli("analyze", path)
+    assert code == 0, err

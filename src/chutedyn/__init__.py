@@ -16,8 +16,8 @@ except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.0.0"
 
 from .analysis import LinearAnalysis, analyze, linear_analysis
-from .dumbbell import simulate_dumbbell
 from .config import load_scenario, scenario_from_dict, scenario_to_toml
+from .dumbbell import simulate_dumbbell
 from .errors import ChutedynError, ConfigError
 from .modes import ModalAnalysis, modal_analysis
 from .params import AeroParameters, FlightParameters, Scenario, SystemParameters

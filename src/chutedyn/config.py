@@ -18,6 +18,10 @@ from .errors import ConfigError
 from .params import CHECKS, OPTIONAL_SECTIONS, SECTIONS, ParameterError, Scenario
 from .units import SI_UNITS, QuantityError, format_si, parse_quantity, pretty_unit
 
+#: Sections a scenario file may hold for other layers; the scenario reader skips them
+#: (``[montecarlo]``: input distributions, read by :mod:`chutedyn.montecarlo.spec`).
+OTHER_SECTIONS = frozenset({"montecarlo"})
+
 
 def _section_fields(cls):
     return [f for f in fields(cls) if "kind" in f.metadata]
@@ -40,10 +44,11 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "") -> 
     ConfigError
         On any invalid content, naming ``source``, the key, the value and what is allowed.
     """
-    unknown = sorted(set(data) - set(SECTIONS))
+    unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS)
     if unknown:
+        allowed = [*SECTIONS, *sorted(OTHER_SECTIONS)]
         raise ConfigError(f"{source}: unknown section [{unknown[0]}]; "
-                          f"allowed sections are {', '.join(f'[{s}]' for s in SECTIONS)}")
+                          f"allowed sections are {', '.join(f'[{s}]' for s in allowed)}")
     sections = {}
     for sec, cls in SECTIONS.items():
         table = data.get(sec)

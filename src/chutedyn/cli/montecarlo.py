@@ -55,6 +55,7 @@ def register(sub):
 
 
 def run_command(args):
+    """Run a Monte Carlo study, or summarise one (``montecarlo summarize FILE``)."""
     if args.config == SUMMARIZE:
         return _summarize(args)
     if args.results is not None:

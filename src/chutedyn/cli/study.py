@@ -72,6 +72,7 @@ def _scenario(args):
 
 
 def run_pivot(args):
+    """``study pivot``: the four conclusions as figures and tables."""
     from ..errors import ChutedynError
     from ..studies.atmosphere import standard_density
     from ..studies.figures import FILE_NAMES, plot_pivot_study
@@ -114,6 +115,7 @@ def run_pivot(args):
 
 
 def run_map(args):
+    """``study map``: contour maps and the b = 0 stability boundary."""
     from ..studies.figures import plot_design_map
     from ..studies.maps import coupled_model, design_map
     from ..studies.output import write_table
@@ -139,6 +141,7 @@ def run_map(args):
 
 
 def run_sweep(args):
+    """``study sweep``: the linear analysis over a grid of config keys."""
     from ..studies.output import check_table_path, write_table
     from ..studies.sweep import parse_sweep, sweep
 

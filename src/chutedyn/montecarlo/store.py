@@ -34,6 +34,7 @@ IDENTITY = ("format", "version", "seed", "runner", "digest")
 
 
 def part_name(start: int, stop: int) -> str:
+    """File name of the part holding samples ``start`` to ``stop - 1``."""
     return f"part-{start:010d}-{stop:010d}.parquet"
 
 
