@@ -17,7 +17,7 @@ from .. import __version__
 from ..errors import ChutedynError
 
 #: Subcommand modules of this package, in help order.
-COMMANDS = ("analyze", "config", "derive", "reproduce")
+COMMANDS = ("analyze", "config", "derive", "reproduce", "identify")
 
 
 class _Parser(argparse.ArgumentParser):

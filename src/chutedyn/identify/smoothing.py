@@ -30,6 +30,9 @@ END_MARGIN = 6.5
 #: Random unit-noise series used to propagate noise through the spline derivative.
 NOISE_PROBES = 8
 
+#: Cut-off of the spline whose residuals measure the noise, in units of the cut-off.
+NOISE_CUTOFF = 4.0
+
 #: Fewest samples of a segment that is smoothed.
 MIN_SEGMENT = 8
 
@@ -127,9 +130,12 @@ def smoothed_derivative(t, values, segs, cutoff: float, order: int, rng):
     derivative : ndarray, shape (n, k)
         The ``order``-th derivative of each smoothed column (NaN outside the usable samples).
     noise : ndarray, shape (k,)
-        Mean variance of ``derivative`` due to white noise in ``values``: the residual
-        variance of each column times the spline's variance gain, the latter from
-        :data:`NOISE_PROBES` random unit-noise series run through the same spline.
+        Mean variance of ``derivative`` due to white noise in ``values``: the noise
+        variance of each column times the spline's variance gain. The gain comes from
+        :data:`NOISE_PROBES` random unit-noise series run through the same spline; the
+        noise variance from the residuals of a spline with :data:`NOISE_CUTOFF` times the
+        cut-off (which leaves the swing in the fit), divided by the same residual of the
+        unit-noise probes (which accounts for the noise the fit absorbs).
     usable : ndarray of bool, shape (n,)
         Samples farther than :data:`END_MARGIN` / ``cutoff`` from their segment's ends.
     """
@@ -138,8 +144,8 @@ def smoothed_derivative(t, values, segs, cutoff: float, order: int, rng):
     usable = np.zeros(n, dtype=bool)
     margin = END_MARGIN / cutoff
     res2 = np.zeros(k)
-    gain = 0.0
-    count = n_fit = 0
+    probe_res2 = gain = 0.0
+    count = 0
     for seg in segs:
         ts = t[seg]
         inner = (ts >= ts[0] + margin) & (ts <= ts[-1] - margin)
@@ -150,14 +156,16 @@ def smoothed_derivative(t, values, segs, cutoff: float, order: int, rng):
         idx = np.arange(seg.start, seg.stop)[inner]
         out[idx] = spline.derivative(order)(ts[inner])
         usable[idx] = True
-        res2 += np.sum((ys - spline(ts)) ** 2, axis=0)
-        n_fit += len(ts)
-        probes = _fit(ts, rng.standard_normal((len(ts), NOISE_PROBES)), cutoff)
-        gain += float(np.sum(np.mean(probes.derivative(order)(ts[inner]) ** 2, axis=1)))
+        probes = rng.standard_normal((len(ts), NOISE_PROBES))
+        gain += float(np.sum(np.mean(_fit(ts, probes, cutoff).derivative(order)(ts[inner]) ** 2,
+                                     axis=1)))
         count += int(np.count_nonzero(inner))
+        wide = NOISE_CUTOFF * cutoff
+        res2 += np.sum((ys - _fit(ts, ys, wide)(ts)) ** 2, axis=0)
+        probe_res2 += float(np.mean(np.sum((probes - _fit(ts, probes, wide)(ts)) ** 2, axis=0)))
     if count == 0:
         raise ChutedynError(
             f"no gap-free stretch is longer than {2 * margin:.3g} s (twice the smoothing end "
             "margin, set by the swing period): the record is too fragmented for the pivot "
             "search")
-    return out, res2 / n_fit * gain / count, usable
+    return out, res2 / probe_res2 * gain / count, usable

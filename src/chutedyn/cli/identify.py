@@ -1,0 +1,97 @@
+"""``chutedyn identify``: period, damping and pivot point from a measured trajectory."""
+
+from __future__ import annotations
+
+from ..errors import ChutedynError
+from .common import dumps_json, format_quantity_table
+
+
+def register(sub):
+    p = sub.add_parser(
+        "identify", help="flight-test reconstruction: period, damping, pivot point from data",
+        description="Read capsule and canopy trajectories (CSV or Parquet, NED or WGS-84 "
+                    "lat/lon/alt) and measure the swing angle, pendulum plane, period, "
+                    "damping b (Eqs. 30, 33) and the pivot distance L_L (Sec. III.G); with "
+                    "--config also Eq. 41 and C_N_alpha, (C_N_alpha_dot)_tot from Eqs. 31-32. "
+                    "See docs/identify.md.")
+    p.add_argument("data", metavar="DATA", help="trajectory file (.csv or .parquet)")
+    p.add_argument("--config", metavar="CONFIG",
+                   help="scenario TOML of the test article (masses, L, C_A, nominal aero)")
+    p.add_argument("--columns", metavar="MAP",
+                   help="column-map TOML (default: detect capsule_n/_e/_d, canopy*_n/..., "
+                        "or _lat/_lon/_alt)")
+    p.add_argument("--time", metavar="COL", help="time column (instead of a map)")
+    p.add_argument("--capsule", metavar="N,E,D", help="capsule position columns")
+    p.add_argument("--canopy", metavar="N,E,D", action="append",
+                   help="canopy position columns (repeat for each canopy)")
+    p.add_argument("--geodetic", action="store_true",
+                   help="--capsule/--canopy columns are latitude,longitude,altitude")
+    p.add_argument("--length-unit", default="m", metavar="UNIT",
+                   help="unit of position columns without a [unit] in the header (default m)")
+    p.add_argument("--format", choices=("table", "json"), default="table",
+                   help="output format (default: table)")
+    p.add_argument("--units", choices=("us", "si"), default="us",
+                   help="unit system of the output (default: us, as in the paper)")
+    p.add_argument("--plot", metavar="DIR", help="write swing.png, pivot.png, plane.png here")
+    p.set_defaults(func=run)
+
+
+def column_map(args):
+    """The column map of the options, or None to detect the default names."""
+    from ..identify import ColumnMap
+    from ..identify.columns import body_from_names
+
+    inline = [args.time, args.capsule, args.canopy]
+    if args.columns:
+        if any(inline):
+            raise ChutedynError("give either --columns MAP or --time/--capsule/--canopy")
+        return ColumnMap.from_toml(args.columns)
+    if not any(inline):
+        return None
+    if not all(inline):
+        raise ChutedynError("--time, --capsule and --canopy go together")
+    return ColumnMap(time=args.time,
+                     capsule=body_from_names(args.capsule, geodetic=args.geodetic,
+                                             what="--capsule"),
+                     canopies=tuple(body_from_names(c, geodetic=args.geodetic, what="--canopy")
+                                    for c in args.canopy),
+                     length_unit=args.length_unit)
+
+
+def run(args):
+    from ..config import load_scenario
+    from ..identify import identify_file
+    from ..identify.plots import write_plots
+    from ..identify.result import MODEL_QUANTITIES, QUANTITIES
+
+    scenario = load_scenario(args.config) if args.config else None
+    result = identify_file(args.data, column_map(args), scenario)
+    d = result.to_dict(args.units)
+    paths = write_plots(result, args.plot, args.units) if args.plot else []
+    if args.format == "json":
+        if paths:
+            d["plots"] = [str(p) for p in paths]
+        print(dumps_json(d))
+        return 0
+    data = d["data"]
+    print(f"data: {data['source']}: {data['samples']} samples in {data['segments']} "
+          f"segment(s), {data['outliers']} outliers, {data['missing']} incomplete rows, "
+          f"{data['canopies']} canopy/ies; {data['cycles']:.1f} cycles; accelerations from "
+          f"{data['acceleration_from']}")
+    print(format_quantity_table(_rows(d, QUANTITIES)))
+    print(f"in-plane fraction of the horizontal swing: {d['in_plane_fraction']:.4f}")
+    if d["model"] is not None:
+        print(f"\nscenario {args.config}:")
+        print(format_quantity_table(_rows(d["model"], MODEL_QUANTITIES)))
+    for p in paths:
+        print(f"wrote {p}")
+    return 0
+
+
+def _rows(entries, quantities):
+    rows = []
+    for name, (_, doc) in quantities.items():
+        q = entries[name]
+        note = f"± {q['sigma']:.2g}  {doc}" if q.get("sigma") is not None else doc
+        rows.append((name, q["value"], q["unit"], note))
+    return rows
