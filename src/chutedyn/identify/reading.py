@@ -20,7 +20,8 @@ class Trajectory:
     Attributes
     ----------
     t : ndarray, shape (n,)
-        Time since the first sample [s], strictly increasing.
+        Time [s], strictly increasing: the file's numbers, or seconds since the first
+        sample for date-time text.
     capsule, canopy : ndarray, shape (n, 3)
         North, east, down positions [m] of the capsule P_L and of the cluster point P_C
         (the centroid of the canopies).
@@ -122,7 +123,7 @@ def read_trajectory(path, columns: ColumnMap | None = None) -> Trajectory:
         pos = [geodetic_to_ned(p[:, 0], p[:, 1], p[:, 2], origin) for p in pos]
     vel = [v[ok] for v in vel]
     return Trajectory(
-        t=t - t[0], capsule=pos[0], canopy=np.mean(pos[1:], axis=0),
+        t=t, capsule=pos[0], canopy=np.mean(pos[1:], axis=0),
         capsule_velocity=vel[0] if vel else None,
         canopy_velocity=np.mean(vel[1:], axis=0) if vel else None,
         canopy_count=len(cmap.canopies), missing=int(np.count_nonzero(~ok)), source=str(path))
@@ -175,8 +176,9 @@ class _Columns:
                 i = int(np.argmax(bad))
                 raise ChutedynError(f"{self.source}: time column {str(header)!r} row {i + 1} "
                                     f"holds {col.iloc[i]!r}, neither a number nor a date-time")
-            ns = stamps.to_numpy(dtype="datetime64[ns]").astype("int64").astype(float)
-            return np.where(stamps.isna().to_numpy(), np.nan, ns * 1e-9)
+            ns = stamps.to_numpy(dtype="datetime64[ns]").astype("int64")
+            seconds = (ns - ns[stamps.notna().to_numpy()].min()) * 1e-9
+            return np.where(stamps.isna().to_numpy(), np.nan, seconds)
         return self._numbers(self.cmap.time, self.cmap.time_unit, "s")
 
     def position(self, body: BodyColumns):

@@ -35,6 +35,9 @@ MIN_CYCLES = 1.5
 #: 4 standard errors, so 8 leaves no room for a fit to noise.
 MIN_AMPLITUDE_SIGMAS = 8.0
 
+#: Smallest standard error of an amplitude [rad] (noise-free data have none).
+ANGLE_RESOLUTION = 1e-9
+
 
 @dataclass(frozen=True, eq=False)
 class DampedSinusoidFit:
@@ -123,18 +126,20 @@ class DampedSinusoidFit:
 def dominant_frequency(t, y) -> float:
     """Angular frequency [rad/s] of the highest Lomb-Scargle peak of ``y(t)``.
 
-    The grid runs from one cycle per record to the lower of the mean Nyquist frequency and
-    2 Hz (pendulum periods of parachute systems are seconds to minutes), ten points per
-    peak width.
+    The search runs from one cycle per record to the lower of the mean Nyquist frequency
+    and 2 Hz (pendulum periods of parachute systems are seconds to minutes): first on a
+    grid of two points per peak width, then at ten per peak width around the best three.
     """
     t = np.asarray(t, dtype=float)
-    span = t[-1] - t[0]
-    w_hi = min(np.pi * (len(t) - 1) / span, 4.0 * np.pi)
-    w_lo = 2.0 * np.pi / span
-    grid = np.arange(w_lo, w_hi, 2.0 * np.pi / (10.0 * span))
     y = np.asarray(y, dtype=float)
-    power = lombscargle(t, y - y.mean(), grid)
-    return float(grid[np.argmax(power)])
+    y = y - y.mean()
+    span = t[-1] - t[0]
+    width = 2.0 * np.pi / span
+    coarse = np.arange(width, min(np.pi * (len(t) - 1) / span, 4.0 * np.pi), width / 2.0)
+    best = coarse[np.argsort(lombscargle(t, y, coarse))[-3:]]
+    fine = np.concatenate([np.linspace(w - width / 2.0, w + width / 2.0, 11) for w in best])
+    fine = fine[fine > 0]
+    return float(fine[np.argmax(lombscargle(t, y, fine))])
 
 
 def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
@@ -179,7 +184,9 @@ def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
     r = sol.fun
     dof = max(len(t) - len(PARAMS), 1)
     s2 = float(r @ r) / dof
-    rho = float(np.clip(np.corrcoef(r[:-1], r[1:])[0, 1], 0.0, 0.99)) if len(r) > 3 else 0.0
+    rho = 0.0
+    if len(r) > 3 and np.std(r[:-1]) > 0 and np.std(r[1:]) > 0:
+        rho = float(np.clip(np.corrcoef(r[:-1], r[1:])[0, 1], 0.0, 0.99))
     inflation = (1.0 + rho) / (1.0 - rho)
     J = sol.jac
     try:
@@ -201,7 +208,7 @@ def check_oscillation(fit: DampedSinusoidFit) -> None:
 
     Requires a finite covariance, a positive frequency, at least :data:`MIN_CYCLES`
     periods in the record and an amplitude of at least :data:`MIN_AMPLITUDE_SIGMAS`
-    standard errors.
+    standard errors (the standard error taken as at least :data:`ANGLE_RESOLUTION`).
     """
     if not np.all(np.isfinite(fit.covariance)) or not fit.omega_d > 0:
         raise ChutedynError("no oscillation found: the damped-sinusoid fit of the swing angle "
@@ -210,7 +217,7 @@ def check_oscillation(fit: DampedSinusoidFit) -> None:
         raise ChutedynError(f"no oscillation found: the best fit has a period of "
                             f"{fit.period:.4g} s, {fit.cycles:.2f} cycles in the "
                             f"{fit.span:.4g} s record; at least {MIN_CYCLES} cycles are needed")
-    ratio = fit.amplitude / fit.amplitude_sigma
+    ratio = fit.amplitude / max(fit.amplitude_sigma, ANGLE_RESOLUTION)
     if not ratio >= MIN_AMPLITUDE_SIGMAS:
         raise ChutedynError(
             f"no oscillation found: the swing-angle amplitude {np.degrees(fit.amplitude):.3g} "
