@@ -170,7 +170,7 @@ class _Columns:
         header = self._header(self.cmap.time)
         col = self.df[header]
         if self.cmap.time_unit == "datetime" or not pd.api.types.is_numeric_dtype(col):
-            stamps = pd.to_datetime(col, errors="coerce", utc=True)
+            stamps = pd.to_datetime(col, errors="coerce", utc=True, format="ISO8601")
             bad = col.notna().to_numpy() & stamps.isna().to_numpy()
             if np.any(bad):
                 i = int(np.argmax(bad))
