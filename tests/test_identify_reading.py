@@ -8,8 +8,8 @@ from chutedyn.errors import ChutedynError
 from chutedyn.identify import ColumnMap, read_trajectory
 from chutedyn.identify.columns import body_from_names, split_header
 from chutedyn.identify.geodetic import (
-    A,
     E2,
+    A,
     ecef_to_geodetic,
     geodetic_to_ecef,
     geodetic_to_ned,
