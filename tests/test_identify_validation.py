@@ -3,6 +3,7 @@ gaps, irregular sampling and outliers: period within 0.5 %, L_L within 2 % of Eq
 undamped small swings; damping, C_N_alpha and (C_N_alpha_dot)_tot recovered."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from chutedyn import analyze, preset
@@ -94,17 +95,68 @@ def test_results_are_reproducible(tmp_path):
     assert a.to_dict("si") == b.to_dict("si")
 
 
-@pytest.mark.slow
-def test_dumbbell_simulation(tmp_path):
-    """The nonlinear dumbbell of the simulation issue (run after merging it)."""
+def _dumbbell_frame(case, theta_dot0, seed=1):
+    """A noisy, gappy file of the nonlinear dumbbell (the simulation issue's model)."""
     dumbbell = pytest.importorskip("chutedyn.dumbbell")
-    la = analyze(preset("b"))
-    ts = dumbbell.simulate_dumbbell(preset("b"), t_end=150.0, theta0=0.0, theta_dot0=0.02,
-                                    t_eval=np.arange(0.0, 150.0, 0.02))
+    ts = dumbbell.simulate_dumbbell(preset(case), t_end=150.0, theta0=0.0,
+                                    theta_dot0=theta_dot0, t_eval=np.arange(0.0, 150.0, 0.02))
     names = ("PL", "PC") if "x_PL" in ts else ("L", "C")
-    df = synthetic_flight_data(ts, capsule=names[0], canopy=names[1], noise=0.05, seed=1,
-                               **{k: v for k, v in ROUGH.items()})
+    return synthetic_flight_data(ts, capsule=names[0], canopy=names[1], noise=0.05, seed=seed,
+                                 **ROUGH)
+
+
+@pytest.mark.parametrize("case", "abc")
+def test_dumbbell_simulation(case, tmp_path):
+    """Undamped small swings of the nonlinear dumbbell: period within 0.5 %, L_L within 2 %
+    of Eq. 41 (runs once chutedyn.dumbbell is merged)."""
+    df = _dumbbell_frame(case, 0.02)
     df.to_csv(tmp_path / "d.csv", index=False)
+    la = analyze(preset(case))
     r = identify(read_trajectory(tmp_path / "d.csv"))
+    assert relative(r.fit.period, float(la.period)) < 0.005
+    assert relative(r.pivot.L_L, float(la.L_L)) < 0.02
+
+
+@pytest.mark.parametrize("case", "be")
+def test_coupled_modes_recover_the_coefficients(case, tmp_path):
+    """On the nonlinear dumbbell the coupled-mode inversion finds the scenario's C_N_alpha
+    and (C_N_alpha_dot)_tot (case e: Eqs. 31-32 give 0.77 and 0.18 instead of 0.85 and
+    0.304, the coupled modes 0.850 and 0.302)."""
+    pytest.importorskip("chutedyn.modes")
+    df = _dumbbell_frame(case, 0.02)
+    df.to_csv(tmp_path / "d.csv", index=False)
+    sc = preset(case)
+    r = identify(read_trajectory(tmp_path / "d.csv"), sc)
+    c = r.coupled
+    assert c is not None
+    assert c.C_N_alpha == pytest.approx(sc.aero.normal_force_slope, abs=0.01)
+    assert c.damping_total == pytest.approx(sc.aero.damping_total, abs=0.01)
+    assert abs(c.C_N_alpha - sc.aero.normal_force_slope) < 4 * c.C_N_alpha_sigma + 1e-3
+    d = r.to_dict("us")["coupled"]
+    assert set(d) == {"C_N_alpha", "damping_total", "L_L"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", "ab")
+def test_multibody_simulation(case, tmp_path):
+    """Capsule under two canopy particles (the 3-D multibody model), written as a NED file
+    with the two canopies and 5 cm noise: period within 0.5 %, L_L within 2 % of Eq. 41.
+    Slow: the first run compiles the model."""
+    mb = pytest.importorskip("chutedyn.multibody")
+    res = mb.simulate_multibody(preset(case), mb.MultibodyOptions(dt_out=0.05),
+                                initial=mb.InitialCondition(altitude=1300.0, theta_dot=0.02),
+                                until=150.0)
+    ts = res.series
+    rng = np.random.default_rng(0)
+    count = sum(1 for name in ts.names if name.startswith("r1_C") and name != "r1_C")
+    bodies = {"capsule": "L", **{f"canopy{i + 1}": f"C{i + 1}" for i in range(count)}}
+    data = {"t": ts.t}
+    for body, key in bodies.items():
+        for k, axis in enumerate("ned"):
+            data[f"{body}_{axis}"] = ts[f"r{k + 1}_{key}"] + 0.05 * rng.standard_normal(len(ts))
+    pd.DataFrame(data).to_csv(tmp_path / "m.csv", index=False)
+    la = analyze(preset(case))
+    r = identify(read_trajectory(tmp_path / "m.csv"))
+    assert r.canopy_count == count >= 2
     assert relative(r.fit.period, float(la.period)) < 0.005
     assert relative(r.pivot.L_L, float(la.L_L)) < 0.02

@@ -62,7 +62,7 @@ def run(args):
     from ..config import load_scenario
     from ..identify import identify_file
     from ..identify.plots import write_plots
-    from ..identify.result import MODEL_QUANTITIES, QUANTITIES
+    from ..identify.result import COUPLED_QUANTITIES, MODEL_QUANTITIES, QUANTITIES
 
     scenario = load_scenario(args.config) if args.config else None
     result = identify_file(args.data, column_map(args), scenario)
@@ -83,6 +83,9 @@ def run(args):
     if d["model"] is not None:
         print(f"\nscenario {args.config}:")
         print(format_quantity_table(_rows(d["model"], MODEL_QUANTITIES)))
+    if d["coupled"] is not None:
+        print("\ncoupled pendulum mode (chutedyn.modes):")
+        print(format_quantity_table(_rows(d["coupled"], COUPLED_QUANTITIES)))
     for p in paths:
         print(f"wrote {p}")
     return 0

@@ -14,7 +14,9 @@ The steps, each in its own module:
 5. the point of least acceleration on the line, across the line (Eq. 38, the reported
    L_L) and in total (:func:`~chutedyn.identify.pivot_search.pivot_search`);
 6. with a scenario, Eq. 41 and the inversion of Eqs. 31-32
-   (:func:`~chutedyn.identify.inversion.invert_linear_model`).
+   (:func:`~chutedyn.identify.inversion.invert_linear_model`) and, where
+   :mod:`chutedyn.modes` is present and the scenario has a [flight] airspeed, of the coupled
+   pendulum mode (:func:`~chutedyn.identify.modal.invert_coupled_modes`).
 """
 
 from __future__ import annotations
@@ -98,12 +100,17 @@ def identify(trajectory: Trajectory, scenario: Scenario | None = None, *,
     search = [pivot_search(acc[usable, 0:3], acc[usable, 3:6], noise[0:3], noise[3:6],
                            float(np.mean(swing.length)), block, rng, axis)
               for axis in (line, None)]
-    model = (invert_linear_model(scenario, fit.b, fit.omega_d, fit.covariance[3:5, 3:5])
-             if scenario is not None else None)
+    model = coupled = None
+    if scenario is not None:
+        cov = fit.covariance[3:5, 3:5]
+        model = invert_linear_model(scenario, fit.b, fit.omega_d, cov)
+        coupled = _coupled(scenario, fit.b, fit.omega_d, cov,
+                           (model.C_N_alpha, model.damping_total))
     return IdentifyResult(
         source=trajectory.source, t=t, theta=swing.theta, theta_fit=fit.model(t),
         phi=swing.phi, azimuth=swing.azimuth, in_plane_fraction=swing.in_plane_fraction,
-        fit=fit, pivot=search[0], pivot_total=search[1], model=model, samples=len(t),
+        fit=fit, pivot=search[0], pivot_total=search[1], model=model, coupled=coupled,
+        samples=len(t),
         outliers=int(np.count_nonzero(~keep)), missing=trajectory.missing,
         segments=len(segs), canopy_count=trajectory.canopy_count, cutoff=float(cutoff),
         acceleration_from="velocities" if trajectory.has_velocity else "positions")
@@ -113,6 +120,17 @@ def identify_file(path, columns: ColumnMap | None = None, scenario: Scenario | N
                   **options) -> IdentifyResult:
     """:func:`identify` of a CSV or Parquet file (see :func:`read_trajectory`)."""
     return identify(read_trajectory(path, columns), scenario, **options)
+
+
+def _coupled(scenario, b, omega_d, cov, start):
+    """The coupled-mode inversion where :mod:`chutedyn.modes` and V_inf are available."""
+    if scenario.flight is None:
+        return None
+    try:
+        from .modal import invert_coupled_modes
+    except ImportError:  # chutedyn.modes is not installed with this version
+        return None
+    return invert_coupled_modes(scenario, b, omega_d, cov, start)
 
 
 def _check_count(n, where):

@@ -44,6 +44,13 @@ MODEL_QUANTITIES: dict[str, tuple[str, str]] = {
     "nominal_b": ("rate", "the scenario's damping rate, Eq. 31"),
 }
 
+#: Quantities of the coupled-mode inversion: name -> (kind, description).
+COUPLED_QUANTITIES: dict[str, tuple[str, str]] = {
+    "C_N_alpha": ("per_angle", "normal-force slope whose coupled pendulum mode is the swing"),
+    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot of that mode"),
+    "L_L": ("length", "the coupled model's pivot distance with them"),
+}
+
 
 def _frozen(a) -> np.ndarray:
     arr = np.array(a, dtype=float)
@@ -75,6 +82,9 @@ class IdentifyResult:
         The same for the whole acceleration.
     model : ModelComparison or None
         Eq. 41 and the inferred C_N_alpha, (C_N_alpha_dot)_tot, with a scenario.
+    coupled : CoupledInversion or None
+        The same coefficients from the coupled pendulum mode (:mod:`chutedyn.identify.modal`),
+        where :mod:`chutedyn.modes` is available and the scenario has a [flight] section.
     samples, outliers, missing, segments, canopy_count : int
         Samples used, rejected as outliers, dropped for empty values; gap-free segments;
         canopies averaged into the cluster point.
@@ -95,6 +105,7 @@ class IdentifyResult:
     pivot: PivotSearch
     pivot_total: PivotSearch
     model: ModelComparison | None
+    coupled: object | None
     samples: int
     outliers: int
     missing: int
@@ -137,12 +148,21 @@ class IdentifyResult:
                "damping_total": m.damping_total_sigma}
         return {name: (getattr(m, name), sig.get(name)) for name in MODEL_QUANTITIES}
 
+    def coupled_values(self) -> dict[str, tuple[float, float | None]]:
+        """The coupled-mode inversion in SI (empty without one)."""
+        c = self.coupled
+        if c is None:
+            return {}
+        return {"C_N_alpha": (c.C_N_alpha, c.C_N_alpha_sigma),
+                "damping_total": (c.damping_total, c.damping_total_sigma), "L_L": (c.L_L, None)}
+
     def to_dict(self, units: str = "us") -> dict:
         """JSON-ready dictionary in unit system ``units`` (``"us"`` or ``"si"``).
 
         Every quantity is ``{"value", "unit"}``, plus ``"sigma"`` (its standard error, in
         the same unit) where one is estimated; ``"model"`` holds the comparison with a
-        scenario (or ``None``), ``"data"`` the sample counts and options.
+        scenario (or ``None``), ``"coupled"`` the coupled-mode inversion (or ``None``),
+        ``"data"`` the sample counts and options.
         """
         out = {name: _entry(v, s, QUANTITIES[name][0], units)
                for name, (v, s) in self.values().items()}
@@ -150,6 +170,9 @@ class IdentifyResult:
         out["model"] = ({name: _entry(v, s, MODEL_QUANTITIES[name][0], units)
                          for name, (v, s) in self.model_values().items()}
                         if self.model is not None else None)
+        out["coupled"] = ({name: _entry(v, s, COUPLED_QUANTITIES[name][0], units)
+                           for name, (v, s) in self.coupled_values().items()}
+                          if self.coupled is not None else None)
         out["data"] = {"source": self.source, "samples": self.samples,
                        "outliers": self.outliers, "missing": self.missing,
                        "segments": self.segments, "canopies": self.canopy_count,
