@@ -76,7 +76,7 @@ def run(args):
     data = d["data"]
     print(f"data: {data['source']}: {data['samples']} samples in {data['segments']} "
           f"segment(s), {data['outliers']} outliers, {data['missing']} incomplete rows, "
-          f"{data['canopies']} canopy/ies; {data['cycles']:.1f} cycles; accelerations from "
+          f"canopies: {data['canopies']}; {data['cycles']:.1f} cycles; accelerations from "
           f"{data['acceleration_from']}")
     print(format_quantity_table(_rows(d, QUANTITIES)))
     print(f"in-plane fraction of the horizontal swing: {d['in_plane_fraction']:.4f}")
