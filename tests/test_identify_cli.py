@@ -103,6 +103,8 @@ def test_inline_and_file_column_maps(cli, tmp_path):
     assert code == 2 and "either --columns" in err
     code, _, err = cli("identify", path, "--time", "t")
     assert code == 2 and "go together" in err
+    code, _, err = cli("identify", path, "--columns", cmap, "--length-unit", "ft")
+    assert code == 2 and "--length-unit goes with" in err
 
 
 def _write(tmp_path, df, name="bad.csv"):

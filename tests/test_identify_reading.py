@@ -87,6 +87,13 @@ def test_geodetic_columns_become_ned(tmp_path):
     np.testing.assert_allclose(tr.canopy - tr.capsule, tr0.canopy - tr0.capsule, atol=1e-6)
 
 
+def test_parquet_timestamps(tmp_path):
+    df = frame()
+    df["t"] = pd.Timestamp("2026-05-01T10:00:00") + pd.to_timedelta(df["t"], unit="s")
+    tr = read_trajectory(write(tmp_path, df, "d.parquet"))
+    np.testing.assert_allclose(tr.t, np.arange(N) * 0.1, atol=1e-9)
+
+
 def test_rows_with_empty_values_are_dropped(tmp_path):
     df = frame()
     df.loc[[3, 7], "canopy2_e"] = np.nan

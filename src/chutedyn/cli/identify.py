@@ -26,8 +26,9 @@ def register(sub):
                    help="canopy position columns (repeat for each canopy)")
     p.add_argument("--geodetic", action="store_true",
                    help="--capsule/--canopy columns are latitude,longitude,altitude")
-    p.add_argument("--length-unit", default="m", metavar="UNIT",
-                   help="unit of position columns without a [unit] in the header (default m)")
+    p.add_argument("--length-unit", metavar="UNIT",
+                   help="unit of the --capsule/--canopy columns without a [unit] in the header "
+                        "(default m)")
     p.add_argument("--format", choices=("table", "json"), default="table",
                    help="output format (default: table)")
     p.add_argument("--units", choices=("us", "si"), default="us",
@@ -42,9 +43,12 @@ def column_map(args):
     from ..identify.columns import body_from_names
 
     inline = [args.time, args.capsule, args.canopy]
+    if args.columns and any(inline):
+        raise ChutedynError("give either --columns MAP or --time/--capsule/--canopy")
+    if args.length_unit and not any(inline):
+        raise ChutedynError("--length-unit goes with --time/--capsule/--canopy (in a map "
+                            "file write length_unit; default names take [unit] headers)")
     if args.columns:
-        if any(inline):
-            raise ChutedynError("give either --columns MAP or --time/--capsule/--canopy")
         return ColumnMap.from_toml(args.columns)
     if not any(inline):
         return None
@@ -55,7 +59,7 @@ def column_map(args):
                                              what="--capsule"),
                      canopies=tuple(body_from_names(c, geodetic=args.geodetic, what="--canopy")
                                     for c in args.canopy),
-                     length_unit=args.length_unit)
+                     length_unit=args.length_unit or "m")
 
 
 def run(args):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -11,6 +12,9 @@ from ..units import display_unit, from_si, pretty_unit
 from .inversion import ModelComparison
 from .pivot_search import PivotSearch
 from .sinusoid import DampedSinusoidFit
+
+if TYPE_CHECKING:  # chutedyn.identify.modal needs chutedyn.modes, which may be absent
+    from .modal import CoupledInversion
 
 #: Measured quantities: name -> (kind of quantity, description).
 QUANTITIES: dict[str, tuple[str, str]] = {
@@ -105,7 +109,7 @@ class IdentifyResult:
     pivot: PivotSearch
     pivot_total: PivotSearch
     model: ModelComparison | None
-    coupled: object | None
+    coupled: CoupledInversion | None
     samples: int
     outliers: int
     missing: int

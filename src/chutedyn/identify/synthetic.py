@@ -18,7 +18,7 @@ from .geodetic import ned_to_geodetic
 def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = "PC",
                           rate: float = 10.0, jitter: float = 0.0, azimuth: float = 0.0,
                           canopies: int = 1, spread: float = 0.0, noise: float = 0.0,
-                          velocity_noise: float | None = None, gaps=(),
+                          velocity_noise: float = 0.0, gaps=(),
                           dropout: float = 0.0, outliers: float = 0.0,
                           outlier_size: float = 20.0, origin=None, velocity: bool = False,
                           seed: int = 0):
@@ -43,8 +43,8 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
         evenly over ``[-spread, spread]`` [m], so that their centroid is the cluster point.
     noise : float
         Standard deviation of white position noise per axis and body [m].
-    velocity_noise : float, optional
-        Standard deviation of velocity noise [m/s] (default: ``noise`` x ``rate`` / 10).
+    velocity_noise : float
+        Standard deviation of white velocity noise per axis and body [m/s].
     gaps : sequence of (start, end)
         Time intervals [s] without samples.
     dropout : float
@@ -83,7 +83,6 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     bodies = {"capsule": (capsule, 0.0)}
     bodies.update({(f"canopy{i + 1}" if canopies > 1 else "canopy"): (canopy, off)
                    for i, off in enumerate(offsets)})
-    v_sigma = noise * rate / 10.0 if velocity_noise is None else velocity_noise
     data = {"t [s]": t}
     for name, (point, offset) in bodies.items():
         spline = CubicSpline(ts.t, np.column_stack([ts[f"x_{point}"], ts[f"z_{point}"]]))
@@ -103,7 +102,7 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
         if velocity:
             dxz = spline(t, 1)
             vel = np.outer(dxz[:, 0], n1) + np.outer(dxz[:, 1], n3)
-            vel += v_sigma * rng.standard_normal(vel.shape)
+            vel += velocity_noise * rng.standard_normal(vel.shape)
             data.update({f"{name}_v{k} [m/s]": v
                          for k, v in zip(("n", "e", "d"), vel.T, strict=True)})
     df = pd.DataFrame(data)
