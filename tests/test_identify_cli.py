@@ -133,6 +133,9 @@ def test_bad_input_exits_2(cli, tmp_path, good_frame):
         noise[c] = good_frame[c].mean() + rng.standard_normal(len(noise))
     noise["canopy_d [m]"] -= 70.0
     cases["pure noise"] = (noise, "no oscillation found")
+    swapped = good_frame.rename(columns=lambda c: c.replace("capsule", "x").replace(
+        "canopy", "capsule").replace("x", "canopy"))
+    cases["capsule above the cluster"] = (swapped, "not below the cluster")
     for what, (df, message) in cases.items():
         code, out, err = cli("identify", _write(tmp_path, df))
         assert code == 2, what

@@ -86,6 +86,7 @@ def identify(trajectory: Trajectory, scenario: Scenario | None = None, *,
     t, values = t[keep], values[keep]
     _check_count(len(t), "after removing outliers")
     segs = segments(t, gap_factor)
+    _check_geometry(t, values[:, 0:3] - values[:, 3:6])
 
     swing = swing_angle(values[:, 0:3], values[:, 3:6])
     fit = fit_damped_sinusoid(t, swing.theta)
@@ -131,6 +132,17 @@ def _coupled(scenario, b, omega_d, cov, start):
     except ImportError:  # chutedyn.modes is not installed with this version
         return None
     return invert_coupled_modes(scenario, b, omega_d, cov, start)
+
+
+def _check_geometry(t, line):
+    """The capsule must hang below the cluster: a swing of less than 90 deg."""
+    bad = ~(line[:, 2] > 0)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ChutedynError(
+            f"the capsule is not below the cluster at t = {t[i]:.6g} s (down offset "
+            f"{line[i, 2]:.4g} m): check the column map -- is an altitude mapped as 'down', "
+            "or the capsule and a canopy swapped?")
 
 
 def _check_count(n, where):
