@@ -32,11 +32,16 @@ def drop_test_scenario():
     return b.replace(aero=b.aero.replace(damping_total=DAMPING), name="drop_test")
 
 
-def main():
+def build():
+    """The drop-test table (a DataFrame) and the scenario of its test article."""
     scenario = drop_test_scenario()
     t = np.arange(0.0, 150.0 + 1e-9, 0.01)
     ts = closed_form_response(scenario, t, theta0=0.0, theta_dot0=0.06)
-    df = synthetic_flight_data(ts, **OPTIONS)
+    return synthetic_flight_data(ts, **OPTIONS), scenario
+
+
+def main():
+    df, scenario = build()
     Path(DROP_TEST).parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(DROP_TEST, index=False, float_format="%.11g")
     DROP_TEST_SCENARIO.write_text(scenario_to_toml(scenario, units="us"), encoding="utf-8")

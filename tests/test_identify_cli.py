@@ -37,6 +37,23 @@ def test_worked_example(drop_test):
     assert r.model.L_L_eq41 == pytest.approx(float(la.L_L))
 
 
+def test_shipped_drop_test_is_what_its_script_writes():
+    """benchmarks/make_drop_test.py still writes the shipped files (the docs' numbers)."""
+    import importlib.util
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "benchmarks" / "make_drop_test.py"
+    spec = importlib.util.spec_from_file_location("make_drop_test", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    df, scenario = module.build()
+    shipped = pd.read_csv(DROP_TEST)
+    assert list(shipped.columns) == list(df.columns)
+    np.testing.assert_allclose(shipped.to_numpy(), df.to_numpy(), rtol=1e-10, atol=1e-6)
+    assert load_scenario(DROP_TEST_SCENARIO).aero.damping_total == pytest.approx(
+        scenario.aero.damping_total)
+
+
 def test_result_is_frozen(drop_test):
     with pytest.raises(AttributeError):
         drop_test.samples = 3
