@@ -35,6 +35,9 @@ MIN_CYCLES = 1.5
 #: 4 standard errors, so 8 leaves no room for a fit to noise.
 MIN_AMPLITUDE_SIGMAS = 8.0
 
+#: Most samples used by the coarse periodogram search.
+COARSE_SAMPLES = 2000
+
 #: Smallest standard error of an amplitude [rad] (noise-free data have none).
 ANGLE_RESOLUTION = 1e-9
 
@@ -127,16 +130,19 @@ def dominant_frequency(t, y) -> float:
     """Angular frequency [rad/s] of the highest Lomb-Scargle peak of ``y(t)``.
 
     The search runs from one cycle per record to the lower of the mean Nyquist frequency
-    and 2 Hz (pendulum periods of parachute systems are seconds to minutes): first on a
-    grid of two points per peak width, then at ten per peak width around the best three.
+    (of the samples searched) and 2 Hz (pendulum periods of parachute systems are seconds
+    to minutes): first on a grid of two points per peak width (on at most
+    :data:`COARSE_SAMPLES` evenly picked samples), then at ten per peak width around the
+    best three, on all samples.
     """
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     y = y - y.mean()
     span = t[-1] - t[0]
     width = 2.0 * np.pi / span
-    coarse = np.arange(width, min(np.pi * (len(t) - 1) / span, 4.0 * np.pi), width / 2.0)
-    best = coarse[np.argsort(lombscargle(t, y, coarse))[-3:]]
+    k = max(1, len(t) // COARSE_SAMPLES)
+    coarse = np.arange(width, min(np.pi * (len(t[::k]) - 1) / span, 4.0 * np.pi), width / 2.0)
+    best = coarse[np.argsort(lombscargle(t[::k], y[::k], coarse))[-3:]]
     fine = np.concatenate([np.linspace(w - width / 2.0, w + width / 2.0, 11) for w in best])
     fine = fine[fine > 0]
     return float(fine[np.argmax(lombscargle(t, y, fine))])
