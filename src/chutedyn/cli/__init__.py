@@ -17,7 +17,8 @@ from .. import __version__
 from ..errors import ChutedynError
 
 #: Subcommand modules of this package, in help order.
-COMMANDS = ("analyze", "config", "derive", "modes", "reproduce", "study", "montecarlo")
+COMMANDS = ("analyze", "config", "derive", "modes", "reproduce", "study", "montecarlo",
+            "identify")
 
 
 class _Parser(argparse.ArgumentParser):
