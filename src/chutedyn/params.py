@@ -176,6 +176,8 @@ class Scenario:
     aero : AeroParameters
     flight : FlightParameters or None
         Optional [flight] section (needed by the simulations).
+    riser, cluster, capsule : RiserParameters, ClusterParameters, CapsuleParameters or None
+        Optional sections of the multibody model (:mod:`chutedyn.multibody`).
     name : str
         A label (the preset letter or the file name).
     """
@@ -184,6 +186,9 @@ class Scenario:
     aero: AeroParameters
     flight: FlightParameters | None = None
     name: str = ""
+    riser: RiserParameters | None = None
+    cluster: ClusterParameters | None = None
+    capsule: CapsuleParameters | None = None
 
     def replace(self, **changes):
         """Return a copy with whole sections (or the name) replaced."""
@@ -199,3 +204,86 @@ SECTIONS: dict[str, type] = {
 
 #: Sections a file may leave out (the scenario then has ``None`` there).
 OPTIONAL_SECTIONS = frozenset({"flight"})
+
+
+@dataclass(frozen=True, eq=False)
+class RiserParameters(_Validated):
+    """Riser lines of the multibody model; optional section [riser].
+
+    Each riser is a massless, tension-only spring-damper from the capsule's attachment
+    point to one canopy, ``T = max(0, k (l - l0) + c dl/dt)``; ``l0`` is derived so that
+    the loaded length in steady descent is ``riser_length / cos(flyout_angle)``.
+    """
+
+    SECTION = "riser"
+
+    stiffness: float = qfield("stiffness", "positive", "k", "axial stiffness of one riser [N/m]")
+    damping: float = qfield("damping", "nonnegative", "c", "axial damping of one riser [N s/m]")
+
+
+@dataclass(frozen=True, eq=False)
+class ClusterParameters(_Validated):
+    """Flyout and canopy-canopy proximity of the multibody model; optional section [cluster].
+
+    Every pair of canopies interacts through a spring along their separation, of rest
+    length the separation at flyout angle ``psi`` (Fig. 2b): it pushes canopies apart
+    when closer and pulls them back when farther (``chutedyn.multibody`` docs).
+    """
+
+    SECTION = "cluster"
+
+    flyout_angle: float = qfield("angle", "trim", "psi",
+                                 "angle of each riser from the cluster axis, steady descent [rad]")
+    proximity_stiffness: float = qfield("stiffness", "nonnegative", "k_p",
+                                        "stiffness of the canopy-canopy interaction [N/m]")
+
+
+@dataclass(frozen=True, eq=False)
+class CapsuleParameters(_Validated):
+    """Rigid-body capsule of the multibody model; optional section [capsule].
+
+    Body axes x, y, z coincide with n1, n2, n3 at zero attitude (z down). The inertia
+    tensor is about the mass centre, in body axes.
+    """
+
+    SECTION = "capsule"
+
+    inertia_xx: float = qfield("inertia", "positive", "I_xx", "moment of inertia about x [kg m^2]")
+    inertia_yy: float = qfield("inertia", "positive", "I_yy", "moment of inertia about y [kg m^2]")
+    inertia_zz: float = qfield("inertia", "positive", "I_zz", "moment of inertia about z [kg m^2]")
+    inertia_xy: float = qfield("inertia", "finite", "I_xy", "product of inertia xy [kg m^2]")
+    inertia_xz: float = qfield("inertia", "finite", "I_xz", "product of inertia xz [kg m^2]")
+    inertia_yz: float = qfield("inertia", "finite", "I_yz", "product of inertia yz [kg m^2]")
+    attachment_x: float = qfield("length", "finite", "r_x",
+                                 "riser attachment point from the mass centre, x [m]")
+    attachment_y: float = qfield("length", "finite", "r_y",
+                                 "riser attachment point from the mass centre, y [m]")
+    attachment_z: float = qfield("length", "finite", "r_z",
+                                 "riser attachment point from the mass centre, z (down) [m]")
+    drag_area: float = qfield("area", "nonnegative", "C_D S",
+                              "capsule drag area, applied at the mass centre [m^2]")
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """The inertia tensor [kg m^2], 3 x 3, body axes (products with a minus sign)."""
+        return np.array([[self.inertia_xx, -self.inertia_xy, -self.inertia_xz],
+                         [-self.inertia_xy, self.inertia_yy, -self.inertia_yz],
+                         [-self.inertia_xz, -self.inertia_yz, self.inertia_zz]])
+
+    @property
+    def attachment(self) -> np.ndarray:
+        """Attachment point from the mass centre in body axes [m]."""
+        return np.array([self.attachment_x, self.attachment_y, self.attachment_z])
+
+    def _check_relations(self):
+        if np.ndim(self.inertia_xx) == 0:
+            eig = np.linalg.eigvalsh(self.inertia)
+            if eig[0] <= 0 or 2 * eig.max() > eig.sum() * (1 + 1e-12):
+                raise ParameterError(self.SECTION, "inertia_xx", self.inertia_xx,
+                                     "part of a physical inertia tensor (positive principal "
+                                     "moments, each at most the sum of the other two)")
+
+
+SECTIONS.update({"riser": RiserParameters, "cluster": ClusterParameters,
+                 "capsule": CapsuleParameters})
+OPTIONAL_SECTIONS = OPTIONAL_SECTIONS | {"riser", "cluster", "capsule"}

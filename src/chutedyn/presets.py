@@ -51,6 +51,50 @@ AIRSPEED = {0.85: "34.19 ft/s", 0.425: "48.0 ft/s"}
 TRIM_ANGLE = "10 deg"
 
 
+#: Multibody sections of every preset. The paper gives no riser, flyout or capsule data
+#: (Sec. IV.B); these are our documented assumptions (docs/multibody.md): risers that
+#: stretch about 2 % under their steady load, a 10 deg flyout held by a proximity
+#: interaction stiff enough that the dry weight moves it by under 0.1 deg, and a
+#: capsule of Orion-like inertia (16.5 ft diameter, 647 slug) attached 6 ft above its
+#: mass centre, without drag (the paper neglects capsule aerodynamics).
+MULTIBODY = {
+    "riser": {"stiffness": "2300 lbf/ft", "damping": "400 lbf*s/ft"},
+    "cluster": {"flyout_angle": "10 deg", "proximity_stiffness": "10000 lbf/ft"},
+    "capsule": {
+        "inertia_xx": "5000 slug*ft^2", "inertia_yy": "5000 slug*ft^2",
+        "inertia_zz": "7000 slug*ft^2", "inertia_xy": "0 slug*ft^2",
+        "inertia_xz": "0 slug*ft^2", "inertia_yz": "0 slug*ft^2",
+        "attachment_x": "0 ft", "attachment_y": "0 ft", "attachment_z": "-6 ft",
+        "drag_area": "0 ft^2",
+    },
+}
+
+#: Sec. IV.B start of the CAPDYN/FAST runs: r^{OB*}(0) = -4500 n3 ft, theta_0 = 0,
+#: theta_dot_0 = 0.02 rad/s, and v^{B*}(0) by C_A (n1 and n3 components).
+SEC4B_START = {
+    "altitude": "4500 ft",
+    "theta_dot": "0.02 rad/s",
+    "velocity": {0.85: ("-5.94 ft/s", "33.67 ft/s"), 0.425: ("-8.3351 ft/s", "47.27 ft/s")},
+}
+
+
+def sec4b_start(case: str) -> dict:
+    """The Sec. IV.B initial condition of preset ``case`` in SI.
+
+    Returns
+    -------
+    dict
+        ``altitude`` of B* [m], ``theta`` [rad], ``theta_dot`` [rad/s] and ``velocity``
+        ``(v1, v3)`` of B* in N [m/s].
+    """
+    from .units import parse_quantity
+
+    v1, v3 = SEC4B_START["velocity"][_row(case)["C_A"]]
+    return {"altitude": parse_quantity(SEC4B_START["altitude"], "length"), "theta": 0.0,
+            "theta_dot": parse_quantity(SEC4B_START["theta_dot"], "angular_rate"),
+            "velocity": (parse_quantity(v1, "velocity"), parse_quantity(v3, "velocity"))}
+
+
 def preset_dict(case: str) -> dict:
     """The TOML document (as nested dicts, paper units) of preset ``case``."""
     row = _row(case)
@@ -63,6 +107,7 @@ def preset_dict(case: str) -> dict:
             "trim_angle": TRIM_ANGLE,
         },
         "flight": {"airspeed": AIRSPEED[row["C_A"]]},
+        **MULTIBODY,
     }
 
 

@@ -1,0 +1,216 @@
+"""Parachute force-coefficient models C_N(alpha), C_A(alpha) (paper Eqs. 17-19, Fig. 1).
+
+Three models, each a function of the angle of attack ``alpha`` [rad]:
+
+- ``"linear"``: ``C_N = C_N_alpha (alpha - alpha_0)``, ``C_A`` constant -- the paper's
+  Eq. 19 without its unsteady term (the callers add ``C_N_alpha_dot`` times a rate);
+- ``"cubic"``: ``C_N = C_N_alpha alpha (alpha^2 - alpha_0^2) / (2 alpha_0^2)``, ``C_A``
+  constant: ``C_N(0) = 0`` (unstable equilibrium, slope ``-C_N_alpha/2``) and stable
+  trims at ``+/- alpha_0`` with slope ``C_N_alpha`` -- the solid curve of Fig. 1 near
+  its zeros;
+- ``"table"``: ``C_N`` and ``C_A`` interpolated linearly in a table over
+  ``0 <= alpha <= alpha_max`` read from CSV (:func:`read_table`); ``C_N`` is extended
+  as an odd and ``C_A`` as an even function to negative angles, and the end values hold
+  beyond ``alpha_max``. ``chutedyn/data/stable.csv`` and ``unstable.csv`` are curves
+  shaped like the dashed and solid curves of Fig. 1 (see :data:`TABLES`).
+
+The sign convention is the paper's: a positive ``C_N`` gives a normal force along
+``-b3`` (Eq. 18), so a positive slope at a zero of ``C_N`` is a stable trim.
+
+:func:`coefficients` is compiled (numba) and is what the multibody right-hand side
+calls; :class:`AeroModel` is the validated, vectorised Python face of the same code.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+from ..errors import ChutedynError
+
+#: Model names, indexed by the integer code the compiled core uses.
+MODELS = ("linear", "cubic", "table")
+
+#: Shipped tables: name -> (file in chutedyn/data, description).
+TABLES = {
+    "stable": ("stable.csv", "stable canopy: C_N ~ 0 for |alpha| < 10 deg (Fig. 1, dashed)"),
+    "unstable": ("unstable.csv", "unstable canopy: C_N = 0 at 0 and +/-20 deg (Fig. 1, solid)"),
+}
+
+
+@njit(cache=True, inline="always")
+def coefficients(alpha, model, alpha_0, slope, c_a, table):
+    """Normal and axial force coefficients ``(C_N, C_A)`` at angle of attack ``alpha``.
+
+    Parameters
+    ----------
+    alpha : float
+        Angle of attack [rad].
+    model : int
+        Index into :data:`MODELS`.
+    alpha_0 : float
+        Trim angle of the linear and cubic models [rad].
+    slope : float
+        ``C_N_alpha`` at trim of the linear and cubic models [1/rad].
+    c_a : float
+        Axial force coefficient of the linear and cubic models.
+    table : ndarray, shape (m, 3)
+        Rows ``(alpha [rad], C_N, C_A)`` of the table model, alpha increasing from 0
+        (ignored by the other models).
+
+    Returns
+    -------
+    (float, float)
+        ``C_N`` and ``C_A``.
+    """
+    if model == 0:
+        return slope * (alpha - alpha_0), c_a
+    if model == 1:
+        return slope * alpha * (alpha * alpha - alpha_0 * alpha_0) / (2.0 * alpha_0 * alpha_0), c_a
+    a = abs(alpha)
+    sign = 1.0 if alpha >= 0.0 else -1.0
+    m = table.shape[0]
+    if a >= table[m - 1, 0]:
+        return sign * table[m - 1, 1], table[m - 1, 2]
+    k = np.searchsorted(table[:, 0], a, side="right") - 1
+    f = (a - table[k, 0]) / (table[k + 1, 0] - table[k, 0])
+    cn = table[k, 1] + f * (table[k + 1, 1] - table[k, 1])
+    ca = table[k, 2] + f * (table[k + 1, 2] - table[k, 2])
+    return sign * cn, ca
+
+
+_NO_TABLE = np.zeros((2, 3))
+
+
+@dataclass(frozen=True, eq=False)
+class AeroModel:
+    """A validated coefficient model; see the module docstring for the formulas.
+
+    Parameters
+    ----------
+    kind : {"linear", "cubic", "table"}
+    alpha_0 : float
+        Trim angle [rad] (linear: any finite value; cubic: > 0).
+    slope : float
+        ``C_N_alpha`` at trim [1/rad] (cubic: > 0, so that the trims are stable).
+    c_a : float
+        Axial force coefficient (> 0) of the linear and cubic models.
+    table : ndarray, shape (m, 3), optional
+        Rows ``(alpha [rad], C_N, C_A)`` of the table model (see :func:`read_table`).
+    name : str
+        A label (the table's file name).
+    """
+
+    kind: str
+    alpha_0: float = 0.0
+    slope: float = 0.0
+    c_a: float = 0.0
+    table: np.ndarray | None = None
+    name: str = ""
+
+    def __post_init__(self):
+        if self.kind not in MODELS:
+            raise ChutedynError(f"aerodynamic model {self.kind!r} is not known; use one of "
+                                f"{', '.join(MODELS)}")
+        if self.kind == "table":
+            if self.table is None:
+                raise ChutedynError("the table model needs a table")
+            object.__setattr__(self, "table", check_table(self.table, self.name or "table"))
+            return
+        for key in ("alpha_0", "slope", "c_a"):
+            if not np.isfinite(getattr(self, key)):
+                raise ChutedynError(f"aerodynamic model {key} must be finite")
+        if self.c_a <= 0:
+            raise ChutedynError(f"aerodynamic model c_a = {self.c_a!r} must be > 0")
+        if self.kind == "cubic" and not (self.alpha_0 > 0 and self.slope > 0):
+            raise ChutedynError("the cubic model needs alpha_0 > 0 and slope > 0 (stable trims)")
+
+    @property
+    def code(self) -> int:
+        """Integer code of the model in the compiled core."""
+        return MODELS.index(self.kind)
+
+    @property
+    def table_array(self) -> np.ndarray:
+        """The table passed to the compiled core (a dummy for the analytic models)."""
+        return self.table if self.table is not None else _NO_TABLE
+
+    def __call__(self, alpha):
+        """``(C_N, C_A)`` arrays at angles ``alpha`` [rad] (any shape)."""
+        alpha = np.asarray(alpha, dtype=float)
+        cn = np.empty(alpha.shape)
+        ca = np.empty(alpha.shape)
+        for i, a in np.ndenumerate(alpha):
+            cn[i], ca[i] = coefficients(float(a), self.code, self.alpha_0, self.slope,
+                                        self.c_a, self.table_array)
+        return cn, ca
+
+    def trims(self) -> np.ndarray:
+        """Angles ``alpha >= 0`` [rad] where ``C_N = 0`` with a positive slope (stable trims)."""
+        if self.kind == "linear":
+            return np.array([self.alpha_0]) if self.slope > 0 else np.array([])
+        if self.kind == "cubic":
+            return np.array([self.alpha_0])
+        a, cn = self.table[:, 0], self.table[:, 1]
+        up = np.nonzero((cn[:-1] <= 0) & (cn[1:] > 0))[0]
+        return a[up] - cn[up] * (a[up + 1] - a[up]) / (cn[up + 1] - cn[up])
+
+
+def check_table(table, name: str) -> np.ndarray:
+    """Validate a coefficient table; return it as a read-only float array.
+
+    The rows are ``(alpha [rad], C_N, C_A)``: at least two, finite, alpha strictly
+    increasing from 0 with ``C_N(0) = 0`` (so that the odd extension is continuous)
+    and ``C_A > 0``.
+    """
+    t = np.array(table, dtype=float)
+    if t.ndim != 2 or t.shape[1] != 3 or t.shape[0] < 2:
+        raise ChutedynError(f"{name}: a coefficient table has rows alpha, C_N, C_A "
+                            f"(at least two), not shape {t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise ChutedynError(f"{name}: the table holds a value that is not a finite number")
+    if t[0, 0] != 0 or np.any(np.diff(t[:, 0]) <= 0):
+        raise ChutedynError(f"{name}: alpha must start at 0 and increase strictly")
+    if t[0, 1] != 0:
+        raise ChutedynError(f"{name}: C_N at alpha = 0 must be 0, not {t[0, 1]!r}")
+    if np.any(t[:, 2] <= 0):
+        raise ChutedynError(f"{name}: C_A must be > 0")
+    t.setflags(write=False)
+    return t
+
+
+def read_table(path) -> AeroModel:
+    """Read a coefficient table from CSV: columns ``alpha [deg]``, ``C_N``, ``C_A``.
+
+    Lines starting with ``#`` are comments; the first other line is the header.
+    ``path`` may also be the name of a shipped table (:data:`TABLES`).
+
+    Raises
+    ------
+    ChutedynError
+        If the file cannot be read or its content is not a valid table.
+    """
+    if str(path) in TABLES:
+        path = resources.files("chutedyn") / "data" / TABLES[str(path)][0]
+    name = Path(str(path)).name
+    try:
+        text = Path(str(path)).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ChutedynError(f"{path}: cannot read the table ({exc.strerror})") from None
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    header = [h.strip() for h in lines[0].split(",")] if lines else []
+    if header != ["alpha [deg]", "C_N", "C_A"]:
+        raise ChutedynError(f"{path}: the header must be 'alpha [deg],C_N,C_A', not "
+                            f"{','.join(header)!r}")
+    try:
+        rows = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
+    except ValueError as exc:
+        raise ChutedynError(f"{path}: {exc}") from None
+    if rows.ndim != 2 or rows.shape[1:] != (3,):
+        raise ChutedynError(f"{path}: every row needs three numbers")
+    rows[:, 0] = np.deg2rad(rows[:, 0])
+    return AeroModel("table", table=check_table(rows, name), name=name)

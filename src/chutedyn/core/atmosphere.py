@@ -1,0 +1,156 @@
+"""Air density and wind as functions of altitude, tabulated for the compiled core.
+
+The multibody model reads the environment from one table on a uniform altitude grid
+(:class:`EnvironmentTable`): density and the three wind components in N, linearly
+interpolated by :func:`environment_at` (compiled with numba, callable from Python).
+Two density models fill it:
+
+- the US Standard Atmosphere 1976 from the ``ambiance`` library (geometric altitude);
+- a constant density (the paper's Sec. IV.B runs, ``rho = 2 q_inf / V_inf^2``).
+
+Altitude ``h`` is height above the ground point O, ``h = -r . n3`` (n3 points down).
+SI units: m, kg/m^3, m/s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..errors import ChutedynError
+
+#: Altitude range of the US Standard Atmosphere 1976 in ``ambiance`` [m].
+US1976_RANGE = (-5004.0, 81020.0)
+
+
+def us1976_density(h):
+    """Density of the US Standard Atmosphere 1976 at geometric altitude ``h`` [kg/m^3].
+
+    Parameters
+    ----------
+    h : array_like
+        Geometric altitude [m], within :data:`US1976_RANGE`.
+
+    Raises
+    ------
+    ChutedynError
+        If an altitude is outside the model's range.
+    """
+    from ambiance import Atmosphere
+
+    h = np.asarray(h, dtype=float)
+    if np.any(h < US1976_RANGE[0]) or np.any(h > US1976_RANGE[1]):
+        raise ChutedynError(f"altitude outside the US Standard Atmosphere 1976 range "
+                            f"{US1976_RANGE[0]:g} m to {US1976_RANGE[1]:g} m")
+    return Atmosphere(h).density.reshape(h.shape)
+
+
+@dataclass(frozen=True, eq=False)
+class EnvironmentTable:
+    """Density and wind on a uniform altitude grid (the compiled core's environment).
+
+    Attributes
+    ----------
+    h0 : float
+        Lowest altitude of the grid [m].
+    dh : float
+        Grid spacing [m].
+    values : ndarray, shape (n, 4)
+        Columns: density [kg/m^3] and wind velocity components along n1, n2, n3 [m/s]
+        (the velocity of the air in N). Beyond the grid the end rows hold.
+    """
+
+    h0: float
+    dh: float
+    values: np.ndarray
+
+    def at(self, h):
+        """``(rho, w1, w2, w3)`` at altitude ``h`` [m] (scalar), by linear interpolation."""
+        return np.array(environment_at(float(h), self.h0, self.dh, self.values))
+
+    def density(self, h) -> np.ndarray:
+        """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
+        grid = self.h0 + self.dh * np.arange(self.values.shape[0])
+        return np.interp(np.asarray(h, dtype=float), grid, self.values[:, 0])
+
+
+def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0,
+                     h_min=-200.0) -> EnvironmentTable:
+    """Tabulate the density model and the wind on a uniform grid.
+
+    Parameters
+    ----------
+    density : {"constant", "us1976"}
+        The density model.
+    rho : float, optional
+        The density of ``"constant"`` [kg/m^3].
+    wind : None, sequence of 3 floats, or (h, w) arrays
+        ``None`` for calm air; a constant wind velocity ``(w1, w2, w3)`` in N [m/s]; or a
+        table ``(h, w)`` with altitudes ``h`` [m] (increasing) and ``w`` of shape
+        ``(len(h), 3)`` [m/s], linearly interpolated (end values held outside).
+    h_max, dh, h_min : float
+        Grid top, spacing and bottom [m]. The default spacing keeps the interpolation
+        error of the 1976 density below 1e-7 relative.
+
+    Returns
+    -------
+    EnvironmentTable
+    """
+    h = np.arange(h_min, h_max + dh, dh)
+    if density == "constant":
+        if rho is None or not np.isfinite(rho) or rho <= 0:
+            raise ChutedynError(f"constant density needs a finite density > 0, not {rho!r}")
+        rho_h = np.full(h.shape, float(rho))
+    elif density == "us1976":
+        rho_h = us1976_density(h)
+    else:
+        raise ChutedynError(f"density model {density!r} is not known; use 'constant' or "
+                            f"'us1976'")
+    values = np.empty((h.size, 4))
+    values[:, 0] = rho_h
+    values[:, 1:] = wind_on_grid(h, wind)
+    values.setflags(write=False)
+    return EnvironmentTable(float(h[0]), float(dh), values)
+
+
+def wind_on_grid(h, wind):
+    """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` from a :func:`make_environment` spec."""
+    if wind is None:
+        return np.zeros((h.size, 3))
+    if isinstance(wind, tuple) and len(wind) == 2 and np.ndim(wind[1]) == 2:
+        hw, w = (np.asarray(a, dtype=float) for a in wind)
+        if hw.ndim != 1 or w.shape != (hw.size, 3) or hw.size < 2 or np.any(np.diff(hw) <= 0):
+            raise ChutedynError("a wind table needs increasing altitudes and three wind "
+                                "components per altitude")
+        if not (np.all(np.isfinite(hw)) and np.all(np.isfinite(w))):
+            raise ChutedynError("a wind table must hold finite numbers")
+        return np.column_stack([np.interp(h, hw, w[:, k]) for k in range(3)])
+    w = np.asarray(wind, dtype=float)
+    if w.shape != (3,) or not np.all(np.isfinite(w)):
+        raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
+    return np.tile(w, (h.size, 1))
+
+
+@njit(cache=True, inline="always")
+def environment_at(h, h0, dh, values):
+    """Interpolate the environment table at altitude ``h``.
+
+    Returns
+    -------
+    (float, float, float, float)
+        ``(rho, w1, w2, w3)``; outside the grid the end rows hold.
+    """
+    n = values.shape[0]
+    s = (h - h0) / dh
+    if s <= 0.0:
+        return values[0, 0], values[0, 1], values[0, 2], values[0, 3]
+    k = int(s)
+    if k >= n - 1:
+        return values[n - 1, 0], values[n - 1, 1], values[n - 1, 2], values[n - 1, 3]
+    f = s - k
+    a = values[k]
+    b = values[k + 1]
+    return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]),
+            a[3] + f * (b[3] - a[3]))

@@ -1,0 +1,263 @@
+"""Compiled Dormand-Prince 5(4) integrator with dense output and ground-contact event.
+
+Why adaptive DOPRI5 rather than a fixed step set by the riser frequency: the risers'
+axial mode (about 4 rad/s for the presets, 10-20 rad/s for the "stiff risers" of the
+validation) is damped out within seconds of the start, after which the step is set
+by the slow pendulum and the trajectory (error control at ``rtol``), while DOPRI5's
+stability limit ``|h lambda| < 3.3`` still keeps it stable; a fixed step would have
+to resolve the riser mode for the whole descent, several times more steps. The error
+is controlled in the RMS norm ``sqrt(mean((err / (atol + rtol max(|y0|, |y1|)))^2)) <= 1``
+and the step by Hairer's PI controller (``DOPRI5`` with ``beta = 0.04``:
+``h_new = h min(10, max(0.2, 0.9 err^-(0.2 - 0.75 beta) err_old^beta))``; Hairer, Norsett
+& Wanner, *Solving ODEs I*, II.4 and IV.2), which avoids most rejected steps where the
+step is limited by stability rather than accuracy.
+
+Outputs are sampled on the uniform grid ``k dt_out`` by the method's 4th-order
+continuous extension (Hairer's ``contd5``); the ground event (capsule mass-centre
+altitude ``-y[2] = 0``) is located on that interpolant by the Illinois method to a
+step fraction of 1e-13.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .physics import D_TENSION, evaluate
+
+#: Status codes returned by :func:`integrate`, and their meaning.
+STATUS = {
+    0: "reached the end time",
+    1: "the capsule reached the ground",
+    2: "the state or its derivative became non-finite",
+    3: "the step size fell below its minimum (1e-10 s): the problem is too stiff or singular",
+    4: "the maximum number of steps was reached",
+}
+
+BETA = 0.04  # PI step-size control (Hairer's DOPRI5 default)
+A21 = 1.0 / 5.0
+A31, A32 = 3.0 / 40.0, 9.0 / 40.0
+A41, A42, A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0
+A51, A52, A53, A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0
+A61, A62, A63 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0
+A64, A65 = 49.0 / 176.0, -5103.0 / 18656.0
+A71, A73, A74 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0
+A75, A76 = -2187.0 / 6784.0, 11.0 / 84.0
+E1, E3, E4 = 71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0
+E5, E6, E7 = -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0
+D1, D3 = -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0
+D4, D5 = -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0
+D6, D7 = -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0
+
+
+@njit(cache=True)
+def _dense(cont, theta, out):
+    """Evaluate the continuous extension at step fraction ``theta`` into ``out``."""
+    t1 = 1.0 - theta
+    for k in range(out.shape[0]):
+        out[k] = cont[0, k] + theta * (cont[1, k] + t1 * (cont[2, k] + theta * (
+            cont[3, k] + t1 * cont[4, k])))
+
+
+@njit(cache=True)
+def _finite(a):
+    for k in range(a.shape[0]):
+        if not math.isfinite(a[k]):
+            return False
+    return True
+
+
+@njit(cache=True)
+def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
+    """Integrate the multibody model from ``t = 0``.
+
+    Parameters
+    ----------
+    y0 : ndarray
+        Initial state.
+    M : tuple
+        The model (:mod:`.physics`).
+    t_end : float
+        End time [s] (an upper bound when ``ground`` is set).
+    dt_out : float
+        Output spacing [s].
+    rtol, atol : float
+        Relative and absolute error tolerances.
+    ground : bool
+        Stop when the capsule reaches the ground.
+    h0 : float
+        First trial step [s].
+    max_steps : int
+        Maximum number of steps.
+
+    Returns
+    -------
+    t : ndarray
+        Output times [s]: the grid ``k dt_out`` up to the end, and the end time.
+    Y : ndarray, shape (len(t), len(y0))
+        States at ``t``.
+    status : int
+        Key of :data:`STATUS`.
+    t_stop : float
+        Time at which the run ended [s].
+    peak : ndarray
+        Largest tension of each riser at the accepted steps and outputs [N].
+    counts : ndarray of int
+        Accepted steps, rejected steps, right-hand side evaluations.
+    """
+    n = y0.shape[0]
+    nc = int(M[0][0])
+    n_out = int(t_end / dt_out) + 2
+    T = np.empty(n_out)
+    Y = np.empty((n_out, n))
+    diag = np.empty((nc, 4))
+    peak = np.zeros(nc)
+    k1 = np.empty(n)
+    k2 = np.empty(n)
+    k3 = np.empty(n)
+    k4 = np.empty(n)
+    k5 = np.empty(n)
+    k6 = np.empty(n)
+    k7 = np.empty(n)
+    yt = np.empty(n)
+    y1 = np.empty(n)
+    y = y0.copy()
+    cont = np.empty((5, n))
+    counts = np.zeros(3, dtype=np.int64)
+    evaluate(y, M, k1, diag)
+    counts[2] += 1
+    for i in range(nc):
+        peak[i] = max(peak[i], diag[i, D_TENSION])
+    T[0] = 0.0
+    Y[0] = y
+    i_out = 1
+    t = 0.0
+    h = min(h0, t_end)
+    status = 0
+    t_stop = 0.0
+    err_old = 1e-4
+    if not (_finite(y) and _finite(k1)):
+        return T[:1], Y[:1], 2, 0.0, peak, counts
+    while True:
+        if counts[0] + counts[1] >= max_steps:
+            status = 4
+            break
+        if h < 1e-10:
+            status = 3
+            break
+        last = t + h >= t_end
+        if last:
+            h = t_end - t
+        for k in range(n):
+            yt[k] = y[k] + h * A21 * k1[k]
+        evaluate(yt, M, k2, diag)
+        for k in range(n):
+            yt[k] = y[k] + h * (A31 * k1[k] + A32 * k2[k])
+        evaluate(yt, M, k3, diag)
+        for k in range(n):
+            yt[k] = y[k] + h * (A41 * k1[k] + A42 * k2[k] + A43 * k3[k])
+        evaluate(yt, M, k4, diag)
+        for k in range(n):
+            yt[k] = y[k] + h * (A51 * k1[k] + A52 * k2[k] + A53 * k3[k] + A54 * k4[k])
+        evaluate(yt, M, k5, diag)
+        for k in range(n):
+            yt[k] = y[k] + h * (A61 * k1[k] + A62 * k2[k] + A63 * k3[k] + A64 * k4[k]
+                                + A65 * k5[k])
+        evaluate(yt, M, k6, diag)
+        for k in range(n):
+            y1[k] = y[k] + h * (A71 * k1[k] + A73 * k3[k] + A74 * k4[k] + A75 * k5[k]
+                                + A76 * k6[k])
+        evaluate(y1, M, k7, diag)
+        counts[2] += 6
+        err = 0.0
+        for k in range(n):
+            sc = atol + rtol * max(abs(y[k]), abs(y1[k]))
+            ek = h * (E1 * k1[k] + E3 * k3[k] + E4 * k4[k] + E5 * k5[k] + E6 * k6[k]
+                      + E7 * k7[k])
+            err += (ek / sc) ** 2
+        err = math.sqrt(err / n)
+        if not math.isfinite(err):
+            if _finite(y1) and _finite(k7):
+                err = 1e10  # overflow in the estimate only: retry smaller
+            else:
+                h *= 0.2
+                if h < 1e-10:
+                    status = 2
+                    break
+                continue
+        fac11 = err ** -(0.2 - 0.75 * BETA)
+        if err > 1.0:
+            counts[1] += 1
+            h *= max(0.2, 0.9 * fac11)
+            continue
+        counts[0] += 1
+        for k in range(n):
+            ydiff = y1[k] - y[k]
+            bspl = h * k1[k] - ydiff
+            cont[0, k] = y[k]
+            cont[1, k] = ydiff
+            cont[2, k] = bspl
+            cont[3, k] = ydiff - h * k7[k] - bspl
+            cont[4, k] = h * (D1 * k1[k] + D3 * k3[k] + D4 * k4[k] + D5 * k5[k]
+                              + D6 * k6[k] + D7 * k7[k])
+        t_new = t + h
+        for i in range(nc):
+            peak[i] = max(peak[i], diag[i, D_TENSION])
+        hit = ground and y1[2] >= 0.0
+        t_stop = t_new
+        if hit:
+            # Illinois method on the interpolated capsule height
+            a, b = 0.0, 1.0
+            fa, fb = y[2], y1[2]
+            side = 0
+            th = 1.0
+            for _ in range(100):
+                th = (a * fb - b * fa) / (fb - fa)
+                _dense(cont, th, yt)
+                f = yt[2]
+                if abs(f) <= 1e-12 * (1.0 + abs(y[2])) or b - a < 1e-13:
+                    break
+                if f * fb > 0.0:
+                    b, fb = th, f
+                    if side == -1:
+                        fa *= 0.5
+                    side = -1
+                else:
+                    a, fa = th, f
+                    if side == 1:
+                        fb *= 0.5
+                    side = 1
+            t_stop = t + th * h
+        while i_out < n_out - 1 and i_out * dt_out <= t_stop - 1e-12 * dt_out:
+            _dense(cont, (i_out * dt_out - t) / h, yt)
+            T[i_out] = i_out * dt_out
+            Y[i_out] = yt
+            i_out += 1
+        if hit:
+            _dense(cont, (t_stop - t) / h, yt)
+            T[i_out] = t_stop
+            Y[i_out] = yt
+            i_out += 1
+            status = 1
+            break
+        t = t_new
+        for k in range(n):
+            y[k] = y1[k]
+            k1[k] = k7[k]
+        if last or t >= t_end:
+            T[i_out] = t
+            Y[i_out] = y
+            i_out += 1
+            t_stop = t
+            status = 0
+            break
+        h *= min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** -(0.2 - 0.75 * BETA) * err_old ** BETA))
+        err_old = max(err, 1e-4)
+    if status >= 2:
+        T[i_out] = t
+        Y[i_out] = y
+        i_out += 1
+        t_stop = t
+    return T[:i_out], Y[:i_out], status, t_stop, peak, counts

@@ -1,0 +1,299 @@
+"""The validated multibody model: options, canopy calibration, and the compiled tuple.
+
+:func:`build_model` turns a :class:`~chutedyn.params.Scenario` and
+:class:`MultibodyOptions` into a :class:`MultibodyModel`, which holds the model tuple
+of :mod:`.physics` (SI floats and arrays) and the derived quantities it came from.
+
+Canopy calibration (docs/multibody.md, "Flyout"): the scenario's [aero] section gives
+the cluster's coefficients in the pendulum plane (the paper's effective parachute).
+A canopy flown out by ``psi`` with the cluster trimmed at ``alpha_0`` in that plane sees
+the total angle ``alpha_t = arccos(cos(alpha_0) cos(psi))``. The analytic canopy
+models are set so that the cluster reproduces the paper's in-plane coefficients to
+first order: trim at ``alpha_t``, ``C_A,t = C_A / cos(psi)``, and slope and unsteady
+derivative scaled by ``kappa = sin^2(alpha_t) / (cos(psi) sin^2(alpha_0))``. With one
+canopy or ``psi = 0`` these are the paper's values. The unsteady derivative is Eq. 25
+solved, ``C_N_alpha_dot = (C_N_alpha_dot)_tot - C_N_alpha L_C / V_inf``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core import aerodynamics, pivot
+from ..core.aero_models import MODELS, TABLES, AeroModel, read_table
+from ..core.atmosphere import EnvironmentTable, make_environment
+from ..errors import ChutedynError, ConfigError
+from ..params import Scenario
+from . import physics as ph
+
+CAPSULES = ("particle", "rigid")
+DENSITIES = ("constant", "us1976")
+
+
+@dataclass(frozen=True, eq=False)
+class MultibodyOptions:
+    """Modelling choices of a multibody run (those that are not numbers of the scenario).
+
+    Parameters
+    ----------
+    capsule : {"particle", "rigid"}
+        3-DOF particle or 6-DOF rigid body (needs the scenario's [capsule] section).
+    aero : str
+        Canopy coefficient model: ``"linear"`` or ``"cubic"`` (calibrated from [aero],
+        module docstring), a shipped table name (``"stable"``, ``"unstable"``), or the
+        path of a CSV table (:func:`chutedyn.core.aero_models.read_table`).
+    density : {"constant", "us1976"}
+        Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
+        US Standard Atmosphere 1976.
+    wind : None, 3 floats, or (h, w) arrays
+        Air velocity in N [m/s]: calm, constant, or tabulated against altitude [m]
+        (:func:`chutedyn.core.atmosphere.make_environment`).
+    rtol, atol : float
+        Integrator tolerances (solver settings).
+    dt_out : float
+        Output spacing [s].
+    """
+
+    capsule: str = "particle"
+    aero: str = "linear"
+    density: str = "constant"
+    wind: object = None
+    rtol: float = 1e-6
+    atol: float = 1e-6
+    dt_out: float = 0.1
+
+    def __post_init__(self):
+        if self.capsule not in CAPSULES:
+            raise ChutedynError(f"capsule {self.capsule!r} is not known; use one of "
+                                f"{', '.join(CAPSULES)}")
+        if self.density not in DENSITIES:
+            raise ChutedynError(f"density {self.density!r} is not known; use one of "
+                                f"{', '.join(DENSITIES)}")
+        for key in ("rtol", "atol", "dt_out"):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not (
+                    math.isfinite(v) and v > 0):
+                raise ChutedynError(f"{key} = {v!r} is not allowed: must be a finite number > 0")
+
+    def replace(self, **changes) -> MultibodyOptions:
+        """A copy with ``changes`` applied (validated again)."""
+        from dataclasses import replace
+
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True, eq=False)
+class MultibodyModel:
+    """A built model: the compiled tuple and what it was derived from (SI).
+
+    Attributes
+    ----------
+    scenario : Scenario
+    options : MultibodyOptions
+    n : int
+        Number of canopies.
+    rigid : bool
+        6-DOF capsule.
+    P : ndarray
+        Scalar parameters (indices ``P_*`` of :mod:`.physics`).
+    l0 : ndarray
+        Unstretched riser lengths [m] (set by the trim, :func:`.trim.solve_trim`).
+    d0 : ndarray
+        Proximity rest lengths [m], N x N.
+    inertia, inertia_inv, r_att : ndarray
+        Capsule inertia tensor and inverse [kg m^2], attachment point in body axes [m].
+    environment : EnvironmentTable
+    aero : AeroModel
+        The canopy's coefficient model (after calibration).
+    riser_length : float
+        Loaded riser length in steady descent, ``L / cos(psi)`` [m].
+    flyout : float
+        Flyout angle ``psi`` [rad] (0 for one canopy).
+    azimuth : ndarray
+        Azimuth of each canopy about the cluster axis, from n1 towards n2 [rad].
+    rho_ref : float
+        Density at which [system] parachute_mass holds, ``2 q_inf / V_inf^2`` [kg/m^3].
+    unsteady : float
+        Unsteady derivative of one canopy, after calibration [s/rad].
+    """
+
+    scenario: Scenario
+    options: MultibodyOptions
+    n: int
+    rigid: bool
+    P: np.ndarray
+    l0: np.ndarray
+    d0: np.ndarray
+    inertia: np.ndarray
+    inertia_inv: np.ndarray
+    r_att: np.ndarray
+    environment: EnvironmentTable
+    aero: AeroModel
+    riser_length: float
+    flyout: float
+    azimuth: np.ndarray
+    rho_ref: float
+    unsteady: float
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def tuple(self) -> tuple:
+        """The model tuple ``M`` of :mod:`.physics`."""
+        return (self.P, self.l0, self.d0, self.inertia, self.inertia_inv, self.r_att,
+                self.environment.values, self.aero.table_array)
+
+    @property
+    def state_size(self) -> int:
+        """Length of the state vector."""
+        return ph.state_size(self.n, self.rigid)
+
+    def base(self, i: int) -> int:
+        """Index of canopy ``i``'s position in the state vector."""
+        return (13 if self.rigid else 6) + 6 * i
+
+    @property
+    def total_weight(self) -> float:
+        """``W_tot = W_L + W_C`` [N]."""
+        s = self.scenario.system
+        return s.capsule_weight + s.parachute_dry_weight
+
+    def with_l0(self, l0) -> MultibodyModel:
+        """A copy with unstretched riser lengths ``l0`` [m]."""
+        from dataclasses import replace
+
+        return replace(self, l0=np.array(l0, dtype=float))
+
+
+def _need(scenario: Scenario, section: str, why: str):
+    obj = getattr(scenario, section)
+    if obj is None:
+        raise ConfigError(f"{scenario.name or 'scenario'}: missing section [{section}], "
+                          f"needed by {why}")
+    return obj
+
+
+def canopy_azimuths(n: int) -> np.ndarray:
+    """Azimuths of ``n`` canopies, symmetric about the pendulum plane n1-n3 [rad].
+
+    ``pi/2 + 2 pi i / n``, turned by another ``pi/2`` for odd ``n``: two canopies lie
+    along n2 (Fig. 2b), three have one in the pendulum plane.
+    """
+    return np.pi / 2 + 2 * np.pi * np.arange(n) / n + (np.pi / 2 if n % 2 else 0.0)
+
+
+def riser_directions(azimuth, flyout) -> np.ndarray:
+    """Unit vectors from the attachment point to each canopy, cluster axis vertical."""
+    s, c = math.sin(flyout), math.cos(flyout)
+    return np.column_stack([s * np.cos(azimuth), s * np.sin(azimuth),
+                            np.full(np.shape(azimuth), -c)])
+
+
+def resolve_aero(spec: str, scenario: Scenario, flyout: float) -> tuple[AeroModel, float]:
+    """The canopy coefficient model named by ``spec``, calibrated, and its ``kappa``.
+
+    ``kappa`` scales the in-plane slope and unsteady derivative to the canopy's (module
+    docstring); it is 1 for a table, which is used as it is.
+    """
+    aero = scenario.aero
+    if spec in ("linear", "cubic"):
+        a0, psi = aero.trim_angle, flyout
+        if psi > 0 and a0 <= 0:
+            raise ConfigError("aero.trim_angle must be > 0 for the linear and cubic canopy "
+                              "models when the flyout angle is > 0")
+        alpha_t = math.acos(math.cos(a0) * math.cos(psi))
+        kappa = 1.0 if psi == 0 else math.sin(alpha_t) ** 2 / (math.cos(psi) * math.sin(a0) ** 2)
+        model = AeroModel(spec, alpha_0=alpha_t, slope=kappa * aero.normal_force_slope,
+                          c_a=aero.axial_force_coefficient / math.cos(psi), name=spec)
+        return model, kappa
+    if spec in TABLES or spec.lower().endswith(".csv"):
+        return read_table(spec), 1.0
+    raise ChutedynError(f"aerodynamic model {spec!r} is not known; use linear, cubic, "
+                        f"{', '.join(TABLES)} or a CSV file (models: {', '.join(MODELS)})")
+
+
+def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
+                h_max: float = 12000.0) -> MultibodyModel:
+    """Build the multibody model of ``scenario``; the risers' ``l0`` is set later by trim.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Needs [flight], [riser], [cluster], and [capsule] for the rigid capsule.
+    options : MultibodyOptions, optional
+    h_max : float
+        Top of the environment table [m]; must exceed the highest altitude flown.
+
+    Raises
+    ------
+    ConfigError
+        If a needed section is missing or a value does not fit the model.
+    """
+    options = options or MultibodyOptions()
+    sysp = scenario.system
+    flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
+    riser = _need(scenario, "riser", "the multibody model")
+    cluster = _need(scenario, "cluster", "the multibody model")
+    if np.ndim(sysp.riser_length) or np.ndim(riser.stiffness):
+        raise ConfigError("the multibody model takes one parameter set, not arrays")
+    n = int(sysp.parachute_count)
+    if n > 1 and cluster.proximity_stiffness <= 0:
+        raise ConfigError("cluster.proximity_stiffness must be > 0 with more than one canopy")
+    psi = cluster.flyout_angle if n > 1 else 0.0
+    g = sysp.gravity
+    w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
+    c_a = scenario.aero.axial_force_coefficient
+    q_inf = aerodynamics.equilibrium_dynamic_pressure(w_tot, sysp.reference_area, c_a, n)
+    rho_ref = 2 * q_inf / flight.airspeed**2
+    m_l = sysp.capsule_weight / g
+    l_l = pivot.pivot_distance(sysp.parachute_mass, g, sysp.parachute_dry_weight, w_tot, c_a,
+                               scenario.aero.normal_force_slope, sysp.riser_length)
+    unsteady_plane = aerodynamics.unsteady_derivative(
+        scenario.aero.damping_total, scenario.aero.normal_force_slope,
+        sysp.riser_length - l_l, flight.airspeed)
+    aero, kappa = resolve_aero(options.aero, scenario, psi)
+    unsteady = kappa * unsteady_plane
+    env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max)
+    if options.capsule == "rigid":
+        cap = _need(scenario, "capsule", "the rigid capsule")
+        inertia = cap.inertia
+        r_att = cap.attachment
+        cds = cap.drag_area
+    else:
+        cap = scenario.capsule
+        inertia = np.eye(3)
+        r_att = np.zeros(3)
+        cds = cap.drag_area if cap is not None else 0.0
+    P = np.zeros(ph.NP)
+    P[ph.P_N] = n
+    P[ph.P_RIGID] = 1.0 if options.capsule == "rigid" else 0.0
+    P[ph.P_G] = g
+    P[ph.P_ML] = m_l
+    P[ph.P_MDRY] = sysp.parachute_dry_weight / g / n
+    P[ph.P_MAIR] = (sysp.parachute_mass - sysp.parachute_dry_weight / g) / n
+    P[ph.P_RHOREF] = rho_ref
+    P[ph.P_S] = sysp.reference_area
+    P[ph.P_K] = riser.stiffness
+    P[ph.P_C] = riser.damping
+    P[ph.P_KP] = cluster.proximity_stiffness
+    P[ph.P_MODEL] = aero.code
+    P[ph.P_A0] = aero.alpha_0
+    P[ph.P_SLOPE] = aero.slope
+    P[ph.P_CNAD] = unsteady
+    P[ph.P_CA] = aero.c_a
+    P[ph.P_CDS] = cds
+    P[ph.P_H0] = env.h0
+    P[ph.P_DH] = env.dh
+    length = sysp.riser_length / math.cos(psi)
+    az = canopy_azimuths(n)
+    pos = length * riser_directions(az, psi)
+    d0 = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
+    return MultibodyModel(scenario=scenario, options=options, n=n,
+                          rigid=options.capsule == "rigid", P=P, l0=np.full(n, length),
+                          d0=d0, inertia=np.array(inertia, dtype=float),
+                          inertia_inv=np.linalg.inv(inertia), r_att=np.array(r_att, dtype=float),
+                          environment=env, aero=aero, riser_length=length, flyout=psi,
+                          azimuth=az, rho_ref=rho_ref, unsteady=unsteady,
+                          extra={"L_L": l_l, "q_inf": q_inf, "kappa": kappa})

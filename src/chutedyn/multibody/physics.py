@@ -1,0 +1,249 @@
+"""The multibody right-hand side: the one source of the model's physics (compiled).
+
+State ``y`` (SI, N axes, n3 down, origin O on the ground):
+
+- capsule: ``r_L`` (0:3), ``v_L`` (3:6) of its mass centre; for the rigid capsule also the
+  attitude quaternion ``q = (q0, q1, q2, q3)`` (6:10, scalar first, body -> N) and the
+  body-axis angular velocity ``omega`` (10:13);
+- canopy ``i``: ``r_i``, ``v_i`` at ``base + 6 i`` with ``base = 6`` or ``13``.
+
+Model tuple ``M = (P, l0, d0, J, J_inv, r_att, env, table)`` (see :mod:`.model`): the
+scalar parameters ``P`` (indices ``P_*`` below), unstretched riser lengths ``l0`` (N),
+proximity rest lengths ``d0`` (N x N), inertia tensor and inverse, attachment point in
+body axes, the environment table (:mod:`chutedyn.core.atmosphere`) and the coefficient
+table (:mod:`chutedyn.core.aero_models`).
+
+Forces (docs/multibody.md): on each canopy the riser tension ``T c1`` (``c1`` the unit
+vector from the canopy to the attachment point, the paper's b1), the axial force
+``-q S C_A c1`` (Eq. 17 per canopy), the normal force ``-q S C_N n`` with ``n`` the unit
+vector of the air-relative velocity's part normal to ``c1`` (Eq. 18: ``n = b3`` in the
+plane, so ``A_z = -q S C_N``), the dry weight, and the proximity springs; the canopy's
+mass is its dry mass plus entrapped air scaled by the local density (conclusion 4). On
+the capsule its weight, the risers' pull and optional drag at the mass centre.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ..core.aero_models import coefficients
+from ..core.atmosphere import environment_at
+
+# indices into the scalar parameter vector P
+P_N = 0          # number of canopies
+P_RIGID = 1      # 1.0 for the 6-DOF capsule
+P_G = 2          # gravitational acceleration [m/s^2]
+P_ML = 3         # capsule mass [kg]
+P_MDRY = 4       # dry mass of one canopy [kg]
+P_MAIR = 5       # entrapped-air mass of one canopy at density P_RHOREF [kg]
+P_RHOREF = 6     # density at which P_MAIR holds [kg/m^3]
+P_S = 7          # reference area of one canopy [m^2]
+P_K = 8          # riser stiffness [N/m]
+P_C = 9          # riser damping [N s/m]
+P_KP = 10        # proximity stiffness [N/m]
+P_MODEL = 11     # coefficient model code (aero_models.MODELS)
+P_A0 = 12        # trim angle of the analytic models [rad]
+P_SLOPE = 13     # C_N_alpha of the analytic models [1/rad]
+P_CNAD = 14      # unsteady derivative C_N_alpha_dot [s/rad]
+P_CA = 15        # C_A of the analytic models
+P_CDS = 16       # capsule drag area [m^2]
+P_H0 = 17        # environment table: lowest altitude [m]
+P_DH = 18        # environment table: spacing [m]
+NP = 19
+
+#: Per-canopy diagnostics written by :func:`evaluate`: columns of ``diag``.
+D_ALPHA, D_TENSION, D_Q, D_LENGTH = 0, 1, 2, 3
+ND = 4
+
+
+@njit(cache=True)
+def state_size(n, rigid):
+    """Length of the state vector for ``n`` canopies."""
+    return (13 if rigid else 6) + 6 * n
+
+
+@njit(cache=True, inline="always")
+def rotation(y, R):
+    """Fill ``R`` (3 x 3, body -> N) from the normalised quaternion ``y[6:10]``."""
+    q0, q1, q2, q3 = y[6], y[7], y[8], y[9]
+    s = 1.0 / math.sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)
+    q0, q1, q2, q3 = q0 * s, q1 * s, q2 * s, q3 * s
+    R[0, 0] = 1.0 - 2.0 * (q2 * q2 + q3 * q3)
+    R[0, 1] = 2.0 * (q1 * q2 - q0 * q3)
+    R[0, 2] = 2.0 * (q1 * q3 + q0 * q2)
+    R[1, 0] = 2.0 * (q1 * q2 + q0 * q3)
+    R[1, 1] = 1.0 - 2.0 * (q1 * q1 + q3 * q3)
+    R[1, 2] = 2.0 * (q2 * q3 - q0 * q1)
+    R[2, 0] = 2.0 * (q1 * q3 - q0 * q2)
+    R[2, 1] = 2.0 * (q2 * q3 + q0 * q1)
+    R[2, 2] = 1.0 - 2.0 * (q1 * q1 + q2 * q2)
+
+
+@njit(cache=True, inline="always")
+def attachment(y, M):
+    """Position and velocity in N of the riser attachment point (two 3-tuples)."""
+    P, r_att = M[0], M[5]
+    if P[P_RIGID] < 0.5:
+        return (y[0], y[1], y[2]), (y[3], y[4], y[5])
+    R = np.empty((3, 3))
+    rotation(y, R)
+    wx, wy, wz = y[10], y[11], y[12]
+    rx, ry, rz = r_att[0], r_att[1], r_att[2]
+    ux, uy, uz = wy * rz - wz * ry, wz * rx - wx * rz, wx * ry - wy * rx
+    att = (y[0] + R[0, 0] * rx + R[0, 1] * ry + R[0, 2] * rz,
+           y[1] + R[1, 0] * rx + R[1, 1] * ry + R[1, 2] * rz,
+           y[2] + R[2, 0] * rx + R[2, 1] * ry + R[2, 2] * rz)
+    vatt = (y[3] + R[0, 0] * ux + R[0, 1] * uy + R[0, 2] * uz,
+            y[4] + R[1, 0] * ux + R[1, 1] * uy + R[1, 2] * uz,
+            y[5] + R[2, 0] * ux + R[2, 1] * uy + R[2, 2] * uz)
+    return att, vatt
+
+
+@njit(cache=True, inline="always")
+def canopy_mass(rho, P):
+    """Mass of one canopy at density ``rho``: dry mass plus entrapped air ``~ rho`` [kg]."""
+    return P[P_MDRY] + P[P_MAIR] * rho / P[P_RHOREF]
+
+
+@njit(cache=True)
+def evaluate(y, M, dy, diag):
+    """Time derivative ``dy`` of state ``y`` and per-canopy diagnostics ``diag``.
+
+    Parameters
+    ----------
+    y : ndarray
+        State (module docstring).
+    M : tuple
+        Model (module docstring).
+    dy : ndarray
+        Output: ``dy/dt``, same length as ``y``.
+    diag : ndarray, shape (N, ND)
+        Output: angle of attack [rad], riser tension [N], dynamic pressure [Pa] and
+        riser length [m] of each canopy.
+    """
+    P, l0, d0, J, J_inv = M[0], M[1], M[2], M[3], M[4]
+    r_att, env, table = M[5], M[6], M[7]
+    n = int(P[P_N])
+    rigid = P[P_RIGID] > 0.5
+    base = 13 if rigid else 6
+    S = P[P_S]
+    (ax, ay, az), (bx, by, bz) = attachment(y, M)
+    fx, fy, fz = 0.0, 0.0, 0.0  # riser forces on the capsule
+    for i in range(n):
+        b = base + 6 * i
+        px, py, pz = y[b], y[b + 1], y[b + 2]
+        vx, vy, vz = y[b + 3], y[b + 4], y[b + 5]
+        rho, w1, w2, w3 = environment_at(-pz, P[P_H0], P[P_DH], env)
+        # riser: unit vector c1 from the canopy to the attachment point, length, rate
+        cx, cy, cz = ax - px, ay - py, az - pz
+        length = math.sqrt(cx * cx + cy * cy + cz * cz)
+        cx, cy, cz = cx / length, cy / length, cz / length
+        rx, ry, rz = bx - vx, by - vy, bz - vz
+        ldot = cx * rx + cy * ry + cz * rz
+        tension = P[P_K] * (length - l0[i]) + P[P_C] * ldot
+        if tension < 0.0:
+            tension = 0.0
+        # air-relative velocity u, total angle of attack, normal part of u
+        ux, uy, uz = vx - w1, vy - w2, vz - w3
+        speed2 = ux * ux + uy * uy + uz * uz
+        ua = ux * cx + uy * cy + uz * cz
+        nx, ny, nz = ux - ua * cx, uy - ua * cy, uz - ua * cz
+        perp = math.sqrt(nx * nx + ny * ny + nz * nz)
+        alpha = math.atan2(perp, ua)
+        qdyn = 0.5 * rho * speed2
+        cn, ca = coefficients(alpha, int(P[P_MODEL]), P[P_A0], P[P_SLOPE], P[P_CA], table)
+        fn = 0.0
+        if perp > 1e-12 * math.sqrt(speed2):
+            # rate at which the riser line turns away from the relative wind (alpha_dot_Q):
+            # -(dc1/dt) . n, with dc1/dt = (v_rel - ldot c1) / length
+            adot = -((rx - ldot * cx) * nx + (ry - ldot * cy) * ny
+                     + (rz - ldot * cz) * nz) / (length * perp)
+            fn = -qdyn * S * (cn + P[P_CNAD] * adot) / perp
+        fa = tension - qdyn * S * ca
+        gx = fa * cx + fn * nx
+        gy = fa * cy + fn * ny
+        gz = fa * cz + fn * nz + P[P_MDRY] * P[P_G]
+        for j in range(n):
+            if j != i:
+                bj = base + 6 * j
+                sx, sy, sz = px - y[bj], py - y[bj + 1], pz - y[bj + 2]
+                d = math.sqrt(sx * sx + sy * sy + sz * sz)
+                kp = P[P_KP] * (d0[i, j] - d) / d
+                gx += kp * sx
+                gy += kp * sy
+                gz += kp * sz
+        inv_m = 1.0 / canopy_mass(rho, P)
+        dy[b], dy[b + 1], dy[b + 2] = vx, vy, vz
+        dy[b + 3], dy[b + 4], dy[b + 5] = gx * inv_m, gy * inv_m, gz * inv_m
+        fx -= tension * cx
+        fy -= tension * cy
+        fz -= tension * cz
+        diag[i, D_ALPHA] = alpha
+        diag[i, D_TENSION] = tension
+        diag[i, D_Q] = qdyn
+        diag[i, D_LENGTH] = length
+    # capsule translation: weight, risers, drag at the mass centre
+    m_l = P[P_ML]
+    hx, hy, hz = fx, fy, fz + m_l * P[P_G]
+    if P[P_CDS] > 0.0:
+        rho, w1, w2, w3 = environment_at(-y[2], P[P_H0], P[P_DH], env)
+        ux, uy, uz = y[3] - w1, y[4] - w2, y[5] - w3
+        k_d = -0.5 * rho * math.sqrt(ux * ux + uy * uy + uz * uz) * P[P_CDS]
+        hx += k_d * ux
+        hy += k_d * uy
+        hz += k_d * uz
+    dy[0], dy[1], dy[2] = y[3], y[4], y[5]
+    dy[3], dy[4], dy[5] = hx / m_l, hy / m_l, hz / m_l
+    if rigid:
+        rigid_body_rates(y, J, J_inv, r_att, (fx, fy, fz), dy)
+
+
+@njit(cache=True, inline="always")
+def rigid_body_rates(y, J, J_inv, r_att, f_att, dy):
+    """Quaternion rate and Euler's equations of the capsule (``dy[6:13]``).
+
+    The riser pull ``f_att`` (N axes) acts at ``r_att`` (body axes); drag acts at the
+    mass centre. ``J domega/dt = r_att x f_b - omega x J omega``,
+    ``dq/dt = q (x) (0, omega) / 2``.
+    """
+    R = np.empty((3, 3))
+    rotation(y, R)
+    f_b = np.empty(3)
+    for k in range(3):
+        f_b[k] = R[0, k] * f_att[0] + R[1, k] * f_att[1] + R[2, k] * f_att[2]
+    w = y[10:13]
+    h = np.empty(3)
+    for k in range(3):
+        h[k] = J[k, 0] * w[0] + J[k, 1] * w[1] + J[k, 2] * w[2]
+    m = np.empty(3)
+    m[0] = r_att[1] * f_b[2] - r_att[2] * f_b[1] - (w[1] * h[2] - w[2] * h[1])
+    m[1] = r_att[2] * f_b[0] - r_att[0] * f_b[2] - (w[2] * h[0] - w[0] * h[2])
+    m[2] = r_att[0] * f_b[1] - r_att[1] * f_b[0] - (w[0] * h[1] - w[1] * h[0])
+    for k in range(3):
+        dy[10 + k] = J_inv[k, 0] * m[0] + J_inv[k, 1] * m[1] + J_inv[k, 2] * m[2]
+    q0, q1, q2, q3 = y[6], y[7], y[8], y[9]
+    dy[6] = 0.5 * (-q1 * w[0] - q2 * w[1] - q3 * w[2])
+    dy[7] = 0.5 * (q0 * w[0] + q2 * w[2] - q3 * w[1])
+    dy[8] = 0.5 * (q0 * w[1] + q3 * w[0] - q1 * w[2])
+    dy[9] = 0.5 * (q0 * w[2] + q1 * w[1] - q2 * w[0])
+
+
+@njit(cache=True)
+def diagnostics(Y, M):
+    """Per-canopy diagnostics (``diag`` of :func:`evaluate`) at every row of ``Y``.
+
+    Returns
+    -------
+    ndarray, shape (len(Y), N, ND)
+    """
+    n = int(M[0][P_N])
+    out = np.empty((Y.shape[0], n, ND))
+    dy = np.empty(Y.shape[1])
+    diag = np.empty((n, ND))
+    for r in range(Y.shape[0]):
+        evaluate(Y[r], M, dy, diag)
+        out[r] = diag
+    return out

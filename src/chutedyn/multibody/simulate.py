@@ -1,0 +1,142 @@
+"""Run the multibody model: trim, initial state, compiled integration, results.
+
+:func:`simulate_multibody` is the model layer's entry point (the CLI's
+``chutedyn simulate --model multibody`` calls it).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ChutedynError
+from ..params import Scenario
+from ..results import TimeSeries
+from .integrator import STATUS, integrate
+from .model import MultibodyModel, MultibodyOptions, build_model
+from .results import Landing, build_series
+from .trim import Trim, initial_state, solve_trim
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    """Start of a run (SI): B* altitude, swing angle and rate, B* velocity.
+
+    ``velocity`` is ``(v1, v3)`` of B* in N [m/s], or ``None`` for the trim velocity.
+    """
+
+    altitude: float
+    theta: float = 0.0
+    theta_dot: float = 0.0
+    velocity: tuple | None = None
+
+    def __post_init__(self):
+        vals = [self.altitude, self.theta, self.theta_dot] + list(self.velocity or ())
+        if not all(isinstance(v, int | float) and math.isfinite(v) for v in vals):
+            raise ChutedynError(f"initial condition values must be finite numbers: {self}")
+        if self.altitude <= 0:
+            raise ChutedynError(f"initial altitude {self.altitude!r} m must be > 0")
+        if self.velocity is not None and len(self.velocity) != 2:
+            raise ChutedynError("initial velocity is (v1, v3)")
+
+    @classmethod
+    def sec4b(cls, case: str) -> InitialCondition:
+        """The paper's Sec. IV.B start of preset ``case``."""
+        from ..presets import sec4b_start
+
+        return cls(**sec4b_start(case))
+
+
+@dataclass(frozen=True, eq=False)
+class MultibodyResult:
+    """A multibody run.
+
+    Attributes
+    ----------
+    series : TimeSeries
+        States and derived outputs (:mod:`.results`).
+    landing : Landing or None
+        Ground-contact conditions (``None`` if the run ended in the air).
+    trim : Trim
+        The steady descent the run started from.
+    model : MultibodyModel
+    counts : dict
+        Accepted and rejected steps, right-hand side evaluations.
+    """
+
+    series: TimeSeries
+    landing: Landing | None
+    trim: Trim
+    model: MultibodyModel
+    counts: dict
+
+
+def prepare(scenario: Scenario, options: MultibodyOptions | None, initial: InitialCondition):
+    """Build, trim and place the model: ``(trim, y0)``."""
+    options = options or MultibodyOptions()
+    l_max = scenario.system.riser_length * 3
+    model = build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
+    trim = solve_trim(model, initial.altitude)
+    y0 = initial_state(trim, altitude=initial.altitude, theta=initial.theta,
+                       theta_dot=initial.theta_dot, velocity=initial.velocity)
+    return trim, y0
+
+
+def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = None, *,
+                       initial: InitialCondition, until="ground",
+                       max_steps: int = 2_000_000) -> MultibodyResult:
+    """Simulate the capsule and its N canopies.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Needs [flight], [riser], [cluster] (and [capsule] for the rigid capsule).
+    options : MultibodyOptions, optional
+    initial : InitialCondition
+    until : "ground" or float
+        Stop at ground contact, or at this time [s].
+    max_steps : int
+        Limit on integrator steps.
+
+    Returns
+    -------
+    MultibodyResult
+
+    Raises
+    ------
+    ChutedynError
+        On invalid input, if no trim exists, or if the integration fails (the message
+        gives the time and the cause).
+    """
+    options = options or MultibodyOptions()
+    trim, y0 = prepare(scenario, options, initial)
+    model = trim.model
+    ground = until == "ground"
+    if ground:
+        t_end = 3.0 * initial.altitude / max(trim.descent_rate, 1e-3) + 120.0
+    else:
+        if isinstance(until, bool) or not isinstance(until, int | float) or not (
+                math.isfinite(until) and until > 0):
+            raise ChutedynError(f"until = {until!r} is not allowed: 'ground' or a time > 0 s")
+        t_end = float(until)
+    t, Y, status, t_stop, peak, counts = integrate(
+        y0, model.tuple, t_end, options.dt_out, options.rtol, options.atol, ground,
+        min(0.01, options.dt_out), max_steps)
+    if status >= 2:
+        raise ChutedynError(f"multibody simulation stopped at t = {t_stop:.6g} s: "
+                            f"{STATUS[status]}")
+    if ground and status != 1:
+        raise ChutedynError(f"the capsule did not reach the ground by t = {t_stop:.6g} s")
+    meta = {"model": "multibody", "scenario": scenario.name, "capsule": options.capsule,
+            "aero": options.aero, "density": options.density, "canopies": model.n,
+            "rtol": options.rtol, "atol": options.atol, "status": STATUS[status]}
+    series = build_series(model, t, Y, meta)
+    landing = None
+    if status == 1:
+        rho_ground = float(model.environment.density(0.0))
+        landing = Landing.from_series(series, float(np.max(peak)),
+                                      trim.descent_rate_at(rho_ground))
+    stats = {"accepted": int(counts[0]), "rejected": int(counts[1]), "evaluations": int(counts[2])}
+    return MultibodyResult(series, landing, trim, model, stats)

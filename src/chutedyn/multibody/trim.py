@@ -1,0 +1,196 @@
+"""Steady descent (trim) of the multibody model, and the initial state built on it.
+
+The trim is the state in which every body moves with one constant velocity
+``V = (V1, 0, V3)`` (glide in the pendulum plane n1-n3): the accelerations that
+:func:`.physics.evaluate` returns vanish, and each riser's loaded length equals the
+configured ``L / cos(psi)``, which sets its unstretched length ``l0`` (the issue's
+derived default). Unknowns: ``V1, V3``, each canopy's position from the attachment
+point, each ``l0``; equations: the 3 N + 3 accelerations and the N lengths, solved by
+Levenberg-Marquardt from the symmetric guess (one equation is redundant: the
+system's yaw about n3 is free). The rigid capsule is held level with zero rate: its
+trim is exact when the risers' resultant passes through its mass centre (no drag, or
+an attachment point on the vertical through it); otherwise it settles from there.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ..errors import ChutedynError
+from .model import MultibodyModel, riser_directions
+from .physics import D_ALPHA, D_TENSION, ND, canopy_mass, evaluate
+
+
+@dataclass(frozen=True, eq=False)
+class Trim:
+    """A steady descent (SI).
+
+    Attributes
+    ----------
+    model : MultibodyModel
+        The model with the trimmed ``l0``.
+    altitude : float
+        Altitude of the attachment point at which the trim was solved [m].
+    velocity : ndarray
+        Common velocity in N [m/s].
+    offsets : ndarray, shape (N, 3)
+        Canopy positions from the attachment point [m].
+    tension, alpha : ndarray
+        Riser tensions [N] and total angles of attack [rad].
+    residual : float
+        Largest remaining acceleration [m/s^2].
+    """
+
+    model: MultibodyModel
+    altitude: float
+    velocity: np.ndarray
+    offsets: np.ndarray
+    tension: np.ndarray
+    alpha: np.ndarray
+    residual: float
+
+    @property
+    def descent_rate(self) -> float:
+        """``V3`` [m/s]."""
+        return float(self.velocity[2])
+
+    @property
+    def airspeed(self) -> float:
+        """``|V|`` [m/s] (no wind)."""
+        return float(np.linalg.norm(self.velocity))
+
+    @property
+    def glide_angle(self) -> float:
+        """Flight path angle ``gamma`` with ``tan(gamma) = V1 / V3`` (Sec. II) [rad]."""
+        return math.atan2(self.velocity[0], self.velocity[2])
+
+    @property
+    def flyout(self) -> np.ndarray:
+        """Angle of each riser from the capsule-centroid line [rad]."""
+        axis = self.offsets.mean(axis=0)
+        axis = axis / np.linalg.norm(axis)
+        u = self.offsets / np.linalg.norm(self.offsets, axis=1)[:, None]
+        return np.arccos(np.clip(u @ axis, -1.0, 1.0))
+
+    def descent_rate_at(self, rho: float) -> float:
+        """Steady descent rate at density ``rho`` [m/s]: every steady force is ``~ rho V^2``."""
+        rho_trim = self.model.environment.at(self.altitude)[0]
+        return self.descent_rate * math.sqrt(rho_trim / rho)
+
+
+def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
+    """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
+    y = np.zeros(model.state_size)
+    att = np.array([0.0, 0.0, -altitude])
+    y[0:3] = att - model.r_att  # level capsule: body axes = N axes
+    y[3:6] = velocity
+    if model.rigid:
+        y[6] = 1.0
+    for i in range(model.n):
+        b = model.base(i)
+        y[b:b + 3] = att + offsets[i]
+        y[b + 3:b + 6] = velocity
+    return y
+
+
+def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
+    """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
+
+    Raises
+    ------
+    ChutedynError
+        If no steady descent is found.
+    """
+    n = model.n
+    length = model.riser_length
+    rho = model.environment.at(altitude)[0]
+    sysp = model.scenario.system
+    a0 = model.scenario.aero.trim_angle
+    speed = math.sqrt(2 * model.total_weight / (rho * n * sysp.reference_area
+                                                * model.scenario.aero.axial_force_coefficient))
+    dirs = riser_directions(model.azimuth, model.flyout)
+    tension = model.total_weight / (n * math.cos(model.flyout))
+    x0 = np.concatenate([[-speed * math.sin(a0), speed * math.cos(a0)],
+                         (length * dirs).ravel(), np.full(n, length - tension / model.P[8])])
+    dy = np.empty(model.state_size)
+    diag = np.empty((n, ND))
+    idx = np.concatenate([[3, 4, 5]] + [[model.base(i) + 3 + k for k in range(3)]
+                                        for i in range(n)])
+
+    def residual(x):
+        m = model.with_l0(x[2 + 3 * n:])
+        offsets = x[2:2 + 3 * n].reshape(n, 3)
+        y = _state(m, altitude, np.array([x[0], 0.0, x[1]]), offsets)
+        evaluate(y, m.tuple, dy, diag)
+        lengths = np.linalg.norm(offsets, axis=1) - length
+        return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
+
+    sol = least_squares(residual, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                        max_nfev=2000 * (4 * n + 2))
+    worst = float(np.max(np.abs(sol.fun)))
+    if not np.all(np.isfinite(sol.x)) or worst > 1e-7 * sysp.gravity:
+        raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
+                            f"(largest acceleration left {worst:.3g} m/s^2)")
+    trimmed = model.with_l0(sol.x[2 + 3 * n:])
+    offsets = sol.x[2:2 + 3 * n].reshape(n, 3)
+    velocity = np.array([sol.x[0], 0.0, sol.x[1]])
+    evaluate(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
+    if np.any(diag[:, D_TENSION] <= 0):
+        raise ChutedynError("the steady descent found has a slack riser")
+    return Trim(trimmed, altitude, velocity, offsets, diag[:, D_TENSION].copy(),
+                diag[:, D_ALPHA].copy(), worst)
+
+
+def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
+    """Position of the system's mass centre B* [m] (canopy masses at local density)."""
+    num = model.P[3] * y[0:3]
+    den = model.P[3]
+    for i in range(model.n):
+        b = model.base(i)
+        m = canopy_mass(model.environment.at(-y[b + 2])[0], model.P)
+        num = num + m * y[b:b + 3]
+        den += m
+    return num / den
+
+
+def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot: float = 0.0,
+                  velocity=None) -> np.ndarray:
+    """The trim configuration placed and perturbed as in Sec. IV.B.
+
+    Parameters
+    ----------
+    trim : Trim
+    altitude : float
+        Altitude of the mass centre B* [m] (Sec. IV.B: ``r^{OB*}(0) = -4500 n3`` ft).
+    theta, theta_dot : float
+        Swing angle [rad] and rate [rad/s]: the trim configuration is turned by
+        ``theta`` about n2 through B* and spun at ``theta_dot`` (``omega = theta_dot n2``).
+    velocity : (float, float), optional
+        ``(v1, v3)`` of B* in N [m/s]; the trim velocity if omitted.
+
+    Returns
+    -------
+    ndarray
+        The state vector.
+    """
+    model = trim.model
+    y = _state(model, trim.altitude, trim.velocity, trim.offsets)
+    b_star = mass_centre(model, y)
+    shift = np.array([0.0, 0.0, -altitude]) - b_star
+    c, s = math.cos(theta), math.sin(theta)
+    rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
+    v_b = trim.velocity if velocity is None else np.array([velocity[0], 0.0, velocity[1]])
+    w = np.array([0.0, theta_dot, 0.0])
+    bodies = [0] + [model.base(i) for i in range(model.n)]
+    for b in bodies:
+        rel = rot @ (y[b:b + 3] - b_star)
+        y[b:b + 3] = b_star + shift + rel
+        y[b + 3:b + 6] = v_b + np.cross(w, rel)
+    if model.rigid:
+        y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
+        y[10:13] = rot.T @ w
+    return y
