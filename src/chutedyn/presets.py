@@ -54,7 +54,8 @@ TRIM_ANGLE = "10 deg"
 #: Multibody sections of every preset. The paper gives no riser, flyout or capsule data
 #: (Sec. IV.B); these are our documented assumptions (docs/multibody.md): risers that
 #: stretch about 2 % under their steady load, a 10 deg flyout held by a proximity
-#: interaction stiff enough that the dry weight moves it by under 0.1 deg, and a
+#: interaction stiff enough that its breathing mode (about 8 rad/s) stays far above the
+#: pendulum's 0.5 rad/s and the dry weight moves the flyout by under 0.01 deg, and a
 #: capsule of Orion-like inertia (16.5 ft diameter, 647 slug) attached 6 ft above its
 #: mass centre, without drag (the paper neglects capsule aerodynamics).
 MULTIBODY = {

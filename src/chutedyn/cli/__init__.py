@@ -17,7 +17,7 @@ from .. import __version__
 from ..errors import ChutedynError
 
 #: Subcommand modules of this package, in help order.
-COMMANDS = ("analyze", "config")
+COMMANDS = ("analyze", "config", "simulate")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -68,7 +68,7 @@ class EnvironmentTable:
 
     def at(self, h):
         """``(rho, w1, w2, w3)`` at altitude ``h`` [m] (scalar), by linear interpolation."""
-        return np.array(environment_at(float(h), self.h0, self.dh, self.values))
+        return np.array(environment_at.py_func(float(h), self.h0, self.dh, self.values))
 
     def density(self, h) -> np.ndarray:
         """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
@@ -92,7 +92,7 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
         ``(len(h), 3)`` [m/s], linearly interpolated (end values held outside).
     h_max, dh, h_min : float
         Grid top, spacing and bottom [m]. The default spacing keeps the interpolation
-        error of the 1976 density below 1e-7 relative.
+        error of the 1976 density below 3e-7 relative.
 
     Returns
     -------

@@ -4,7 +4,7 @@ Modules: :mod:`.physics` (the compiled right-hand side, the model's only physics
 :mod:`.integrator` (compiled Dormand-Prince 5(4), dense output, ground event),
 :mod:`.model` (options, calibration, the compiled tuple), :mod:`.trim` (steady
 descent and initial state), :mod:`.results` (derived outputs, landing record),
-:mod:`.simulate` (the entry point), :mod:`.baseline` (the same physics as plain Python
+:mod:`.simulate` (the entry point), :mod:`.interpreted` (the same physics as plain Python
 and NumPy for SciPy's ``solve_ivp``). The equations are in docs/multibody.md.
 """
 

@@ -5,9 +5,11 @@ The trim is the state in which every body moves with one constant velocity
 :func:`.physics.evaluate` returns vanish, and each riser's loaded length equals the
 configured ``L / cos(psi)``, which sets its unstretched length ``l0`` (the issue's
 derived default). Unknowns: ``V1, V3``, each canopy's position from the attachment
-point, each ``l0``; equations: the 3 N + 3 accelerations and the N lengths, solved by
-Levenberg-Marquardt from the symmetric guess (one equation is redundant: the
-system's yaw about n3 is free). The rigid capsule is held level with zero rate: its
+point, each ``l0``; equations: the 3 N + 3 accelerations and the N lengths, solved in
+the least-squares sense by Gauss-Newton with a central-difference Jacobian and step
+halving, from the symmetric guess (one equation is redundant: the system's yaw
+about n3 is free). The residual is the interpreted right-hand side
+(:mod:`.interpreted`), the model's own physics. The rigid capsule is held level with zero rate: its
 trim is exact when the risers' resultant passes through its mass centre (no drag, or
 an attachment point on the vertical through it); otherwise it settles from there.
 """
@@ -18,11 +20,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
-
 from ..errors import ChutedynError
 from .model import MultibodyModel, riser_directions
-from .physics import D_ALPHA, D_TENSION, ND, canopy_mass, evaluate
+from .interpreted import evaluate_py
+from .physics import D_ALPHA, D_TENSION, ND, canopy_mass
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,6 +98,42 @@ def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
     return y
 
 
+def gauss_newton(residual, x0, *, iterations=50, tol=1e-13):
+    """Least-squares root of ``residual`` from ``x0``: Gauss-Newton with step halving.
+
+    The Jacobian is by central differences (relative step 1e-6); the iteration stops
+    when the step is below ``tol`` relative to ``x`` or the residual stops decreasing.
+
+    Returns
+    -------
+    x, fun : ndarray
+        The solution and the residual there.
+    """
+    x = np.array(x0, dtype=float)
+    fun = residual(x)
+    for _ in range(iterations):
+        jac = np.empty((fun.size, x.size))
+        for j in range(x.size):
+            step = 1e-6 * max(1.0, abs(x[j]))
+            xp, xm = x.copy(), x.copy()
+            xp[j] += step
+            xm[j] -= step
+            jac[:, j] = (residual(xp) - residual(xm)) / (2 * step)
+        dx = np.linalg.lstsq(jac, -fun, rcond=None)[0]
+        norm0 = np.linalg.norm(fun)
+        for _halving in range(30):
+            trial = residual(x + dx)
+            if np.all(np.isfinite(trial)) and np.linalg.norm(trial) < norm0:
+                break
+            dx = dx / 2
+        else:
+            return x, fun
+        x, fun = x + dx, trial
+        if np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol:
+            break
+    return x, fun
+
+
 def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
 
@@ -125,20 +162,19 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
         m = model.with_l0(x[2 + 3 * n:])
         offsets = x[2:2 + 3 * n].reshape(n, 3)
         y = _state(m, altitude, np.array([x[0], 0.0, x[1]]), offsets)
-        evaluate(y, m.tuple, dy, diag)
+        evaluate_py(y, m.tuple, dy, diag)
         lengths = np.linalg.norm(offsets, axis=1) - length
         return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
 
-    sol = least_squares(residual, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
-                        max_nfev=2000 * (4 * n + 2))
-    worst = float(np.max(np.abs(sol.fun)))
-    if not np.all(np.isfinite(sol.x)) or worst > 1e-7 * sysp.gravity:
+    x, fun = gauss_newton(residual, x0)
+    worst = float(np.max(np.abs(fun)))
+    if not np.all(np.isfinite(x)) or worst > 1e-7 * sysp.gravity:
         raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
                             f"(largest acceleration left {worst:.3g} m/s^2)")
-    trimmed = model.with_l0(sol.x[2 + 3 * n:])
-    offsets = sol.x[2:2 + 3 * n].reshape(n, 3)
-    velocity = np.array([sol.x[0], 0.0, sol.x[1]])
-    evaluate(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
+    trimmed = model.with_l0(x[2 + 3 * n:])
+    offsets = x[2:2 + 3 * n].reshape(n, 3)
+    velocity = np.array([x[0], 0.0, x[1]])
+    evaluate_py(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
     if np.any(diag[:, D_TENSION] <= 0):
         raise ChutedynError("the steady descent found has a slack riser")
     return Trim(trimmed, altitude, velocity, offsets, diag[:, D_TENSION].copy(),
@@ -151,7 +187,7 @@ def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
     den = model.P[3]
     for i in range(model.n):
         b = model.base(i)
-        m = canopy_mass(model.environment.at(-y[b + 2])[0], model.P)
+        m = canopy_mass.py_func(model.environment.at(-y[b + 2])[0], model.P)
         num = num + m * y[b:b + 3]
         den += m
     return num / den

@@ -1,0 +1,127 @@
+"""``chutedyn simulate``: fly a scenario with the nonlinear dumbbell or the multibody model."""
+
+from __future__ import annotations
+
+from ..errors import ChutedynError
+from ..units import parse_quantity
+from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
+
+#: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
+START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
+
+
+def register(sub):
+    p = sub.add_parser(
+        "simulate", help="time history of a descent (dumbbell or multibody model)",
+        description="Simulate a descent. With --case the start is the paper's Sec. IV.B "
+                    "(B* at 4500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s, v_B*(0) as "
+                    "printed); with CONFIG the same altitude and swing and the trim velocity, "
+                    "unless --altitude/--theta0/--theta-dot0 say otherwise.")
+    add_scenario_options(p)
+    p.add_argument("--model", choices=("dumbbell", "multibody"), required=True)
+    p.add_argument("--capsule", choices=("particle", "rigid"), default="particle",
+                   help="multibody capsule: 3-DOF particle (default) or 6-DOF rigid body")
+    p.add_argument("--until", default="ground", metavar="ground|SECONDS",
+                   help="stop at ground contact (default) or after SECONDS")
+    p.add_argument("--out", required=True, metavar="FILE", help="FILE.csv or FILE.parquet")
+    p.add_argument("--plot", metavar="FILE.png", help="also write a figure")
+    p.add_argument("--aero", default="linear", metavar="MODEL",
+                   help="canopy C_N, C_A model: linear (default), cubic, stable, unstable, "
+                        "or a CSV table")
+    p.add_argument("--density", choices=("constant", "us1976"), default="constant",
+                   help="constant rho = 2 q_inf / V_inf^2 (default, as in Sec. IV.B) or the "
+                        "US Standard Atmosphere 1976")
+    p.add_argument("--altitude", help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
+    p.add_argument("--theta0", help="swing angle at t = 0 (default 0 deg)")
+    p.add_argument("--theta-dot0", help="swing rate at t = 0 (default 0.02 rad/s)")
+    p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
+    p.add_argument("--atol", type=float, default=1e-6, help="absolute tolerance (default 1e-6)")
+    p.add_argument("--dt-out", type=float, default=0.1, help="output spacing [s] (default 0.1)")
+    p.set_defaults(func=run)
+
+
+def _until(text: str):
+    if text == "ground":
+        return "ground"
+    try:
+        value = float(text)
+    except ValueError:
+        raise ChutedynError(f"--until {text!r}: use 'ground' or a number of seconds") from None
+    if not value > 0 or value == float("inf"):
+        raise ChutedynError(f"--until {text!r}: the time must be a finite number > 0")
+    return value
+
+
+def _start(args):
+    from ..multibody import InitialCondition
+
+    given = {"altitude": args.altitude, "theta0": args.theta0, "theta_dot0": args.theta_dot0}
+    kinds = {"altitude": "length", "theta0": "angle", "theta_dot0": "angular_rate"}
+    values = {}
+    for key, raw in given.items():
+        text = raw if raw is not None else START_DEFAULTS[key]
+        try:
+            values[key] = parse_quantity(text, kinds[key])
+        except ValueError as exc:
+            raise ChutedynError(f"--{key.replace('_', '-')} {text!r}: {exc}") from None
+    velocity = None
+    if args.case and all(v is None for v in given.values()):
+        return InitialCondition.sec4b(args.case)
+    if args.case:
+        velocity = InitialCondition.sec4b(args.case).velocity
+    return InitialCondition(values["altitude"], values["theta0"], values["theta_dot0"], velocity)
+
+
+def run(args):
+    scenario = scenario_from_args(args)
+    until = _until(args.until)
+    out = args.out
+    if not str(out).lower().endswith((".csv", ".parquet", ".pq")):
+        raise ChutedynError(f"--out {out}: use a .csv or .parquet file")
+    start = _start(args)
+    if args.model == "multibody":
+        from ..multibody import MultibodyOptions, simulate_multibody
+
+        options = MultibodyOptions(capsule=args.capsule, aero=args.aero, density=args.density,
+                                   rtol=args.rtol, atol=args.atol, dt_out=args.dt_out)
+        result = simulate_multibody(scenario, options, initial=start, until=until)
+        series = result.series
+        summary = result.landing.to_dict(args.units) if result.landing else {}
+    else:
+        series, summary = _dumbbell(scenario, args, start, until)
+    series.write(out, units=args.units)
+    if args.plot:
+        from ..multibody.plot import plot_run
+
+        plot_run(series, args.plot, args.units, title=f"{scenario.name} ({args.model})")
+    if args.format == "json":
+        print(dumps_json({"out": str(out), "landing": summary}))
+    else:
+        print(f"scenario: {scenario.name or '-'}  model: {args.model}  rows: {len(series)}  "
+              f"written: {out}")
+        if summary:
+            print("landing:")
+            print(format_quantity_table([(k, v["value"], v["unit"], "") for k, v in
+                                         summary.items()]))
+    return 0
+
+
+def _dumbbell(scenario, args, start, until):
+    """Run the nonlinear dumbbell (chutedyn.dumbbell) from the same start."""
+    if until == "ground":
+        raise ChutedynError("--model dumbbell needs --until SECONDS (it has no ground event)")
+    if args.capsule != "particle":
+        raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
+                            "particle")
+    from ..dumbbell import simulate_dumbbell
+
+    v0 = start.velocity
+    if v0 is None:
+        from ..multibody.simulate import prepare
+
+        trim, _ = prepare(scenario, None, start)
+        v0 = (float(trim.velocity[0]), float(trim.velocity[2]))
+    series = simulate_dumbbell(scenario, t_end=until, theta0=start.theta,
+                               theta_dot0=start.theta_dot, r0=(0.0, -start.altitude), v0=v0,
+                               rtol=args.rtol, atol=args.atol)
+    return series, {}

@@ -1,0 +1,49 @@
+"""Figure of a multibody (or dumbbell) run: swing angle, capsule speeds, riser tensions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..results import TimeSeries
+
+
+def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Path:
+    """Write a PNG with the swing angle, capsule speeds and (if present) riser tensions.
+
+    Columns used when present: ``theta``, ``v1_L``, ``v3_L`` and ``T_C*``.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tension = [n for n in series.names if n.startswith("T_C")]
+    rows = 3 if tension else 2
+    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows), sharex=True)
+    t = series.t
+    if "theta" in series:
+        ax[0].plot(t, series.value("theta", units) * (57.29577951308232 if
+                                                      series.unit("theta") == "rad" else 1.0))
+        ax[0].set_ylabel("theta [deg]")
+    for name, label in (("v1_L", "-v1 (eastward)"), ("v3_L", "v3 (downward)")):
+        if name in series:
+            sign = -1.0 if name == "v1_L" else 1.0
+            ax[1].plot(t, sign * series.value(name, units), label=label)
+    ax[1].set_ylabel(f"capsule speed [{series.unit('v1_L', units)}]" if "v1_L" in series
+                     else "capsule speed")
+    ax[1].legend(loc="best")
+    for name in tension:
+        ax[2].plot(t, series.value(name, units), label=name)
+    if tension:
+        ax[2].set_ylabel(f"riser tension [{series.unit(tension[0], units)}]")
+        ax[2].legend(loc="best")
+    ax[-1].set_xlabel("t [s]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

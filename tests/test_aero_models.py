@@ -1,0 +1,84 @@
+"""Coefficient models: linear about trim, the cubic, and CSV tables (Fig. 1 shapes)."""
+
+import numpy as np
+import pytest
+
+from chutedyn.core.aero_models import AeroModel, read_table
+from chutedyn.errors import ChutedynError
+
+A0 = np.deg2rad(10.0)
+
+
+def slope(model, alpha, h=1e-6):
+    return (model(alpha + h)[0] - model(alpha - h)[0]) / (2 * h)
+
+
+@pytest.mark.parametrize("c_n_alpha, a0", [(0.85, A0), (0.3, np.deg2rad(20.0)), (2.0, 0.05)])
+def test_cubic_zero_at_origin_stable_trims_with_the_slope(c_n_alpha, a0):
+    m = AeroModel("cubic", alpha_0=a0, slope=c_n_alpha, c_a=0.85)
+    cn, ca = m(np.array([0.0, a0, -a0]))
+    assert cn == pytest.approx([0.0, 0.0, 0.0], abs=1e-15)
+    assert slope(m, a0) == pytest.approx(c_n_alpha, rel=1e-8)
+    assert slope(m, -a0) == pytest.approx(c_n_alpha, rel=1e-8)
+    assert slope(m, 0.0) == pytest.approx(-c_n_alpha / 2, rel=1e-8)  # unstable at 0
+    assert ca == pytest.approx(0.85)
+    assert m.trims() == pytest.approx([a0])
+
+
+def test_linear_is_eq19_without_unsteady_term():
+    m = AeroModel("linear", alpha_0=A0, slope=0.3, c_a=0.425)
+    alpha = np.linspace(-0.5, 0.5, 11)
+    assert m(alpha)[0] == pytest.approx(0.3 * (alpha - A0))
+    assert np.all(m(alpha)[1] == 0.425)
+
+
+def test_shipped_unstable_table_is_shaped_like_fig1_solid_curve():
+    m = read_table("unstable")
+    a = np.deg2rad(np.array([5.0, 15.0, 25.0, 40.0]))
+    cn, ca = m(a)
+    assert cn[0] < 0 and cn[1] < 0 and cn[2] > 0 and cn[3] > 0  # zeros at 0 and 20 deg
+    assert np.rad2deg(m.trims()) == pytest.approx([20.0], abs=0.05)
+    assert slope(m, 0.001) < 0  # alpha = 0 is unstable
+    assert m(-a)[0] == pytest.approx(-cn) and m(-a)[1] == pytest.approx(ca)  # odd / even
+    assert np.all(np.diff(ca) < 0)
+
+
+def test_shipped_stable_table_is_flat_near_zero_then_restoring():
+    m = read_table("stable")
+    cn, _ = m(np.deg2rad(np.array([0.0, 5.0, 8.0, 20.0, 40.0])))
+    assert cn[:3] == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)
+    assert 0 < cn[3] < cn[4]
+
+
+def test_table_beyond_its_end_holds_the_last_row():
+    m = read_table("unstable")
+    assert m(np.deg2rad(80.0))[0] == pytest.approx(m(np.deg2rad(60.0))[0])
+
+
+@pytest.mark.parametrize("text, words", [
+    ("a,b,c\n0,0,1\n", "header"),
+    ("alpha [deg],C_N,C_A\n0,0,1\n", "at least two"),
+    ("alpha [deg],C_N,C_A\n0,0.1,1\n10,0,1\n", "C_N at alpha = 0"),
+    ("alpha [deg],C_N,C_A\n0,0,1\n10,0,1\n5,0,1\n", "increase strictly"),
+    ("alpha [deg],C_N,C_A\n0,0,1\n10,0,-1\n", "C_A must be > 0"),
+    ("alpha [deg],C_N,C_A\n0,0,1\n10,x,1\n", "could not convert"),
+    ("alpha [deg],C_N,C_A\n0,0,1\n10,nan,1\n", "finite"),
+])
+def test_bad_tables_are_rejected(tmp_path, text, words):
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(ChutedynError, match=words):
+        read_table(path)
+
+
+def test_missing_table_file_is_reported(tmp_path):
+    with pytest.raises(ChutedynError, match="cannot read"):
+        read_table(tmp_path / "none.csv")
+
+
+@pytest.mark.parametrize("kwargs", [{"kind": "quartic"},
+                                    {"kind": "cubic", "alpha_0": 0.0, "slope": 1.0, "c_a": 1.0},
+                                    {"kind": "linear", "alpha_0": 0.1, "slope": 1.0, "c_a": 0.0}])
+def test_bad_model_parameters_are_rejected(kwargs):
+    with pytest.raises(ChutedynError):
+        AeroModel(**kwargs)
