@@ -134,6 +134,21 @@ def gauss_newton(residual, x0, *, iterations=50, tol=1e-13):
     return x, fun
 
 
+def glide_guesses(model: MultibodyModel) -> list[float]:
+    """Starting in-plane glide angles for the trim: the trim cone's, then vertical descent.
+
+    A canopy trimmed at ``alpha_t`` and flown out by ``psi`` glides at
+    ``arccos(cos(alpha_t) / cos(psi))`` in the pendulum plane when ``alpha_t > psi``
+    (two canopies); a cluster that cannot (three or more canopies around the axis, or a
+    flyout beyond the trim) may descend vertically instead.
+    """
+    trims = model.aero.trims()
+    guesses = []
+    if trims.size and trims[0] > model.flyout:
+        guesses.append(math.acos(math.cos(trims[0]) / math.cos(model.flyout)))
+    return guesses + [0.0]
+
+
 def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
 
@@ -146,13 +161,8 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     length = model.riser_length
     rho = model.environment.at(altitude)[0]
     sysp = model.scenario.system
-    a0 = model.scenario.aero.trim_angle
-    speed = math.sqrt(2 * model.total_weight / (rho * n * sysp.reference_area
-                                                * model.scenario.aero.axial_force_coefficient))
     dirs = riser_directions(model.azimuth, model.flyout)
     tension = model.total_weight / (n * math.cos(model.flyout))
-    x0 = np.concatenate([[-speed * math.sin(a0), speed * math.cos(a0)],
-                         (length * dirs).ravel(), np.full(n, length - tension / model.P[8])])
     dy = np.empty(model.state_size)
     diag = np.empty((n, ND))
     idx = np.concatenate([[3, 4, 5]] + [[model.base(i) + 3 + k for k in range(3)]
@@ -166,9 +176,22 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
         lengths = np.linalg.norm(offsets, axis=1) - length
         return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
 
-    x, fun = gauss_newton(residual, x0)
-    worst = float(np.max(np.abs(fun)))
-    if not np.all(np.isfinite(x)) or worst > 1e-7 * sysp.gravity:
+    best = None
+    for glide in glide_guesses(model):
+        c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
+        speed = math.sqrt(2 * model.total_weight / (
+            rho * n * sysp.reference_area * c_a * math.cos(model.flyout)))
+        x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
+                             (length * dirs).ravel(),
+                             np.full(n, length - tension / model.P[8])])
+        x, fun = gauss_newton(residual, x0)
+        worst = float(np.max(np.abs(fun))) if np.all(np.isfinite(x)) else math.inf
+        if best is None or worst < best[2]:
+            best = (x, fun, worst)
+        if worst <= 1e-7 * sysp.gravity:
+            break
+    x, fun, worst = best
+    if worst > 1e-7 * sysp.gravity:
         raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
                             f"(largest acceleration left {worst:.3g} m/s^2)")
     trimmed = model.with_l0(x[2 + 3 * n:])

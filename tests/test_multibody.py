@@ -1,0 +1,265 @@
+"""Multibody model: trim, physics checks, ground contact, results, errors, CLI."""
+
+import math
+
+import numpy as np
+import pytest
+
+from chutedyn import ChutedynError, ConfigError, preset
+from chutedyn.cli import main
+from chutedyn.core.atmosphere import us1976_density
+from chutedyn.multibody import (InitialCondition, MultibodyOptions, build_model,
+                                simulate_multibody, solve_trim)
+from chutedyn.multibody.integrator import integrate
+from chutedyn.multibody.interpreted import evaluate_py
+from chutedyn.multibody.physics import D_TENSION, ND, canopy_mass, evaluate
+from chutedyn.multibody.simulate import prepare
+
+FT = 0.3048
+
+
+@pytest.fixture(scope="module")
+def run_a():
+    return simulate_multibody(preset("a"), initial=InitialCondition.sec4b("a"))
+
+
+def test_trim_reproduces_the_paper_start_and_riser_length():
+    for case, v in (("a", (-5.94, 33.67)), ("f", (-8.3351, 47.27))):
+        trim = solve_trim(build_model(preset(case)), 4500 * FT)
+        assert trim.velocity[[0, 2]] / FT == pytest.approx(v, abs=0.01)
+        assert trim.airspeed == pytest.approx(preset(case).flight.airspeed, rel=2e-4)
+        assert np.rad2deg(trim.glide_angle) == pytest.approx(-10.0, abs=0.02)
+        length = np.linalg.norm(trim.offsets, axis=1)
+        assert length == pytest.approx(235 * FT / math.cos(math.radians(10)), rel=1e-12)
+        assert np.rad2deg(trim.flyout) == pytest.approx([10.0, 10.0], abs=0.01)
+        assert np.all(trim.model.l0 < length)  # stretched under load
+        assert trim.residual < 1e-10
+
+
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_steady_descent_rate_at_local_density(n):
+    """Validation 4: airspeed sqrt(2 W_tot / (rho N S C_A)) at the local density, 0.5 %.
+
+    One and two canopies (linear model) glide at the trim, where C_N = 0 and the paper's
+    balance holds; three stable canopies (shipped table) around the axis descend
+    vertically, each at alpha = psi, where the normal force adds ``-C_N sin(psi)`` to
+    ``C_A cos(psi)`` (docs/multibody.md).
+    """
+    scen = preset("a")
+    scen = scen.replace(system=scen.system.replace(parachute_count=n))
+    aero = "linear" if n < 3 else "stable"
+    res = simulate_multibody(scen, MultibodyOptions(density="us1976", aero=aero),
+                             initial=InitialCondition(altitude=4500 * FT))
+    s, model = res.series, res.model
+    sysp = scen.system
+    w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
+    c_a = scen.aero.axial_force_coefficient
+    if n == 3:
+        assert res.trim.velocity[0] == pytest.approx(0.0, abs=1e-9)
+        psi = res.trim.flyout[0]
+        c_n, c_at = model.aero(res.trim.alpha[0])
+        c_a = c_at * math.cos(psi) - c_n * math.sin(psi)
+    for h in (1200.0, 800.0, 400.0, 100.0):
+        k = np.argmin(abs(s["h_L"] - h))
+        v = np.array([s["v1_L"][k], s["v2_L"][k], s["v3_L"][k]])
+        rho = us1976_density(s["h_L"][k])
+        expect = math.sqrt(2 * w_tot / (rho * n * sysp.reference_area * c_a))
+        assert np.linalg.norm(v) == pytest.approx(expect, rel=5e-3)
+        glide = scen.aero.trim_angle if n < 3 else 0.0
+        assert v[2] == pytest.approx(expect * math.cos(glide), rel=5e-3)
+    assert res.landing.vertical_speed == pytest.approx(res.landing.steady_descent_rate, rel=5e-3)
+
+
+def test_ground_contact_is_located_and_recorded(run_a):
+    s, land = run_a.series, run_a.landing
+    assert s["h_L"][-1] == pytest.approx(0.0, abs=1e-6)
+    assert np.all(s["h_L"][:-1] > 0)
+    assert land.time == s.t[-1] and 120 < land.time < 140
+    assert land.horizontal_speed == pytest.approx(abs(s["v1_L"][-1]))
+    assert land.vertical_speed == pytest.approx(s["v3_L"][-1])
+    assert land.swing_angle == pytest.approx(abs(s["theta"][-1]), abs=1e-9)  # planar run
+    assert math.isnan(land.tilt)
+    peak = max(s["T_C1"].max(), s["T_C2"].max())
+    assert land.peak_tension >= peak and land.peak_tension < 1.01 * peak
+    d = land.to_dict("us")
+    assert d["time"]["unit"] == "s" and d["vertical_speed"]["unit"] == "ft/s"
+
+
+def test_results_are_labelled_and_written_with_units(run_a, tmp_path):
+    s = run_a.series
+    for name in ("r1_L", "v3_L", "r2_C1", "alpha_C2", "T_C1", "r3_C", "v1_B", "theta",
+                 "theta_dot", "swing"):
+        assert name in s
+    assert s.kind("T_C1") == "force" and s.kind("alpha_C1") == "angle"
+    path = s.write(tmp_path / "a.csv", units="us")
+    header = path.read_text().splitlines()[0]
+    assert "T_C1 [lbf]" in header and "v3_L [ft/s]" in header
+    pq = s.write(tmp_path / "a.parquet", units="si")
+    import pandas as pd
+
+    assert "T_C1 [N]" in pd.read_parquet(pq).columns
+    # the planar start stays planar and symmetric
+    assert np.max(np.abs(s["r2_L"])) < 1e-6
+    assert s["T_C1"] == pytest.approx(s["T_C2"], rel=1e-9)
+
+
+def test_swing_angle_matches_its_definition(run_a):
+    s = run_a.series
+    d1 = s["r1_L"] - s["r1_C"]
+    d3 = s["r3_L"] - s["r3_C"]
+    assert s["theta"] == pytest.approx(np.arctan2(d1, d3))
+    num = np.gradient(s["theta"], s.t)
+    assert s["theta_dot"][5:-5] == pytest.approx(num[5:-5], abs=2e-4)
+
+
+def test_interpreted_twin_is_the_same_physics():
+    trim, y0 = prepare(preset("b"), MultibodyOptions(capsule="rigid"),
+                       InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
+    rng = np.random.default_rng(1)
+    M = trim.model.tuple
+    for _ in range(5):
+        y = y0 + rng.normal(0, 0.5, y0.size)
+        a, b = np.empty_like(y), np.empty_like(y)
+        da, db = np.empty((2, ND)), np.empty((2, ND))
+        evaluate(y, M, a, da)
+        evaluate_py(y, M, b, db)
+        assert a == pytest.approx(b, rel=1e-13, abs=1e-13)
+        assert da == pytest.approx(db, rel=1e-13, abs=1e-13)
+
+
+def test_riser_is_tension_only():
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    M = trim.model.tuple
+    dy = np.empty_like(y0)
+    diag = np.empty((2, ND))
+    y = y0.copy()
+    y[6:9] = 0.5 * (y0[6:9] + y0[0:3])  # canopy 1 halfway down its riser: slack
+    evaluate(y, M, dy, diag)
+    assert diag[0, D_TENSION] == 0.0 and diag[1, D_TENSION] > 0
+    y[9:12] -= 100.0  # and moving away fast: the damper alone cannot push either
+    evaluate(y, M, dy, diag)
+    assert diag[0, D_TENSION] == 0.0
+
+
+def test_slack_riser_in_flight_recovers():
+    """A canopy started 5 m inside its riser length flies slack, then snaps taut."""
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    y0[6:9] += 5.0 * (y0[0:3] - y0[6:9]) / np.linalg.norm(y0[0:3] - y0[6:9])
+    t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.tuple, 20.0, 0.05, 1e-7, 1e-7,
+                                                   False, 0.01, 10**6)
+    from chutedyn.multibody.physics import diagnostics
+
+    tension = diagnostics(Y, trim.model.tuple)[:, 0, D_TENSION]
+    assert status == 0 and tension[0] == 0.0
+    assert np.any(tension[1:] > 0) and np.all(np.isfinite(Y))
+    assert peak[0] > trim.tension[0]  # snatch load above the steady tension
+
+
+def test_entrapped_air_mass_scales_with_local_density():
+    model = build_model(preset("a"))
+    P = model.P
+    m_ref = canopy_mass(model.rho_ref, P)
+    sysp = preset("a").system
+    assert 2 * m_ref == pytest.approx(sysp.parachute_mass)
+    air = m_ref - sysp.parachute_dry_weight / sysp.gravity / 2
+    assert canopy_mass(0.5 * model.rho_ref, P) == pytest.approx(m_ref - air / 2)
+
+
+def test_six_dof_capsule_attached_at_mass_centre_moves_as_particle():
+    """Validation 6."""
+    scen = preset("b")
+    scen = scen.replace(capsule=scen.capsule.replace(attachment_z=0.0, inertia_xy=300.0))
+    init = InitialCondition(altitude=2000.0, theta=0.05, theta_dot=0.02)
+    opts = MultibodyOptions(rtol=1e-9, atol=1e-9)
+    part = simulate_multibody(scen, opts, initial=init, until=60.0).series
+    trim, y0 = prepare(scen, opts.replace(capsule="rigid"), init)
+    y0[10:13] = [0.3, -0.2, 0.5]  # a tumbling capsule: its rotation must not matter
+    t, Y, status, *_ = integrate(y0, trim.model.tuple, 60.0, 0.1, 1e-9, 1e-9, False, 0.01,
+                                 10**6)
+    assert status == 0
+    assert Y[:, 0:3] == pytest.approx(np.column_stack([part["r1_L"], part["r2_L"],
+                                                        part["r3_L"]]), abs=1e-5)
+    assert np.linalg.norm(Y[:, 6:10], axis=1) == pytest.approx(1.0, abs=1e-6)
+
+
+def test_six_dof_capsule_with_offset_attachment_pendulums_and_tilts():
+    res = simulate_multibody(preset("a"), MultibodyOptions(capsule="rigid"),
+                             initial=InitialCondition.sec4b("a"))
+    s = res.series
+    assert "tilt" in s and s["tilt"].max() > 0.001
+    assert res.landing.tilt == pytest.approx(s["tilt"][-1])
+    assert np.linalg.norm(np.column_stack([s[f"q{k}"] for k in range(4)]), axis=1) == \
+        pytest.approx(1.0, abs=1e-6)
+
+
+def test_convergence_as_tolerances_tighten():
+    """Validation 5: landing time and the swing at 60 s converge (the sweep in the docs)."""
+    rtols = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
+    runs = [simulate_multibody(preset("b"), MultibodyOptions(rtol=r, atol=r),
+                               initial=InitialCondition.sec4b("b")) for r in rtols]
+    ref = runs[-1]
+    err_t = [abs(r.landing.time - ref.landing.time) for r in runs[:-1]]
+    err_th = [np.max(np.abs(r.series["theta"][:600] - ref.series["theta"][:600]))
+              for r in runs[:-1]]
+    assert err_th[-1] < 1e-7 and err_t[-1] < 1e-6
+    assert all(b < a for a, b in zip(err_th[1:], err_th[2:], strict=False))
+    assert err_th[2] < 1e-3 * np.max(np.abs(ref.series["theta"]))  # default 1e-6: 0.1 %
+
+
+def test_solver_failure_reports_time_and_cause():
+    with pytest.raises(ChutedynError, match=r"stopped at t = .* maximum number of steps"):
+        simulate_multibody(preset("a"), initial=InitialCondition.sec4b("a"), max_steps=50)
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    y0[7] = np.nan
+    assert integrate(y0, trim.model.tuple, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
+
+
+def test_missing_sections_and_bad_options_are_named():
+    scen = preset("a").replace(riser=None)
+    with pytest.raises(ConfigError, match=r"\[riser\]"):
+        simulate_multibody(scen, initial=InitialCondition(1000.0))
+    with pytest.raises(ConfigError, match=r"\[capsule\]"):
+        build_model(preset("a").replace(capsule=None), MultibodyOptions(capsule="rigid"))
+    with pytest.raises(ChutedynError, match="capsule 'jelly'"):
+        MultibodyOptions(capsule="jelly")
+    with pytest.raises(ChutedynError, match="rtol"):
+        MultibodyOptions(rtol=-1)
+    with pytest.raises(ChutedynError, match="until"):
+        simulate_multibody(preset("a"), initial=InitialCondition(1000.0), until=-3.0)
+    with pytest.raises(ChutedynError, match="altitude"):
+        InitialCondition(altitude=-5.0)
+
+
+def test_cli_simulate_writes_and_reports(tmp_path, capsys):
+    out = tmp_path / "f.csv"
+    assert main(["simulate", "--case", "f", "--model", "multibody", "--out", str(out),
+                 "--until", "30", "--units", "si"]) == 0
+    assert "v3_L [m/s]" in out.read_text().splitlines()[0]
+    png = tmp_path / "a.png"
+    assert main(["simulate", "--case", "a", "--model", "multibody", "--out",
+                 str(tmp_path / "a.parquet"), "--plot", str(png)]) == 0
+    assert "landing:" in capsys.readouterr().out and png.stat().st_size > 1000
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--until", "soon"], "--until 'soon'"),
+    (["--out", "x.txt"], "--out"),
+    (["--aero", "wobbly"], "aerodynamic model 'wobbly'"),
+    (["--altitude", "12 kg"], "--altitude"),
+])
+def test_cli_bad_input_exits_2_naming_it(tmp_path, capsys, argv, words):
+    base = ["simulate", "--case", "a", "--model", "multibody", "--out", str(tmp_path / "o.csv")]
+    assert main(base + argv) == 2
+    assert words in capsys.readouterr().err
+
+
+def test_cli_bad_config_value_names_the_key(tmp_path, capsys):
+    from chutedyn.config import scenario_to_toml
+
+    text = scenario_to_toml(preset("a")).replace('stiffness = "2300 lbf/ft"',
+                                                 'stiffness = "-2300 lbf/ft"')
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text(text)
+    assert main(["simulate", str(cfg), "--model", "multibody", "--out",
+                 str(tmp_path / "o.csv")]) == 2
+    assert "riser.stiffness" in capsys.readouterr().err
