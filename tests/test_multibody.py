@@ -8,8 +8,13 @@ import pytest
 from chutedyn import ChutedynError, ConfigError, preset
 from chutedyn.cli import main
 from chutedyn.core.atmosphere import us1976_density
-from chutedyn.multibody import (InitialCondition, MultibodyOptions, build_model,
-                                simulate_multibody, solve_trim)
+from chutedyn.multibody import (
+    InitialCondition,
+    MultibodyOptions,
+    build_model,
+    simulate_multibody,
+    solve_trim,
+)
 from chutedyn.multibody.integrator import integrate
 from chutedyn.multibody.interpreted import evaluate_py
 from chutedyn.multibody.physics import D_TENSION, ND, canopy_mass, evaluate

@@ -31,7 +31,8 @@ def register(sub):
     p.add_argument("--density", choices=("constant", "us1976"), default="constant",
                    help="constant rho = 2 q_inf / V_inf^2 (default, as in Sec. IV.B) or the "
                         "US Standard Atmosphere 1976")
-    p.add_argument("--altitude", help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
+    p.add_argument("--altitude",
+                   help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
     p.add_argument("--theta0", help="swing angle at t = 0 (default 0 deg)")
     p.add_argument("--theta-dot0", help="swing rate at t = 0 (default 0.02 rad/s)")
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")

@@ -20,9 +20,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
 from ..errors import ChutedynError
-from .model import MultibodyModel, riser_directions
 from .interpreted import evaluate_py
+from .model import MultibodyModel, riser_directions
 from .physics import D_ALPHA, D_TENSION, ND, canopy_mass
 
 
