@@ -67,11 +67,11 @@ def test_steady_descent_rate_at_local_density(n):
     for h in (1200.0, 800.0, 400.0, 100.0):
         k = np.argmin(abs(s["h_L"] - h))
         v = np.array([s["v1_L"][k], s["v2_L"][k], s["v3_L"][k]])
-        rho = us1976_density(s["h_L"][k])
+        rho = us1976_density(-s["r3_C"][k])  # at the canopies, where the drag acts
         expect = math.sqrt(2 * w_tot / (rho * n * sysp.reference_area * c_a))
-        assert np.linalg.norm(v) == pytest.approx(expect, rel=5e-3)
+        assert np.linalg.norm(v) == pytest.approx(expect, rel=2e-3)
         glide = scen.aero.trim_angle if n < 3 else 0.0
-        assert v[2] == pytest.approx(expect * math.cos(glide), rel=5e-3)
+        assert v[2] == pytest.approx(expect * math.cos(glide), rel=2e-3)
     assert res.landing.vertical_speed == pytest.approx(res.landing.steady_descent_rate, rel=5e-3)
 
 
