@@ -76,7 +76,14 @@ def coefficients(alpha, model, alpha_0, slope, c_a, table):
     m = table.shape[0]
     if a >= table[m - 1, 0]:
         return sign * table[m - 1, 1], table[m - 1, 2]
-    k = np.searchsorted(table[:, 0], a, side="right") - 1
+    lo, hi = 0, m - 1  # bisection: table[lo, 0] <= a < table[hi, 0]
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if table[mid, 0] <= a:
+            lo = mid
+        else:
+            hi = mid
+    k = lo
     f = (a - table[k, 0]) / (table[k + 1, 0] - table[k, 0])
     cn = table[k, 1] + f * (table[k + 1, 1] - table[k, 1])
     ca = table[k, 2] + f * (table[k + 1, 2] - table[k, 2])

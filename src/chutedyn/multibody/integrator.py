@@ -61,6 +61,13 @@ def _dense(cont, theta, out):
             cont[3, k] + t1 * cont[4, k])))
 
 
+@njit(cache=True, inline="always")
+def _copy(src, dst):
+    """``dst[:] = src``: an explicit loop compiles seconds faster than array assignment."""
+    for k in range(src.shape[0]):
+        dst[k] = src[k]
+
+
 @njit(cache=True)
 def _finite(a):
     for k in range(a.shape[0]):
@@ -131,7 +138,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
     for i in range(nc):
         peak[i] = max(peak[i], diag[i, D_TENSION])
     T[0] = 0.0
-    Y[0] = y
+    _copy(y, Y[0])
     i_out = 1
     t = 0.0
     h = min(h0, t_end)
@@ -233,12 +240,12 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
         while i_out < n_out - 1 and i_out * dt_out <= t_stop - 1e-12 * dt_out:
             _dense(cont, (i_out * dt_out - t) / h, yt)
             T[i_out] = i_out * dt_out
-            Y[i_out] = yt
+            _copy(yt, Y[i_out])
             i_out += 1
         if hit:
             _dense(cont, (t_stop - t) / h, yt)
             T[i_out] = t_stop
-            Y[i_out] = yt
+            _copy(yt, Y[i_out])
             i_out += 1
             status = 1
             break
@@ -248,7 +255,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
             k1[k] = k7[k]
         if last or t >= t_end:
             T[i_out] = t
-            Y[i_out] = y
+            _copy(y, Y[i_out])
             i_out += 1
             t_stop = t
             status = 0
@@ -257,7 +264,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
         err_old = max(err, 1e-4)
     if status >= 2:
         T[i_out] = t
-        Y[i_out] = y
+        _copy(y, Y[i_out])
         i_out += 1
         t_stop = t
     return T[:i_out], Y[:i_out], status, t_stop, peak, counts

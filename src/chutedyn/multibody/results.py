@@ -16,7 +16,8 @@ import numpy as np
 
 from ..results import TimeSeries
 from ..units import display_unit, from_si, pretty_unit
-from .physics import D_ALPHA, D_TENSION, canopy_mass, diagnostics
+from .interpreted import diagnostics
+from .physics import D_ALPHA, D_TENSION, canopy_mass
 
 
 def _vec(prefix, body, r, doc):
