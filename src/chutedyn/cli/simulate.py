@@ -114,7 +114,11 @@ def _dumbbell(scenario, args, start, until):
     if args.capsule != "particle":
         raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
                             "particle")
-    from ..dumbbell import simulate_dumbbell
+    try:
+        from ..dumbbell import simulate_dumbbell
+    except ImportError:
+        raise ChutedynError("--model dumbbell: the nonlinear dumbbell (chutedyn.dumbbell) "
+                            "is not part of this installation") from None
 
     v0 = start.velocity
     if v0 is None:
