@@ -268,3 +268,28 @@ def test_cli_bad_config_value_names_the_key(tmp_path, capsys):
     assert main(["simulate", str(cfg), "--model", "multibody", "--out",
                  str(tmp_path / "o.csv")]) == 2
     assert "riser.stiffness" in capsys.readouterr().err
+
+
+def test_constant_wind_carries_the_steady_descent():
+    wind = (4.0, -3.0, 0.0)
+    calm = solve_trim(build_model(preset("a")), 1000.0)
+    windy = solve_trim(build_model(preset("a"), MultibodyOptions(wind=wind)), 1000.0)
+    assert windy.velocity == pytest.approx(calm.velocity + np.array(wind), abs=1e-9)
+    assert windy.airspeed == pytest.approx(calm.airspeed, rel=1e-12)
+    res = simulate_multibody(preset("a"), MultibodyOptions(wind=wind),
+                             initial=InitialCondition(altitude=1000.0), until=30.0)
+    s = res.series
+    assert s["v1_L"] == pytest.approx(windy.velocity[0], abs=1e-5)
+    assert s["v2_L"] == pytest.approx(windy.velocity[1], abs=1e-5)
+
+
+def test_cli_wind_option(tmp_path, capsys):
+    out = tmp_path / "w.csv"
+    assert main(["simulate", "--case", "a", "--model", "multibody", "--out", str(out),
+                 "--until", "5", "--units", "si", "--wind-n2", "3 m/s"]) == 0
+    import pandas as pd
+
+    assert pd.read_csv(out)["v2_L [m/s]"].to_numpy() == pytest.approx(3.0, abs=1e-4)
+    assert main(["simulate", "--case", "a", "--model", "multibody", "--out", str(out),
+                 "--wind-n1", "fast"]) == 2
+    assert "--wind-n1 'fast'" in capsys.readouterr().err

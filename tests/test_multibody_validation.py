@@ -51,3 +51,13 @@ def test_multibody_agrees_with_nonlinear_dumbbell(case):
     p_mb, a_mb = period_and_amplitude(mb.t, mb["theta"])
     assert p_mb == pytest.approx(p_ref, rel=0.01)
     assert a_mb == pytest.approx(a_ref, rel=0.05)
+
+
+def test_cli_simulate_dumbbell_writes_its_series(tmp_path):
+    pytest.importorskip("chutedyn.dumbbell")
+    from chutedyn.cli import main
+
+    out = tmp_path / "d.csv"
+    assert main(["simulate", "--case", "b", "--model", "dumbbell", "--until", "20",
+                 "--out", str(out)]) == 0
+    assert "theta [rad]" in out.read_text().splitlines()[0]

@@ -35,6 +35,9 @@ def register(sub):
                    help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
     p.add_argument("--theta0", help="swing angle at t = 0 (default 0 deg)")
     p.add_argument("--theta-dot0", help="swing rate at t = 0 (default 0.02 rad/s)")
+    p.add_argument("--wind-n1", metavar="SPEED",
+                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s' (default 0)")
+    p.add_argument("--wind-n2", metavar="SPEED", help="constant wind along n2 (north)")
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     p.add_argument("--atol", type=float, default=1e-6, help="absolute tolerance (default 1e-6)")
     p.add_argument("--dt-out", type=float, default=0.1, help="output spacing [s] (default 0.1)")
@@ -51,6 +54,19 @@ def _until(text: str):
     if not value > 0 or value == float("inf"):
         raise ChutedynError(f"--until {text!r}: the time must be a finite number > 0")
     return value
+
+
+def _wind(args):
+    """The constant wind ``(w1, w2, 0)`` [m/s] of ``--wind-n1/--wind-n2``, or None."""
+    if args.wind_n1 is None and args.wind_n2 is None:
+        return None
+    w = []
+    for flag, text in (("--wind-n1", args.wind_n1), ("--wind-n2", args.wind_n2)):
+        try:
+            w.append(parse_quantity(text, "velocity") if text is not None else 0.0)
+        except ValueError as exc:
+            raise ChutedynError(f"{flag} {text!r}: {exc}") from None
+    return (w[0], w[1], 0.0)
 
 
 def _start(args):
@@ -84,7 +100,8 @@ def run(args):
         from ..multibody import MultibodyOptions, simulate_multibody
 
         options = MultibodyOptions(capsule=args.capsule, aero=args.aero, density=args.density,
-                                   rtol=args.rtol, atol=args.atol, dt_out=args.dt_out)
+                                   wind=_wind(args), rtol=args.rtol, atol=args.atol,
+                                   dt_out=args.dt_out)
         result = simulate_multibody(scenario, options, initial=start, until=until)
         series = result.series
         summary = result.landing.to_dict(args.units) if result.landing else {}

@@ -24,7 +24,8 @@ from .trim import Trim, initial_state, solve_trim
 class InitialCondition:
     """Start of a run (SI): B* altitude, swing angle and rate, B* velocity.
 
-    ``velocity`` is ``(v1, v3)`` of B* in N [m/s], or ``None`` for the trim velocity.
+    ``velocity`` is ``(v1, v3)`` of B* relative to the air [m/s] (Sec. IV.B's runs have no
+    wind), or ``None`` for the trim velocity.
     """
 
     altitude: float

@@ -1,7 +1,8 @@
 """Steady descent (trim) of the multibody model, and the initial state built on it.
 
-The trim is the state in which every body moves with one constant velocity
-``V = (V1, 0, V3)`` (glide in the pendulum plane n1-n3): the accelerations that
+The trim is the state in which every body moves with one constant velocity, the wind
+at the trim altitude plus ``V = (V1, 0, V3)`` through the air (glide in the pendulum
+plane n1-n3): the accelerations that
 :func:`.physics.evaluate` returns vanish, and each riser's loaded length equals the
 configured ``L / cos(psi)``, which sets its unstretched length ``l0`` (the issue's
 derived default). Unknowns: ``V1, V3``, each canopy's position from the attachment
@@ -38,7 +39,9 @@ class Trim:
     altitude : float
         Altitude of the attachment point at which the trim was solved [m].
     velocity : ndarray
-        Common velocity in N [m/s].
+        Common velocity in N [m/s] (over the ground: air velocity plus the wind).
+    wind : ndarray
+        Wind at the trim altitude [m/s].
     offsets : ndarray, shape (N, 3)
         Canopy positions from the attachment point [m].
     tension, alpha : ndarray
@@ -50,6 +53,7 @@ class Trim:
     model: MultibodyModel
     altitude: float
     velocity: np.ndarray
+    wind: np.ndarray
     offsets: np.ndarray
     tension: np.ndarray
     alpha: np.ndarray
@@ -62,13 +66,14 @@ class Trim:
 
     @property
     def airspeed(self) -> float:
-        """``|V|`` [m/s] (no wind)."""
-        return float(np.linalg.norm(self.velocity))
+        """``|V - w|`` [m/s]."""
+        return float(np.linalg.norm(self.velocity - self.wind))
 
     @property
     def glide_angle(self) -> float:
-        """Flight path angle ``gamma`` with ``tan(gamma) = V1 / V3`` (Sec. II) [rad]."""
-        return math.atan2(self.velocity[0], self.velocity[2])
+        """Flight path angle through the air, ``tan(gamma) = V1 / V3`` (Sec. II) [rad]."""
+        air = self.velocity - self.wind
+        return math.atan2(air[0], air[2])
 
     @property
     def flyout(self) -> np.ndarray:
@@ -79,9 +84,12 @@ class Trim:
         return np.arccos(np.clip(u @ axis, -1.0, 1.0))
 
     def descent_rate_at(self, rho: float) -> float:
-        """Steady descent rate at density ``rho`` [m/s]: every steady force is ``~ rho V^2``."""
+        """Steady descent rate through the air at density ``rho`` [m/s].
+
+        Every steady force is ``~ rho V^2``, so ``V3 ~ rho^-1/2``.
+        """
         rho_trim = self.model.environment.at(self.altitude)[0]
-        return self.descent_rate * math.sqrt(rho_trim / rho)
+        return (self.velocity[2] - self.wind[2]) * math.sqrt(rho_trim / rho)
 
 
 def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
@@ -160,7 +168,8 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     """
     n = model.n
     length = model.riser_length
-    rho = model.environment.at(altitude)[0]
+    rho, *wind = model.environment.at(altitude)
+    wind = np.array(wind)
     sysp = model.scenario.system
     dirs = riser_directions(model.azimuth, model.flyout)
     tension = model.total_weight / (n * math.cos(model.flyout))
@@ -172,7 +181,7 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     def residual(x):
         m = model.with_l0(x[2 + 3 * n:])
         offsets = x[2:2 + 3 * n].reshape(n, 3)
-        y = _state(m, altitude, np.array([x[0], 0.0, x[1]]), offsets)
+        y = _state(m, altitude, np.array([x[0], 0.0, x[1]]) + wind, offsets)
         evaluate_py(y, m.tuple, dy, diag)
         lengths = np.linalg.norm(offsets, axis=1) - length
         return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
@@ -197,11 +206,11 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
                             f"(largest acceleration left {worst:.3g} m/s^2)")
     trimmed = model.with_l0(x[2 + 3 * n:])
     offsets = x[2:2 + 3 * n].reshape(n, 3)
-    velocity = np.array([x[0], 0.0, x[1]])
+    velocity = np.array([x[0], 0.0, x[1]]) + wind
     evaluate_py(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
     if np.any(diag[:, D_TENSION] <= 0):
         raise ChutedynError("the steady descent found has a slack riser")
-    return Trim(trimmed, altitude, velocity, offsets, diag[:, D_TENSION].copy(),
+    return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
                 diag[:, D_ALPHA].copy(), worst)
 
 
@@ -230,7 +239,8 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
         Swing angle [rad] and rate [rad/s]: the trim configuration is turned by
         ``theta`` about n2 through B* and spun at ``theta_dot`` (``omega = theta_dot n2``).
     velocity : (float, float), optional
-        ``(v1, v3)`` of B* in N [m/s]; the trim velocity if omitted.
+        ``(v1, v3)`` of B* relative to the air [m/s] (the wind at the trim altitude is
+        added); the trim velocity if omitted.
 
     Returns
     -------
@@ -243,7 +253,8 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
     shift = np.array([0.0, 0.0, -altitude]) - b_star
     c, s = math.cos(theta), math.sin(theta)
     rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
-    v_b = trim.velocity if velocity is None else np.array([velocity[0], 0.0, velocity[1]])
+    v_b = trim.velocity if velocity is None else (
+        np.array([velocity[0], 0.0, velocity[1]]) + trim.wind)
     w = np.array([0.0, theta_dot, 0.0])
     bodies = [0] + [model.base(i) for i in range(model.n)]
     for b in bodies:
