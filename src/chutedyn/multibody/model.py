@@ -18,7 +18,7 @@ solved, ``C_N_alpha_dot = (C_N_alpha_dot)_tot - C_N_alpha L_C / V_inf``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -118,6 +118,10 @@ class MultibodyModel:
         Density at which [system] parachute_mass holds, ``2 q_inf / V_inf^2`` [kg/m^3].
     unsteady : float
         Unsteady derivative of one canopy, after calibration [s/rad].
+    kappa : float
+        Calibration factor of the slope and unsteady derivative (module docstring).
+    pivot_distance : float
+        ``L_L`` of Eq. 41 [m], used for ``L_C = L - L_L`` in Eq. 25.
     """
 
     scenario: Scenario
@@ -137,7 +141,8 @@ class MultibodyModel:
     azimuth: np.ndarray
     rho_ref: float
     unsteady: float
-    extra: dict = field(default_factory=dict)
+    kappa: float
+    pivot_distance: float
 
     @property
     def tuple(self) -> tuple:
@@ -148,7 +153,7 @@ class MultibodyModel:
     @property
     def state_size(self) -> int:
         """Length of the state vector."""
-        return ph.state_size(self.n, self.rigid)
+        return (13 if self.rigid else 6) + 6 * self.n
 
     def base(self, i: int) -> int:
         """Index of canopy ``i``'s position in the state vector."""
@@ -296,4 +301,4 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
                           inertia_inv=np.linalg.inv(inertia), r_att=np.array(r_att, dtype=float),
                           environment=env, aero=aero, riser_length=length, flyout=psi,
                           azimuth=az, rho_ref=rho_ref, unsteady=unsteady,
-                          extra={"L_L": l_l, "q_inf": q_inf, "kappa": kappa})
+                          kappa=kappa, pivot_distance=l_l)

@@ -60,12 +60,6 @@ ND = 4
 
 
 @njit(cache=True)
-def state_size(n, rigid):
-    """Length of the state vector for ``n`` canopies."""
-    return (13 if rigid else 6) + 6 * n
-
-
-@njit(cache=True)
 def rotation(y, R):
     """Fill ``R`` (3 x 3, body -> N) from the normalised quaternion ``y[6:10]``."""
     q0, q1, q2, q3 = y[6], y[7], y[8], y[9]

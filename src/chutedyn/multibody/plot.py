@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from ..results import TimeSeries
 
 
@@ -22,8 +24,7 @@ def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Pa
     fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows), sharex=True)
     t = series.t
     if "theta" in series:
-        ax[0].plot(t, series.value("theta", units) * (57.29577951308232 if
-                                                      series.unit("theta") == "rad" else 1.0))
+        ax[0].plot(t, np.degrees(series["theta"]))
         ax[0].set_ylabel("theta [deg]")
     for name, label in (("v1_L", "-v1 (eastward)"), ("v3_L", "v3 (downward)")):
         if name in series:

@@ -1,7 +1,9 @@
 """Derived outputs of a multibody run and the landing record.
 
 Column names (SI inside; TimeSeries writes units into file headers): ``L`` is the
-capsule's mass centre, ``C1 .. CN`` the canopies, ``C`` their centroid, ``B`` the
+capsule's mass centre, ``C1 .. CN`` the canopies (``alpha``: total angle of attack,
+``T``: riser tension, ``l``: riser length, ``q``: dynamic pressure), ``C`` their
+centroid, ``B`` the
 system's mass centre B*; ``r1, r2, r3`` and ``v1, v2, v3`` are components in N (n3
 down), ``h`` altitude. ``theta`` is the swing angle of the line from the centroid to
 the capsule projected on the pendulum plane n1-n3 (Table 1: ``n1 . b1 = sin(theta)``,
@@ -17,7 +19,7 @@ import numpy as np
 from ..results import TimeSeries
 from ..units import display_unit, from_si, pretty_unit
 from .interpreted import diagnostics
-from .physics import D_ALPHA, D_TENSION, canopy_mass
+from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, canopy_mass
 
 
 def _vec(prefix, body, r, doc):
@@ -81,6 +83,8 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         cols[f"alpha_{name}"] = ("angle", diag[:, i, D_ALPHA],
                                  f"canopy {i + 1} total angle of attack")
         cols[f"T_{name}"] = ("force", diag[:, i, D_TENSION], f"riser {i + 1} tension")
+        cols[f"l_{name}"] = ("length", diag[:, i, D_LENGTH], f"riser {i + 1} length")
+        cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {i + 1} dynamic pressure")
         rc += r / model.n
         vc += v / model.n
         m = canopy_mass(model.environment.density(-r[:, 2]), model.P)
