@@ -293,3 +293,27 @@ def test_cli_wind_option(tmp_path, capsys):
     assert main(["simulate", "--case", "a", "--model", "multibody", "--out", str(out),
                  "--wind-n1", "fast"]) == 2
     assert "--wind-n1 'fast'" in capsys.readouterr().err
+
+
+def test_multibody_sections_round_trip_through_toml(tmp_path):
+    from chutedyn import load_scenario
+    from chutedyn.config import scenario_to_toml
+
+    path = tmp_path / "a.toml"
+    path.write_text(scenario_to_toml(preset("a"), units="si"))
+    back = load_scenario(path)
+    for sec in ("riser", "cluster", "capsule"):
+        a, b = getattr(preset("a"), sec), getattr(back, sec)
+        for key in a.__dataclass_fields__:
+            if key != "SECTION":
+                assert getattr(b, key) == pytest.approx(getattr(a, key), rel=1e-9, abs=1e-12)
+
+
+def test_unphysical_inertia_is_rejected_naming_the_key():
+    from chutedyn.config import scenario_from_dict
+    from chutedyn.presets import preset_dict
+
+    data = preset_dict("a")
+    data["capsule"]["inertia_zz"] = "20000 slug*ft^2"  # more than I_xx + I_yy
+    with pytest.raises(ConfigError, match="capsule.inertia_xx"):
+        scenario_from_dict(data)

@@ -151,9 +151,9 @@ class AeroModel:
         alpha = np.asarray(alpha, dtype=float)
         cn = np.empty(alpha.shape)
         ca = np.empty(alpha.shape)
-        for i, a in np.ndenumerate(alpha):
-            cn[i], ca[i] = coefficients(float(a), self.code, self.alpha_0, self.slope,
-                                        self.c_a, self.table_array)
+        for i, a in np.ndenumerate(alpha):  # the compiled function's Python source
+            cn[i], ca[i] = coefficients.py_func(float(a), self.code, self.alpha_0, self.slope,
+                                                self.c_a, self.table_array)
         return cn, ca
 
     def trims(self) -> np.ndarray:
