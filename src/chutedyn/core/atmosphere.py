@@ -133,7 +133,7 @@ def wind_on_grid(h, wind):
     return np.tile(w, (h.size, 1))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def environment_at(h, h0, dh, values):
     """Interpolate the environment table at altitude ``h``.
 

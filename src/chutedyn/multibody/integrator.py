@@ -61,7 +61,7 @@ def _dense(cont, theta, out):
             cont[3, k] + t1 * cont[4, k])))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _copy(src, dst):
     """``dst[:] = src``: an explicit loop compiles seconds faster than array assignment."""
     for k in range(src.shape[0]):
