@@ -249,7 +249,8 @@ def test_cli_simulate_writes_and_reports(tmp_path, capsys):
 @pytest.mark.parametrize("argv, words", [
     (["--until", "soon"], "--until 'soon'"),
     (["--out", "x.txt"], "--out"),
-    (["--aero", "wobbly"], "aerodynamic model 'wobbly'"),
+    (["--aero", "wobbly"], "aero = 'wobbly'"),
+    (["--aero", "missing.csv"], "missing.csv: cannot read"),
     (["--altitude", "12 kg"], "--altitude"),
 ])
 def test_cli_bad_input_exits_2_naming_it(tmp_path, capsys, argv, words):

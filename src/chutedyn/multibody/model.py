@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import aerodynamics, pivot
-from ..core.aero_models import MODELS, TABLES, AeroModel, read_table
+from ..core.aero_models import TABLES, AeroModel, read_table
 from ..core.atmosphere import EnvironmentTable, make_environment
 from ..errors import ChutedynError, ConfigError
 from ..params import Scenario
@@ -69,6 +69,11 @@ class MultibodyOptions:
         if self.capsule not in CAPSULES:
             raise ChutedynError(f"capsule {self.capsule!r} is not known; use one of "
                                 f"{', '.join(CAPSULES)}")
+        if not isinstance(self.aero, str) or not (
+                self.aero in ("linear", "cubic") or self.aero in TABLES
+                or self.aero.lower().endswith(".csv")):
+            raise ChutedynError(f"aero = {self.aero!r} is not known; use linear, cubic, "
+                                f"{', '.join(TABLES)} or a CSV table file")
         if self.density not in DENSITIES:
             raise ChutedynError(f"density {self.density!r} is not known; use one of "
                                 f"{', '.join(DENSITIES)}")
@@ -197,7 +202,8 @@ def riser_directions(azimuth, flyout) -> np.ndarray:
 
 
 def resolve_aero(spec: str, scenario: Scenario, flyout: float) -> tuple[AeroModel, float]:
-    """The canopy coefficient model named by ``spec``, calibrated, and its ``kappa``.
+    """The canopy coefficient model named by ``spec`` (checked by
+    :class:`MultibodyOptions`), calibrated, and its ``kappa``.
 
     ``kappa`` scales the in-plane slope and unsteady derivative to the canopy's (module
     docstring); it is 1 for a table, which is used as it is.
@@ -213,10 +219,7 @@ def resolve_aero(spec: str, scenario: Scenario, flyout: float) -> tuple[AeroMode
         model = AeroModel(spec, alpha_0=alpha_t, slope=kappa * aero.normal_force_slope,
                           c_a=aero.axial_force_coefficient / math.cos(psi), name=spec)
         return model, kappa
-    if spec in TABLES or spec.lower().endswith(".csv"):
-        return read_table(spec), 1.0
-    raise ChutedynError(f"aerodynamic model {spec!r} is not known; use linear, cubic, "
-                        f"{', '.join(TABLES)} or a CSV file (models: {', '.join(MODELS)})")
+    return read_table(spec), 1.0
 
 
 def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
