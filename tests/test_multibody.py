@@ -318,3 +318,28 @@ def test_unphysical_inertia_is_rejected_naming_the_key():
     data["capsule"]["inertia_zz"] = "20000 slug*ft^2"  # more than I_xx + I_yy
     with pytest.raises(ConfigError, match="capsule.inertia_xx"):
         scenario_from_dict(data)
+
+
+def test_torque_free_rigid_capsule_conserves_angular_momentum_and_energy():
+    """Slack risers: the capsule spins freely; J omega in N and the rotational energy hold."""
+    scen = preset("a")
+    scen = scen.replace(capsule=scen.capsule.replace(inertia_xy=400.0, inertia_xz=-250.0))
+    trim, y0 = prepare(scen, MultibodyOptions(capsule="rigid"), InitialCondition(2000.0))
+    model = trim.model.with_l0(10 * trim.model.l0)  # every riser slack
+    y0[10:13] = [0.4, -0.7, 1.1]
+    t, Y, status, *_ = integrate(y0, model.tuple, 5.0, 0.05, 1e-10, 1e-10, False, 0.01, 10**6)
+    assert status == 0
+    J = model.inertia
+    from chutedyn.multibody.physics import rotation
+
+    h0 = e0 = None
+    for row in Y:
+        R = np.empty((3, 3))
+        rotation(row, R)
+        w = row[10:13]
+        h, e = R @ J @ w, 0.5 * w @ J @ w
+        h0 = h if h0 is None else h0
+        e0 = e if e0 is None else e0
+        assert h == pytest.approx(h0, rel=1e-7, abs=1e-7 * np.linalg.norm(h0))
+        assert e == pytest.approx(e0, rel=1e-8)
+    assert np.max(np.abs(Y[:, 10:13] - y0[10:13])) > 0.05  # the body rates do change
