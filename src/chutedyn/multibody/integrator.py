@@ -69,6 +69,36 @@ def _copy(src, dst):
 
 
 @njit(cache=True)
+def _locate(cont, f_old, f_new, work):
+    """Step fraction in [0, 1] where the interpolated capsule height ``y[2]`` is 0.
+
+    The Illinois method on the continuous extension, from ``f_old < 0 <= f_new``;
+    ``work`` is scratch space of the state's length.
+    """
+    a, b = 0.0, 1.0
+    fa, fb = f_old, f_new
+    side = 0
+    th = 1.0
+    for _ in range(100):
+        th = (a * fb - b * fa) / (fb - fa)
+        _dense(cont, th, work)
+        f = work[2]
+        if abs(f) <= 1e-12 * (1.0 + abs(f_old)) or b - a < 1e-13:
+            break
+        if f * fb > 0.0:
+            b, fb = th, f
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = th, f
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    return th
+
+
+@njit(cache=True)
 def _finite(a):
     for k in range(a.shape[0]):
         if not math.isfinite(a[k]):
@@ -215,28 +245,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
         hit = ground and y1[2] >= 0.0
         t_stop = t_new
         if hit:
-            # Illinois method on the interpolated capsule height
-            a, b = 0.0, 1.0
-            fa, fb = y[2], y1[2]
-            side = 0
-            th = 1.0
-            for _ in range(100):
-                th = (a * fb - b * fa) / (fb - fa)
-                _dense(cont, th, yt)
-                f = yt[2]
-                if abs(f) <= 1e-12 * (1.0 + abs(y[2])) or b - a < 1e-13:
-                    break
-                if f * fb > 0.0:
-                    b, fb = th, f
-                    if side == -1:
-                        fa *= 0.5
-                    side = -1
-                else:
-                    a, fa = th, f
-                    if side == 1:
-                        fb *= 0.5
-                    side = 1
-            t_stop = t + th * h
+            t_stop = t + h * _locate(cont, y[2], y1[2], yt)
         while i_out < n_out - 1 and i_out * dt_out <= t_stop - 1e-12 * dt_out:
             _dense(cont, (i_out * dt_out - t) / h, yt)
             T[i_out] = i_out * dt_out
