@@ -15,6 +15,8 @@ therefore use g = 32.17 ft/s^2, the value the paper evidently used
 
 from __future__ import annotations
 
+import copy
+
 from .config import scenario_from_dict
 from .errors import ChutedynError
 from .params import Scenario
@@ -108,7 +110,7 @@ def preset_dict(case: str) -> dict:
             "trim_angle": TRIM_ANGLE,
         },
         "flight": {"airspeed": AIRSPEED[row["C_A"]]},
-        **MULTIBODY,
+        **copy.deepcopy(MULTIBODY),
     }
 
 
