@@ -117,15 +117,20 @@ def test_swing_angle_matches_its_definition(run_a):
     assert s["theta_dot"][5:-5] == pytest.approx(num[5:-5], abs=2e-4)
 
 
-def test_interpreted_twin_is_the_same_physics():
-    trim, y0 = prepare(preset("b"), MultibodyOptions(capsule="rigid"),
-                       InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
+@pytest.mark.parametrize("n, aero, capsule", [(2, "linear", "rigid"), (3, "unstable", "particle"),
+                                              (1, "cubic", "rigid")])
+def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
+    scen = preset("b")
+    scen = scen.replace(system=scen.system.replace(parachute_count=n),
+                        capsule=scen.capsule.replace(drag_area=20.0))
+    opts = MultibodyOptions(capsule=capsule, aero=aero, density="us1976", wind=(3.0, -1.0, 0.0))
+    trim, y0 = prepare(scen, opts, InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
     rng = np.random.default_rng(1)
     M = trim.model.tuple
     for _ in range(5):
         y = y0 + rng.normal(0, 0.5, y0.size)
         a, b = np.empty_like(y), np.empty_like(y)
-        da, db = np.empty((2, ND)), np.empty((2, ND))
+        da, db = np.empty((n, ND)), np.empty((n, ND))
         evaluate(y, M, a, da)
         evaluate_py(y, M, b, db)
         assert a == pytest.approx(b, rel=1e-13, abs=1e-13)
