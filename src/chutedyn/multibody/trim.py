@@ -1,0 +1,267 @@
+"""Steady descent (trim) of the multibody model, and the initial state built on it.
+
+The trim is the state in which every body moves with one constant velocity, the wind
+at the trim altitude plus ``V = (V1, 0, V3)`` through the air (glide in the pendulum
+plane n1-n3): the accelerations that
+:func:`.physics.evaluate` returns vanish, and each riser's loaded length equals the
+configured ``L / cos(psi)``, which sets its unstretched length ``l0`` (the issue's
+derived default). Unknowns: ``V1, V3``, each canopy's position from the attachment
+point, each ``l0``; equations: the 3 N + 3 accelerations and the N lengths, solved in
+the least-squares sense by Gauss-Newton with a central-difference Jacobian and step
+halving, from the symmetric guess (one equation is redundant: the system's yaw
+about n3 is free). The residual is the interpreted right-hand side
+(:mod:`.interpreted`), the model's own physics. The rigid capsule is held level with zero rate: its
+trim is exact when the risers' resultant passes through its mass centre (no drag, or
+an attachment point on the vertical through it); otherwise it settles from there.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ChutedynError
+from .interpreted import evaluate_py
+from .model import MultibodyModel, riser_directions
+from .physics import D_ALPHA, D_TENSION, ND, canopy_mass
+
+
+@dataclass(frozen=True, eq=False)
+class Trim:
+    """A steady descent (SI).
+
+    Attributes
+    ----------
+    model : MultibodyModel
+        The model with the trimmed ``l0``.
+    altitude : float
+        Altitude of the attachment point at which the trim was solved [m].
+    velocity : ndarray
+        Common velocity in N [m/s] (over the ground: air velocity plus the wind).
+    wind : ndarray
+        Wind at the trim altitude [m/s].
+    offsets : ndarray, shape (N, 3)
+        Canopy positions from the attachment point [m].
+    tension, alpha : ndarray
+        Riser tensions [N] and total angles of attack [rad].
+    residual : float
+        Largest remaining acceleration [m/s^2].
+    """
+
+    model: MultibodyModel
+    altitude: float
+    velocity: np.ndarray
+    wind: np.ndarray
+    offsets: np.ndarray
+    tension: np.ndarray
+    alpha: np.ndarray
+    residual: float
+
+    @property
+    def descent_rate(self) -> float:
+        """``V3`` [m/s]."""
+        return float(self.velocity[2])
+
+    @property
+    def airspeed(self) -> float:
+        """``|V - w|`` [m/s]."""
+        return float(np.linalg.norm(self.velocity - self.wind))
+
+    @property
+    def glide_angle(self) -> float:
+        """Flight path angle through the air, ``tan(gamma) = V1 / V3`` (Sec. II) [rad]."""
+        air = self.velocity - self.wind
+        return math.atan2(air[0], air[2])
+
+    @property
+    def flyout(self) -> np.ndarray:
+        """Angle of each riser from the capsule-centroid line [rad]."""
+        axis = self.offsets.mean(axis=0)
+        axis = axis / np.linalg.norm(axis)
+        u = self.offsets / np.linalg.norm(self.offsets, axis=1)[:, None]
+        return np.arccos(np.clip(u @ axis, -1.0, 1.0))
+
+    def descent_rate_at(self, rho: float) -> float:
+        """Steady descent rate through the air at density ``rho`` [m/s].
+
+        Every steady force is ``~ rho V^2``, so ``V3 ~ rho^-1/2``.
+        """
+        rho_trim = self.model.environment.at(self.altitude)[0]
+        return (self.velocity[2] - self.wind[2]) * math.sqrt(rho_trim / rho)
+
+
+def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
+    """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
+    y = np.zeros(model.state_size)
+    att = np.array([0.0, 0.0, -altitude])
+    y[0:3] = att - model.r_att  # level capsule: body axes = N axes
+    y[3:6] = velocity
+    if model.rigid:
+        y[6] = 1.0
+    for i in range(model.n):
+        b = model.base(i)
+        y[b:b + 3] = att + offsets[i]
+        y[b + 3:b + 6] = velocity
+    return y
+
+
+def gauss_newton(residual, x0, *, iterations=50, tol=1e-13):
+    """Least-squares root of ``residual`` from ``x0``: Gauss-Newton with step halving.
+
+    The Jacobian is by central differences (relative step 1e-6); the iteration stops
+    when the step is below ``tol`` relative to ``x`` or the residual stops decreasing.
+
+    Returns
+    -------
+    x, fun : ndarray
+        The solution and the residual there.
+    """
+    x = np.array(x0, dtype=float)
+    fun = residual(x)
+    for _ in range(iterations):
+        jac = np.empty((fun.size, x.size))
+        for j in range(x.size):
+            step = 1e-6 * max(1.0, abs(x[j]))
+            xp, xm = x.copy(), x.copy()
+            xp[j] += step
+            xm[j] -= step
+            jac[:, j] = (residual(xp) - residual(xm)) / (2 * step)
+        dx = np.linalg.lstsq(jac, -fun, rcond=None)[0]
+        norm0 = np.linalg.norm(fun)
+        for _halving in range(30):
+            trial = residual(x + dx)
+            if np.all(np.isfinite(trial)) and np.linalg.norm(trial) < norm0:
+                break
+            dx = dx / 2
+        else:
+            return x, fun
+        x, fun = x + dx, trial
+        if np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol:
+            break
+    return x, fun
+
+
+def glide_guesses(model: MultibodyModel) -> list[float]:
+    """Starting in-plane glide angles for the trim: the trim cone's, then vertical descent.
+
+    A canopy trimmed at ``alpha_t`` and flown out by ``psi`` glides at
+    ``arccos(cos(alpha_t) / cos(psi))`` in the pendulum plane when ``alpha_t > psi``
+    (two canopies); a cluster that cannot (three or more canopies around the axis, or a
+    flyout beyond the trim) may descend vertically instead.
+    """
+    trims = model.aero.trims()
+    guesses = []
+    if trims.size and trims[0] > model.flyout:
+        guesses.append(math.acos(math.cos(trims[0]) / math.cos(model.flyout)))
+    return guesses + [0.0]
+
+
+def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
+    """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
+
+    Raises
+    ------
+    ChutedynError
+        If no steady descent is found.
+    """
+    n = model.n
+    length = model.riser_length
+    rho, *wind = model.environment.at(altitude)
+    wind = np.array(wind)
+    sysp = model.scenario.system
+    dirs = riser_directions(model.azimuth, model.flyout)
+    tension = model.total_weight / (n * math.cos(model.flyout))
+    dy = np.empty(model.state_size)
+    diag = np.empty((n, ND))
+    idx = np.concatenate([[3, 4, 5]] + [[model.base(i) + 3 + k for k in range(3)]
+                                        for i in range(n)])
+
+    def residual(x):
+        m = model.with_l0(x[2 + 3 * n:])
+        offsets = x[2:2 + 3 * n].reshape(n, 3)
+        y = _state(m, altitude, np.array([x[0], 0.0, x[1]]) + wind, offsets)
+        evaluate_py(y, m.tuple, dy, diag)
+        lengths = np.linalg.norm(offsets, axis=1) - length
+        return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
+
+    best = None
+    for glide in glide_guesses(model):
+        c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
+        speed = math.sqrt(2 * model.total_weight / (
+            rho * n * sysp.reference_area * c_a * math.cos(model.flyout)))
+        x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
+                             (length * dirs).ravel(),
+                             np.full(n, length - tension / model.P[8])])
+        x, fun = gauss_newton(residual, x0)
+        worst = float(np.max(np.abs(fun))) if np.all(np.isfinite(x)) else math.inf
+        if best is None or worst < best[2]:
+            best = (x, fun, worst)
+        if worst <= 1e-7 * sysp.gravity:
+            break
+    x, fun, worst = best
+    if worst > 1e-7 * sysp.gravity:
+        raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
+                            f"(largest acceleration left {worst:.3g} m/s^2)")
+    trimmed = model.with_l0(x[2 + 3 * n:])
+    offsets = x[2:2 + 3 * n].reshape(n, 3)
+    velocity = np.array([x[0], 0.0, x[1]]) + wind
+    evaluate_py(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
+    if np.any(diag[:, D_TENSION] <= 0):
+        raise ChutedynError("the steady descent found has a slack riser")
+    return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
+                diag[:, D_ALPHA].copy(), worst)
+
+
+def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
+    """Position of the system's mass centre B* [m] (canopy masses at local density)."""
+    num = model.P[3] * y[0:3]
+    den = model.P[3]
+    for i in range(model.n):
+        b = model.base(i)
+        m = canopy_mass.py_func(model.environment.at(-y[b + 2])[0], model.P)
+        num = num + m * y[b:b + 3]
+        den += m
+    return num / den
+
+
+def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot: float = 0.0,
+                  velocity=None) -> np.ndarray:
+    """The trim configuration placed and perturbed as in Sec. IV.B.
+
+    Parameters
+    ----------
+    trim : Trim
+    altitude : float
+        Altitude of the mass centre B* [m] (Sec. IV.B: ``r^{OB*}(0) = -4500 n3`` ft).
+    theta, theta_dot : float
+        Swing angle [rad] and rate [rad/s]: the trim configuration is turned by
+        ``theta`` about n2 through B* and spun at ``theta_dot`` (``omega = theta_dot n2``).
+    velocity : (float, float), optional
+        ``(v1, v3)`` of B* relative to the air [m/s] (the wind at the trim altitude is
+        added); the trim velocity if omitted.
+
+    Returns
+    -------
+    ndarray
+        The state vector.
+    """
+    model = trim.model
+    y = _state(model, trim.altitude, trim.velocity, trim.offsets)
+    b_star = mass_centre(model, y)
+    shift = np.array([0.0, 0.0, -altitude]) - b_star
+    c, s = math.cos(theta), math.sin(theta)
+    rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
+    v_b = trim.velocity if velocity is None else (
+        np.array([velocity[0], 0.0, velocity[1]]) + trim.wind)
+    w = np.array([0.0, theta_dot, 0.0])
+    bodies = [0] + [model.base(i) for i in range(model.n)]
+    for b in bodies:
+        rel = rot @ (y[b:b + 3] - b_star)
+        y[b:b + 3] = b_star + shift + rel
+        y[b + 3:b + 6] = v_b + np.cross(w, rel)
+    if model.rigid:
+        y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
+        y[10:13] = rot.T @ w
+    return y
