@@ -1,5 +1,6 @@
 """Documentation rules: every public object has a docstring; the numeric core cites the
-paper (an equation, table or section) in each function's docstring."""
+paper (an equation, table, figure or section) or its other source (the US Standard
+Atmosphere) in each function's docstring."""
 
 import importlib
 import inspect
@@ -38,7 +39,7 @@ def test_every_public_object_has_a_docstring():
 
 
 def test_core_functions_cite_the_paper():
-    words = ("Eq.", "Eqs.", "Table", "Sec.")
+    words = ("Eq.", "Eqs.", "Table", "Sec.", "Fig.", "Standard Atmosphere")
     uncited = [f"{m.__name__}.{n}" for m in _modules(chutedyn.core) for n, o in _public(m)
                if inspect.isfunction(o) and not any(w in (o.__doc__ or "") for w in words)]
     assert not uncited, uncited

@@ -168,7 +168,7 @@ class AeroModel:
 
 
 def check_table(table, name: str) -> np.ndarray:
-    """Validate a coefficient table; return it as a read-only float array.
+    """Validate a coefficient table (curves like the paper's Fig. 1); return it read-only.
 
     The rows are ``(alpha [rad], C_N, C_A)``: at least two, finite, alpha strictly
     increasing from 0 with ``C_N(0) = 0`` (so that the odd extension is continuous)
@@ -191,7 +191,7 @@ def check_table(table, name: str) -> np.ndarray:
 
 
 def read_table(path) -> AeroModel:
-    """Read a coefficient table from CSV: columns ``alpha [deg]``, ``C_N``, ``C_A``.
+    """Read a coefficient table (Fig. 1) from CSV: columns ``alpha [deg]``, ``C_N``, ``C_A``.
 
     Lines starting with ``#`` are comments; the first other line is the header.
     ``path`` may also be the name of a shipped table (:data:`TABLES`).

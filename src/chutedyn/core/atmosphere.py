@@ -116,7 +116,10 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
 
 
 def wind_on_grid(h, wind):
-    """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` from a :func:`make_environment` spec."""
+    """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` (the wind of Sec. II, Fig. 2a).
+
+    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table.
+    """
     if wind is None:
         return np.zeros((h.size, 3))
     if isinstance(wind, tuple) and len(wind) == 2 and np.ndim(wind[1]) == 2:

@@ -111,6 +111,7 @@ def figure(series, path):
 
 
 def main(argv=None):
+    """Run the two- vs three-canopy study; print its table and write its figure."""
     argv = sys.argv[1:] if argv is None else argv
     rows, series = study()
     print("| canopies | flyout [deg] | unsteady term | trim glide [deg] | max swing 0-20 s [deg] "
