@@ -44,13 +44,18 @@ def test_reproduce_writes_everything(cli, tmp_path):
     assert code == 0, err
     df = pd.read_csv(out / "table3.csv")
     assert list(df["L_L [ft]"]) == [TABLE3[c]["L_L"] for c in TABLE3]
-    for n in range(4, 11):
+    for n in range(4, 13):
         assert (out / f"fig{n:02d}.png").stat().st_size > 10_000
     md = (out / "report.md").read_text()
-    for n in range(4, 11):
+    for n in range(4, 13):
         assert f"fig{n:02d}.png" in md
     assert "<img" in (out / "report.html").read_text()
-    assert "DOES NOT" not in stdout
+    verdicts = [line for line in stdout.splitlines() if line.startswith("Fig.")]
+    assert len(verdicts) == 10
+    # every claim of Sec. IV.A and of Fig. 12 holds; of Fig. 11's two claims, the
+    # amplitude trend holds and the dumbbell-multibody agreement fails in case b (report)
+    assert all("shows" in v for v in verdicts if not v.startswith("Fig. 11"))
+    assert sum("DOES NOT" in v for v in verdicts) == 1
 
 
 def test_reproduce_rejects_bad_span(cli, tmp_path):

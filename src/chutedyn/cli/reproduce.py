@@ -12,7 +12,7 @@ def register(sub):
     p.add_argument("--out", default="report", metavar="DIR",
                    help="output folder (default: report)")
     p.add_argument("--t-end", type=float, default=60.0, metavar="SECONDS",
-                   help="time span of Figs. 4-10 (default: 60)")
+                   help="time span of Figs. 4-10 (default: 60; Figs. 11-12 run to the ground)")
     p.set_defaults(func=run)
 
 

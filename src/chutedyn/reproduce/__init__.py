@@ -1,6 +1,7 @@
 """``chutedyn reproduce``: every table and figure of the paper's Sec. IV, one command.
 
-Writes Table 3 (CSV and Markdown), Figs. 4-10 (PNG) and ``report.md``/``report.html``.
+Writes Table 3 (CSV and Markdown), Figs. 4-10 (closed form, Sec. IV.A), Figs. 11-12
+(dumbbell and multibody simulations, Sec. IV.B) as PNG, and ``report.md``/``report.html``.
 """
 
 from __future__ import annotations
@@ -15,7 +16,11 @@ from ..presets import preset
 from ..response import closed_form_response
 from ..units import ureg
 from .figures import CAPTIONS, FIGURES
+from .figures_sec4b import CAPTIONS as CAPTIONS_SEC4B
+from .figures_sec4b import FIGURES as FIGURES_SEC4B
 from .findings import findings
+from .findings_sec4b import sec4b_findings
+from .sec4b import sec4b_runs
 from .report import write_report
 from .table3 import table3_frame, table3_markdown
 
@@ -53,6 +58,13 @@ NOTES = [
     "v(0) = −20 n1 + 20 n3 ft/s; the paper does not print its time span, we show 0-60 s "
     "(four to five periods). θ, θ̇, θ̈ from the closed form (Eqs. 33, 44, 29); "
     "A_x = W_tot, A_z from Eq. 26.",
+    "**Figures 11-12.** The Sec. IV.B start: r(0) = −4500 n3 ft, θ0 = 0, θ̇0 = 0.02 rad/s, "
+    "v_B*(0) = −5.94 n1 + 33.67 n3 ft/s (−8.3351 n1 + 47.27 n3 for case f), constant density "
+    "ρ = 2q∞/V∞², no wind, linear C_N about α0 = 10°. Black: the paper's dumbbell (Eq. 29 with "
+    "Eq. 13, A_x = W_tot, A_z from Eq. 26). Blue: chutedyn's multibody model in place of "
+    "CAPDYN and FAST (particle capsule, two canopies on elastic tension-only risers, 10° "
+    "flyout; docs/multibody.md). Grey: the nonlinear dumbbell (Eqs. 13, 16 with α from Eq. 22 "
+    "at the instantaneous state). All run until the multibody capsule lands.",
 ]
 
 
@@ -87,8 +99,12 @@ def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
     L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
     L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
     found = findings(responses, L_L, L_ft)
+    runs = sec4b_runs()
+    figures.update({num: draw(runs, out / f"fig{num:02d}.png")
+                    for num, draw in FIGURES_SEC4B.items()})
+    found += sec4b_findings(runs)
     report_md, report_html = write_report(
-        out, table_md=table_md, figures=figures, captions=CAPTIONS, findings=found,
-        notes=NOTES, elapsed_s=time.perf_counter() - start)
+        out, table_md=table_md, figures=figures, captions={**CAPTIONS, **CAPTIONS_SEC4B},
+        findings=found, notes=NOTES, elapsed_s=time.perf_counter() - start)
     return {"table3_csv": csv_path, "table3_md": md_path, "figures": figures,
             "report_md": report_md, "report_html": report_html, "findings": found}

@@ -1,0 +1,48 @@
+"""Figures 11 and 12 of the paper's Sec. IV.B: dumbbell (black) and our multibody (blue)."""
+
+from __future__ import annotations
+
+from ..plotting import finish, new_figure
+from .sec4b import CASES_FIG11, CASES_FIG12, SPEEDS
+
+CAPTIONS = {
+    11: "Capsule and Parachute Speeds, Eastward. Capsule (left), Parachute (right).\n"
+        "Dumbbell model (black), chutedyn multibody (blue, in place of CAPDYN/FAST)",
+    12: "Capsule Speeds, Eastward and Downward. Eastward (left), Downward (right).\n"
+        "Dumbbell model (black), chutedyn multibody (blue, in place of CAPDYN/FAST)",
+}
+
+STYLE = {"dumbbell": ("black", "-", "dumbbell (Eqs. 13, 29)"),
+         "nonlinear": ("tab:gray", ":", "nonlinear dumbbell (Eqs. 13, 16, 22)"),
+         "multibody": ("tab:blue", "--", "chutedyn multibody")}
+
+
+def _grid(runs, cases, quantities, num, path):
+    fig, axes = new_figure(len(cases), len(quantities), width=12.0, height_per_row=2.6)
+    for i, case in enumerate(cases):
+        run = runs[case]
+        for j, q in enumerate(quantities):
+            ax = axes[i * len(quantities) + j]
+            for model, (colour, ls, label) in STYLE.items():
+                ax.plot(run.dumbbell.t, run.speed(q, model), color=colour, ls=ls, lw=1.1,
+                        label=label)
+            ax.set_title(f"case {case}: {SPEEDS[q][3]}", fontsize=9)
+            ax.set_ylabel("ft/s")
+            ax.grid(alpha=0.3)
+    for ax in axes[-len(quantities):]:
+        ax.set_xlabel("time t [s]")
+    axes[0].legend(fontsize=8, loc="upper right")
+    return finish(fig, path, f"Figure {num}. {CAPTIONS[num]}")
+
+
+def fig11(runs, path):
+    """Eastward speeds of capsule and parachute, cases a, b, c."""
+    return _grid(runs, CASES_FIG11, ("capsule_east", "parachute_east"), 11, path)
+
+
+def fig12(runs, path):
+    """Eastward and downward capsule speeds, cases b and f."""
+    return _grid(runs, CASES_FIG12, ("capsule_east", "capsule_down"), 12, path)
+
+
+FIGURES = {11: fig11, 12: fig12}
