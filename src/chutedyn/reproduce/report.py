@@ -48,7 +48,8 @@ def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findi
         "",
     ]
     for num, path in figures.items():
-        lines += [f"### Figure {num}. {captions[num]}", "", f"![Figure {num}]({Path(path).name})",
+        lines += [f"### Figure {num}. {captions[num].replace(chr(10), ' ')}", "",
+                  f"![Figure {num}]({Path(path).name})",
                   ""]
         for f in by_fig.get(num, []):
             verdict = "**Ours shows it.**" if f.holds else "**Ours does not show it.**"
