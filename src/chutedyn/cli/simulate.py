@@ -131,19 +131,13 @@ def _dumbbell(scenario, args, start, until):
     if args.capsule != "particle":
         raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
                             "particle")
-    try:
-        from ..dumbbell import simulate_dumbbell
-    except ImportError:
-        raise ChutedynError("--model dumbbell: the nonlinear dumbbell (chutedyn.dumbbell) "
-                            "is not part of this installation") from None
+    import numpy as np
 
-    v0 = start.velocity
-    if v0 is None:
-        from ..multibody.simulate import prepare
+    from ..dumbbell import simulate_dumbbell
 
-        trim, _ = prepare(scenario, None, start)
-        v0 = (float(trim.velocity[0]), float(trim.velocity[2]))
+    # v0 None: the dumbbell's own steady trim (speed V_inf along gamma = -alpha_0)
     series = simulate_dumbbell(scenario, t_end=until, theta0=start.theta,
-                               theta_dot0=start.theta_dot, r0=(0.0, -start.altitude), v0=v0,
-                               rtol=args.rtol, atol=args.atol)
+                               theta_dot0=start.theta_dot, r0=(0.0, -start.altitude),
+                               v0=start.velocity, rtol=args.rtol, atol=args.atol,
+                               t_eval=np.arange(0.0, until + args.dt_out / 2, args.dt_out))
     return series, {}

@@ -147,14 +147,17 @@ class Landing:
                    steady_descent_rate=float(steady_rate))
 
     def to_dict(self, units: str = "us") -> dict:
-        """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg)."""
+        """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg).
+
+        An undefined value (the tilt of a particle capsule) is ``None``.
+        """
         out = {}
         for name, (kind, _doc) in LANDING_FIELDS.items():
             v = getattr(self, name)
             if kind in ("angle", "angular_rate"):
-                out[name] = {"value": float(np.degrees(v)),
-                             "unit": "deg" if kind == "angle" else "deg/s"}
+                value, unit = float(np.degrees(v)), "deg" if kind == "angle" else "deg/s"
             else:
-                out[name] = {"value": float(from_si(v, kind, units)),
-                             "unit": pretty_unit(display_unit(kind, units))}
+                value = float(from_si(v, kind, units))
+                unit = pretty_unit(display_unit(kind, units))
+            out[name] = {"value": value if np.isfinite(value) else None, "unit": unit}
         return out
