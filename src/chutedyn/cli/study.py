@@ -45,9 +45,9 @@ def register(sub):
                     help="C_N_alpha_dot of the stability panel [s/rad] (default -8:8:41)")
     mp.add_argument("--slope", metavar="START:STOP:COUNT",
                     help="C_N_alpha of the stability panel [1/rad] (default -1:1.5:51)")
-    mp.add_argument("--hold", choices=("total", "unsteady"), default="total",
-                    help="damping held on the design grid: (C_N_alpha_dot)_tot or "
-                         "C_N_alpha_dot (Eq. 25) (default: total)")
+    mp.add_argument("--hold", choices=("total", "unsteady"), default="unsteady",
+                    help="damping held on the design grid: (C_N_alpha_dot)_tot or the "
+                         "canopy's C_N_alpha_dot (Eq. 25) (default: unsteady)")
     mp.add_argument("--no-coupled", action="store_true",
                     help="leave out the coupled modes even if chutedyn.modes is installed")
     mp.set_defaults(func=run_map)
