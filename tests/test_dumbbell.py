@@ -200,7 +200,7 @@ def test_solver_failure_stops_with_time_and_cause(monkeypatch):
     ({"t_end": 1.0, "max_step": -2}, r"max_step = -2 is not allowed"),
     ({"t_end": 1.0, "t_eval": [0.0, 2.0]}, r"t_eval = .* within \[0, t_end = 1\] s"),
     ({"t_end": 1.0, "variant": "reduced", "density": lambda h: 1.0},
-     r"density = .* with variant 'nonlinear'"),
+     r"density = .* with variant 'reduced'"),
 ])
 def test_bad_arguments_are_named(kwargs, message):
     with pytest.raises(ChutedynError, match=message):

@@ -41,13 +41,21 @@ METHODS = ("DOP853", "LSODA")
 STATE_NAMES = ("x", "z", "vx", "vz", "theta", "theta_dot")
 
 
-def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0)) -> DumbbellParams:
+def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear"
+                        ) -> DumbbellParams:
     """The right-hand sides' parameters of a scenario, SI.
 
     Parameters
     ----------
     scenario : Scenario
         A single (not swept) scenario with a [flight] section.
+    aero : str
+        Coefficient model: ``"linear"`` (Eq. 19), ``"cubic"`` (calibrated from [aero]:
+        the same trim and slope), a shipped table (``"stable"``, ``"unstable"``) or a CSV
+        file (:func:`chutedyn.core.aero_models.read_table`). A table sets its own trim:
+        its first stable trim angle, and C_A and the slope C_N_alpha there, replace the
+        scenario's ``alpha_0``, ``C_A`` and ``C_N_alpha``; the equilibrium density, L_L
+        (Eq. 41) and the unsteady derivative (Eq. 25) follow from them.
     wind : pair of float
         Constant wind velocity along n1 and n3 [m/s].
 
@@ -76,6 +84,13 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0)) -> DumbbellParams:
                 raise ChutedynError(f"{section.SECTION}.{name} holds an array of "
                                     f"{np.size(value)} values: a simulation needs one scenario")
     wx, wz = _pair("wind", wind)
+    model = None
+    if aero != "linear":
+        from .multibody.model import resolve_aero
+
+        model, _ = resolve_aero(aero, scenario, 0.0)
+        if model.kind == "table":
+            scenario = scenario.replace(aero=_table_trim(model, scenario.aero, aero))
     sy, ae = scenario.system, scenario.aero
     la = analyze(scenario)
     if not float(la.omega_n2) > 0:
@@ -93,13 +108,27 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0)) -> DumbbellParams:
         C_N_alpha_dot=aerodynamics.unsteady_derivative(ae.damping_total,
                                                        ae.normal_force_slope, L_C, V),
         alpha_0=ae.trim_angle, rho=2.0 * float(la.q_inf) / V**2, L_C=L_C, V_inf=V,
-        wind_x=wx, wind_z=wz)
+        wind_x=wx, wind_z=wz, aero=model)
+
+
+def _table_trim(model, aero, name):
+    """The [aero] section a coefficient table implies: its first stable trim angle, and
+    C_A and the slope C_N_alpha there (central difference over 1e-4 rad); the total
+    damping (C_N_alpha_dot)_tot is the scenario's (Eq. 25)."""
+    trims = model.trims()
+    if trims.size == 0:
+        raise ChutedynError(f"aero = {name!r}: the table has no stable trim "
+                            "(C_N = 0 with a positive slope)")
+    a0, h = float(trims[0]), 1e-4
+    cn, ca = model(np.array([a0 - h, a0, a0 + h]))
+    return aero.replace(trim_angle=a0, axial_force_coefficient=float(ca[1]),
+                        normal_force_slope=float((cn[2] - cn[0]) / (2 * h)))
 
 
 def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
                       r0=(0.0, -1371.6), v0=None, variant="nonlinear", wind=(0.0, 0.0),
                       rtol=1e-10, atol=1e-10, max_step=None, t_eval=None, method="DOP853",
-                      density=None) -> TimeSeries:
+                      density=None, aero="linear") -> TimeSeries:
     """Integrate the planar dumbbell from ``t = 0`` to ``t_end``.
 
     Parameters
@@ -129,10 +158,14 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
         Output times [s], increasing, within ``[0, t_end]``; ``None``: the solver's steps.
     method : {"DOP853", "LSODA"}
         ``solve_ivp`` method.
-    density : callable, optional
-        ``density(h)`` -> air density [kg/m^3] at the canopy's altitude ``h = -z_C`` [m],
-        element-wise on arrays (nonlinear variant only); ``None``: the constant
-        equilibrium density.
+    density : None, "constant", "us1976" or callable, optional
+        Air density at the canopy's altitude ``h = -z_C`` [m] (nonlinear variant only):
+        ``None`` or ``"constant"``: the constant equilibrium density; ``"us1976"``: the US
+        Standard Atmosphere 1976; a callable ``density(h)`` -> [kg/m^3], element-wise on
+        arrays. With a varying density the entrapped air scales with it
+        (:func:`chutedyn.core.dumbbell_rhs.local_parameters`).
+    aero : str
+        Coefficient model of the nonlinear variant (see :func:`dumbbell_parameters`).
 
     Returns
     -------
@@ -150,16 +183,20 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
         at P_C reaching +/-90 deg, past which the linear C_N of Eq. 19 is meaningless
         (giving the time and the cause).
     """
-    p = dumbbell_parameters(scenario, wind)
     if variant not in VARIANTS:
         raise ChutedynError(f"variant = {variant!r} is not allowed: must be one of "
                             f"{', '.join(map(repr, VARIANTS))}")
+    if variant == "reduced" and aero != "linear":
+        raise ChutedynError(f"aero = {aero!r} is not allowed with variant 'reduced': the "
+                            "reduced dumbbell is linear by definition (Eqs. 26, 29)")
+    p = dumbbell_parameters(scenario, wind, aero)
+    density = _density(density)
     if method not in METHODS:
         raise ChutedynError(f"method = {method!r} is not allowed: must be one of "
                             f"{', '.join(map(repr, METHODS))}")
-    if density is not None and (variant != "nonlinear" or not callable(density)):
-        raise ChutedynError(f"density = {density!r} is not allowed: must be None or a callable "
-                            "of altitude [m], with variant 'nonlinear'")
+    if density is not None and variant != "nonlinear":
+        raise ChutedynError(f"density = {density!r} is not allowed with variant 'reduced': "
+                            "only the nonlinear dumbbell sees a varying density")
     t_end = _number("t_end", t_end, positive=True)
     rtol = _number("rtol", rtol, positive=True)
     atol = _number("atol", atol, positive=True)
@@ -182,8 +219,23 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
     meta = {"scenario": scenario.name, "model": "dumbbell", "variant": variant,
             "method": method, "rtol": rtol, "atol": atol, "wind": f"{p.wind_x} {p.wind_z}",
             "density": "constant" if density is None else getattr(density, "__name__", "callable"),
-            "nfev": int(sol.nfev)}
-    return TimeSeries(sol.t, _columns(sol.y, p, forces(sol.y, *args)), meta)
+            "aero": aero, "nfev": int(sol.nfev)}
+    local = dumbbell_rhs.local_parameters(sol.y, p, density) if variant == "nonlinear" else p
+    return TimeSeries(sol.t, _columns(sol.y, local, forces(sol.y, *args)), meta)
+
+
+def _density(density):
+    """The density function of ``simulate_dumbbell``'s ``density`` argument (or None)."""
+    if density is None or density == "constant":
+        return None
+    if density == "us1976":
+        from .core.atmosphere import us1976_density
+
+        return us1976_density
+    if callable(density):
+        return density
+    raise ChutedynError(f"density = {density!r} is not allowed: must be None, 'constant', "
+                        "'us1976' or a callable of altitude [m]")
 
 
 class _NonFinite(Exception):

@@ -139,5 +139,6 @@ def _dumbbell(scenario, args, start, until):
     series = simulate_dumbbell(scenario, t_end=until, theta0=start.theta,
                                theta_dot0=start.theta_dot, r0=(0.0, -start.altitude),
                                v0=start.velocity, rtol=args.rtol, atol=args.atol,
-                               t_eval=np.arange(0.0, until + args.dt_out / 2, args.dt_out))
+                               t_eval=np.arange(0.0, until + args.dt_out / 2, args.dt_out),
+                               aero=args.aero, density=args.density)
     return series, {}

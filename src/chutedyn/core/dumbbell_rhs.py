@@ -11,19 +11,23 @@ Two models share the state:
 - :func:`rhs`, the *nonlinear* dumbbell: Eq. 13 for B* and Eq. 16 for theta, with
   ``A_x = n_p q S_ref C_A`` (Eq. 17) and ``A_z = -n_p q S_ref C_N`` (Eq. 18) evaluated at
   the instantaneous state. C_N is linear about trim with the unsteady term (Eq. 19),
-  ``C_N = C_N_alpha (alpha - alpha_0) + C_N_alpha_dot theta_dot``, and alpha is the angle
+  ``C_N = C_N_alpha (alpha - alpha_0) + C_N_alpha_dot theta_dot`` -- or, when the
+  parameters carry a coefficient model (:class:`chutedyn.core.aero_models.AeroModel`:
+  cubic or a table shaped like Fig. 1), ``C_N(alpha) + C_N_alpha_dot theta_dot`` and
+  ``C_A(alpha)`` -- and alpha is the angle
   of attack of the canopy particle P_C from its velocity relative to the air (Eq. 5
   for the velocity, Eq. 22's first equality without the small-angle step of Eq. 23):
   ``alpha = atan2(v_rel . b3, v_rel . b1)``. In steady trim (theta = 0, velocity V_inf
   along the flight path gamma = -alpha_0, Fig. 2c) this gives alpha = alpha_0, C_N = 0.
   The dynamic pressure is ``q = rho |v_rel|^2 / 2``; rho is a constant of the parameters
-  or, when a ``density`` function is passed, that function of the canopy's altitude.
+  or, when a ``density`` function is passed, that function of the canopy's altitude; then
+  the entrapped-air part of m_C scales with ``rho / p.rho`` (the paper's conclusion 4;
+  :func:`local_parameters`).
 - :func:`rhs_reduced`, the paper's reduced dumbbell of Sec. IV.B (black curves of
   Figs. 11-12): theta from the linear Eq. 29 (b of Eq. 31, omega_n^2 of Eq. 32), B* from
   Eq. 13 with ``A_x = W_tot`` (equilibrium, Sec. III.E) and A_z of Eq. 26 at q_inf.
 
-The capsule particle P_L carries no aerodynamic force (Sec. III.A); the entrapped-air
-mass in m_C is held constant (it does not follow a varying density here).
+The capsule particle P_L carries no aerodynamic force (Sec. III.A).
 """
 
 from __future__ import annotations
@@ -36,7 +40,8 @@ from . import aerodynamics, dynamics, kinematics, linear
 
 
 class DumbbellParams(NamedTuple):
-    """Parameters of the dumbbell right-hand sides: a plain tuple of floats, SI.
+    """Parameters of the dumbbell right-hand sides: a plain tuple of floats (and an
+    optional coefficient model), SI.
 
     Attributes
     ----------
@@ -63,7 +68,8 @@ class DumbbellParams(NamedTuple):
     alpha_0 : float
         Trim angle of attack [rad].
     rho : float
-        Air density of constant-density runs [kg/m^3].
+        Air density of constant-density runs, and the density at which m_C holds its
+        entrapped air [kg/m^3].
     L_C : float
         Distance from the pivot point Q to P_C, ``L - L_L`` (Eq. 41) [m]; used by the
         reduced model's total damping (Eq. 25).
@@ -71,6 +77,9 @@ class DumbbellParams(NamedTuple):
         Speed of Q in steady descent (Eq. 20) [m/s]; used by the reduced model.
     wind_x, wind_z : float
         Constant wind velocity along n1 and n3 [m/s].
+    aero : AeroModel or None
+        Coefficient model C_N(alpha), C_A(alpha) of the nonlinear dumbbell; ``None``: the
+        linear Eq. 19 with C_A, C_N_alpha, alpha_0 above.
     """
 
     m_C: float
@@ -89,6 +98,7 @@ class DumbbellParams(NamedTuple):
     V_inf: float
     wind_x: float = 0.0
     wind_z: float = 0.0
+    aero: object = None
 
 
 def masses(p: DumbbellParams):
@@ -125,6 +135,21 @@ def canopy_altitude(y, p: DumbbellParams):
     return -(y[1] - R_C * kinematics.b1_in_n(y[4])[1])
 
 
+def local_parameters(y, p: DumbbellParams, density=None) -> DumbbellParams:
+    """Parameters at the canopy's altitude: density and entrapped-air mass (Sec. II).
+
+    With ``density`` (a function of altitude [m] -> [kg/m^3]) the density is
+    ``density(h)`` at :func:`canopy_altitude` and the entrapped air in m_C scales with it,
+    ``m_C = W_C/g + (m_C,ref - W_C/g) rho / rho_ref`` with ``rho_ref = p.rho`` -- the air in
+    the canopies is a volume of ambient air (the paper's conclusion 4). Without it, ``p``.
+    """
+    if density is None:
+        return p
+    rho = density(canopy_altitude(y, p))
+    m_dry = p.W_C / p.g
+    return p._replace(rho=rho, m_C=m_dry + (p.m_C - m_dry) * rho / p.rho)
+
+
 def aerodynamics_state(y, p: DumbbellParams, density=None):
     """Angle of attack, dynamic pressure and forces of the nonlinear dumbbell.
 
@@ -136,7 +161,7 @@ def aerodynamics_state(y, p: DumbbellParams, density=None):
         Parameters, SI.
     density : callable, optional
         ``density(h)`` -> air density [kg/m^3] at altitude ``h`` [m] (:func:`canopy_altitude`);
-        ``None`` uses the constant ``p.rho``.
+        ``None`` uses the constant ``p.rho`` (see :func:`local_parameters`).
 
     Returns
     -------
@@ -144,13 +169,18 @@ def aerodynamics_state(y, p: DumbbellParams, density=None):
         Angle of attack at P_C [rad] (Eq. 22), dynamic pressure ``rho |v_rel|^2 / 2`` [Pa],
         axial force (Eq. 17) and normal force along b3 (Eqs. 18-19) [N].
     """
+    p = local_parameters(y, p, density)
     v_b1, v_b3 = canopy_air_velocity_b(y, p)
     alpha = angle_of_attack(v_b1, v_b3)
-    rho = p.rho if density is None else density(canopy_altitude(y, p))
-    q = 0.5 * rho * (v_b1 * v_b1 + v_b3 * v_b3)
-    C_N = aerodynamics.normal_force_coefficient(alpha, y[5], p.C_N_alpha, p.C_N_alpha_dot,
-                                                p.alpha_0)
-    A_x = aerodynamics.axial_force(q, p.S_ref, p.C_A, p.n_p)
+    q = 0.5 * p.rho * (v_b1 * v_b1 + v_b3 * v_b3)
+    if p.aero is None:
+        C_A = p.C_A
+        C_N = aerodynamics.normal_force_coefficient(alpha, y[5], p.C_N_alpha,
+                                                    p.C_N_alpha_dot, p.alpha_0)
+    else:
+        C_N_static, C_A = p.aero(alpha)
+        C_N = C_N_static + p.C_N_alpha_dot * y[5]  # the unsteady term of Eq. 19
+    A_x = aerodynamics.axial_force(q, p.S_ref, C_A, p.n_p)
     A_z = aerodynamics.normal_force(q, p.S_ref, C_N, p.n_p)
     return alpha, q, A_x, A_z
 
@@ -181,7 +211,8 @@ def rhs(t, y, p: DumbbellParams, density=None):
     ndarray
         ``(v_x, v_z, a_x, a_z, theta_dot, theta_ddot)``, the shape of ``y``.
     """
-    _, _, A_x, A_z = aerodynamics_state(y, p, density)
+    p = local_parameters(y, p, density)
+    _, _, A_x, A_z = aerodynamics_state(y, p)
     theta_ddot = dynamics.theta_ddot(y[4], A_z, p.m_C, p.g, p.W_C, p.L)
     return np.array([*_translation_rhs(y, p, A_x, A_z), y[5], theta_ddot])
 

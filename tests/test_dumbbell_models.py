@@ -1,0 +1,98 @@
+"""The nonlinear dumbbell with C_N(alpha), C_A(alpha) models and a varying atmosphere."""
+
+import numpy as np
+import pytest
+
+from chutedyn import preset, simulate_dumbbell
+from chutedyn.core import dumbbell_rhs
+from chutedyn.core.atmosphere import us1976_density
+from chutedyn.dumbbell import dumbbell_parameters
+from chutedyn.errors import ChutedynError
+from chutedyn.modes import fit_damped_sinusoid
+
+T = np.linspace(0.0, 60.0, 601)
+
+
+@pytest.mark.parametrize("aero", ["linear", "cubic", "stable", "unstable"])
+def test_trim_is_an_equilibrium_of_every_model(aero):
+    p = dumbbell_parameters(preset("a"), aero=aero)
+    dy = dumbbell_rhs.rhs(0.0, dumbbell_rhs.trim_state(p, z=-1371.6), p)
+    np.testing.assert_allclose(dy[2:], 0.0, atol=1e-12)
+
+
+def test_table_sets_its_own_trim_and_slope():
+    p = dumbbell_parameters(preset("a"), aero="unstable")
+    assert np.degrees(p.alpha_0) == pytest.approx(20.0, abs=1e-9)  # Fig. 1's alpha_0
+    cn, ca = p.aero(np.array([p.alpha_0]))
+    assert cn[0] == pytest.approx(0.0, abs=1e-12) and p.C_A == pytest.approx(ca[0])
+    h = 1e-3
+    slope = (p.aero(np.array([p.alpha_0 + h]))[0] - p.aero(np.array([p.alpha_0 - h]))[0]) / (2 * h)
+    assert p.C_N_alpha == pytest.approx(float(slope[0]), rel=1e-6)
+
+
+def test_cubic_agrees_with_linear_for_tiny_swings():
+    """Same trim and slope: at 1e-4 rad/s the quadratic term of the cubic is negligible."""
+    runs = {a: simulate_dumbbell(preset("b"), t_end=60.0, theta_dot0=1e-4, aero=a, t_eval=T)
+            for a in ("linear", "cubic")}
+    scale = np.max(np.abs(runs["linear"]["theta"]))
+    np.testing.assert_allclose(runs["cubic"]["theta"], runs["linear"]["theta"],
+                               atol=2e-3 * scale)
+
+
+def test_cubic_curvature_changes_moderate_swings():
+    lin = simulate_dumbbell(preset("b"), t_end=60.0, aero="linear", t_eval=T)
+    cub = simulate_dumbbell(preset("b"), t_end=60.0, aero="cubic", t_eval=T)
+    assert np.max(np.abs(cub["theta"] - lin["theta"])) > 0.05 * np.max(np.abs(lin["theta"]))
+
+
+def test_unstable_curve_grows_into_pendulum_motion():
+    """Fig. 1's solid curve with zero total damping at trim: the swing grows."""
+    r = simulate_dumbbell(preset("a"), t_end=100.0, aero="unstable",
+                          t_eval=np.linspace(0, 100, 1001))
+    assert fit_damped_sinusoid(r.t, r["theta"]).b < 0
+
+
+def test_entrapped_air_follows_the_density():
+    """Conclusion 4 in the model: m_C = W_C/g + (m_C,ref - W_C/g) rho / rho_ref."""
+    p = dumbbell_parameters(preset("a"))
+    y = dumbbell_rhs.trim_state(p, z=-1371.6)
+    same = dumbbell_rhs.local_parameters(y, p, lambda h: p.rho + 0.0 * h)
+    assert same.m_C == pytest.approx(p.m_C, rel=1e-14)
+    dense = dumbbell_rhs.local_parameters(y, p, lambda h: 2 * p.rho + 0.0 * h)
+    m_dry = p.W_C / p.g
+    assert dense.m_C - m_dry == pytest.approx(2 * (p.m_C - m_dry), rel=1e-14)
+    assert dense.rho == pytest.approx(2 * p.rho)
+
+
+def test_us1976_descent_lengthens_the_period():
+    """Descending from 4500 ft into denser air: more entrapped air, larger L_L (Eq. 41 with
+    C_N_alpha above C_A W_C / W_tot), a longer period than at constant density."""
+    const = simulate_dumbbell(preset("a"), t_end=100.0, t_eval=np.linspace(0, 100, 1001))
+    atmo = simulate_dumbbell(preset("a"), t_end=100.0, density="us1976",
+                             t_eval=np.linspace(0, 100, 1001))
+    p_const = 2 * np.pi / fit_damped_sinusoid(const.t, const["theta"]).omega_d
+    p_atmo = 2 * np.pi / fit_damped_sinusoid(atmo.t, atmo["theta"]).omega_d
+    assert p_atmo > p_const * 1.005
+    assert us1976_density(0.0) > dumbbell_parameters(preset("a")).rho
+
+
+@pytest.mark.parametrize("kwargs, needle", [
+    ({"variant": "reduced", "aero": "cubic"}, "reduced"),
+    ({"variant": "reduced", "density": "us1976"}, "reduced"),
+    ({"density": "thick"}, "density"),
+    ({"aero": "nonsense"}, "nonsense"),
+])
+def test_bad_model_choices(kwargs, needle):
+    with pytest.raises(ChutedynError, match=needle):
+        simulate_dumbbell(preset("a"), t_end=1.0, **kwargs)
+
+
+def test_cli_dumbbell_with_table_and_atmosphere(cli, tmp_path):
+    out = tmp_path / "d.csv"
+    code, _, err = cli("simulate", "--case", "a", "--model", "dumbbell", "--until", "20",
+                       "--aero", "unstable", "--density", "us1976", "--out", out)
+    assert code == 0, err
+    import pandas as pd
+
+    df = pd.read_csv(out)
+    assert len(df) == 201 and "theta [rad]" in df.columns
