@@ -17,6 +17,7 @@ from .core import linear, pivot
 from .core.aerodynamics import equilibrium_dynamic_pressure
 from .core.dynamics import mass_centre_distances
 from .params import AeroParameters, Scenario, SystemParameters
+from .results import readonly
 from .units import display_unit, from_si, pretty_unit
 
 #: Output quantities: paper name -> (kind of quantity, description with equation).
@@ -150,15 +151,10 @@ def linear_analysis(system: SystemParameters, aero: AeroParameters) -> LinearAna
                   b=b, omega_n=omega_n, omega_d=omega_d, zeta=zeta, period=period,
                   omega_n2=omega_n2, regime_code=code)
     shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
-    return LinearAnalysis(**{k: _frozen(v, shape) for k, v in values.items()})
+    return LinearAnalysis(**{k: readonly(np.broadcast_to(v, shape), None)
+                              for k, v in values.items()})
 
 
 def analyze(scenario: Scenario) -> LinearAnalysis:
     """:func:`linear_analysis` of a scenario."""
     return linear_analysis(scenario.system, scenario.aero)
-
-
-def _frozen(value, shape):
-    arr = np.array(np.broadcast_to(value, shape))
-    arr.setflags(write=False)
-    return arr

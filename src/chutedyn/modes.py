@@ -34,6 +34,7 @@ from .core import dumbbell_rhs
 from .dumbbell import STATE_NAMES, dumbbell_parameters
 from .errors import ChutedynError
 from .params import Scenario
+from .results import readonly
 from .units import display_unit, from_si, pretty_unit
 
 #: Kind of quantity of each state component (:data:`chutedyn.dumbbell.STATE_NAMES`).
@@ -275,8 +276,8 @@ def modal_analysis(scenario: Scenario) -> ModalAnalysis:
     for i, name in enumerate(("position x", "position z")):
         e = np.zeros(6, dtype=complex)
         e[i] = 1.0
-        modes.append(Mode(name, 0j, _frozen(e), _frozen(e.real), i))
-    return ModalAnalysis(scenario.name, _frozen(y), residual, J, tuple(modes), paper)
+        modes.append(Mode(name, 0j, readonly(e, None), readonly(e.real, None), i))
+    return ModalAnalysis(scenario.name, readonly(y, None), residual, J, tuple(modes), paper)
 
 
 def _mode(name, lam, v4, p4, reference) -> Mode:
@@ -286,7 +287,8 @@ def _mode(name, lam, v4, p4, reference) -> Mode:
     v[:2] = v4[:2] / lam if lam != 0 else 0.0
     part = np.zeros(6)
     part[list(DYNAMIC)] = p4
-    return Mode(name, complex(lam), _frozen(v / v[reference]), _frozen(part), reference)
+    return Mode(name, complex(lam), readonly(v / v[reference], None), readonly(part, None),
+                reference)
 
 
 @dataclass(frozen=True)
@@ -384,9 +386,3 @@ def _q(value, kind, units):
 
 def _complex(lam) -> dict:
     return {"real": float(lam.real), "imag": float(lam.imag), "unit": "1/s"}
-
-
-def _frozen(a) -> np.ndarray:
-    arr = np.array(a)
-    arr.setflags(write=False)
-    return arr

@@ -20,8 +20,9 @@ from .errors import ChutedynError
 from .units import display_unit, from_si, pretty_unit
 
 
-def _readonly(a) -> np.ndarray:
-    arr = np.array(a, dtype=float)
+def readonly(a, dtype=float) -> np.ndarray:
+    """A read-only copy of ``a`` as an array (the storage of every immutable result)."""
+    arr = np.array(a, dtype=dtype)
     arr.setflags(write=False)
     return arr
 
@@ -45,10 +46,10 @@ class TimeSeries:
     meta: Mapping[str, object] = field(default_factory=dict)
 
     def __post_init__(self):
-        t = _readonly(self.t)
+        t = readonly(self.t)
         cols = {}
         for name, (kind, values, doc) in self.columns.items():
-            v = _readonly(values)
+            v = readonly(values)
             if v.shape != t.shape:
                 raise ValueError(f"column {name!r} has shape {v.shape}, t has {t.shape}")
             display_unit(kind, "si")  # raises KeyError on an unknown kind

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
 from .inversion import ModelComparison
 from .pivot_search import PivotSearch
@@ -54,12 +55,6 @@ COUPLED_QUANTITIES: dict[str, tuple[str, str]] = {
     "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot of that mode"),
     "L_L": ("length", "the coupled model's pivot distance with them"),
 }
-
-
-def _frozen(a) -> np.ndarray:
-    arr = np.array(a, dtype=float)
-    arr.setflags(write=False)
-    return arr
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,7 +115,7 @@ class IdentifyResult:
 
     def __post_init__(self):
         for name in ("t", "theta", "theta_fit", "phi"):
-            object.__setattr__(self, name, _frozen(getattr(self, name)))
+            object.__setattr__(self, name, readonly(getattr(self, name)))
 
     def values(self) -> dict[str, tuple[float, float | None]]:
         """Measured quantities in SI: ``name -> (value, standard error or None)``."""

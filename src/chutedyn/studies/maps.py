@@ -35,6 +35,7 @@ from ..analysis import LinearAnalysis, linear_analysis
 from ..core.aerodynamics import total_damping, unsteady_derivative
 from ..errors import ChutedynError
 from ..params import Scenario
+from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
 from .keys import apply_values, get_value
 from .sweep import SweepAxis, grid_values, parse_range, parse_sweep
@@ -67,12 +68,6 @@ def coupled_model() -> CoupledModel | None:
         return float(mode.b), float(mode.omega_d)
 
     return pendulum
-
-
-def _frozen(a):
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -231,21 +226,21 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
         grid = apply_values(scenario, values)
         la = linear_analysis(grid.system, grid.aero)
     paper = {k: np.broadcast_to(v, shape) for k, v in _undefined_as_nan(la).items()}
-    fields = [Field2D("L_L", "length", _frozen(paper["L_L"]), "paper"),
-              Field2D("period", "time", _frozen(paper["period"]), "paper"),
-              Field2D("zeta", "dimensionless", _frozen(paper["zeta"]), "paper")]
+    fields = [Field2D("L_L", "length", readonly(paper["L_L"]), "paper"),
+              Field2D("period", "time", readonly(paper["period"]), "paper"),
+              Field2D("zeta", "dimensionless", readonly(paper["zeta"]), "paper")]
     if coupled is not None:
         valid = np.broadcast_to(la.omega_n2 > 0, shape)
         bc, wc = _coupled_on(scenario, values, shape, valid, coupled)
         with np.errstate(divide="ignore", invalid="ignore"):
             period_c = np.where(wc > 0, 2 * np.pi / wc, np.nan)
             zeta_c = bc / np.hypot(bc, wc)
-        fields += [Field2D("period", "time", _frozen(period_c), "coupled"),
-                   Field2D("zeta", "dimensionless", _frozen(zeta_c), "coupled")]
+        fields += [Field2D("period", "time", readonly(period_c), "coupled"),
+                   Field2D("zeta", "dimensionless", readonly(zeta_c), "coupled")]
 
-    U = _frozen(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
+    U = readonly(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
                 if unsteady is None else unsteady)
-    S = _frozen(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
+    S = readonly(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
     la_s = linear_analysis(sysp, replace(aero, normal_force_slope=S))
     stable = la_s.omega_n2 > 0
     L_C = np.where(stable, la_s.L_C, np.nan)
@@ -261,10 +256,10 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
         b_c, _ = _coupled_on(scenario, {"aero.normal_force_slope": S[None, :],
                                         "aero.damping_total": total_s}, shape_s,
                              np.broadcast_to(stable[None, :], shape_s), coupled)
-        b_c = _frozen(b_c)
+        b_c = readonly(b_c)
     W_tot = float(la0.W_tot)
     static_edge = -(sysp.parachute_mass * sysp.gravity - sysp.parachute_dry_weight) * \
         aero.axial_force_coefficient / W_tot
     base = (float(get_value(scenario, x.key)), float(get_value(scenario, y.key)))
-    return DesignMap(x, y, tuple(fields), base, hold, U, S, _frozen(b), _frozen(boundary),
+    return DesignMap(x, y, tuple(fields), base, hold, U, S, readonly(b), readonly(boundary),
                      float(static_edge), b_c, (C_Nad0, float(aero.normal_force_slope)))

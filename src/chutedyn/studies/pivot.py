@@ -35,6 +35,7 @@ import numpy as np
 from ..analysis import linear_analysis
 from ..errors import ChutedynError
 from ..params import Scenario
+from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
 from .atmosphere import (
     air_mass_at_density,
@@ -188,12 +189,6 @@ class PivotStudy:
     conclusions: tuple
 
 
-def _frozen(a):
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
-
-
 def _curve_values(system, aero, rho, n_p):
     """L_L, period, descent rate (SI arrays) of the linear analysis; NaN where undefined."""
     la = linear_analysis(system, aero)
@@ -201,8 +196,8 @@ def _curve_values(system, aero, rho, n_p):
     L_L = np.where(valid, la.L_L, np.nan)
     period = np.where(valid & np.isfinite(la.period), la.period, np.nan)
     v = descent_rate(la.W_tot, rho, n_p, system.reference_area, aero.axial_force_coefficient)
-    return {"L_L": _frozen(L_L), "period": _frozen(period),
-            "descent_rate": _frozen(np.broadcast_to(v, L_L.shape))}
+    return {"L_L": readonly(L_L), "period": readonly(period),
+            "descent_rate": readonly(np.broadcast_to(v, L_L.shape))}
 
 
 def trend(x, y, direction: int, rtol: float = 1e-9) -> str:
@@ -356,7 +351,7 @@ def pivot_study(scenario: Scenario, *, ranges: dict | None = None,
 
 def _conclusion(number, statement, holds_for, variable, x, curves, base_x, base_values, edges):
     kind = STUDY_AXES[variable][0]
-    x = _frozen(x)
+    x = readonly(x)
     lo, hi = float(np.min(x)), float(np.max(x))
     inside = tuple(e for e in edges if lo <= e.value <= hi)
     return Conclusion(number, statement, holds_for, variable, kind, x, tuple(curves),
