@@ -9,8 +9,9 @@ derived default). Unknowns: ``V1, V3``, each canopy's position from the attachme
 point, each ``l0``; equations: the 3 N + 3 accelerations and the N lengths, solved in
 the least-squares sense by Gauss-Newton with a central-difference Jacobian and step
 halving, from the symmetric guess (one equation is redundant: the system's yaw
-about n3 is free). The residual is the interpreted right-hand side
-(:mod:`.interpreted`), the model's own physics. The rigid capsule is held level with zero rate: its
+about n3 is free). The residual is the compiled right-hand side
+(:func:`.physics.evaluate`), the model's own physics, and the solver is compiled with
+it, so a trim costs well under a millisecond (a Monte Carlo sample solves one). The rigid capsule is held level with zero rate: its
 trim is exact when the risers' resultant passes through its mass centre (no drag, or
 an attachment point on the vertical through it); otherwise it settles from there.
 """
@@ -21,11 +22,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from ..errors import ChutedynError
-from .interpreted import evaluate_py
 from .model import MultibodyModel, riser_directions
-from .physics import D_ALPHA, D_TENSION, ND, canopy_mass
+from .physics import D_ALPHA, D_TENSION, ND, P_G, P_N, P_RIGID, canopy_mass, evaluate
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,52 +93,111 @@ class Trim:
         return (self.velocity[2] - self.wind[2]) * math.sqrt(rho_trim / rho)
 
 
+@njit(cache=True)
+def _place(y, altitude, velocity, offsets, M):
+    """Fill ``y``: the capsule's attachment point at ``altitude`` (level capsule), the
+    canopies at ``offsets`` from it, every body moving with ``velocity``."""
+    P, r_att = M[0], M[5]
+    rigid = P[P_RIGID] > 0.5
+    base = 13 if rigid else 6
+    y[:] = 0.0
+    for k in range(3):
+        y[k] = -r_att[k]  # level capsule: body axes = N axes
+        y[3 + k] = velocity[k]
+    y[2] -= altitude
+    if rigid:
+        y[6] = 1.0
+    for i in range(int(P[P_N])):
+        b = base + 6 * i
+        for k in range(3):
+            y[b + k] = offsets[i, k]
+            y[b + 3 + k] = velocity[k]
+        y[b + 2] -= altitude
+
+
 def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
     """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
-    y = np.zeros(model.state_size)
-    att = np.array([0.0, 0.0, -altitude])
-    y[0:3] = att - model.r_att  # level capsule: body axes = N axes
-    y[3:6] = velocity
-    if model.rigid:
-        y[6] = 1.0
-    for i in range(model.n):
-        b = model.base(i)
-        y[b:b + 3] = att + offsets[i]
-        y[b + 3:b + 6] = velocity
+    y = np.empty(model.state_size)
+    _place(y, float(altitude), np.asarray(velocity, dtype=float),
+           np.asarray(offsets, dtype=float), model.tuple)
     return y
 
 
-def gauss_newton(residual, x0, *, iterations=50, tol=1e-13):
-    """Least-squares root of ``residual`` from ``x0``: Gauss-Newton with step halving.
+@njit(cache=True)
+def _residual(x, M, altitude, wind, length, y, dy, diag, out):
+    """Trim equations at unknowns ``x = (V1, V3, offsets, l0)`` into ``out``.
 
-    The Jacobian is by central differences (relative step 1e-6); the iteration stops
-    when the step is below ``tol`` relative to ``x`` or the residual stops decreasing.
+    The 3 N + 3 translational accelerations from :func:`.physics.evaluate` (the model
+    itself) at the uniform translation ``(V1, 0, V3)`` through the air, then the N loaded
+    riser lengths minus ``length``, scaled by ``g / length``.
+    """
+    P = M[0]
+    n = int(P[P_N])
+    l0 = np.empty(n)
+    l0[:] = x[2 + 3 * n:]
+    offsets = np.empty((n, 3))
+    for i in range(n):
+        for k in range(3):
+            offsets[i, k] = x[2 + 3 * i + k]
+    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
+    _place(y, altitude, velocity, offsets, M)
+    evaluate(y, (P, l0, M[2], M[3], M[4], M[5], M[6], M[7]), dy, diag)
+    base = 13 if P[P_RIGID] > 0.5 else 6
+    for k in range(3):
+        out[k] = dy[3 + k]
+        for i in range(n):
+            out[3 + 3 * i + k] = dy[base + 6 * i + 3 + k]
+    for i in range(n):
+        d = math.sqrt(offsets[i, 0] ** 2 + offsets[i, 1] ** 2 + offsets[i, 2] ** 2)
+        out[3 + 3 * n + i] = (d - length) * (P[P_G] / length)
+
+
+@njit(cache=True)
+def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
+    """Least-squares root of the trim equations (:func:`_residual`) from ``x0``.
+
+    Gauss-Newton with step halving; the Jacobian is by central differences (relative
+    step 1e-6). The iteration stops when the step is below ``tol`` relative to ``x`` or
+    the residual stops decreasing. Compiled: a trim takes some 200 evaluations of the
+    right-hand side, which interpreted would cost more than the descent itself.
 
     Returns
     -------
     x, fun : ndarray
         The solution and the residual there.
     """
-    x = np.array(x0, dtype=float)
-    fun = residual(x)
+    n = int(M[0][P_N])
+    y = np.empty((13 if M[0][P_RIGID] > 0.5 else 6) + 6 * n)
+    dy = np.empty_like(y)
+    diag = np.empty((n, ND))
+    m = 3 + 4 * n
+    x = x0.copy()
+    fun = np.empty(m)
+    _residual(x, M, altitude, wind, length, y, dy, diag, fun)
+    fp, fm, trial = np.empty(m), np.empty(m), np.empty(m)
+    jac = np.empty((m, x.size))
     for _ in range(iterations):
-        jac = np.empty((fun.size, x.size))
         for j in range(x.size):
             step = 1e-6 * max(1.0, abs(x[j]))
             xp, xm = x.copy(), x.copy()
             xp[j] += step
             xm[j] -= step
-            jac[:, j] = (residual(xp) - residual(xm)) / (2 * step)
-        dx = np.linalg.lstsq(jac, -fun, rcond=None)[0]
-        norm0 = np.linalg.norm(fun)
+            _residual(xp, M, altitude, wind, length, y, dy, diag, fp)
+            _residual(xm, M, altitude, wind, length, y, dy, diag, fm)
+            jac[:, j] = (fp - fm) / (2 * step)
+        dx = np.linalg.lstsq(jac, -fun)[0]
+        norm0 = np.sqrt(np.sum(fun * fun))
+        accepted = False
         for _halving in range(30):
-            trial = residual(x + dx)
-            if np.all(np.isfinite(trial)) and np.linalg.norm(trial) < norm0:
+            _residual(x + dx, M, altitude, wind, length, y, dy, diag, trial)
+            if np.all(np.isfinite(trial)) and np.sqrt(np.sum(trial * trial)) < norm0:
+                accepted = True
                 break
             dx = dx / 2
-        else:
+        if not accepted:
             return x, fun
-        x, fun = x + dx, trial
+        x = x + dx
+        fun[:] = trial
         if np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol:
             break
     return x, fun
@@ -173,19 +233,6 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     sysp = model.scenario.system
     dirs = riser_directions(model.azimuth, model.flyout)
     tension = model.total_weight / (n * math.cos(model.flyout))
-    dy = np.empty(model.state_size)
-    diag = np.empty((n, ND))
-    idx = np.concatenate([[3, 4, 5]] + [[model.base(i) + 3 + k for k in range(3)]
-                                        for i in range(n)])
-
-    def residual(x):
-        m = model.with_l0(x[2 + 3 * n:])
-        offsets = x[2:2 + 3 * n].reshape(n, 3)
-        y = _state(m, altitude, np.array([x[0], 0.0, x[1]]) + wind, offsets)
-        evaluate_py(y, m.tuple, dy, diag)
-        lengths = np.linalg.norm(offsets, axis=1) - length
-        return np.concatenate([dy[idx], lengths * (sysp.gravity / length)])
-
     best = None
     for glide in glide_guesses(model):
         c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
@@ -194,7 +241,7 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              (length * dirs).ravel(),
                              np.full(n, length - tension / model.P[8])])
-        x, fun = gauss_newton(residual, x0)
+        x, fun = gauss_newton(x0, model.tuple, float(altitude), wind, length)
         worst = float(np.max(np.abs(fun))) if np.all(np.isfinite(x)) else math.inf
         if best is None or worst < best[2]:
             best = (x, fun, worst)
@@ -207,7 +254,9 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
     trimmed = model.with_l0(x[2 + 3 * n:])
     offsets = x[2:2 + 3 * n].reshape(n, 3)
     velocity = np.array([x[0], 0.0, x[1]]) + wind
-    evaluate_py(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
+    dy = np.empty(model.state_size)
+    diag = np.empty((n, ND))
+    evaluate(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
     if np.any(diag[:, D_TENSION] <= 0):
         raise ChutedynError("the steady descent found has a slack riser")
     return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
