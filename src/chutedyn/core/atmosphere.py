@@ -15,6 +15,7 @@ SI units: m, kg/m^3, m/s.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numba import njit
@@ -45,6 +46,18 @@ def us1976_density(h):
         raise ChutedynError(f"altitude outside the US Standard Atmosphere 1976 range "
                             f"{US1976_RANGE[0]:g} m to {US1976_RANGE[1]:g} m")
     return Atmosphere(h).density.reshape(h.shape)
+
+
+@lru_cache(maxsize=16)
+def _us1976_on_grid(h_min: float, h_max: float, dh: float) -> np.ndarray:
+    """:func:`us1976_density` on the grid of :func:`make_environment`, read-only.
+
+    Cached: tabulating the 1976 model costs about a millisecond, more than a trim, and a
+    Monte Carlo run builds one model per sample on the same grid.
+    """
+    rho = us1976_density(np.arange(h_min, h_max + dh, dh))
+    rho.setflags(write=False)
+    return rho
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,7 +117,7 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
             raise ChutedynError(f"constant density needs a finite density > 0, not {rho!r}")
         rho_h = np.full(h.shape, float(rho))
     elif density == "us1976":
-        rho_h = us1976_density(h)
+        rho_h = _us1976_on_grid(float(h_min), float(h_max), float(dh))
     else:
         raise ChutedynError(f"density model {density!r} is not known; use 'constant' or "
                             f"'us1976'")

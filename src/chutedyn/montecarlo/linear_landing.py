@@ -9,12 +9,11 @@ with ``v^Q - L_L theta_dot b3`` (Eqs. 5-6 about Q); a steady wind adds its veloc
 tension is ``T = W_L cos(theta) - m_L a^{P_L} . b1`` (the capsule's equation, Eqs. 9-10),
 with ``a^{P_L}`` from Eqs. 8 and 12 (A_x = W_tot, A_z from Eq. 26).
 
-Geometry: the swing plane's n1 axis points to azimuth ``swing_azimuth`` (clockwise from
-north); the wind blows *from* ``wind_direction`` (clockwise from north, as in weather
-reports). Touchdown is the first time the capsule has descended ``height`` (on a grid of
-:data:`POINTS_PER_PERIOD` per period, refined by :data:`REFINE_POINTS` and interpolated).
-The dumbbell's
-capsule is a particle on the riser line, so its tilt is the swing angle itself.
+Geometry: :mod:`.landing_frame` (the swing plane's n1 axis at azimuth ``swing_azimuth``,
+the wind blowing *from* ``wind_direction``, both clockwise from north). Touchdown is the
+first time the capsule has descended ``height`` (on a grid of :data:`POINTS_PER_PERIOD`
+per period, refined by :data:`REFINE_POINTS` and interpolated). The dumbbell's capsule
+is a particle on the riser line, so its tilt is the swing angle itself.
 
 The model is deterministic; it does not use the sample's seed.
 """
@@ -30,17 +29,13 @@ from ..core import kinematics, linear
 from ..core.aerodynamics import normal_force_linear
 from ..core.dynamics import acceleration_mass_centre_b
 from ..errors import ChutedynError
+from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
 INPUTS = {
     "air_density": Quantity("density", "air density rho; V_inf = sqrt(2 q_inf/rho) (Eq. 17)"),
     "height": Quantity("length", "height of the capsule above the ground at t = 0"),
-    "initial_swing_angle": Quantity("angle", "swing angle theta_0 at t = 0"),
-    "initial_swing_rate": Quantity("angular_rate", "swing rate theta_dot_0 at t = 0"),
-    "wind_speed": Quantity("velocity", "steady horizontal wind speed"),
-    "wind_direction": Quantity("angle", "direction the wind blows from, clockwise from north"),
-    "swing_azimuth": Quantity("angle", "azimuth of the swing plane's n1 axis, from north"),
-    "final_window": Quantity("time", "window before touchdown for max_swing_final"),
+    **SHARED_INPUTS,
 }
 
 OUTPUTS = {
@@ -144,9 +139,8 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     vb = kinematics.point_velocity_b(*kinematics.n_to_b(thL, vQ1, vQ3), L_L, thdL)
     v1, v3 = kinematics.b_to_n(thL, *vb)  # velocity of P_L relative to the air (n1, n3)
     x1 = vQ1 * t_land + L_L * (math.sin(thL) - math.sin(th0))
-    chi, psi, W = inputs["swing_azimuth"], inputs["wind_direction"], inputs["wind_speed"]
-    e1 = np.array([math.sin(chi), math.cos(chi)])  # n1 in (east, north)
-    wind = -W * np.array([math.sin(psi), math.cos(psi)])  # blowing from psi
+    e1, _ = plane_axes(inputs["swing_azimuth"])
+    wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
     ground_v = v1 * e1 + wind
     where = x1 * e1 + wind * t_land
 

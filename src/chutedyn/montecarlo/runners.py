@@ -70,8 +70,9 @@ class Runner:
 
 def _builtin() -> dict:
     from .linear_landing import LINEAR_LANDING
+    from .multibody_landing import MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID
 
-    return {LINEAR_LANDING.name: LINEAR_LANDING}
+    return {r.name: r for r in (LINEAR_LANDING, MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID)}
 
 
 def runner_names() -> list[str]:

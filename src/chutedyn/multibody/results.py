@@ -56,6 +56,29 @@ def tilt_angles(Y):
     return np.arccos(np.clip(r33, -1.0, 1.0))
 
 
+def centroid(model, Y):
+    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
+    rc = np.zeros((len(Y), 3))
+    vc = np.zeros((len(Y), 3))
+    for i in range(model.n):
+        b = model.base(i)
+        rc += Y[:, b:b + 3] / model.n
+        vc += Y[:, b + 3:b + 6] / model.n
+    return rc, vc
+
+
+def swing_angles(model, Y):
+    """:func:`line_angles` of the centroid-capsule line at the rows of ``Y``.
+
+    Returns
+    -------
+    theta, theta_dot, swing, swing_rate : ndarray
+        [rad], [rad/s], [rad], [rad/s] (the series' columns of the same names).
+    """
+    rc, vc = centroid(model, Y)
+    return line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
+
+
 def build_series(model, t, Y, meta) -> TimeSeries:
     """The :class:`TimeSeries` of a run: states and derived outputs (module docstring)."""
     diag = diagnostics(Y, model.tuple)
@@ -69,8 +92,6 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         for k, ax in enumerate("xyz"):
             cols[f"omega_{ax}"] = ("angular_rate", Y[:, 10 + k], f"capsule body rate about {ax}")
         cols["tilt"] = ("angle", tilt_angles(Y), "capsule tilt: body z from vertical")
-    rc = np.zeros((len(t), 3))
-    vc = np.zeros((len(t), 3))
     mass = np.full(len(t), model.P[3])
     mr = model.P[3] * Y[:, 0:3]
     mv = model.P[3] * Y[:, 3:6]
@@ -85,17 +106,16 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         cols[f"T_{name}"] = ("force", diag[:, i, D_TENSION], f"riser {i + 1} tension")
         cols[f"l_{name}"] = ("length", diag[:, i, D_LENGTH], f"riser {i + 1} length")
         cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {i + 1} dynamic pressure")
-        rc += r / model.n
-        vc += v / model.n
         m = canopy_mass(model.environment.density(-r[:, 2]), model.P)
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v
+    rc, vc = centroid(model, Y)
     cols.update(_vec("r", "C", rc, "canopy centroid position"))
     cols.update(_vec("v", "C", vc, "canopy centroid velocity"))
     cols.update(_vec("r", "B", mr / mass[:, None], "system mass centre B* position"))
     cols.update(_vec("v", "B", mv / mass[:, None], "system mass centre B* velocity"))
-    theta, theta_dot, swing, swing_rate = line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
+    theta, theta_dot, swing, swing_rate = swing_angles(model, Y)
     cols["theta"] = ("angle", theta, "swing angle in the pendulum plane (Table 1)")
     cols["theta_dot"] = ("angular_rate", theta_dot, "swing rate in the pendulum plane")
     cols["swing"] = ("angle", swing, "angle of the centroid-capsule line from vertical")
@@ -134,17 +154,26 @@ class Landing:
     steady_descent_rate: float
 
     @classmethod
-    def from_series(cls, series: TimeSeries, peak_tension: float, steady_rate: float) -> Landing:
-        """The landing record from the last row of a run that ended on the ground."""
-        tilt = float(series["tilt"][-1]) if "tilt" in series else float("nan")
-        return cls(time=float(series.t[-1]),
-                   horizontal_speed=float(np.hypot(series["v1_L"][-1], series["v2_L"][-1])),
-                   vertical_speed=float(series["v3_L"][-1]),
-                   swing_angle=float(series["swing"][-1]),
-                   swing_rate=float(series["swing_rate"][-1]),
-                   theta=float(series["theta"][-1]), theta_dot=float(series["theta_dot"][-1]),
-                   tilt=tilt, peak_tension=float(peak_tension),
-                   steady_descent_rate=float(steady_rate))
+    def from_states(cls, model, t, Y, peak_tension: float, steady_rate: float) -> Landing:
+        """The landing record from the last row of a run that ended on the ground.
+
+        Parameters
+        ----------
+        model : MultibodyModel
+        t, Y : ndarray
+            Output times [s] and states (SI) of the run.
+        peak_tension : float
+            Largest riser tension [N].
+        steady_rate : float
+            Steady descent rate at ground-level density [m/s].
+        """
+        last = Y[-1:]
+        theta, theta_dot, swing, swing_rate = (float(a[0]) for a in swing_angles(model, last))
+        tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
+        return cls(time=float(t[-1]), horizontal_speed=float(np.hypot(last[0, 3], last[0, 4])),
+                   vertical_speed=float(last[0, 5]), swing_angle=swing, swing_rate=swing_rate,
+                   theta=theta, theta_dot=theta_dot, tilt=tilt,
+                   peak_tension=float(peak_tension), steady_descent_rate=float(steady_rate))
 
     def to_dict(self, units: str = "us") -> dict:
         """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg)."""

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -56,8 +57,13 @@ class MultibodyResult:
 
     Attributes
     ----------
+    t : ndarray
+        Output times [s]: every ``dt_out``, and the ground contact.
+    states : ndarray, shape (len(t), state size)
+        The state vector at ``t`` (SI, :mod:`.physics`).
     series : TimeSeries
-        States and derived outputs (:mod:`.results`).
+        States and derived outputs (:mod:`.results`), built on first access (they cost
+        more than the run itself; a Monte Carlo sample needs only ``landing``).
     landing : Landing or None
         Ground-contact conditions (``None`` if the run ended in the air).
     trim : Trim
@@ -65,13 +71,21 @@ class MultibodyResult:
     model : MultibodyModel
     counts : dict
         Accepted and rejected steps, right-hand side evaluations.
+    meta : dict
+        The series' metadata (model, options, solver status).
     """
 
-    series: TimeSeries
+    t: np.ndarray
+    states: np.ndarray
     landing: Landing | None
     trim: Trim
     model: MultibodyModel
     counts: dict
+    meta: dict
+
+    @cached_property
+    def series(self) -> TimeSeries:
+        return build_series(self.model, self.t, self.states, self.meta)
 
 
 def prepare(scenario: Scenario, options: MultibodyOptions | None, initial: InitialCondition):
@@ -135,11 +149,10 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
             "rtol": options.rtol, "atol": options.atol, "status": STATUS[status],
             "flyout_deg": math.degrees(model.flyout), "kappa": model.kappa,
             "unsteady_derivative_s_per_rad": model.unsteady}
-    series = build_series(model, t, Y, meta)
     landing = None
     if status == 1:
         rho_ground = float(model.environment.density(0.0))
-        landing = Landing.from_series(series, float(np.max(peak)),
+        landing = Landing.from_states(model, t, Y, float(np.max(peak)),
                                       trim.descent_rate_at(rho_ground))
     stats = {"accepted": int(counts[0]), "rejected": int(counts[1]), "evaluations": int(counts[2])}
-    return MultibodyResult(series, landing, trim, model, stats)
+    return MultibodyResult(t, Y, landing, trim, model, stats, meta)

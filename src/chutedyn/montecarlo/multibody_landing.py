@@ -1,0 +1,171 @@
+"""The multibody descent to the ground as a Monte Carlo runner.
+
+Each sample flies :func:`chutedyn.multibody.simulate_multibody` -- trim, compiled
+integration, landing record -- and nothing else: the runner only turns the map inputs
+into the model's frame and its results into landing quantities.
+
+- **Start**: the sample's scenario trimmed at ``altitude`` (the altitude of the system's
+  mass centre B*, :class:`~chutedyn.multibody.InitialCondition`), turned by
+  ``initial_swing_angle`` about n2 and spun at ``initial_swing_rate``, at the trim
+  velocity through the air.
+- **Frame** (:mod:`.landing_frame`): n1 points to ``swing_azimuth`` (n1 west is the
+  multibody model's CAPDYN/FAST axes), n2 90 deg clockwise from it, n3 down; the ground
+  is the plane h = 0 (sea level of the US Standard Atmosphere 1976). The steady wind of
+  ``wind_speed`` from ``wind_direction`` is the constant air velocity
+  ``(w . n1, w . n2, 0)`` in N.
+- **Landing** (:class:`~chutedyn.multibody.results.Landing`): the capsule's mass centre
+  reaches the ground. ``swing_angle`` and ``swing_rate`` are the 3-D angle of the
+  canopy-centroid-to-capsule line from the vertical (>= 0) and its rate;
+  ``max_swing_final`` is the largest of that angle on the output rows (every ``dt_out``
+  of :class:`~chutedyn.multibody.MultibodyOptions`, 0.1 s by default, and the ground
+  row) in the last ``final_window`` seconds; ``landing_east`` and ``landing_north`` are
+  the capsule's displacement over the ground from its start.
+- **Tilt**: only a rigid capsule has an attitude, so ``tilt`` (body z from vertical at
+  touchdown) is an output of the runners built with ``capsule="rigid"``
+  (:data:`MULTIBODY_LANDING_RIGID`, which needs the scenario's [capsule] section) and of
+  no other: a particle capsule's results have no tilt column rather than a NaN one.
+
+The model is deterministic (compiled code, no randomness): the sample's seed is unused,
+and the same inputs give bit-identical outputs in any process on the same platform.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+import numpy as np
+
+from ..errors import ChutedynError
+from ..multibody import InitialCondition, MultibodyOptions, simulate_multibody
+from ..multibody.results import swing_angles
+from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
+from .runners import Quantity, Runner
+
+INPUTS = {
+    "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0"),
+    **SHARED_INPUTS,
+}
+
+OUTPUTS = {
+    "time_to_ground": Quantity("time", "time from t = 0 to touchdown"),
+    "horizontal_speed": Quantity("velocity", "capsule speed over the ground at touchdown"),
+    "vertical_speed": Quantity("velocity", "capsule descent speed at touchdown (down > 0)"),
+    "swing_angle": Quantity("angle", "centroid-capsule line from vertical at touchdown"),
+    "swing_rate": Quantity("angular_rate", "rate of that angle at touchdown"),
+    "max_swing_final": Quantity("angle", "largest swing angle during the final window"),
+    "peak_riser_tension": Quantity("force", "largest riser tension during the descent"),
+    "landing_east": Quantity("length", "touchdown point east of the capsule's start"),
+    "landing_north": Quantity("length", "touchdown point north of the capsule's start"),
+}
+
+#: Integrator steps allowed per sample: a descent from 4,500 ft takes about 600, one from
+#: 10 km some 5,000; a sample whose step size collapses stops here after about 0.3 s
+#: instead of the 5 s that :func:`~chutedyn.multibody.simulate_multibody`'s default
+#: limit would cost.
+MAX_STEPS = 100_000
+
+#: The rigid capsule's extra output.
+TILT = {"tilt": Quantity("angle", "capsule tilt (body z from vertical) at touchdown")}
+
+
+def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
+            max_steps: int) -> dict:
+    """Landing conditions of one multibody descent (see the module docstring).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        One case; needs [flight], [riser], [cluster] (and [capsule] for a rigid capsule).
+    inputs : dict
+        SI values of every name in :data:`INPUTS`: altitude [m], angles [rad], rates
+        [rad/s], wind speed [m/s], final window [s].
+    seed : int
+        Unused: the model is deterministic.
+    options : MultibodyOptions
+        Modelling choices; its ``wind`` is replaced by the sample's.
+    max_steps : int
+        Limit on integrator steps (a failing sample stops there).
+
+    Returns
+    -------
+    dict
+        SI values of every name in :data:`OUTPUTS` (and ``tilt`` [rad] for a rigid
+        capsule).
+
+    Raises
+    ------
+    ChutedynError
+        On an input out of its range (naming it), a scenario the model cannot fly, no
+        steady descent, or an integration that stops (its message gives time and cause).
+    """
+    for name in ("altitude", "final_window"):
+        if not inputs[name] > 0:
+            raise ChutedynError(f"{name} = {inputs[name]!r} is not allowed: must be > 0")
+    if not inputs["wind_speed"] >= 0:
+        raise ChutedynError(f"wind_speed = {inputs['wind_speed']!r} m/s is not allowed: "
+                            "must be >= 0")
+    e1, e2 = plane_axes(inputs["swing_azimuth"])
+    wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
+    start = InitialCondition(inputs["altitude"], inputs["initial_swing_angle"],
+                             inputs["initial_swing_rate"])
+    run = simulate_multibody(scenario, options.replace(wind=(float(wind @ e1),
+                                                             float(wind @ e2), 0.0)),
+                             initial=start, until="ground", max_steps=max_steps)
+    land, Y = run.landing, run.states
+    final = swing_angles(run.model, Y[run.t >= land.time - inputs["final_window"]])[2]
+    where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
+    out = {
+        "time_to_ground": land.time,
+        "horizontal_speed": land.horizontal_speed,
+        "vertical_speed": land.vertical_speed,
+        "swing_angle": land.swing_angle,
+        "swing_rate": land.swing_rate,
+        "max_swing_final": float(np.max(final)),
+        "peak_riser_tension": land.peak_tension,
+        "landing_east": float(where[0]),
+        "landing_north": float(where[1]),
+    }
+    if options.capsule == "rigid":
+        out["tilt"] = land.tilt
+    return out
+
+
+def multibody_runner(name: str, options: MultibodyOptions, *,
+                     max_steps: int = MAX_STEPS) -> Runner:
+    """A multibody landing runner called ``name`` with the modelling choices ``options``.
+
+    For a model the built-in runners do not cover (a coefficient table, constant
+    density, other tolerances), e.g. in ``mymodels.py``::
+
+        CONSTANT = multibody_runner("multibody-constant-density",
+                                    MultibodyOptions(density="constant"))
+
+    and ``runner = "mymodels:CONSTANT"`` in the config.
+
+    Parameters
+    ----------
+    name : str
+        Recorded with the results.
+    options : MultibodyOptions
+        Capsule, canopy aerodynamics, density model, tolerances, output spacing [s]
+        (its wind is the sample's).
+    max_steps : int
+        Limit on integrator steps per sample.
+    """
+    outputs = {**OUTPUTS, **(TILT if options.capsule == "rigid" else {})}
+    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs)
+
+
+#: The built-in runners' modelling choices: the ``cubic`` canopy model, smooth through
+#: alpha = 0, which the swings of a wide distribution reach (the ``linear`` model's normal
+#: force jumps there, and 13 of the first 60 samples of the shipped example stop with a
+#: collapsed step size); the US Standard Atmosphere 1976; default tolerances.
+OPTIONS = MultibodyOptions(aero="cubic", density="us1976")
+
+#: Particle capsule (``"multibody-landing"``).
+MULTIBODY_LANDING = multibody_runner("multibody-landing", OPTIONS)
+
+#: The same with the 6-DOF capsule (``"multibody-landing-rigid"``, needs [capsule]); adds
+#: ``tilt``.
+MULTIBODY_LANDING_RIGID = multibody_runner("multibody-landing-rigid",
+                                           OPTIONS.replace(capsule="rigid"))
