@@ -11,9 +11,10 @@ the least-squares sense by Gauss-Newton with a central-difference Jacobian and s
 halving, from the symmetric guess (one equation is redundant: the system's yaw
 about n3 is free). The residual is the compiled right-hand side
 (:func:`.physics.evaluate`), the model's own physics, and the solver is compiled with
-it, so a trim costs well under a millisecond (a Monte Carlo sample solves one). The rigid capsule is held level with zero rate: its
-trim is exact when the risers' resultant passes through its mass centre (no drag, or
-an attachment point on the vertical through it); otherwise it settles from there.
+it, so a trim costs well under a millisecond (a Monte Carlo sample solves one). The
+rigid capsule is held level with zero rate: its trim is exact when the risers'
+resultant passes through its mass centre (no drag, or an attachment point on the
+vertical through it); otherwise it settles from there.
 """
 
 from __future__ import annotations

@@ -1,0 +1,132 @@
+"""The multibody-landing runner: the model called as it is, its frame, the cluster, errors."""
+
+import math
+from importlib import resources
+
+import pandas as pd
+import pytest
+
+from chutedyn import preset
+from chutedyn.montecarlo import ResultStore, load_study, resolve_runner, run_montecarlo
+from chutedyn.montecarlo.multibody_landing import (
+    MAX_STEPS,
+    MULTIBODY_LANDING,
+    MULTIBODY_LANDING_RIGID,
+    OPTIONS,
+)
+from chutedyn.multibody import InitialCondition, simulate_multibody
+
+EXAMPLE = resources.files("chutedyn") / "data" / "montecarlo_multibody.toml"
+
+#: n1 to the north (swing_azimuth 0): n2 points east and the map components are exact.
+INPUTS = dict(altitude=250.0, initial_swing_angle=0.05, initial_swing_rate=0.03,
+              wind_speed=4.0, wind_direction=math.radians(30.0), swing_azimuth=0.0,
+              final_window=8.0)
+
+
+def test_builtin_runners_and_their_outputs():
+    assert resolve_runner("multibody-landing") is MULTIBODY_LANDING
+    assert resolve_runner("multibody-landing-rigid") is MULTIBODY_LANDING_RIGID
+    assert "tilt" not in MULTIBODY_LANDING.outputs  # a particle has no attitude
+    assert list(MULTIBODY_LANDING_RIGID.outputs) == [*MULTIBODY_LANDING.outputs, "tilt"]
+
+
+def test_outputs_are_those_of_simulate_multibody_called_directly():
+    s = preset("a")
+    got = MULTIBODY_LANDING(s, INPUTS, 0)
+    w = INPUTS["wind_speed"]
+    # n1 north, n2 east: the wind from 30 deg blows towards -(sin 30, cos 30) (east, north)
+    wind = (-w * math.cos(INPUTS["wind_direction"]), -w * math.sin(INPUTS["wind_direction"]),
+            0.0)
+    run = simulate_multibody(s, OPTIONS.replace(wind=wind), max_steps=MAX_STEPS,
+                             initial=InitialCondition(250.0, 0.05, 0.03))
+    land, ser = run.landing, run.series
+    window = ser.t >= land.time - INPUTS["final_window"]
+    assert got == {
+        "time_to_ground": land.time,
+        "horizontal_speed": land.horizontal_speed,
+        "vertical_speed": land.vertical_speed,
+        "swing_angle": land.swing_angle,
+        "swing_rate": land.swing_rate,
+        "max_swing_final": ser["swing"][window].max(),
+        "peak_riser_tension": land.peak_tension,
+        "landing_east": ser["r2_L"][-1] - ser["r2_L"][0],
+        "landing_north": ser["r1_L"][-1] - ser["r1_L"][0],
+    }
+    assert ser.t[-1] == land.time and ser["h_L"][-1] == pytest.approx(0.0, abs=1e-6)
+    assert window.sum() == pytest.approx(INPUTS["final_window"] / OPTIONS.dt_out, abs=1.0)
+
+
+def test_calm_descent_glides_against_n1_and_wind_carries_it():
+    s = preset("a")
+    calm = MULTIBODY_LANDING(s, {**INPUTS, "initial_swing_angle": 0.0, "initial_swing_rate": 0.0,
+                                 "wind_speed": 0.0, "swing_azimuth": math.radians(270.0)}, 0)
+    # settled cluster: it lands at the steady descent (sea-level density) and glide
+    rho0 = 1.225
+    sysp = s.system
+    v_air = math.sqrt(2 * (sysp.capsule_weight + sysp.parachute_dry_weight)
+                      / (rho0 * sysp.parachute_count * sysp.reference_area * 0.85))
+    assert calm["vertical_speed"] == pytest.approx(v_air * math.cos(math.radians(10)), rel=0.01)
+    assert calm["horizontal_speed"] == pytest.approx(v_air * math.sin(math.radians(10)),
+                                                     rel=0.05)
+    assert calm["landing_east"] > 0.9 * calm["horizontal_speed"] * calm["time_to_ground"]
+    assert abs(calm["landing_north"]) < 1e-6 * calm["landing_east"]  # n1 west: glide east
+    assert calm["max_swing_final"] < math.radians(0.5)
+    share = (sysp.capsule_weight / 2) / math.cos(math.radians(10))
+    assert calm["peak_riser_tension"] == pytest.approx(share, rel=0.05)
+    # a steady wind from the north moves the air and the landing point south, nothing else
+    windy = MULTIBODY_LANDING(s, {**INPUTS, "initial_swing_angle": 0.0,
+                                  "initial_swing_rate": 0.0, "wind_speed": 5.0,
+                                  "wind_direction": 0.0, "swing_azimuth": math.radians(270.0)}, 0)
+    assert windy["time_to_ground"] == pytest.approx(calm["time_to_ground"], rel=1e-6)
+    assert windy["landing_north"] == pytest.approx(-5.0 * windy["time_to_ground"], rel=1e-6)
+    assert windy["landing_east"] == pytest.approx(calm["landing_east"], rel=1e-6)
+    assert windy["horizontal_speed"] == pytest.approx(math.hypot(calm["horizontal_speed"], 5.0),
+                                                      rel=1e-3)
+
+
+def test_rigid_capsule_reports_its_tilt():
+    got = MULTIBODY_LANDING_RIGID(preset("a"), INPUTS, 0)
+    run = simulate_multibody(preset("a"), OPTIONS.replace(capsule="rigid", wind=(
+        -4.0 * math.cos(math.radians(30)), -4.0 * math.sin(math.radians(30)), 0.0)),
+        initial=InitialCondition(250.0, 0.05, 0.03), max_steps=MAX_STEPS)
+    assert got["tilt"] == run.landing.tilt
+    assert 0 < got["tilt"] < math.radians(10)
+
+
+def test_out_of_range_input_is_a_sample_status_naming_it(tmp_path):
+    text = EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "-5 ft"')
+    cfg = tmp_path / "mc.toml"
+    cfg.write_text(text)
+    run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial",
+                   progress=False)
+    status = ResultStore(tmp_path / "r.parquet").read()["status"]
+    assert status.str.startswith("altitude = ").all()
+
+
+@pytest.mark.parametrize("edit, message", [
+    (('altitude = "1000 ft"', ""), "missing input montecarlo.inputs.altitude"),
+    (('final_window = "10 s"', 'final_window = "10 ft"'), "montecarlo.inputs.final_window"),
+    (('altitude = "1000 ft"', 'altitude = "1000 ft"\ntilt = "1 deg"'),
+     "unknown input montecarlo.inputs.tilt"),
+])
+def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
+    cfg = tmp_path / "mc.toml"
+    cfg.write_text(EXAMPLE.read_text().replace(*edit))
+    code, _, err = cli("montecarlo", cfg, "--samples", 2, "--seed", 1, "--out",
+                       tmp_path / "r.parquet", "--scheduler", "serial")
+    assert code == 2 and message in err
+
+
+def test_local_cluster_gives_the_serial_results(tmp_path):
+    study = load_study(EXAMPLE)
+    n = 8
+    run_montecarlo(study, tmp_path / "serial.parquet", n, 7, chunk_size=3,
+                   scheduler="serial", progress=False)
+    report = run_montecarlo(study, tmp_path / "local.parquet", n, 7, chunk_size=2,
+                            scheduler="local", workers=2, progress=False)
+    assert report.workers == 2
+    serial = ResultStore(tmp_path / "serial.parquet").read()
+    local = ResultStore(tmp_path / "local.parquet").read()
+    assert (serial["status"] == "ok").all() and len(serial) == n
+    pd.testing.assert_frame_equal(local, serial, check_exact=True)
