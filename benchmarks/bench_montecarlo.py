@@ -2,8 +2,14 @@
 
 Run from the repository root::
 
-    PYTHONPATH=src python benchmarks/bench_montecarlo.py [--samples 4000] [--workers 2]
-        [--chunk-size 200] [--cores-per-node 32] [--nodes 100]
+    PYTHONPATH=src python benchmarks/bench_montecarlo.py [--config FILE] [--samples 4000]
+        [--workers 2] [--chunk-size 200] [--cores-per-node 32] [--nodes 100]
+
+``--config`` is a Monte Carlo config (default: the tests' linear-landing example); the
+multibody benchmark of issue 4, 10,000 two-canopy descents to the ground::
+
+    PYTHONPATH=src python benchmarks/bench_montecarlo.py \
+        --config src/chutedyn/data/montecarlo_multibody.toml --samples 10000
 
 1. per-sample cost ``c``: one process evaluates chunks of the config serially
    (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`: seeds, draws, runner, Arrow table);
@@ -11,6 +17,8 @@ Run from the repository root::
    throughput, and the scheduling overhead per chunk
    ``o = (W * t_compute - N * c) / chunks`` (what the workers spent beyond the samples);
 3. the Dask scheduler's own cost per task ``s``: many no-op tasks through the same cluster;
+   and each fresh worker's start-up cost: unpickling the study (imports) and its first
+   sample, with numba's cache hits and misses in that worker (misses = compiled there);
 4. projection for ``nodes x cores`` workers: each worker delivers ``K / (K c + o)`` samples/s
    for chunks of K, the scheduler at most ``K / s``; the cluster gets the smaller of
    ``nodes * cores * K / (K c + o)`` and ``K / s``.
@@ -23,6 +31,7 @@ from __future__ import annotations
 import argparse
 import logging
 import os
+import pickle
 import sys
 import tempfile
 import time
@@ -52,8 +61,32 @@ def scheduler_cost(address: str, tasks: int = 2000) -> float:
         return (time.perf_counter() - t) / tasks
 
 
+def fresh_worker(study_bytes: bytes) -> tuple[float, float, int, int]:
+    """In a fresh worker: seconds to unpickle the study and to run its first sample, and
+    the cache hits and misses of chutedyn's numba functions there."""
+    from numba.core.registry import CPUDispatcher
+
+    from chutedyn.montecarlo.sampling import evaluate
+
+    t = time.perf_counter()
+    study = pickle.loads(study_bytes)
+    t_load = time.perf_counter() - t
+    t = time.perf_counter()
+    evaluate(study, 1, 0)
+    t_first = time.perf_counter() - t
+    hits = misses = 0
+    for name, module in list(sys.modules.items()):
+        if name.startswith("chutedyn"):
+            for obj in vars(module).values():
+                if isinstance(obj, CPUDispatcher):
+                    hits += sum(obj.stats.cache_hits.values())
+                    misses += sum(obj.stats.cache_misses.values())
+    return t_load, t_first, hits, misses
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", help="Monte Carlo config (default: the linear-landing example)")
     ap.add_argument("--samples", type=int, default=4000)
     ap.add_argument("--workers", type=int, default=os.cpu_count())
     ap.add_argument("--chunk-size", type=int, default=200)
@@ -62,12 +95,12 @@ def main(argv=None):
     ap.add_argument("--cores-per-node", type=int, default=32)
     args = ap.parse_args(argv)
 
-    from distributed import LocalCluster
+    from distributed import Client, LocalCluster
 
     with tempfile.TemporaryDirectory() as tmp:
         cfg = Path(tmp) / "mc.toml"
         cfg.write_text(config_text())
-        study = load_study(cfg)
+        study = load_study(args.config or cfg)
         evaluate_chunk(study, 1, 0, 10)  # warm-up (imports, caches)
         t = time.perf_counter()
         evaluate_chunk(study, 1, 0, args.serial_samples)
@@ -96,8 +129,13 @@ def main(argv=None):
 
         with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                           dashboard_address=None, silence_logs=logging.ERROR) as cluster:
+            with Client(cluster.scheduler_address) as client:
+                fresh = client.run(fresh_worker, pickle.dumps(study))
             s = scheduler_cost(cluster.scheduler_address)
         print(f"scheduler cost per task (no-op round trip): {s * 1e3:.2f} ms")
+        for address, (t_load, t_first, hits, misses) in sorted(fresh.items()):
+            print(f"fresh worker {address}: study unpickled (imports) in {t_load:.2f} s, "
+                  f"first sample {t_first:.2f} s, numba cache {hits} hits / {misses} misses")
 
     K = args.chunk_size
     workers = args.nodes * args.cores_per_node

@@ -3,9 +3,8 @@
 :func:`python_version` rebuilds a compiled function and every compiled function it
 calls from their Python source (numba's ``py_func``), so the interpreted model runs the
 *same code* as the compiled one -- there is no second copy of the physics to drift.
-Uses: the trim solver and the derived outputs (hundreds to thousands of calls, where
-compiling or loading more compiled code would cost more than it saves) and the
-benchmark's baseline, :func:`solve_ivp_run`, which
+Uses: the derived outputs (one call per output row, where compiling or loading more
+compiled code would cost more than it saves) and the benchmark's baseline, :func:`solve_ivp_run`, which
 integrates it with ``scipy.integrate.solve_ivp`` (RK45, the same Dormand-Prince 5(4)
 pair) to the ground.
 """

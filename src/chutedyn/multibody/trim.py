@@ -310,7 +310,7 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
     for b in bodies:
         rel = rot @ (y[b:b + 3] - b_star)
         y[b:b + 3] = b_star + shift + rel
-        y[b + 3:b + 6] = v_b + np.cross(w, rel)
+        y[b + 3:b + 6] = v_b + (theta_dot * rel[2], 0.0, -theta_dot * rel[0])  # w x rel
     if model.rigid:
         y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
         y[10:13] = rot.T @ w
