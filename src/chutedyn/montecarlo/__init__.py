@@ -4,7 +4,8 @@
   truncated normal);
 - :mod:`.spec` -- the ``[montecarlo]`` config section: runner and inputs;
 - :mod:`.runners` -- the pluggable per-sample model ``run_sample(scenario, inputs, seed)``;
-  :mod:`.linear_landing` is the built-in one;
+  the built-in ones are :mod:`.linear_landing` (the paper's linear analysis) and
+  :mod:`.multibody_landing` (the multibody descent), on the map of :mod:`.landing_frame`;
 - :mod:`.sampling` -- per-sample seeds (:class:`numpy.random.SeedSequence`), draws and
   evaluation of a chunk;
 - :mod:`.store` -- the resumable Parquet dataset of results;

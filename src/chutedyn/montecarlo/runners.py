@@ -12,9 +12,10 @@ declaration of what it needs and what it returns:
 
 A run raises :class:`~chutedyn.errors.ChutedynError` for a sample it cannot evaluate; the
 engine records the message and keeps going. Runners are named in the config
-(``[montecarlo] runner = "linear-landing"``): a name of :data:`RUNNERS` or
+(``[montecarlo] runner = "linear-landing"``): a built-in name (:func:`runner_names`:
+``linear-landing``, ``multibody-landing``, ``multibody-landing-rigid``) or
 ``"package.module:attribute"`` of any importable :class:`Runner`, which is how a model that
-lives elsewhere (the multibody descent) plugs in.
+lives elsewhere plugs in.
 """
 
 from __future__ import annotations

@@ -4,9 +4,9 @@
 calls from their Python source (numba's ``py_func``), so the interpreted model runs the
 *same code* as the compiled one -- there is no second copy of the physics to drift.
 Uses: the derived outputs (one call per output row, where compiling or loading more
-compiled code would cost more than it saves) and the benchmark's baseline, :func:`solve_ivp_run`, which
-integrates it with ``scipy.integrate.solve_ivp`` (RK45, the same Dormand-Prince 5(4)
-pair) to the ground.
+compiled code would cost more than it saves) and the benchmark's baseline,
+:func:`solve_ivp_run`, which integrates it with ``scipy.integrate.solve_ivp`` (RK45, the
+same Dormand-Prince 5(4) pair) to the ground.
 """
 
 from __future__ import annotations
