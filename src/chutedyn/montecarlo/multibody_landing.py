@@ -58,10 +58,10 @@ OUTPUTS = {
     "landing_north": Quantity("length", "touchdown point north of the capsule's start"),
 }
 
-#: Integrator steps allowed per sample: a descent from 4,500 ft takes about 600, one from
-#: 10 km some 5,000; a sample whose step size collapses stops here after about 0.3 s
-#: instead of the 5 s that :func:`~chutedyn.multibody.simulate_multibody`'s default
-#: limit would cost.
+#: Integrator steps allowed per sample: a descent from 4,500 ft takes about 600 (a few
+#: thousand from 10 km); a sample whose step size keeps collapsing stops here after about
+#: 0.3 s instead of the 5 s that :func:`~chutedyn.multibody.simulate_multibody`'s default
+#: limit costs.
 MAX_STEPS = 100_000
 
 #: The rigid capsule's extra output.
@@ -158,8 +158,9 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
 
 #: The built-in runners' modelling choices: the ``cubic`` canopy model, smooth through
 #: alpha = 0, which the swings of a wide distribution reach (the ``linear`` model's normal
-#: force jumps there, and 13 of the first 60 samples of the shipped example stop with a
-#: collapsed step size); the US Standard Atmosphere 1976; default tolerances.
+#: force jumps there: with the shipped example's distributions, 1 of the first 60 samples
+#: stops from 1,000 ft and 14 of 60 from 4,500 ft, none with ``cubic``); the US Standard
+#: Atmosphere 1976; default tolerances.
 OPTIONS = MultibodyOptions(aero="cubic", density="us1976")
 
 #: Particle capsule (``"multibody-landing"``).

@@ -85,6 +85,8 @@ class MultibodyResult:
 
     @cached_property
     def series(self) -> TimeSeries:
+        """States and derived outputs (:func:`.results.build_series`), built once, on first
+        access."""
         return build_series(self.model, self.t, self.states, self.meta)
 
 
