@@ -15,31 +15,36 @@ try:
 except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.0.0"
 
-from .analysis import LinearAnalysis, analyze, linear_analysis
-from .config import load_scenario, scenario_from_dict, scenario_to_toml
-from .dumbbell import simulate_dumbbell
-from .errors import ChutedynError, ConfigError
-from .modes import ModalAnalysis, modal_analysis
-from .params import AeroParameters, FlightParameters, Scenario, SystemParameters
-from .presets import CASES, preset
+#: Public names of the package and the module each comes from. They are imported on
+#: first use (PEP 562), so that ``import chutedyn.cli`` or ``import chutedyn.units``
+#: does not import the whole library (the command line's start-up time).
+_EXPORTS = {
+    "LinearAnalysis": "analysis", "analyze": "analysis", "linear_analysis": "analysis",
+    "load_scenario": "config", "scenario_from_dict": "config", "scenario_to_toml": "config",
+    "simulate_dumbbell": "dumbbell",
+    "ChutedynError": "errors", "ConfigError": "errors",
+    "ModalAnalysis": "modes", "modal_analysis": "modes",
+    "AeroParameters": "params", "FlightParameters": "params", "Scenario": "params",
+    "SystemParameters": "params",
+    "CASES": "presets", "preset": "presets",
+}
 
-__all__ = [
-    "AeroParameters",
-    "CASES",
-    "ChutedynError",
-    "ConfigError",
-    "FlightParameters",
-    "LinearAnalysis",
-    "ModalAnalysis",
-    "Scenario",
-    "SystemParameters",
-    "__version__",
-    "analyze",
-    "linear_analysis",
-    "load_scenario",
-    "modal_analysis",
-    "preset",
-    "scenario_from_dict",
-    "scenario_to_toml",
-    "simulate_dumbbell",
-]
+
+def __getattr__(name):
+    """Import a public name of :data:`_EXPORTS` from its module on first use."""
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    from importlib import import_module
+
+    value = getattr(import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_EXPORTS))
+
+
+__all__ = ["__version__", *sorted(_EXPORTS)]

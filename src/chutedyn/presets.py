@@ -16,10 +16,12 @@ therefore use g = 32.17 ft/s^2, the value the paper evidently used
 from __future__ import annotations
 
 import copy
+from typing import TYPE_CHECKING
 
-from .config import scenario_from_dict
 from .errors import ChutedynError
-from .params import Scenario
+
+if TYPE_CHECKING:
+    from .params import Scenario
 
 #: Table 2, in the paper's units (g: see the module docstring).
 TABLE2 = {
@@ -116,6 +118,8 @@ def preset_dict(case: str) -> dict:
 
 def preset(case: str) -> Scenario:
     """The validated scenario of Table 3 case ``case`` (``"a"`` ... ``"f"``)."""
+    from .config import scenario_from_dict
+
     return scenario_from_dict(preset_dict(case), source=f"preset {case}", name=case)
 
 

@@ -95,13 +95,17 @@ class TimeSeries:
         """A new result with ``columns`` added (or replaced)."""
         return TimeSeries(self.t, {**self.columns, **columns}, self.meta)
 
+    def labelled(self, units: str = "us") -> dict[str, np.ndarray]:
+        """``{"t [s]": t, label: values in units, ...}``: the columns of tables and files."""
+        data = {"t [s]": self.t}
+        data.update({self.label(n, units): self.value(n, units) for n in self.columns})
+        return data
+
     def to_pandas(self, units: str = "us"):
         """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns."""
         import pandas as pd
 
-        data = {"t [s]": self.t}
-        data.update({self.label(n, units): self.value(n, units) for n in self.columns})
-        df = pd.DataFrame(data)
+        df = pd.DataFrame(self.labelled(units))
         df.attrs.update({k: v for k, v in self.meta.items()})
         return df
 
@@ -118,20 +122,39 @@ class TimeSeries:
     def write(self, path, units: str = "us") -> Path:
         """Write CSV or Parquet, chosen by the suffix of ``path`` (``.csv``, ``.parquet``)."""
         path = Path(path)
-        df = self.to_pandas(units)
         suffix = path.suffix.lower()
         if suffix == ".csv":
-            df.to_csv(path, index=False)
+            write_csv(path, self.labelled(units))
         elif suffix in (".parquet", ".pq"):
             import json
 
             import pyarrow as pa
             import pyarrow.parquet as pq
 
-            table = pa.Table.from_pandas(df, preserve_index=False)
+            table = pa.Table.from_pandas(self.to_pandas(units), preserve_index=False)
             meta = dict(table.schema.metadata or {})
             meta[b"chutedyn"] = json.dumps({k: str(v) for k, v in self.meta.items()}).encode()
             pq.write_table(table.replace_schema_metadata(meta), path)
         else:
             raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
         return path
+
+
+def write_csv(path, data: Mapping[str, np.ndarray]) -> None:
+    """Write equal-length float columns ``{header: values}`` as CSV, without pandas.
+
+    The text is what ``pandas.DataFrame(data).to_csv(path, index=False)`` writes
+    (shortest round-trip numbers, NaN as an empty field, ``os.linesep`` line ends);
+    importing pandas would add about 0.4 s to ``chutedyn simulate``.
+    """
+    import csv
+    import io
+    import os
+
+    cells = [["" if x != x else repr(x) for x in np.asarray(v, dtype=float).tolist()]
+             for v in data.values()]
+    header = io.StringIO()
+    csv.writer(header, lineterminator=os.linesep).writerow(data)  # quotes where needed
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        f.write(header.getvalue())
+        f.writelines(",".join(row) + os.linesep for row in zip(*cells, strict=True))

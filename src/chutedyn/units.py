@@ -11,13 +11,29 @@ unit per system, listed in :data:`DISPLAY_UNITS`.
 from __future__ import annotations
 
 import math
+import pickle
 
 import numpy as np
 import pint
 
 from .errors import ChutedynError
 
-ureg = pint.UnitRegistry()
+
+def _make_registry() -> pint.UnitRegistry:
+    """pint's default registry, its parsed definitions cached on disk.
+
+    Parsing pint's definition files takes about 0.35 s at every start; with
+    ``cache_folder=":auto:"`` (pint's user cache folder) later starts load the parsed
+    definitions in about 0.04 s. Where the cache cannot be used (a read-only home, a
+    file being written by another process) the definitions are parsed as without it.
+    """
+    try:
+        return pint.UnitRegistry(cache_folder=":auto:")
+    except (OSError, EOFError, pickle.UnpicklingError):
+        return pint.UnitRegistry()
+
+
+ureg = _make_registry()
 """The package's one unit registry (pint)."""
 
 UNIT_SYSTEMS = ("us", "si")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from ..analysis import QUANTITIES, analyze
 from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
 
 
@@ -14,6 +13,8 @@ def register(sub):
 
 
 def run(args):
+    from ..analysis import QUANTITIES, analyze
+
     scenario = scenario_from_args(args)
     result = analyze(scenario).to_dict(args.units)
     if args.format == "json":

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import json
 import math
+from typing import TYPE_CHECKING
 
-from ..config import load_scenario
 from ..errors import ChutedynError
-from ..params import Scenario
 from ..presets import CASES, preset
+
+if TYPE_CHECKING:
+    from ..params import Scenario
 
 
 def add_scenario_options(parser, *, units=True, fmt=True):
@@ -31,6 +33,8 @@ def scenario_from_args(args) -> Scenario:
     if args.case:
         return preset(args.case)
     if args.config:
+        from ..config import load_scenario
+
         return load_scenario(args.config)
     raise ChutedynError("no scenario: give a CONFIG file or --case a..f")
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from ..config import scenario_to_toml
 from .common import add_scenario_options, scenario_from_args
 
 
@@ -15,5 +14,7 @@ def register(sub):
 
 
 def run(args):
+    from ..config import scenario_to_toml
+
     print(scenario_to_toml(scenario_from_args(args), units=args.units))
     return 0

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from ..modes import modal_analysis
 from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
 
 
@@ -17,6 +16,8 @@ def register(sub):
 
 
 def run(args):
+    from ..modes import modal_analysis
+
     scenario = scenario_from_args(args)
     result = modal_analysis(scenario).to_dict(args.units)
     if args.format == "json":

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from ..errors import ChutedynError
-from ..units import parse_quantity
 from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
 
 #: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
@@ -60,6 +59,8 @@ def _wind(args):
     """The constant wind ``(w1, w2, 0)`` [m/s] of ``--wind-n1/--wind-n2``, or None."""
     if args.wind_n1 is None and args.wind_n2 is None:
         return None
+    from ..units import parse_quantity
+
     w = []
     for flag, text in (("--wind-n1", args.wind_n1), ("--wind-n2", args.wind_n2)):
         try:
@@ -71,6 +72,7 @@ def _wind(args):
 
 def _start(args):
     from ..multibody import InitialCondition
+    from ..units import parse_quantity
 
     given = {"altitude": args.altitude, "theta0": args.theta0, "theta_dot0": args.theta_dot0}
     kinds = {"altitude": "length", "theta0": "angle", "theta_dot0": "angular_rate"}

@@ -3,9 +3,9 @@
 :func:`python_version` rebuilds a compiled function and every compiled function it
 calls from their Python source (numba's ``py_func``), so the interpreted model runs the
 *same code* as the compiled one -- there is no second copy of the physics to drift.
-Uses: the trim solver and the derived outputs (hundreds to thousands of calls, where
-compiling or loading more compiled code would cost more than it saves) and the
-benchmark's baseline, :func:`solve_ivp_run`, which
+Uses: the trim solver (a few hundred calls on model copies, where loading more
+compiled code would cost more than it saves) and the benchmark's baseline,
+:func:`solve_ivp_run`, which
 integrates it with ``scipy.integrate.solve_ivp`` (RK45, the same Dormand-Prince 5(4)
 pair) to the ground.
 """
@@ -39,21 +39,6 @@ def python_version(dispatcher, _memo=None):
 
 #: The interpreted :func:`.physics.evaluate`.
 evaluate_py = python_version(evaluate)
-
-
-def diagnostics(Y, model_tuple) -> np.ndarray:
-    """Per-canopy diagnostics (``diag`` of :func:`.physics.evaluate`) at every row of ``Y``.
-
-    Returns
-    -------
-    ndarray, shape (len(Y), N, ND)
-    """
-    n = int(model_tuple[0][0])
-    out = np.empty((Y.shape[0], n, ND))
-    dy = np.empty(Y.shape[1])
-    for r in range(Y.shape[0]):
-        evaluate_py(Y[r], model_tuple, dy, out[r])
-    return out
 
 
 def solve_ivp_run(model_tuple, y0, *, rtol, atol, t_end, first_step=0.01):

@@ -18,8 +18,7 @@ import numpy as np
 
 from ..results import TimeSeries
 from ..units import display_unit, from_si, pretty_unit
-from .interpreted import diagnostics
-from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, canopy_mass
+from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, canopy_mass, evaluate
 
 
 def _vec(prefix, body, r, doc):
@@ -54,6 +53,25 @@ def tilt_angles(Y):
     q = Y[:, 6:10] / np.linalg.norm(Y[:, 6:10], axis=1)[:, None]
     r33 = 1.0 - 2.0 * (q[:, 1] ** 2 + q[:, 2] ** 2)
     return np.arccos(np.clip(r33, -1.0, 1.0))
+
+
+def diagnostics(Y, model_tuple) -> np.ndarray:
+    """Per-canopy diagnostics (``diag`` of :func:`.physics.evaluate`) at every row of ``Y``.
+
+    Calls the compiled :func:`.physics.evaluate` with the argument types the integrator
+    compiled it for (about 3 microseconds a row; the interpreted twin takes 80).
+
+    Returns
+    -------
+    ndarray, shape (len(Y), N, ND)
+    """
+    Y = np.ascontiguousarray(Y, dtype=float)
+    n = int(model_tuple[0][0])
+    out = np.empty((Y.shape[0], n, ND))
+    dy = np.empty(Y.shape[1])
+    for r in range(Y.shape[0]):
+        evaluate(Y[r], model_tuple, dy, out[r])
+    return out
 
 
 def build_series(model, t, Y, meta) -> TimeSeries:

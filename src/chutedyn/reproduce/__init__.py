@@ -20,8 +20,8 @@ from .figures_sec4b import CAPTIONS as CAPTIONS_SEC4B
 from .figures_sec4b import FIGURES as FIGURES_SEC4B
 from .findings import findings
 from .findings_sec4b import sec4b_findings
-from .sec4b import sec4b_runs
 from .report import write_report
+from .sec4b import sec4b_runs
 from .table3 import table3_frame, table3_markdown
 
 #: Sec. IV.A initial conditions in the paper's units.
