@@ -1,6 +1,8 @@
 """Scenario TOML files: read, validate, write.
 
-A scenario file has one table per section of :data:`chutedyn.params.SECTIONS`.
+A scenario file has one table per section of :data:`chutedyn.params.SECTIONS`, and
+optionally an [environment] section (density model and wind of the multibody model,
+:class:`~chutedyn.params.EnvironmentParameters`; keys in :data:`ENVIRONMENT_KEYS`).
 Every dimensional value is a string holding a number and a unit, parsed with pint
 (``"235 ft"`` and ``"71.63 m"`` are the same length); dimensionless values are bare
 numbers. Unknown, missing or ill-typed keys, wrong dimensions, non-finite values and
@@ -10,24 +12,54 @@ whose message names the file, the key, the value and what is allowed.
 
 from __future__ import annotations
 
+import csv
+import math
+import re
 import tomllib
 from dataclasses import fields
 from pathlib import Path
 
 from .errors import ConfigError
-from .params import CHECKS, OPTIONAL_SECTIONS, SECTIONS, ParameterError, Scenario
+from .params import (
+    CHECKS,
+    DENSITY_MODELS,
+    OPTIONAL_SECTIONS,
+    SECTIONS,
+    EnvironmentParameters,
+    ParameterError,
+    Scenario,
+)
 from .units import SI_UNITS, QuantityError, format_si, parse_quantity, pretty_unit
 
 #: Sections a scenario file may hold for other layers; the scenario reader skips them
 #: (``[montecarlo]``: input distributions, read by :mod:`chutedyn.montecarlo.spec`).
 OTHER_SECTIONS = frozenset({"montecarlo"})
 
+#: Keys of the optional [environment] section: ``key -> (symbol, SI unit, allowed, meaning)``.
+ENVIRONMENT_KEYS = {
+    "density": ("rho(h)", "-", " or ".join(map(repr, DENSITY_MODELS)),
+                "density model: constant rho = 2 q_inf / V_inf^2 (default) or the US Standard "
+                "Atmosphere 1976"),
+    "wind_speed": ("V_w", "m/s", CHECKS["nonnegative"],
+                   "constant wind speed, with wind_from (default: calm)"),
+    "wind_from": ("psi_w", "rad", CHECKS["finite"],
+                  "direction the constant wind blows from, clockwise from north (225 deg: "
+                  "from the southwest)"),
+    "wind_profile": ("w(h)", "-", "a CSV file or an array of tables, >= 2 rows",
+                     "wind against altitude: rows of altitude, speed and from "
+                     "(instead of wind_speed)"),
+}
+
+#: Columns of a wind profile (inline rows or CSV headers ``name [unit]``) and their kinds.
+PROFILE_COLUMNS = {"altitude": "length", "speed": "velocity", "from": "angle"}
+
 
 def _section_fields(cls):
     return [f for f in fields(cls) if "kind" in f.metadata]
 
 
-def scenario_from_dict(data: dict, source: str = "<config>", name: str = "") -> Scenario:
+def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
+                       base_dir=None) -> Scenario:
     """Build a validated :class:`Scenario` from a parsed TOML document.
 
     Parameters
@@ -38,15 +70,18 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "") -> 
         The file name used in error messages.
     name : str
         The scenario's label.
+    base_dir : str or pathlib.Path, optional
+        Folder against which a relative ``environment.wind_profile`` CSV path is read
+        (the TOML file's folder); the current folder if omitted.
 
     Raises
     ------
     ConfigError
         On any invalid content, naming ``source``, the key, the value and what is allowed.
     """
-    unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS)
+    unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS - {EnvironmentParameters.SECTION})
     if unknown:
-        allowed = [*SECTIONS, *sorted(OTHER_SECTIONS)]
+        allowed = [*SECTIONS, EnvironmentParameters.SECTION, *sorted(OTHER_SECTIONS)]
         raise ConfigError(f"{source}: unknown section [{unknown[0]}]; "
                           f"allowed sections are {', '.join(f'[{s}]' for s in allowed)}")
     sections = {}
@@ -83,7 +118,111 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "") -> 
             raw = table.get(exc.key, exc.value)
             raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
                               f"must be {exc.allowed}") from None
+    if EnvironmentParameters.SECTION in data:
+        sections["environment"] = environment_from_dict(
+            data[EnvironmentParameters.SECTION], source,
+            Path.cwd() if base_dir is None else Path(base_dir))
     return Scenario(name=name, **sections)
+
+
+def environment_from_dict(table, source: str, base_dir: Path) -> EnvironmentParameters:
+    """The validated [environment] section ``table`` (keys :data:`ENVIRONMENT_KEYS`).
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key, the value and what is allowed.
+    """
+    sec = EnvironmentParameters.SECTION
+    if not isinstance(table, dict):
+        raise ConfigError(f"{source}: {sec} must be a table [{sec}], not {table!r}")
+    extra = sorted(set(table) - set(ENVIRONMENT_KEYS))
+    if extra:
+        raise ConfigError(f"{source}: unknown key {sec}.{extra[0]}; allowed keys in [{sec}] "
+                          f"are {', '.join(ENVIRONMENT_KEYS)}")
+    values = {"density": table.get("density")}
+    for key, kind in (("wind_speed", "velocity"), ("wind_from", "angle")):
+        if key in table:
+            values[key] = _quantity(source, f"{sec}.{key}", table[key], kind)
+    if "wind_profile" in table:
+        raw = table["wind_profile"]
+        key = f"{sec}.wind_profile"
+        if "wind_speed" in values or "wind_from" in values:
+            raise ConfigError(f"{source}: {key} = {raw!r} is not allowed: must be left out "
+                              "when wind_speed and wind_from give a constant wind")
+        if isinstance(raw, str):
+            values["wind_profile"] = _profile_csv(source, key, base_dir / raw)
+        elif isinstance(raw, list) and all(isinstance(row, dict) for row in raw):
+            values["wind_profile"] = _profile_rows(source, key, raw)
+        else:
+            raise ConfigError(f"{source}: {key} = {raw!r} is not allowed: must be the path "
+                              "of a CSV file or an array of tables [[environment.wind_profile]]"
+                              " with keys altitude, speed, from")
+    try:
+        return EnvironmentParameters(**values)
+    except ParameterError as exc:
+        raw = table.get(exc.key, exc.value)
+        raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
+                          f"must be {exc.allowed}") from None
+
+
+def _quantity(source, key, raw, kind) -> float:
+    try:
+        return parse_quantity(raw, kind)
+    except QuantityError as exc:
+        raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+
+
+def _profile_rows(source, key, rows):
+    """``(altitude, speed, from)`` lists [SI] of inline rows ``{altitude, speed, from}``."""
+    cols = {c: [] for c in PROFILE_COLUMNS}
+    for i, row in enumerate(rows):
+        if set(row) != set(PROFILE_COLUMNS):
+            raise ConfigError(f"{source}: {key}[{i}] has keys {', '.join(sorted(row))}; each "
+                              f"row needs exactly {', '.join(PROFILE_COLUMNS)}")
+        for c, kind in PROFILE_COLUMNS.items():
+            cols[c].append(_quantity(source, f"{key}[{i}].{c}", row[c], kind))
+    return tuple(cols.values())
+
+
+def _profile_csv(source, key, path: Path):
+    """``(altitude, speed, from)`` lists [SI] of a CSV file with headers ``name [unit]``."""
+    where = f"{source}: {key} = {str(path)!r}"
+    try:
+        with path.open(newline="", encoding="utf-8") as f:
+            lines = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
+    except OSError as exc:
+        raise ConfigError(f"{where}: cannot read the file ({exc.strerror})") from None
+    if not lines:
+        raise ConfigError(f"{where}: the file is empty")
+    factors = {}
+    for col, cell in enumerate(lines[0]):
+        m = re.fullmatch(r"\s*(\w+)\s*\[(.+)\]\s*", cell)
+        name = m.group(1) if m else cell.strip()
+        if name not in PROFILE_COLUMNS or m is None or name in factors:
+            raise ConfigError(f"{where}: column {cell!r} is not allowed: the header must be "
+                              "altitude [unit], speed [unit], from [unit], e.g. "
+                              "'altitude [ft],speed [kn],from [deg]'")
+        try:
+            factors[name] = (col, parse_quantity(f"1 {m.group(2)}", PROFILE_COLUMNS[name]))
+        except QuantityError as exc:
+            raise ConfigError(f"{where}: column {cell!r}: {exc}") from None
+    missing = [c for c in PROFILE_COLUMNS if c not in factors]
+    if missing:
+        raise ConfigError(f"{where}: no column {missing[0]!r}; the header must name "
+                          f"{', '.join(PROFILE_COLUMNS)} with their units")
+    cols = {c: [] for c in PROFILE_COLUMNS}
+    for line_no, row in enumerate(lines[1:], start=2):
+        for c, (col, factor) in factors.items():
+            try:
+                value = float(row[col])
+            except (IndexError, ValueError):
+                value = math.nan
+            if not math.isfinite(value):
+                raise ConfigError(f"{where}: line {line_no}, column {c!r}: "
+                                  f"{(row[col:col + 1] or [''])[0]!r} is not a finite number")
+            cols[c].append(value * factor)
+    return tuple(cols.values())
 
 
 def load_scenario(path) -> Scenario:
@@ -112,7 +251,7 @@ def load_scenario(path) -> Scenario:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from None
-    return scenario_from_dict(data, source=str(path), name=path.stem)
+    return scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
 
 
 def scenario_to_toml(scenario: Scenario, units: str = "us") -> str:
@@ -142,7 +281,32 @@ def scenario_to_toml(scenario: Scenario, units: str = "us") -> str:
             doc = f.metadata["doc"].split(" [")[0]
             lines.append(f"{f.name} = {text}  # {f.metadata['symbol']}: {doc}")
         lines.append("")
+    if scenario.environment is not None:
+        lines += _environment_toml(scenario.environment, "us" if units == "us" else "si")
     return "\n".join(lines)
+
+
+def _environment_toml(env: EnvironmentParameters, units: str) -> list[str]:
+    """TOML lines of the [environment] section (wind profile rows inline)."""
+    def deg(x):
+        return f'"{math.degrees(x):.10g} deg"'
+
+    def speed(x):
+        return f'"{format_si(x, "velocity", units, digits=10)}"'
+
+    lines = [f"[{env.SECTION}]"]
+    if env.density is not None:
+        lines.append(f'density = "{env.density}"')
+    if env.wind_speed is not None:
+        lines.append(f"wind_speed = {speed(env.wind_speed)}")
+        lines.append(f"wind_from = {deg(env.wind_from)}  # clockwise from north")
+    lines.append("")
+    if env.wind_profile is not None:
+        for h, v, d in zip(*env.wind_profile, strict=True):
+            lines += [f"[[{env.SECTION}.wind_profile]]",
+                      f'altitude = "{format_si(h, "length", units, digits=10)}"',
+                      f"speed = {speed(v)}", f"from = {deg(d)}", ""]
+    return lines
 
 
 def describe_keys() -> str:
@@ -154,4 +318,7 @@ def describe_keys() -> str:
             rows.append(f"| `{sec}.{f.name}` | {m['symbol']} | "
                         f"{pretty_unit(SI_UNITS[m['kind']])} | {CHECKS[m['check']]} | "
                         f"{m['doc'].split(' [')[0]} |")
+    for key, (symbol, unit, allowed, doc) in ENVIRONMENT_KEYS.items():
+        rows.append(f"| `{EnvironmentParameters.SECTION}.{key}` | {symbol} | {unit} | {allowed} "
+                    f"| {doc} |")
     return "\n".join(rows)

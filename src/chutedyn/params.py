@@ -178,6 +178,8 @@ class Scenario:
         Optional [flight] section (needed by the simulations).
     riser, cluster, capsule : RiserParameters, ClusterParameters, CapsuleParameters or None
         Optional sections of the multibody model (:mod:`chutedyn.multibody`).
+    environment : EnvironmentParameters or None
+        Optional [environment] section: density model and wind of the multibody model.
     name : str
         A label (the preset letter or the file name).
     """
@@ -189,6 +191,7 @@ class Scenario:
     riser: RiserParameters | None = None
     cluster: ClusterParameters | None = None
     capsule: CapsuleParameters | None = None
+    environment: EnvironmentParameters | None = None
 
     def replace(self, **changes):
         """Return a copy with whole sections (or the name) replaced."""
@@ -287,3 +290,107 @@ class CapsuleParameters(_Validated):
 SECTIONS.update({"riser": RiserParameters, "cluster": ClusterParameters,
                  "capsule": CapsuleParameters})
 OPTIONAL_SECTIONS = OPTIONAL_SECTIONS | {"riser", "cluster", "capsule"}
+
+
+#: Density models of the multibody environment (:func:`chutedyn.core.atmosphere.make_environment`).
+DENSITY_MODELS = ("constant", "us1976")
+
+
+def wind_components(speed, wind_from):
+    """Wind velocity ``(w1, w2)`` along n1 (west) and n2 (north) [m/s].
+
+    ``speed`` [m/s] and ``wind_from`` [rad], the meteorological direction the wind blows
+    *from*, clockwise from north: 0 a north wind (blowing south), pi/2 an east wind.
+    The axes are CAPDYN's and FAST's, n1 west, n2 north, n3 down (paper Sec. IV.B).
+    """
+    speed, wind_from = np.asarray(speed, dtype=float), np.asarray(wind_from, dtype=float)
+    return speed * np.sin(wind_from), -speed * np.cos(wind_from)
+
+
+@dataclass(frozen=True, eq=False)
+class EnvironmentParameters:
+    """Air of the multibody model; optional section [environment] (docs/multibody.md).
+
+    Every field may be left out (``None``): the model then uses constant density and
+    calm air. The wind is either constant (``wind_speed`` with ``wind_from``) or a
+    profile against altitude, linearly interpolated in its n1, n2 components between
+    rows and held beyond the first and last. SI: m, m/s, rad.
+
+    Attributes
+    ----------
+    density : {"constant", "us1976"} or None
+        Constant ``rho = 2 q_inf / V_inf^2`` (Sec. IV.B) or the US Standard Atmosphere 1976.
+    wind_speed, wind_from : float or None
+        Constant wind speed [m/s] and the direction it blows from, clockwise from north
+        [rad] (:func:`wind_components`).
+    wind_profile : (altitude, speed, from) arrays or None
+        Rows of altitude above the ground point O [m] (increasing), speed [m/s] and
+        direction blown from [rad].
+    """
+
+    SECTION = "environment"
+
+    density: str | None = None
+    wind_speed: float | None = None
+    wind_from: float | None = None
+    wind_profile: tuple | None = None
+
+    def __post_init__(self):
+        sec = self.SECTION
+        if self.density is not None and self.density not in DENSITY_MODELS:
+            raise ParameterError(sec, "density", self.density,
+                                 f"one of {', '.join(map(repr, DENSITY_MODELS))}")
+        constant = (self.wind_speed, self.wind_from)
+        if (constant[0] is None) != (constant[1] is None):
+            key = "wind_from" if constant[1] is None else "wind_speed"
+            raise ParameterError(sec, key, None, "given with "
+                                 f"{'wind_speed' if key == 'wind_from' else 'wind_from'} "
+                                 "(a constant wind is a speed and a direction)")
+        if constant[0] is not None:
+            if self.wind_profile is not None:
+                raise ParameterError(sec, "wind_profile", "...", "left out when wind_speed "
+                                     "and wind_from give a constant wind")
+            object.__setattr__(self, "wind_speed",
+                               _check_value(sec, "wind_speed", self.wind_speed, "nonnegative"))
+            object.__setattr__(self, "wind_from",
+                               _check_value(sec, "wind_from", self.wind_from, "finite"))
+        if self.wind_profile is not None:
+            object.__setattr__(self, "wind_profile", self._checked_profile(self.wind_profile))
+
+    @classmethod
+    def _checked_profile(cls, profile):
+        allowed = ("rows of altitude, speed and direction: at least two, altitudes "
+                   "increasing, speeds >= 0, all finite")
+        try:
+            h, speed, wind_from = (np.array(a, dtype=float) for a in profile)
+        except (TypeError, ValueError):
+            raise ParameterError(cls.SECTION, "wind_profile", profile, allowed) from None
+        ok = (h.ndim == 1 and h.size >= 2 and speed.shape == h.shape
+              and wind_from.shape == h.shape)
+        ok = ok and bool(np.all(np.isfinite(h)) and np.all(np.isfinite(speed))
+                         and np.all(np.isfinite(wind_from)))
+        if not (ok and np.all(np.diff(h) > 0) and np.all(speed >= 0)):
+            raise ParameterError(cls.SECTION, "wind_profile", profile, allowed)
+        for a in (h, speed, wind_from):
+            a.setflags(write=False)
+        return h, speed, wind_from
+
+    @property
+    def wind(self):
+        """The wind as :func:`chutedyn.core.atmosphere.make_environment` takes it.
+
+        ``None`` (calm), ``(w1, w2, 0)`` [m/s], or ``(h, w)`` with ``w`` of shape
+        ``(len(h), 3)``.
+        """
+        if self.wind_speed is not None:
+            w1, w2 = wind_components(self.wind_speed, self.wind_from)
+            return (float(w1), float(w2), 0.0)
+        if self.wind_profile is not None:
+            h, speed, wind_from = self.wind_profile
+            w1, w2 = wind_components(speed, wind_from)
+            return h, np.column_stack([w1, w2, np.zeros_like(h)])
+        return None
+
+    def replace(self, **changes):
+        """Return a copy with ``changes`` applied (validated again)."""
+        return replace(self, **changes)

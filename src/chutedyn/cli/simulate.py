@@ -27,15 +27,17 @@ def register(sub):
     p.add_argument("--aero", default="linear", metavar="MODEL",
                    help="canopy C_N, C_A model: linear (default), cubic, stable, unstable, "
                         "or a CSV table")
-    p.add_argument("--density", choices=("constant", "us1976"), default="constant",
-                   help="constant rho = 2 q_inf / V_inf^2 (default, as in Sec. IV.B) or the "
-                        "US Standard Atmosphere 1976")
+    p.add_argument("--density", choices=("constant", "us1976"),
+                   help="constant rho = 2 q_inf / V_inf^2 (as in Sec. IV.B) or the US Standard "
+                        "Atmosphere 1976 (default: CONFIG's environment.density, else constant)")
     p.add_argument("--altitude",
                    help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
     p.add_argument("--theta0", help="swing angle at t = 0 (default 0 deg)")
     p.add_argument("--theta-dot0", help="swing rate at t = 0 (default 0.02 rad/s)")
     p.add_argument("--wind-n1", metavar="SPEED",
-                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s' (default 0)")
+                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s'; with "
+                        "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
+                        "wind, else calm)")
     p.add_argument("--wind-n2", metavar="SPEED", help="constant wind along n2 (north)")
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     p.add_argument("--atol", type=float, default=1e-6, help="absolute tolerance (default 1e-6)")
@@ -133,6 +135,13 @@ def _dumbbell(scenario, args, start, until):
     if args.capsule != "particle":
         raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
                             "particle")
+    from ..multibody import MultibodyOptions
+
+    env = MultibodyOptions(density=args.density, wind=_wind(args)).resolved(scenario)
+    if env.density != "constant" or env.wind is not None:
+        raise ChutedynError("--model dumbbell flies in the constant density of Sec. IV.B and "
+                            "calm air; --density, --wind-n1/--wind-n2 and CONFIG's "
+                            "[environment] are multibody options")
     try:
         from ..dumbbell import simulate_dumbbell
     except ImportError:

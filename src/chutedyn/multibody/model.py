@@ -26,11 +26,10 @@ from ..core import aerodynamics, pivot
 from ..core.aero_models import TABLES, AeroModel, read_table
 from ..core.atmosphere import EnvironmentTable, make_environment
 from ..errors import ChutedynError, ConfigError
-from ..params import Scenario
+from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario
 from . import physics as ph
 
 CAPSULES = ("particle", "rigid")
-DENSITIES = ("constant", "us1976")
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,12 +44,14 @@ class MultibodyOptions:
         Canopy coefficient model: ``"linear"`` or ``"cubic"`` (calibrated from [aero],
         module docstring), a shipped table name (``"stable"``, ``"unstable"``), or the
         path of a CSV table (:func:`chutedyn.core.aero_models.read_table`).
-    density : {"constant", "us1976"}
+    density : {"constant", "us1976"} or None
         Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
-        US Standard Atmosphere 1976.
+        US Standard Atmosphere 1976; ``None``: the scenario's [environment] density, else
+        constant.
     wind : None, 3 floats, or (h, w) arrays
-        Air velocity in N [m/s]: calm, constant, or tabulated against altitude [m]
-        (:func:`chutedyn.core.atmosphere.make_environment`).
+        Air velocity in N [m/s]: constant, or tabulated against altitude [m]
+        (:func:`chutedyn.core.atmosphere.make_environment`); ``None``: the scenario's
+        [environment] wind, else calm (``(0, 0, 0)`` is calm whatever the scenario says).
     rtol, atol : float
         Integrator tolerances (solver settings).
     dt_out : float
@@ -59,7 +60,7 @@ class MultibodyOptions:
 
     capsule: str = "particle"
     aero: str = "linear"
-    density: str = "constant"
+    density: str | None = None
     wind: object = None
     rtol: float = 1e-6
     atol: float = 1e-6
@@ -74,9 +75,9 @@ class MultibodyOptions:
                 or self.aero.lower().endswith(".csv")):
             raise ChutedynError(f"aero = {self.aero!r} is not known; use linear, cubic, "
                                 f"{', '.join(TABLES)} or a CSV table file")
-        if self.density not in DENSITIES:
+        if self.density is not None and self.density not in DENSITY_MODELS:
             raise ChutedynError(f"density {self.density!r} is not known; use one of "
-                                f"{', '.join(DENSITIES)}")
+                                f"{', '.join(DENSITY_MODELS)}")
         for key in ("rtol", "atol", "dt_out"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, int | float) or not (
@@ -89,6 +90,13 @@ class MultibodyOptions:
 
         return replace(self, **changes)
 
+    def resolved(self, scenario: Scenario) -> MultibodyOptions:
+        """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
+        where they are ``None`` (constant density and calm air where it has none)."""
+        env = scenario.environment or EnvironmentParameters()
+        return self.replace(density=self.density or env.density or "constant",
+                            wind=self.wind if self.wind is not None else env.wind)
+
 
 @dataclass(frozen=True, eq=False)
 class MultibodyModel:
@@ -98,6 +106,7 @@ class MultibodyModel:
     ----------
     scenario : Scenario
     options : MultibodyOptions
+        With the scenario's environment filled in (:meth:`MultibodyOptions.resolved`).
     n : int
         Number of canopies.
     rigid : bool
@@ -229,7 +238,9 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     Parameters
     ----------
     scenario : Scenario
-        Needs [flight], [riser], [cluster], and [capsule] for the rigid capsule.
+        Needs [flight], [riser], [cluster], and [capsule] for the rigid capsule; its
+        optional [environment] gives the density model and wind that ``options`` leaves
+        as ``None``.
     options : MultibodyOptions, optional
     h_max : float
         Top of the environment table [m]; must exceed the highest altitude flown.
@@ -239,7 +250,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     ConfigError
         If a needed section is missing or a value does not fit the model.
     """
-    options = options or MultibodyOptions()
+    options = (options or MultibodyOptions()).resolved(scenario)
     sysp = scenario.system
     flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
     riser = _need(scenario, "riser", "the multibody model")

@@ -105,7 +105,8 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {i + 1} dynamic pressure")
         rc += r / model.n
         vc += v / model.n
-        m = canopy_mass(model.environment.density(-r[:, 2]), model.P)
+        # interpreted on the array: compiling an array overload would cost 0.4 s cold
+        m = canopy_mass.py_func(model.environment.density(-r[:, 2]), model.P)
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v

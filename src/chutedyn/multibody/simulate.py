@@ -131,7 +131,7 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
     if ground and status != 1:
         raise ChutedynError(f"the capsule did not reach the ground by t = {t_stop:.6g} s")
     meta = {"model": "multibody", "scenario": scenario.name, "capsule": options.capsule,
-            "aero": options.aero, "density": options.density, "canopies": model.n,
+            "aero": options.aero, "density": model.options.density, "canopies": model.n,
             "rtol": options.rtol, "atol": options.atol, "status": STATUS[status],
             "flyout_deg": math.degrees(model.flyout), "kappa": model.kappa,
             "unsteady_derivative_s_per_rad": model.unsteady}
