@@ -8,13 +8,6 @@ layer (:mod:`chutedyn.params`, :mod:`chutedyn.config`, :mod:`chutedyn.analysis`,
 under I/O, plots and the command line (:mod:`chutedyn.cli`).
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("chutedyn")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0.0.0"
-
 #: Public names of the package and the module each comes from. They are imported on
 #: first use (PEP 562), so that ``import chutedyn.cli`` or ``import chutedyn.units``
 #: does not import the whole library (the command line's start-up time).
@@ -30,21 +23,34 @@ _EXPORTS = {
 }
 
 
-def __getattr__(name):
-    """Import a public name of :data:`_EXPORTS` from its module on first use."""
-    try:
-        module = _EXPORTS[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    from importlib import import_module
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
 
-    value = getattr(import_module(f"{__name__}.{module}"), name)
+    try:
+        return version("chutedyn")
+    except PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "0.0.0"
+
+
+def __getattr__(name):
+    """Import a public name of :data:`_EXPORTS` from its module on first use, and look
+    ``__version__`` up in the installed metadata (importlib.metadata takes 25 ms)."""
+    if name == "__version__":
+        value = _version()
+    else:
+        try:
+            module = _EXPORTS[name]
+        except KeyError:
+            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+        from importlib import import_module
+
+        value = getattr(import_module(f"{__name__}.{module}"), name)
     globals()[name] = value
     return value
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_EXPORTS))
+    return sorted(set(globals()) | set(_EXPORTS) | {"__version__"})
 
 
 __all__ = ["__version__", *sorted(_EXPORTS)]

@@ -13,12 +13,24 @@ import argparse
 import importlib
 import sys
 
-from .. import __version__
 from ..errors import ChutedynError
 
 #: Subcommand modules of this package, in help order.
 COMMANDS = ("analyze", "config", "derive", "modes", "simulate", "reproduce", "study",
             "montecarlo", "identify")
+
+
+class _Version(argparse.Action):
+    """``--version``: the version is looked up only when asked for."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import __version__
+
+        print(f"chutedyn {__version__}")
+        parser.exit()
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,7 +45,7 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with every subcommand registered."""
     parser = _Parser(prog="chutedyn", description=__doc__.splitlines()[0])
-    parser.add_argument("--version", action="version", version=f"chutedyn {__version__}")
+    parser.add_argument("--version", action=_Version, help="show the version and exit")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)
