@@ -1,0 +1,63 @@
+"""Start-up of the command line (issue 3, section 6): what is imported, and the writers and
+caches that keep ``chutedyn simulate`` fast."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import chutedyn
+from chutedyn.results import TimeSeries, write_csv
+
+SRC = str(Path(chutedyn.__file__).parents[1])
+HEAVY = ("numpy", "scipy", "pandas", "matplotlib", "numba", "pint", "sympy", "pyarrow")
+
+
+def python(code: str, **env) -> str:
+    """Run ``code`` in a fresh interpreter with chutedyn on the path; return its stdout."""
+    environ = {**os.environ, "PYTHONPATH": SRC, **env}
+    return subprocess.run([sys.executable, "-c", code], env=environ, check=True,
+                          capture_output=True, text=True).stdout
+
+
+def test_building_the_parser_imports_no_heavy_library():
+    out = python("import sys, chutedyn.cli as c; c.build_parser(); "
+                 f"print(','.join(m for m in {HEAVY!r} if m in sys.modules))")
+    assert out.strip() == ""
+
+
+def test_package_names_are_imported_on_first_use():
+    out = python("import sys, chutedyn; print('chutedyn.dumbbell' in sys.modules); "
+                 "print(chutedyn.preset('a').name, chutedyn.__version__ == chutedyn._version())")
+    assert out.split() == ["False", "a", "True"]
+    for name in chutedyn.__all__:
+        assert getattr(chutedyn, name) is not None
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        chutedyn.nothing  # noqa: B018
+
+
+def test_unit_registry_works_where_its_cache_cannot_be_written(tmp_path):
+    blocker = tmp_path / "not_a_folder"
+    blocker.write_text("")  # pint's cache folder would have to be created inside a file
+    out = python("from chutedyn.units import ureg, parse_quantity; "
+                 "print(ureg.cache_folder, parse_quantity('3 ft', 'length'))",
+                 XDG_CACHE_HOME=str(blocker))
+    folder, value = out.split()
+    assert folder == "None" and float(value) == pytest.approx(0.9144, rel=1e-15)
+
+
+def test_csv_is_what_pandas_writes(tmp_path):
+    values = np.array([np.nan, np.inf, -np.inf, -0.0, 1e16, 1e-300, 1.2345678901234567e17,
+                       0.1 + 0.2, 5e-324, 1.0])
+    data = {"a [m]": values, "quoted, name": np.arange(values.size, dtype=float)}
+    write_csv(tmp_path / "ours.csv", data)
+    pd.DataFrame(data).to_csv(tmp_path / "pandas.csv", index=False)
+    assert (tmp_path / "ours.csv").read_bytes() == (tmp_path / "pandas.csv").read_bytes()
+    series = TimeSeries(np.arange(3.0), {"x": ("length", np.array([0.0, 1.0, 2.0]), "x")})
+    series.write(tmp_path / "s.csv")
+    series.to_pandas("us").to_csv(tmp_path / "s_pandas.csv", index=False)
+    assert (tmp_path / "s.csv").read_bytes() == (tmp_path / "s_pandas.csv").read_bytes()
