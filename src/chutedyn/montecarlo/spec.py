@@ -191,5 +191,5 @@ def load_study(config, distributions=None) -> Study:
     if section is None:
         raise ConfigError(f"{path}: missing section [{SECTION}] (the runner and the input "
                           "distributions); or give --distributions FILE")
-    scenario = scenario_from_dict(data, source=str(path), name=path.stem)
+    scenario = scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
     return Study(scenario, parse_spec(section, scenario, source), texts)
