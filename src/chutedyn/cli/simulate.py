@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from ..errors import ChutedynError
-from ..units import parse_quantity
 from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
 
 #: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
@@ -28,15 +27,17 @@ def register(sub):
     p.add_argument("--aero", default="linear", metavar="MODEL",
                    help="canopy C_N, C_A model: linear (default), cubic, stable, unstable, "
                         "or a CSV table")
-    p.add_argument("--density", choices=("constant", "us1976"), default="constant",
-                   help="constant rho = 2 q_inf / V_inf^2 (default, as in Sec. IV.B) or the "
-                        "US Standard Atmosphere 1976")
+    p.add_argument("--density", choices=("constant", "us1976"),
+                   help="constant rho = 2 q_inf / V_inf^2 (as in Sec. IV.B) or the US Standard "
+                        "Atmosphere 1976 (default: CONFIG's environment.density, else constant)")
     p.add_argument("--altitude",
                    help=f"B* altitude at t = 0 (default {START_DEFAULTS['altitude']})")
     p.add_argument("--theta0", help="swing angle at t = 0 (default 0 deg)")
     p.add_argument("--theta-dot0", help="swing rate at t = 0 (default 0.02 rad/s)")
     p.add_argument("--wind-n1", metavar="SPEED",
-                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s' (default 0)")
+                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s'; with "
+                        "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
+                        "wind, else calm)")
     p.add_argument("--wind-n2", metavar="SPEED", help="constant wind along n2 (north)")
     p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     p.add_argument("--atol", type=float, default=1e-6, help="absolute tolerance (default 1e-6)")
@@ -60,6 +61,8 @@ def _wind(args):
     """The constant wind ``(w1, w2, 0)`` [m/s] of ``--wind-n1/--wind-n2``, or None."""
     if args.wind_n1 is None and args.wind_n2 is None:
         return None
+    from ..units import parse_quantity
+
     w = []
     for flag, text in (("--wind-n1", args.wind_n1), ("--wind-n2", args.wind_n2)):
         try:
@@ -71,6 +74,7 @@ def _wind(args):
 
 def _start(args):
     from ..multibody import InitialCondition
+    from ..units import parse_quantity
 
     given = {"altitude": args.altitude, "theta0": args.theta0, "theta_dot0": args.theta_dot0}
     kinds = {"altitude": "length", "theta0": "angle", "theta_dot0": "angular_rate"}
@@ -133,6 +137,13 @@ def _dumbbell(scenario, args, start, until):
                             "particle")
     import numpy as np
 
+    from ..multibody import MultibodyOptions
+
+    env = MultibodyOptions(density=args.density, wind=_wind(args)).resolved(scenario)
+    if env.wind is not None:
+        raise ChutedynError("--model dumbbell flies in calm air (Sec. IV.B); --wind-n1/--wind-n2 "
+                            "and CONFIG's [environment] wind are multibody options")
+
     from ..dumbbell import simulate_dumbbell
 
     # v0 None: the dumbbell's own steady trim (speed V_inf along gamma = -alpha_0)
@@ -140,5 +151,5 @@ def _dumbbell(scenario, args, start, until):
                                theta_dot0=start.theta_dot, r0=(0.0, -start.altitude),
                                v0=start.velocity, rtol=args.rtol, atol=args.atol,
                                t_eval=np.arange(0.0, until + args.dt_out / 2, args.dt_out),
-                               aero=args.aero, density=args.density)
+                               aero=args.aero, density=env.density)
     return series, {}

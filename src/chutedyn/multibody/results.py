@@ -18,8 +18,7 @@ import numpy as np
 
 from ..results import TimeSeries
 from ..units import display_unit, from_si, pretty_unit
-from .interpreted import diagnostics
-from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, canopy_mass
+from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, canopy_mass, evaluate
 
 
 def _vec(prefix, body, r, doc):
@@ -79,6 +78,25 @@ def swing_angles(model, Y):
     return line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
 
 
+def diagnostics(Y, model_tuple) -> np.ndarray:
+    """Per-canopy diagnostics (``diag`` of :func:`.physics.evaluate`) at every row of ``Y``.
+
+    Calls the compiled :func:`.physics.evaluate` with the argument types the integrator
+    compiled it for (about 3 microseconds a row; the interpreted twin takes 80).
+
+    Returns
+    -------
+    ndarray, shape (len(Y), N, ND)
+    """
+    Y = np.ascontiguousarray(Y, dtype=float)
+    n = int(model_tuple[0][0])
+    out = np.empty((Y.shape[0], n, ND))
+    dy = np.empty(Y.shape[1])
+    for r in range(Y.shape[0]):
+        evaluate(Y[r], model_tuple, dy, out[r])
+    return out
+
+
 def build_series(model, t, Y, meta) -> TimeSeries:
     """The :class:`TimeSeries` of a run: states and derived outputs (module docstring)."""
     diag = diagnostics(Y, model.tuple)
@@ -106,7 +124,8 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         cols[f"T_{name}"] = ("force", diag[:, i, D_TENSION], f"riser {i + 1} tension")
         cols[f"l_{name}"] = ("length", diag[:, i, D_LENGTH], f"riser {i + 1} length")
         cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {i + 1} dynamic pressure")
-        m = canopy_mass(model.environment.density(-r[:, 2]), model.P)
+        # interpreted on the array: compiling an array overload would cost 0.4 s cold
+        m = canopy_mass.py_func(model.environment.density(-r[:, 2]), model.P)
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v
