@@ -161,7 +161,7 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
 #: force jumps there: with the shipped example's distributions, 1 of the first 60 samples
 #: stops from 1,000 ft and 14 of 60 from 4,500 ft, none with ``cubic``); the US Standard
 #: Atmosphere 1976; default tolerances.
-OPTIONS = MultibodyOptions(aero="cubic", density="us1976")
+OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled")
 
 #: Particle capsule (``"multibody-landing"``).
 MULTIBODY_LANDING = multibody_runner("multibody-landing", OPTIONS)

@@ -30,6 +30,7 @@ from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario
 from . import physics as ph
 
 CAPSULES = ("particle", "rigid")
+TRIM_SOLVERS = ("interpreted", "compiled")
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +57,11 @@ class MultibodyOptions:
         Integrator tolerances (solver settings).
     dt_out : float
         Output spacing [s].
+    trim : {"interpreted", "compiled"}
+        How the steady-descent solver runs (:func:`.trim.solve_trim`; a solver setting,
+        the result is the same to its tolerance): ``"interpreted"`` for single runs (no
+        compilation beyond the model's), ``"compiled"`` where many trims amortise about
+        12 s of compilation (Monte Carlo: 0.3 ms a trim instead of about 15 ms).
     """
 
     capsule: str = "particle"
@@ -65,8 +71,12 @@ class MultibodyOptions:
     rtol: float = 1e-6
     atol: float = 1e-6
     dt_out: float = 0.1
+    trim: str = "interpreted"
 
     def __post_init__(self):
+        if self.trim not in TRIM_SOLVERS:
+            raise ChutedynError(f"trim = {self.trim!r} is not known; use one of "
+                                f"{', '.join(TRIM_SOLVERS)}")
         if self.capsule not in CAPSULES:
             raise ChutedynError(f"capsule {self.capsule!r} is not known; use one of "
                                 f"{', '.join(CAPSULES)}")

@@ -95,7 +95,7 @@ def prepare(scenario: Scenario, options: MultibodyOptions | None, initial: Initi
     options = options or MultibodyOptions()
     l_max = scenario.system.riser_length * 3
     model = build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
-    trim = solve_trim(model, initial.altitude)
+    trim = solve_trim(model, initial.altitude, compiled=options.trim == "compiled")
     y0 = initial_state(trim, altitude=initial.altitude, theta=initial.theta,
                        theta_dot=initial.theta_dot, velocity=initial.velocity)
     return trim, y0

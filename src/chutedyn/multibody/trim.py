@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import ChutedynError
+from .interpreted import python_version
 from .model import MultibodyModel, riser_directions
 from .physics import D_ALPHA, D_TENSION, ND, P_G, P_N, P_RIGID, canopy_mass, evaluate
 
@@ -119,8 +120,8 @@ def _place(y, altitude, velocity, offsets, M):
 def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
     """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
     y = np.empty(model.state_size)
-    _place(y, float(altitude), np.asarray(velocity, dtype=float),
-           np.asarray(offsets, dtype=float), model.tuple)
+    _place.py_func(y, float(altitude), np.asarray(velocity, dtype=float),
+                   np.asarray(offsets, dtype=float), model.tuple)
     return y
 
 
@@ -134,15 +135,14 @@ def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     """
     P = M[0]
     n = int(P[P_N])
-    l0 = np.empty(n)
-    l0[:] = x[2 + 3 * n:]
+    M[1][:] = x[2 + 3 * n:]  # the work copy of l0 (solve_trim); M keeps evaluate's types
     offsets = np.empty((n, 3))
     for i in range(n):
         for k in range(3):
             offsets[i, k] = x[2 + 3 * i + k]
     velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
     _place(y, altitude, velocity, offsets, M)
-    evaluate(y, (P, l0, M[2], M[3], M[4], M[5], M[6], M[7]), dy, diag)
+    evaluate(y, M, dy, diag)
     base = 13 if P[P_RIGID] > 0.5 else 6
     for k in range(3):
         out[k] = dy[3 + k]
@@ -186,7 +186,9 @@ def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
             _residual(xp, M, altitude, wind, length, y, dy, diag, fp)
             _residual(xm, M, altitude, wind, length, y, dy, diag, fm)
             jac[:, j] = (fp - fm) / (2 * step)
-        dx = np.linalg.lstsq(jac, -fun)[0]
+        # normal equations: np.linalg.solve compiles in a third of lstsq's time, and the
+        # Gauss-Newton iteration corrects what the squared conditioning costs in a step
+        dx = np.linalg.solve(jac.T @ jac, -(jac.T @ fun))
         norm0 = np.sqrt(np.sum(fun * fun))
         accepted = False
         for _halving in range(30):
@@ -219,8 +221,17 @@ def glide_guesses(model: MultibodyModel) -> list[float]:
     return guesses + [0.0]
 
 
-def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
+#: The interpreted twin of :func:`gauss_newton` and :func:`_residual` (the same source),
+#: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
+#: a single run then compiles nothing more (the compiled solver costs about 12 s cold).
+_gauss_newton_interpreted = python_version(gauss_newton, {evaluate: evaluate})
+
+
+def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
+
+    ``compiled`` chooses the compiled Gauss-Newton solver (about 0.3 ms a trim, after
+    about 12 s of compilation once per machine) over its interpreted twin (about 15 ms).
 
     Raises
     ------
@@ -242,7 +253,9 @@ def solve_trim(model: MultibodyModel, altitude: float) -> Trim:
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              (length * dirs).ravel(),
                              np.full(n, length - tension / model.P[8])])
-        x, fun = gauss_newton(x0, model.tuple, float(altitude), wind, length)
+        work = (model.tuple[0], model.tuple[1].copy(), *model.tuple[2:])  # l0 is an unknown
+        solver = gauss_newton if compiled else _gauss_newton_interpreted
+        x, fun = solver(x0, work, float(altitude), wind, length)
         worst = float(np.max(np.abs(fun))) if np.all(np.isfinite(x)) else math.inf
         if best is None or worst < best[2]:
             best = (x, fun, worst)

@@ -1,0 +1,24 @@
+"""The steady-descent solver runs compiled or interpreted: the same source, the same trim."""
+
+import numpy as np
+import pytest
+
+from chutedyn import preset
+from chutedyn.errors import ChutedynError
+from chutedyn.multibody.model import MultibodyOptions, build_model
+from chutedyn.multibody.trim import solve_trim
+
+
+@pytest.mark.parametrize("case", ["a", "f"])
+def test_compiled_and_interpreted_trims_agree(case):
+    model = build_model(preset(case), MultibodyOptions())
+    a = solve_trim(model, 1371.6, compiled=False)
+    b = solve_trim(model, 1371.6, compiled=True)
+    np.testing.assert_allclose(a.velocity, b.velocity, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(a.offsets, b.offsets, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(a.model.tuple[1], b.model.tuple[1], rtol=1e-10)  # l0
+
+
+def test_trim_solver_option_is_checked():
+    with pytest.raises(ChutedynError, match="trim = 'fast'"):
+        MultibodyOptions(trim="fast")
