@@ -186,9 +186,7 @@ def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
             _residual(xp, M, altitude, wind, length, y, dy, diag, fp)
             _residual(xm, M, altitude, wind, length, y, dy, diag, fm)
             jac[:, j] = (fp - fm) / (2 * step)
-        # normal equations: np.linalg.solve compiles in a third of lstsq's time, and the
-        # Gauss-Newton iteration corrects what the squared conditioning costs in a step
-        dx = np.linalg.solve(jac.T @ jac, -(jac.T @ fun))
+        dx = np.linalg.lstsq(jac, -fun)[0]
         norm0 = np.sqrt(np.sum(fun * fun))
         accepted = False
         for _halving in range(30):
