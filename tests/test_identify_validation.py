@@ -97,10 +97,11 @@ def test_results_are_reproducible(tmp_path):
 
 def _dumbbell_frame(case, theta_dot0, seed=1):
     """A noisy, gappy file of the nonlinear dumbbell (the simulation issue's model)."""
-    dumbbell = pytest.importorskip("chutedyn.dumbbell")
+    from chutedyn import dumbbell
+
     ts = dumbbell.simulate_dumbbell(preset(case), t_end=150.0, theta0=0.0,
                                     theta_dot0=theta_dot0, t_eval=np.arange(0.0, 150.0, 0.02))
-    names = ("PL", "PC") if "x_PL" in ts else ("L", "C")
+    names = ("PL", "PC")
     return synthetic_flight_data(ts, capsule=names[0], canopy=names[1], noise=0.05, seed=seed,
                                  **ROUGH)
 
@@ -122,7 +123,6 @@ def test_coupled_modes_recover_the_coefficients(case, tmp_path):
     """On the nonlinear dumbbell the coupled-mode inversion finds the scenario's C_N_alpha
     and (C_N_alpha_dot)_tot (case e: Eqs. 31-32 give 0.77 and 0.18 instead of 0.85 and
     0.304, the coupled modes 0.850 and 0.302)."""
-    pytest.importorskip("chutedyn.modes")
     df = _dumbbell_frame(case, 0.02)
     df.to_csv(tmp_path / "d.csv", index=False)
     sc = preset(case)
@@ -142,7 +142,8 @@ def test_multibody_simulation(case, tmp_path):
     """Capsule under two canopy particles (the 3-D multibody model), written as a NED file
     with the two canopies and 5 cm noise: period within 0.5 %, L_L within 2 % of Eq. 41.
     Slow: the first run compiles the model."""
-    mb = pytest.importorskip("chutedyn.multibody")
+    from chutedyn import multibody as mb
+
     res = mb.simulate_multibody(preset(case), mb.MultibodyOptions(dt_out=0.05),
                                 initial=mb.InitialCondition(altitude=1300.0, theta_dot=0.02),
                                 until=150.0)

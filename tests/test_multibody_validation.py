@@ -38,7 +38,8 @@ def planar_scenario(case):
 
 @pytest.mark.parametrize("case", ["a", "b", "c", "f"])
 def test_multibody_agrees_with_nonlinear_dumbbell(case):
-    dumbbell = pytest.importorskip("chutedyn.dumbbell")
+    from chutedyn import dumbbell
+
     scen = planar_scenario(case)
     start = sec4b_start(case)
     ref = dumbbell.simulate_dumbbell(scen, t_end=60.0, theta0=start["theta"],
@@ -54,7 +55,6 @@ def test_multibody_agrees_with_nonlinear_dumbbell(case):
 
 
 def test_cli_simulate_dumbbell_writes_its_series(tmp_path):
-    pytest.importorskip("chutedyn.dumbbell")
     from chutedyn.cli import main
 
     out = tmp_path / "d.csv"
