@@ -49,7 +49,7 @@ def register(sub):
                     help="damping held on the design grid: (C_N_alpha_dot)_tot or the "
                          "canopy's C_N_alpha_dot (Eq. 25) (default: unsteady)")
     mp.add_argument("--no-coupled", action="store_true",
-                    help="leave out the coupled modes even if chutedyn.modes is installed")
+                    help="leave out the coupled modes (chutedyn.modes): the paper's formulas only")
     mp.set_defaults(func=run_map)
 
     sw = studies.add_parser("sweep", help="sweep config keys; write a table",

@@ -124,13 +124,11 @@ def identify_file(path, columns: ColumnMap | None = None, scenario: Scenario | N
 
 
 def _coupled(scenario, b, omega_d, cov, start):
-    """The coupled-mode inversion where :mod:`chutedyn.modes` and V_inf are available."""
+    """The coupled-mode inversion (:mod:`chutedyn.modes`) where V_inf is given."""
     if scenario.flight is None:
         return None
-    try:
-        from .modal import invert_coupled_modes
-    except ImportError:  # chutedyn.modes is not installed with this version
-        return None
+    from .modal import invert_coupled_modes
+
     return invert_coupled_modes(scenario, b, omega_d, cov, start)
 
 

@@ -14,46 +14,34 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis import analyze
+from ..core.atmosphere import US1976_RANGE, us1976_density
 from ..errors import ChutedynError
 from ..params import Scenario
-
-#: Altitude range of the standard atmosphere [m] (ambiance's limits).
-ALTITUDE_RANGE = (-5004.0, 81020.0)
-
-
-def _atmosphere():
-    try:
-        from ambiance import Atmosphere
-    except ImportError:  # pragma: no cover - ambiance is a dependency
-        raise ChutedynError("the standard atmosphere needs the 'ambiance' package "
-                            "(pip install ambiance)") from None
-    return Atmosphere
 
 
 def standard_density(altitude):
     """US Standard Atmosphere 1976 density at geometric ``altitude`` [m] -> [kg/m^3].
 
+    :func:`chutedyn.core.atmosphere.us1976_density`, returning a float for a scalar.
+
     Raises
     ------
     ChutedynError
-        If an altitude is outside :data:`ALTITUDE_RANGE`.
+        If an altitude is outside :data:`chutedyn.core.atmosphere.US1976_RANGE`.
     """
-    h = np.asarray(altitude, dtype=float)
-    lo, hi = ALTITUDE_RANGE
-    if np.any((h < lo) | (h > hi)):
-        raise ChutedynError(f"altitude must be within {lo:g} m .. {hi:g} m "
-                            "(the standard atmosphere's range)")
-    rho = _atmosphere()(h.ravel()).density
-    return rho.reshape(h.shape) if h.ndim else float(rho[0])
+    rho = us1976_density(altitude)
+    return rho if np.ndim(altitude) else float(rho)
 
 
 def standard_altitude(density: float) -> float:
     """Geometric altitude [m] at which the standard atmosphere has ``density`` [kg/m^3]."""
-    lo, hi = (standard_density(h) for h in ALTITUDE_RANGE)
+    from ambiance import Atmosphere
+
+    lo, hi = (standard_density(h) for h in US1976_RANGE)
     if not hi <= density <= lo:
         raise ChutedynError(f"air density {density:.6g} kg/m^3 is outside the standard "
                             f"atmosphere's {hi:.4g} .. {lo:.4g} kg/m^3")
-    return float(_atmosphere().from_density(density).h[0])
+    return float(Atmosphere.from_density(density).h[0])
 
 
 def flight_density(scenario: Scenario) -> float:

@@ -18,14 +18,13 @@ Coupled modes
 -------------
 A *coupled model* is a callable ``model(scenario) -> (b, omega_d)`` [1/s, rad/s] of a
 single scenario: the decay rate and damped frequency of the pendulum mode of a fuller
-model. When one is given (:func:`coupled_model` finds the one of :mod:`chutedyn.modes`
-when that module is importable), it is evaluated at every grid point and the map carries
+model. When one is given (:func:`coupled_model` wraps the one of :mod:`chutedyn.modes`),
+it is evaluated at every grid point and the map carries
 its period, damping ratio and b beside the paper's.
 """
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -52,16 +51,13 @@ DEFAULT_SLOPE = "-1:1.5:51"     # C_N_alpha [1/rad]
 HOLDS = ("total", "unsteady")
 
 
-def coupled_model() -> CoupledModel | None:
-    """The coupled pendulum mode of :mod:`chutedyn.modes`, or None if it is not installed.
+def coupled_model() -> CoupledModel:
+    """The coupled pendulum mode of :mod:`chutedyn.modes` as a :data:`CoupledModel`.
 
     The adapter takes ``modes.modal_analysis(scenario).pendulum`` and returns its ``b`` and
     ``omega_d``.
     """
-    try:
-        modes = importlib.import_module("chutedyn.modes")
-    except ImportError:
-        return None
+    from .. import modes
 
     def pendulum(scenario: Scenario) -> tuple[float, float]:
         mode = modes.modal_analysis(scenario).pendulum
