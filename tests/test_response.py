@@ -94,3 +94,19 @@ def test_velocity_bases_agree(case, responses):
                                    rtol=1e-12)
         np.testing.assert_allclose(np.hypot(r[f"a_{p}_n1"], r[f"a_{p}_n3"]), r[f"a_{p}_mag"],
                                    rtol=1e-12, atol=1e-15)
+
+
+def test_table1_columns_and_central_inertia():
+    """Table 1: b3 is b1 turned by +90 deg in the n1-n3 plane; Eq. 15's inertia equals
+    m_C R_C L (with m_C R_C = m_L R_L), the coefficient that turns Eq. 15 into Eq. 16."""
+    from chutedyn.core import dynamics, kinematics
+
+    th = np.linspace(-1.0, 1.0, 9)
+    b1, b3 = np.array(kinematics.b1_in_n(th)), np.array(kinematics.b3_in_n(th))
+    np.testing.assert_allclose(np.sum(b1 * b3, axis=0), 0.0, atol=1e-15)
+    np.testing.assert_allclose(b3, np.array(kinematics.b_to_n(th, 0.0, 1.0)), atol=1e-15)
+    s = preset("a").system
+    m_L = s.capsule_weight / s.gravity
+    R_L, R_C = dynamics.mass_centre_distances(s.parachute_mass, m_L, s.riser_length)
+    assert dynamics.central_inertia(s.parachute_mass, m_L, s.riser_length) == pytest.approx(
+        s.parachute_mass * R_C * s.riser_length, rel=1e-14)

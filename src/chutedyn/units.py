@@ -128,11 +128,6 @@ def from_si(value, kind: str, units: str):
     return ureg.Quantity(np.asarray(value, dtype=float), source).to(target).magnitude
 
 
-def to_si_value(value, unit: str, kind: str):
-    """Convert ``value`` given in pint unit ``unit`` to the SI unit of ``kind``."""
-    return ureg.Quantity(np.asarray(value, dtype=float), unit).to(SI_UNITS[kind]).magnitude
-
-
 class QuantityError(ValueError):
     """Raised by :func:`parse_quantity` with a message that says what is allowed."""
 

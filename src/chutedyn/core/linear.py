@@ -75,12 +75,6 @@ def regime_code(omega_n2, b):
     )
 
 
-def characteristic_roots(omega_n2, b):
-    """Roots ``-b +/- sqrt(b^2 - omega_n^2)`` of Eq. 30's characteristic equation [1/s]."""
-    disc = np.sqrt(np.asarray(b * b - omega_n2, dtype=complex))
-    return -b + disc, -b - disc
-
-
 def _basis(t, D):
     """The functions ``c(t)`` and ``s(t)`` of the module docstring, for any sign of D."""
     t = np.asarray(t, dtype=float)

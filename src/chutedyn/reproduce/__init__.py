@@ -24,23 +24,15 @@ from .report import write_report
 from .sec4b import sec4b_runs
 from .table3 import table3_frame, table3_markdown
 
-#: Sec. IV.A initial conditions in the paper's units.
-THETA0 = 0.0
-THETA_DOT0 = 0.0873  # rad/s
-R0_FT = (-10.0, -4270.0)
-V0_FT_S = (-20.0, 20.0)
-
 #: Cases of Figs. 4-10.
 CASES_IV_A = ("a", "b", "c", "d", "e")
 
 
 def sec4a_responses(t_end: float = 60.0, dt: float = 0.02) -> dict:
-    """Closed-form responses of cases a-e with Sec. IV.A's initial conditions."""
+    """Closed-form responses of cases a-e with Sec. IV.A's initial conditions (the
+    defaults of :func:`chutedyn.response.closed_form_response`)."""
     t = np.arange(0.0, t_end + dt / 2, dt)
-    r0 = tuple(ureg.Quantity(v, "ft").to("m").magnitude for v in R0_FT)
-    v0 = tuple(ureg.Quantity(v, "ft/s").to("m/s").magnitude for v in V0_FT_S)
-    return {c: closed_form_response(preset(c), t, theta0=THETA0, theta_dot0=THETA_DOT0,
-                                    r0=r0, v0=v0) for c in CASES_IV_A}
+    return {c: closed_form_response(preset(c), t) for c in CASES_IV_A}
 
 
 NOTES = [
