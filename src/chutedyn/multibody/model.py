@@ -171,8 +171,9 @@ class MultibodyModel:
     @property
     def tuple(self) -> tuple:
         """The model tuple ``M`` of :mod:`.physics`."""
-        return (self.P, self.l0, self.d0, self.inertia, self.inertia_inv, self.r_att,
-                self.environment.values, self.aero.table_array)
+        body = (self.inertia, self.inertia_inv) if self.rigid else (None, None)
+        return (self.P, self.l0, self.d0, *body, self.r_att, self.environment.values,
+                self.aero.table_array)
 
     @property
     def state_size(self) -> int:

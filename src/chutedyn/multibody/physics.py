@@ -9,9 +9,16 @@ State ``y`` (SI, N axes, n3 down, origin O on the ground):
 
 Model tuple ``M = (P, l0, d0, J, J_inv, r_att, env, table)`` (see :mod:`.model`): the
 scalar parameters ``P`` (indices ``P_*`` below), unstretched riser lengths ``l0`` (N),
-proximity rest lengths ``d0`` (N x N), inertia tensor and inverse, attachment point in
-body axes, the environment table (:mod:`chutedyn.core.atmosphere`) and the coefficient
-table (:mod:`chutedyn.core.aero_models`).
+proximity rest lengths ``d0`` (N x N), inertia tensor and inverse (``None`` for the
+particle capsule), attachment point in body axes, the environment table
+(:mod:`chutedyn.core.atmosphere`) and the coefficient table
+(:mod:`chutedyn.core.aero_models`).
+
+The capsule kind is a compile-time choice: :func:`attachment` and
+:func:`rigid_body_rates` test ``J is None``, a branch numba resolves from the argument's
+type and prunes, so the particle model is compiled without the rigid body's code and
+the rigid one without the particle's shortcut (each kind compiles on its first use; a
+cold particle run compiles some 1.5 s less than with a run-time branch).
 
 Forces (docs/multibody.md): on each canopy the riser tension ``T c1`` (``c1`` the unit
 vector from the canopy to the attachment point, the paper's b1), the axial force
@@ -76,15 +83,14 @@ def rotation(y, R):
     R[2, 2] = 1.0 - 2.0 * (q1 * q1 + q2 * q2)
 
 
-@njit(cache=True, inline="always")
-def attachment(y, M):
+@njit(cache=True)
+def attachment(y, J, r_att):
     """Position and velocity in N of the riser attachment point (two 3-tuples).
 
-    The capsule's mass centre for the particle; ``r + R r_att`` for the rigid capsule.
-    (Branching here rather than in the caller keeps :func:`evaluate` about 20 % faster.)
+    The capsule's mass centre for the particle (``J`` is ``None``); ``r + R r_att`` for
+    the rigid capsule.
     """
-    P, r_att = M[0], M[5]
-    if P[P_RIGID] < 0.5:
+    if J is None:
         return (y[0], y[1], y[2]), (y[3], y[4], y[5])
     R = np.empty((3, 3))
     rotation(y, R)
@@ -128,7 +134,7 @@ def evaluate(y, M, dy, diag):
     rigid = P[P_RIGID] > 0.5
     base = 13 if rigid else 6
     S = P[P_S]
-    (ax, ay, az), (bx, by, bz) = attachment(y, M)
+    (ax, ay, az), (bx, by, bz) = attachment(y, J, r_att)
     fx, fy, fz = 0.0, 0.0, 0.0  # riser forces on the capsule
     for i in range(n):
         b = base + 6 * i
@@ -195,8 +201,7 @@ def evaluate(y, M, dy, diag):
         hz += k_d * uz
     dy[0], dy[1], dy[2] = y[3], y[4], y[5]
     dy[3], dy[4], dy[5] = hx / m_l, hy / m_l, hz / m_l
-    if rigid:
-        rigid_body_rates(y, J, J_inv, r_att, (fx, fy, fz), dy)
+    rigid_body_rates(y, J, J_inv, r_att, (fx, fy, fz), dy)
 
 
 @njit(cache=True)
@@ -205,8 +210,11 @@ def rigid_body_rates(y, J, J_inv, r_att, f_att, dy):
 
     The riser pull ``f_att`` (N axes) acts at ``r_att`` (body axes); drag acts at the
     mass centre. ``J domega/dt = r_att x f_b - omega x J omega``,
-    ``dq/dt = q (x) (0, omega) / 2``.
+    ``dq/dt = q (x) (0, omega) / 2``. Nothing for the particle capsule (``J`` is
+    ``None``).
     """
+    if J is None:
+        return
     R = np.empty((3, 3))
     rotation(y, R)
     f_b = np.empty(3)
