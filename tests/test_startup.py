@@ -61,3 +61,32 @@ def test_csv_is_what_pandas_writes(tmp_path):
     series.write(tmp_path / "s.csv")
     series.to_pandas("us").to_csv(tmp_path / "s_pandas.csv", index=False)
     assert (tmp_path / "s.csv").read_bytes() == (tmp_path / "s_pandas.csv").read_bytes()
+
+
+def _cli(*args, stdout=subprocess.PIPE):
+    environ = {**os.environ, "PYTHONPATH": SRC}
+    return subprocess.Popen([sys.executable, "-m", "chutedyn", *args], env=environ,
+                            stdout=stdout, stderr=subprocess.PIPE, text=True)
+
+
+def test_fast_exit_keeps_output_exit_code_and_exit_handlers(tmp_path):
+    # run(): flushed output, main()'s exit code, atexit handlers run, no interpreter teardown
+    marker = tmp_path / "atexit.txt"
+    code = (f"import atexit, pathlib, sys; atexit.register(pathlib.Path({str(marker)!r})"
+            ".write_text, 'ran'); sys.argv = ['chutedyn', 'simulate', '--case', 'a', "
+            "'--model', 'multibody', '--out', 'x.txt']; "
+            "import chutedyn.cli as c; print('before', flush=False); c.run()")
+    proc = subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": SRC},
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and proc.stdout == "before\n"
+    assert "use a .csv or .parquet file" in proc.stderr and marker.read_text() == "ran"
+    proc = _cli("analyze", "--case", "a", "--format", "json")
+    out, err = proc.communicate()
+    assert proc.returncode == 0 and out.lstrip().startswith("{") and err == ""
+
+
+def test_closed_pipe_is_a_quiet_exit_not_a_traceback():
+    proc = _cli("derive")
+    proc.stdout.close()  # the reader goes away before the command writes (``| head``)
+    err = proc.stderr.read()
+    assert proc.wait() == 1 and "Traceback" not in err

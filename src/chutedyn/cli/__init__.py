@@ -10,8 +10,11 @@ on standard error and exit with code 2, without a traceback.
 from __future__ import annotations
 
 import argparse
+import atexit
 import importlib
+import os
 import sys
+import threading
 
 from ..errors import ChutedynError
 
@@ -64,7 +67,35 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print(f"chutedyn {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader of standard output went away (``chutedyn ... | head``): quiet exit,
+        # with the rest of the output sent nowhere rather than to a closed pipe
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+
+
+def run() -> None:
+    """Console-script entry: :func:`main`, then exit with its code.
+
+    Once the command has finished, its output is flushed and the exit handlers
+    (:mod:`atexit`) have run, the process ends without tearing the interpreter down:
+    freeing the million-odd objects that numba's and pint's registries hold takes about
+    0.2 s, a seventh of a warm ``chutedyn simulate`` (``benchmarks/bench_cli_startup.py``),
+    and the operating system reclaims the memory at once. If other threads are still
+    alive, or a stream cannot be flushed, the interpreter exits as usual.
+    """
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        sys.exit(code)
+    if threading.active_count() > 1:
+        sys.exit(code)
+    atexit._run_exitfuncs()
+    os._exit(code)
 
 
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()
