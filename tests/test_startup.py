@@ -90,3 +90,20 @@ def test_closed_pipe_is_a_quiet_exit_not_a_traceback():
     proc.stdout.close()  # the reader goes away before the command writes (``| head``)
     err = proc.stderr.read()
     assert proc.wait() == 1 and "Traceback" not in err
+
+
+def test_parquet_is_written_without_pandas_and_reads_back(tmp_path):
+    path = tmp_path / "s.parquet"
+    out = python("import sys, numpy as np; from chutedyn.results import TimeSeries; "
+                 "s = TimeSeries(np.arange(3.0), {'x': ('length', np.array([0.0, 1.0, np.nan]),"
+                 " 'x')}, {'model': 'test'}); "
+                 f"s.write({str(path)!r}); print('pandas' in sys.modules)")
+    assert out.strip() == "False"
+    import json
+
+    import pyarrow.parquet as pq
+
+    frame = pd.read_parquet(path)
+    expected = pd.DataFrame({"t [s]": [0.0, 1.0, 2.0], "x [ft]": [0.0, 1.0 / 0.3048, np.nan]})
+    pd.testing.assert_frame_equal(frame, expected, rtol=1e-15)
+    assert json.loads(pq.read_schema(path).metadata[b"chutedyn"]) == {"model": "test"}

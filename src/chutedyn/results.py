@@ -132,10 +132,14 @@ class TimeSeries:
             import pyarrow as pa
             import pyarrow.parquet as pq
 
-            table = pa.Table.from_pandas(self.to_pandas(units), preserve_index=False)
-            meta = dict(table.schema.metadata or {})
-            meta[b"chutedyn"] = json.dumps({k: str(v) for k, v in self.meta.items()}).encode()
-            pq.write_table(table.replace_schema_metadata(meta), path)
+            # Arrow arrays over the columns' memory: pa.array() or pandas would import
+            # pandas (0.3 s of ``chutedyn simulate``); NaN stays NaN, as in the CSV
+            data = self.labelled(units)
+            columns = [np.ascontiguousarray(v, dtype=float) for v in data.values()]
+            arrays = [pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)])
+                      for v in columns]
+            meta = {"chutedyn": json.dumps({k: str(v) for k, v in self.meta.items()})}
+            pq.write_table(pa.Table.from_arrays(arrays, names=list(data), metadata=meta), path)
         else:
             raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
         return path
