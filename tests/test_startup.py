@@ -107,3 +107,14 @@ def test_parquet_is_written_without_pandas_and_reads_back(tmp_path):
     expected = pd.DataFrame({"t [s]": [0.0, 1.0, 2.0], "x [ft]": [0.0, 1.0 / 0.3048, np.nan]})
     pd.testing.assert_frame_equal(frame, expected, rtol=1e-15)
     assert json.loads(pq.read_schema(path).metadata[b"chutedyn"]) == {"model": "test"}
+
+
+def test_a_particle_run_compiles_no_rigid_body_code():
+    # the capsule kind is resolved at compile time (J is None): docs/multibody.md
+    out = python("from chutedyn.presets import preset; "
+                 "from chutedyn.multibody import InitialCondition, simulate_multibody; "
+                 "from chutedyn.multibody import physics; "
+                 "simulate_multibody(preset('a'), initial=InitialCondition.sec4b('a'), "
+                 "until=1.0); print(len(physics.evaluate.signatures), "
+                 "len(physics.rotation.signatures))")
+    assert out.split() == ["1", "0"]
