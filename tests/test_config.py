@@ -135,3 +135,24 @@ def test_montecarlo_section_is_left_to_the_montecarlo_layer(tmp_path, cli):
     path = write(tmp_path, GOOD + '\n[montecarlo]\nrunner = "linear-landing"\n')
     code, out, err = cli("analyze", path)
     assert code == 0, err
+
+
+@pytest.mark.parametrize("check", ["positive", "nonnegative", "finite", "count", "trim"])
+def test_a_python_number_is_checked_as_an_array_would_be(check):
+    """The scalar fast path of the field check gives the array path's value or error."""
+    import math
+
+    import numpy as np
+
+    from chutedyn.params import ParameterError, _check_value
+
+    def verdict(value):
+        try:
+            out = _check_value("aero", "x", value, check)
+            return type(out), out
+        except ParameterError as exc:
+            return str(exc)
+
+    for x in (-2.0, -0.0, 0.0, 0.5, 1.0, 1.5, 2.0, 1.5707963267948966, math.nan, math.inf,
+              -math.inf, 3, 0, -1):
+        assert verdict(x) == verdict(np.float64(x)), x  # np.float64: the array path

@@ -13,6 +13,7 @@ Values are SI: m, kg, N, s, rad.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
@@ -54,23 +55,34 @@ def qfield(kind: str, check: str, symbol: str, doc: str, **kw):
     return field(metadata={"kind": kind, "check": check, "symbol": symbol, "doc": doc}, **kw)
 
 
+#: The rule of each check on finite values, for a float or an array alike (element-wise).
+_RULES = {
+    "positive": lambda x: x > 0,
+    "nonnegative": lambda x: x >= 0,
+    "finite": lambda x: True,
+    "count": lambda x: (x >= 1) & (x == np.floor(x)),
+    "trim": lambda x: (x >= 0) & (x < np.pi / 2),
+}
+
+
 def _check_value(section: str, name: str, value, check: str):
-    """Return ``value`` as float or read-only float array, or raise ParameterError."""
+    """Return ``value`` as float or read-only float array, or raise ParameterError.
+
+    A Python float or int (a Monte Carlo sample's value, a TOML number) is checked without
+    building an array: the same rule, a few microseconds less per field.
+    """
     if isinstance(value, bool):
         raise ParameterError(section, name, value, CHECKS[check])
+    if type(value) is float or type(value) is int:
+        x = float(value)
+        if not (math.isfinite(x) and _RULES[check](x)):
+            raise ParameterError(section, name, x, CHECKS[check])
+        return int(x) if check == "count" else x
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(section, name, value, CHECKS[check]) from None
-    ok = np.isfinite(arr)
-    if check == "positive":
-        ok &= arr > 0
-    elif check == "nonnegative":
-        ok &= arr >= 0
-    elif check == "count":
-        ok &= (arr >= 1) & (arr == np.round(arr))
-    elif check == "trim":
-        ok &= (arr >= 0) & (arr < np.pi / 2)
+    ok = np.isfinite(arr) & _RULES[check](arr)
     if not np.all(ok):
         bad = arr if arr.ndim == 0 else arr[~ok].flat[0]
         raise ParameterError(section, name, float(bad), CHECKS[check])
@@ -126,8 +138,7 @@ class SystemParameters(_Validated):
 
     def _check_relations(self):
         # m_C includes the dry mass W_C/g: the entrapped-air mass cannot be negative.
-        air = np.asarray(self.parachute_mass) * np.asarray(self.gravity) - np.asarray(
-            self.parachute_dry_weight)
+        air = self.parachute_mass * self.gravity - self.parachute_dry_weight
         if np.any(air < 0):
             raise ParameterError(
                 self.SECTION, "parachute_mass", self.parachute_mass,

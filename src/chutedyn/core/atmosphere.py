@@ -49,13 +49,22 @@ def us1976_density(h):
 
 
 @lru_cache(maxsize=16)
+def _grid(h_min: float, h_max: float, dh: float) -> np.ndarray:
+    """The altitudes of :func:`make_environment`'s table, read-only (cached with
+    :func:`_us1976_on_grid`: a Monte Carlo run builds one table per sample on one grid)."""
+    h = np.arange(h_min, h_max + dh, dh)
+    h.setflags(write=False)
+    return h
+
+
+@lru_cache(maxsize=16)
 def _us1976_on_grid(h_min: float, h_max: float, dh: float) -> np.ndarray:
     """:func:`us1976_density` on the grid of :func:`make_environment`, read-only.
 
     Cached: tabulating the 1976 model costs about a millisecond, more than a trim, and a
     Monte Carlo run builds one model per sample on the same grid.
     """
-    rho = us1976_density(np.arange(h_min, h_max + dh, dh))
+    rho = us1976_density(_grid(h_min, h_max, dh))
     rho.setflags(write=False)
     return rho
 
@@ -111,7 +120,7 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
     -------
     EnvironmentTable
     """
-    h = np.arange(h_min, h_max + dh, dh)
+    h = _grid(float(h_min), float(h_max), float(dh))
     if density == "constant":
         if rho is None or not np.isfinite(rho) or rho <= 0:
             raise ChutedynError(f"constant density needs a finite density > 0, not {rho!r}")
@@ -131,7 +140,8 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
 def wind_on_grid(h, wind):
     """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` (the wind of Sec. II, Fig. 2a).
 
-    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table.
+    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table. The
+    result may be a read-only view (a constant wind is broadcast).
     """
     if wind is None:
         return np.zeros((h.size, 3))
@@ -146,7 +156,7 @@ def wind_on_grid(h, wind):
     w = np.asarray(wind, dtype=float)
     if w.shape != (3,) or not np.all(np.isfinite(w)):
         raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
-    return np.tile(w, (h.size, 1))
+    return np.broadcast_to(w, (h.size, 3))
 
 
 @njit(cache=True)

@@ -109,8 +109,10 @@ class TruncatedNormal:
         elif a >= 0:  # the mirror image of a lower tail
             z = -_lower_tail(-b, -a, 1.0 - u)
         else:
-            z = ndtri(ndtr(a) + u * (ndtr(b) - ndtr(a)))
-        return float(np.clip(self.mean + self.std * z, self.low, self.high))
+            pa = ndtr(a)
+            z = ndtri(pa + u * (ndtr(b) - pa))
+        # clipped to [low, high] as np.clip would, without its overhead on a scalar
+        return float(min(max(self.mean + self.std * z, self.low), self.high))
 
     def describe(self) -> dict:
         return {"distribution": "truncated_normal", "mean": self.mean, "std": self.std,

@@ -37,7 +37,7 @@ import numpy as np
 
 from ..errors import ChutedynError
 from ..multibody import InitialCondition, MultibodyOptions, simulate_multibody
-from ..multibody.results import swing_angles
+from ..multibody.results import swing_angle
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
@@ -112,7 +112,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
                                                              float(wind @ e2), 0.0)),
                              initial=start, until="ground", max_steps=max_steps)
     land, Y = run.landing, run.states
-    final = swing_angles(run.model, Y[run.t >= land.time - inputs["final_window"]])[2]
+    final = swing_angle(run.model, Y[run.t >= land.time - inputs["final_window"]])
     where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
     out = {
         "time_to_ground": land.time,

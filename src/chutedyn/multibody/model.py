@@ -103,6 +103,8 @@ class MultibodyOptions:
     def resolved(self, scenario: Scenario) -> MultibodyOptions:
         """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
         where they are ``None`` (constant density and calm air where it has none)."""
+        if self.density is not None and self.wind is not None:
+            return self
         env = scenario.environment or EnvironmentParameters()
         return self.replace(density=self.density or env.density or "constant",
                             wind=self.wind if self.wind is not None else env.wind)
@@ -288,11 +290,12 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     if options.capsule == "rigid":
         cap = _need(scenario, "capsule", "the rigid capsule")
         inertia = cap.inertia
+        inertia_inv = np.linalg.inv(inertia)
         r_att = cap.attachment
         cds = cap.drag_area
-    else:
+    else:  # a particle's inertia is unused: the identity, its own inverse
         cap = scenario.capsule
-        inertia = np.eye(3)
+        inertia, inertia_inv = np.eye(3), np.eye(3)
         r_att = np.zeros(3)
         cds = cap.drag_area if cap is not None else 0.0
     P = np.zeros(ph.NP)
@@ -322,7 +325,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     return MultibodyModel(scenario=scenario, options=options, n=n,
                           rigid=options.capsule == "rigid", P=P, l0=np.full(n, length),
                           d0=d0, inertia=np.array(inertia, dtype=float),
-                          inertia_inv=np.linalg.inv(inertia), r_att=np.array(r_att, dtype=float),
+                          inertia_inv=inertia_inv, r_att=np.array(r_att, dtype=float),
                           environment=env, aero=aero, riser_length=length, flyout=psi,
                           azimuth=az, rho_ref=rho_ref, unsteady=unsteady,
                           kappa=kappa, pivot_distance=l_l)

@@ -27,6 +27,14 @@ def _vec(prefix, body, r, doc):
             for k in range(3)}
 
 
+def _from_vertical(d):
+    """Angle of the lines ``d`` from the vertical, ``arccos(d3 / |d|)`` [rad]; ``|d|``;
+    ``d3 / |d|``."""
+    norm = np.linalg.norm(d, axis=-1)
+    u = d[..., 2] / norm
+    return np.arccos(np.clip(u, -1.0, 1.0)), norm, u
+
+
 def line_angles(d, dd):
     """Swing angles and rates of the line ``d`` (capsule minus centroid) with rate ``dd``.
 
@@ -39,9 +47,7 @@ def line_angles(d, dd):
     d1, d3 = d[..., 0], d[..., 2]
     theta = np.arctan2(d1, d3)
     theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
-    norm = np.linalg.norm(d, axis=-1)
-    u = d3 / norm
-    swing = np.arccos(np.clip(u, -1.0, 1.0))
+    swing, norm, u = _from_vertical(d)
     u_dot = dd[..., 2] / norm - d3 * np.sum(d * dd, axis=-1) / norm**3
     sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
     swing_rate = np.where(sin_s > 1e-12, -u_dot / np.where(sin_s > 1e-12, sin_s, 1.0), 0.0)
@@ -57,13 +63,11 @@ def tilt_angles(Y):
 
 def centroid(model, Y):
     """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
-    rc = np.zeros((len(Y), 3))
-    vc = np.zeros((len(Y), 3))
+    c = np.zeros((len(Y), 6))
     for i in range(model.n):
         b = model.base(i)
-        rc += Y[:, b:b + 3] / model.n
-        vc += Y[:, b + 3:b + 6] / model.n
-    return rc, vc
+        c += Y[:, b:b + 6] / model.n
+    return c[:, 0:3], c[:, 3:6]
 
 
 def swing_angles(model, Y):
@@ -76,6 +80,12 @@ def swing_angles(model, Y):
     """
     rc, vc = centroid(model, Y)
     return line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
+
+
+def swing_angle(model, Y):
+    """``swing`` alone of :func:`swing_angles` at the rows of ``Y`` [rad] (a third of the
+    cost of all four)."""
+    return _from_vertical(Y[:, 0:3] - centroid(model, Y)[0])[0]
 
 
 def diagnostics(Y, model_tuple) -> np.ndarray:
