@@ -3,6 +3,7 @@
 import math
 from importlib import resources
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -13,7 +14,11 @@ from chutedyn.montecarlo.multibody_landing import (
     MULTIBODY_LANDING,
     MULTIBODY_LANDING_RIGID,
     OPTIONS,
+    TOLERANCE,
+    multibody_runner,
 )
+from chutedyn.montecarlo.sampling import column, evaluate_chunk
+from chutedyn.montecarlo.spec import MonteCarloSpec, Study
 from chutedyn.multibody import InitialCondition, simulate_multibody
 
 EXAMPLE = resources.files("chutedyn") / "data" / "montecarlo_multibody.toml"
@@ -130,3 +135,48 @@ def test_local_cluster_gives_the_serial_results(tmp_path):
     local = ResultStore(tmp_path / "local.parquet").read()
     assert (serial["status"] == "ok").all() and len(serial) == n
     pd.testing.assert_frame_equal(local, serial, check_exact=True)
+
+
+def _with_runner(study, runner):
+    return Study(study.scenario, MonteCarloSpec(runner, study.spec.inputs), study.texts)
+
+
+def test_tolerance_is_recorded_and_part_of_the_digest():
+    study = load_study(EXAMPLE)
+    settings = study.describe()["runner_settings"]
+    assert settings["rtol"] == settings["atol"] == TOLERANCE == OPTIONS.rtol
+    assert settings["max_steps"] == MAX_STEPS
+    tighter = multibody_runner("multibody-landing", OPTIONS.replace(rtol=1e-6, atol=1e-6))
+    assert _with_runner(study, tighter).digest() != study.digest()  # no resuming across it
+
+
+#: Bounds of the convergence test (docs/montecarlo.md, "Integration tolerance"): error
+#: relative to the quantity's spread across samples (its standard deviation).
+MEDIAN_ERROR, P90_ERROR, PERCENTILE_ERROR = 3e-3, 1.5e-2, 3e-2
+#: A sample is "sensitive" where a quantity is off by more than this share of the spread;
+#: at most SENSITIVE_SHARE of the samples may be.
+SENSITIVE_ERROR, SENSITIVE_SHARE = 0.05, 0.05
+
+
+def test_runner_tolerance_converges_against_a_tight_reference(tmp_path):
+    """The built-in runner (rtol = atol = TOLERANCE) against rtol = atol = 1e-9, 100 samples
+    of the shipped example from the paper's 4,500 ft."""
+    cfg = tmp_path / "mc.toml"
+    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "4500 ft"'))
+    study = load_study(cfg)
+    n = 100
+    got = evaluate_chunk(study, 1, 0, n).to_pandas()
+    tight = multibody_runner("tight", OPTIONS.replace(rtol=1e-9, atol=1e-9))
+    ref = evaluate_chunk(_with_runner(study, tight), 1, 0, n).to_pandas()
+    assert (got["status"] == "ok").all() and (ref["status"] == "ok").all()
+    sensitive = set()
+    for name, q in MULTIBODY_LANDING.outputs.items():
+        c = column(name, q.kind)
+        spread = ref[c].std()
+        error = (got[c] - ref[c]).abs() / spread
+        assert error.median() < MEDIAN_ERROR and error.quantile(0.9) < P90_ERROR, name
+        points = [5, 50, 95]
+        gap = np.abs(np.percentile(got[c], points) - np.percentile(ref[c], points)) / spread
+        assert gap.max() < PERCENTILE_ERROR, name
+        sensitive |= set(error.index[error > SENSITIVE_ERROR])
+    assert len(sensitive) <= SENSITIVE_SHARE * n

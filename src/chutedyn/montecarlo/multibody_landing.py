@@ -139,8 +139,11 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
 
         CONSTANT = multibody_runner("multibody-constant-density",
                                     MultibodyOptions(density="constant"))
+        TIGHT = multibody_runner("multibody-landing-1e-8",
+                                 OPTIONS.replace(rtol=1e-8, atol=1e-8))
 
-    and ``runner = "mymodels:CONSTANT"`` in the config.
+    and ``runner = "mymodels:CONSTANT"`` in the config. The options and ``max_steps``
+    are the runner's :attr:`~.runners.Runner.settings` (recorded with the results).
 
     Parameters
     ----------
@@ -153,15 +156,28 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
         Limit on integrator steps per sample.
     """
     outputs = {**OUTPUTS, **(TILT if options.capsule == "rigid" else {})}
-    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs)
+    settings = {k: getattr(options, k) for k in ("capsule", "aero", "density", "rtol", "atol",
+                                                 "dt_out", "trim")}
+    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs,
+                  {**settings, "max_steps": max_steps})
 
+
+#: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,
+#: over 200 samples of the shipped example from 4,500 ft, every landing quantity's median
+#: error is <= 1.5e-3 of its spread across samples (peak_riser_tension, sampled at the
+#: steps; the others <= 5e-5), its 90th percentile <= 6.1e-3, and the 5/50/95 % points
+#: agree within 1.3e-2 of the spread, for 23 % less time per sample than 1e-6; 3 of the
+#: 200 samples are sensitive to the integration (a quantity off by > 5 % of its spread; 1
+#: at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
+TOLERANCE = 1e-5
 
 #: The built-in runners' modelling choices: the ``cubic`` canopy model, smooth through
 #: alpha = 0, which the swings of a wide distribution reach (the ``linear`` model's normal
 #: force jumps there: with the shipped example's distributions, 1 of the first 60 samples
 #: stops from 1,000 ft and 14 of 60 from 4,500 ft, none with ``cubic``); the US Standard
-#: Atmosphere 1976; default tolerances.
-OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled")
+#: Atmosphere 1976; rtol = atol = :data:`TOLERANCE`.
+OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled", rtol=TOLERANCE,
+                           atol=TOLERANCE)
 
 #: Particle capsule (``"multibody-landing"``).
 MULTIBODY_LANDING = multibody_runner("multibody-landing", OPTIONS)

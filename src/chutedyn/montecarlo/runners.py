@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ..errors import ChutedynError
 from ..units import SI_UNITS
@@ -54,12 +54,17 @@ class Runner:
         ``name -> Quantity`` the function needs in ``inputs``.
     outputs : mapping
         ``name -> Quantity`` the function returns.
+    settings : mapping
+        The function's fixed modelling and solver choices (JSON-ready), e.g. the
+        multibody runner's tolerances: recorded with the results and part of the study's
+        digest, so that a run is continued only with the same.
     """
 
     name: str
     function: Callable
     inputs: Mapping[str, Quantity]
     outputs: Mapping[str, Quantity]
+    settings: Mapping[str, object] = field(default_factory=dict, compare=False)
 
     def __call__(self, scenario, inputs, seed) -> dict:
         result = self.function(scenario, inputs, seed)

@@ -151,8 +151,10 @@ class Study:
     texts: dict
 
     def describe(self) -> dict:
-        """JSON-ready identity of the study: runner, scenario values and distributions [SI]."""
+        """JSON-ready identity of the study: runner and its settings, scenario values and
+        distributions [SI]."""
         return {"runner": self.spec.runner.name,
+                "runner_settings": dict(self.spec.runner.settings),
                 "scenario": {k: get_value(self.scenario, k) for k in KEYS
                              if getattr(self.scenario, KEYS[k].section) is not None},
                 "inputs": {k: {"kind": self.spec.kind(k), **d.describe()}
