@@ -14,14 +14,20 @@ multibody benchmark of issue 4, 10,000 two-canopy descents to the ground::
 1. per-sample cost ``c``: one process evaluates chunks of the config serially
    (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`: seeds, draws, runner, Arrow table);
 2. a local-cluster run of ``--samples`` samples into a results folder: wall time, start-up,
-   throughput, and the scheduling overhead per chunk
-   ``o = (W * t_compute - N * c) / chunks`` (what the workers spent beyond the samples);
+   throughput;
 3. the Dask scheduler's own cost per task ``s``: many no-op tasks through the same cluster;
-   and each fresh worker's start-up cost: unpickling the study (imports) and its first
-   sample, with numba's cache hits and misses in that worker (misses = compiled there);
+   and each fresh worker's warm-up: unpickling the study (imports, before the
+   computation starts) and its first sample's cost beyond ``c``, ``u`` (compiled code
+   loaded), with numba's cache hits and misses in that worker (misses = compiled there);
+   then the scheduling overhead per chunk ``o = (W * t_compute - N * c - W * u) / chunks``:
+   what the W workers spent beyond the samples and their first samples (the client's and
+   scheduler's share of the cores, the wait for the last chunk, the tasks' own cost);
 4. projection for ``nodes x cores`` workers: each worker delivers ``K / (K c + o)`` samples/s
    for chunks of K, the scheduler at most ``K / s``; the cluster gets the smaller of
-   ``nodes * cores * K / (K c + o)`` and ``K / s``.
+   ``nodes * cores * K / (K c + o)`` and ``K / s``, after the warm-up ``u``.
+
+The local clusters are started with the engine's worker settings
+(:data:`chutedyn.montecarlo.engine.LOCAL_WORKERS`).
 
 The store's bytes per sample give the disk a million samples take.
 """
@@ -41,6 +47,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))  # the example config of the tests
 
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo  # noqa: E402
+from chutedyn.montecarlo.engine import LOCAL_WORKERS  # noqa: E402
 from chutedyn.montecarlo.sampling import evaluate_chunk  # noqa: E402
 from mc_helpers import config_text  # noqa: E402
 
@@ -95,6 +102,7 @@ def main(argv=None):
     ap.add_argument("--cores-per-node", type=int, default=32)
     args = ap.parse_args(argv)
 
+    import dask
     from distributed import Client, LocalCluster
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -112,23 +120,20 @@ def main(argv=None):
         report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,
                                 scheduler="local", workers=args.workers, progress=False)
         W, N, chunks = report.workers, report.computed, report.chunks
-        overhead = max(0.0, (W * report.compute_time - N * c) / chunks)
         startup = report.elapsed - report.compute_time
         print(f"local cluster, {W} workers, {N} samples in {chunks} chunks of "
               f"{args.chunk_size}: {report.elapsed:.2f} s wall ({startup:.2f} s "
               f"start-up + {report.compute_time:.2f} s computing), "
               f"{N / report.compute_time:.0f} samples/s")
-        print(f"scheduling overhead per chunk (worker time beyond the samples): "
-              f"{overhead * 1e3:.1f} ms = {overhead / args.chunk_size * 1e6:.0f} us/sample "
-              f"({100 * overhead / (args.chunk_size * c + overhead):.1f}% of a chunk)")
         size = sum(p.stat().st_size for p in out.glob("part-*.parquet"))
         per_sample = size / len(ResultStore(out).read(columns=["sample"]))
         print(f"store: {per_sample:.0f} bytes/sample -> 10^6 samples take "
               f"{per_sample * 1e6 / 2**20:.0f} MiB on disk; memory stays at about "
               f"2 x {W} chunks in flight")
 
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                          dashboard_address=None, silence_logs=logging.ERROR) as cluster:
+        with dask.config.set(LOCAL_WORKERS), LocalCluster(
+                n_workers=args.workers, threads_per_worker=1, processes=True,
+                dashboard_address=None, silence_logs=logging.ERROR) as cluster:
             with Client(cluster.scheduler_address) as client:
                 fresh = client.run(fresh_worker, pickle.dumps(study))
             s = scheduler_cost(cluster.scheduler_address)
@@ -136,6 +141,17 @@ def main(argv=None):
         for address, (t_load, t_first, hits, misses) in sorted(fresh.items()):
             print(f"fresh worker {address}: study unpickled (imports) in {t_load:.2f} s, "
                   f"first sample {t_first:.2f} s, numba cache {hits} hits / {misses} misses")
+        # the study reaches the workers before the computation starts (scatter); the first
+        # sample's extra cost (compiled code loaded from the cache) falls within it
+        load = sum(f[0] for f in fresh.values()) / len(fresh)
+        first = max(0.0, sum(f[1] for f in fresh.values()) / len(fresh) - c)
+        warm = load + first
+        overhead = max(0.0, (W * report.compute_time - N * c - W * first) / chunks)
+        print(f"worker warm-up (once per worker): {warm:.2f} s ({load:.2f} s study + {first:.2f}"
+              f" s first sample beyond c); scheduling overhead per chunk (worker time beyond "
+              f"the samples and the warm-up): {overhead * 1e3:.1f} ms = "
+              f"{overhead / args.chunk_size * 1e6:.0f} us/sample "
+              f"({100 * overhead / (args.chunk_size * c + overhead):.1f}% of a chunk)")
 
     K = args.chunk_size
     workers = args.nodes * args.cores_per_node
@@ -146,8 +162,8 @@ def main(argv=None):
           f"chunks of {K}: {workers * per_worker:.0f} samples/s from the workers, scheduler "
           f"limit {limit:.0f} samples/s -> {rate:.0f} samples/s "
           f"({'scheduler' if limit < workers * per_worker else 'worker'}-bound); "
-          f"10^6 samples in {1e6 / rate:.0f} s; "
-          f"10^6 samples here ({W} workers): {1e6 / (W * per_worker) / 60:.1f} min")
+          f"10^6 samples in {warm + 1e6 / rate:.0f} s; "
+          f"10^6 samples here ({W} workers): {(warm + 1e6 / (W * per_worker)) / 60:.1f} min")
 
 
 if __name__ == "__main__":

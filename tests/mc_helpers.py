@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 from chutedyn.montecarlo.linear_landing import LINEAR_LANDING, landing
-from chutedyn.montecarlo.runners import Runner
+from chutedyn.montecarlo.runners import Quantity, Runner
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -26,6 +26,19 @@ def _slow_landing(scenario, inputs, seed):
 
 #: The linear-landing runner slowed by DELAY per sample (same results).
 SLOW = Runner("slow-linear-landing", _slow_landing, LINEAR_LANDING.inputs, LINEAR_LANDING.outputs)
+
+
+def _probe(scenario, inputs, seed):
+    import dask
+
+    return {"trim_threshold_set": float("MALLOC_TRIM_THRESHOLD_" in os.environ),
+            "profiler": float(dask.config.get("distributed.worker.profile.enabled"))}
+
+
+#: Reports the settings of the process it runs in (1.0 = set) instead of landing.
+PROBE = Runner("probe", _probe, LINEAR_LANDING.inputs,
+               {"trim_threshold_set": Quantity("dimensionless", "MALLOC_TRIM_THRESHOLD_ set"),
+                "profiler": Quantity("dimensionless", "Dask's worker profiler enabled")})
 
 SCENARIO = """
 [system]

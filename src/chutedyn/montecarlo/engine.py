@@ -6,7 +6,8 @@
 
 - ``scheduler="serial"``: in this process, one chunk after the other;
 - ``scheduler="local"`` (the default): on a :class:`distributed.LocalCluster` of
-  ``workers`` single-threaded worker processes on this machine;
+  ``workers`` single-threaded worker processes on this machine (with the settings of
+  :data:`LOCAL_WORKERS`);
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
 At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
@@ -33,6 +34,18 @@ from .store import ResultStore, pending_chunks
 #: Each chunk is retried this many times if its task raises (a worker's death is handled
 #: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
 RETRIES = 2
+
+#: Dask settings of the workers of the engine's own local cluster: no statistical
+#: profiler (it samples the worker's threads every 10 ms for a dashboard the engine does
+#: not start), and glibc's own memory trimming instead of the ``MALLOC_TRIM_THRESHOLD_``
+#: that Dask's nanny sets (it fixes glibc's mmap threshold at 128 KiB, so the integrator's
+#: output arrays, about 1 MB from 4,500 ft, are mapped and faulted in anew every sample).
+#: Measured on the multibody example from 4,500 ft: a worker's chunk took 7 % longer than
+#: the same samples serially with Dask's defaults, 2.6 % with these.
+LOCAL_WORKERS = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+}
 
 
 @dataclass(frozen=True)
@@ -173,12 +186,14 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
 
 def _run_dask(study, seed, chunks, scheduler, workers, write):
     """Evaluate ``chunks`` on Dask; returns (start time of the computation, threads)."""
+    import dask
     from distributed import Client, LocalCluster, as_completed
 
     cluster = None
     if scheduler == "local":
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
+        with dask.config.set(LOCAL_WORKERS):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
         client = Client(cluster)
     elif "://" in scheduler:
         try:
