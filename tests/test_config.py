@@ -144,11 +144,11 @@ def test_a_python_number_is_checked_as_an_array_would_be(check):
 
     import numpy as np
 
-    from chutedyn.params import ParameterError, _check_value
+    from chutedyn.params import ParameterError, check_value
 
     def verdict(value):
         try:
-            out = _check_value("aero", "x", value, check)
+            out = check_value("aero", "x", value, check)
             return type(out), out
         except ParameterError as exc:
             return str(exc)

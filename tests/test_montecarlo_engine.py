@@ -111,14 +111,24 @@ def test_stale_temporary_parts_are_ignored_and_removed(tmp_path, study):
     assert ResultStore(out).read()["sample"].tolist() == list(range(32))
 
 
-def test_samples_with_forbidden_values_are_recorded_not_dropped(tmp_path):
-    extra = 'aero.axial_force_coefficient = { distribution = "normal", mean = 0.1, std = 0.2 }\n'
-    study = load_study(write_config(tmp_path, extra=extra))
-    _run(study, tmp_path / "a", n=40)
+@pytest.mark.parametrize("key, column, line, allowed", [
+    ("aero.axial_force_coefficient", "aero.axial_force_coefficient [-]",
+     'aero.axial_force_coefficient = { distribution = "normal", mean = 0.1, std = 0.2 }',
+     "> 0"),
+    ("wind_speed", "wind_speed [m/s]",  # a runner input (its Quantity's check)
+     'wind_speed = { distribution = "normal", mean = "0 ft/s", std = "10 ft/s" }', ">= 0"),
+])
+def test_samples_with_forbidden_values_are_recorded_not_dropped(tmp_path, key, column, line,
+                                                                 allowed):
+    cfg = write_config(tmp_path)
+    kept = [ln for ln in cfg.read_text().splitlines() if not ln.startswith(f"{key} =")]
+    cfg.write_text("\n".join(kept) + f"\n{line}\n")
+    _run(load_study(cfg), tmp_path / "a", n=40)
     df = ResultStore(tmp_path / "a").read()
-    bad = df["aero.axial_force_coefficient [-]"] <= 0
+    bad = df[column] < 0 if allowed == ">= 0" else df[column] <= 0
     assert bad.any() and (~bad).any()
-    assert (df.loc[bad, "status"].str.contains("aero.axial_force_coefficient")).all()
+    assert (df.loc[bad, "status"].str.contains(f"{key} = .* is not allowed: must be a finite "
+                                               f"number {allowed}")).all()
     assert df.loc[bad, "horizontal_speed [m/s]"].isna().all()
     assert (df.loc[~bad, "status"] == "ok").all()
 

@@ -99,14 +99,15 @@ def test_rigid_capsule_reports_its_tilt():
     assert 0 < got["tilt"] < math.radians(10)
 
 
-def test_out_of_range_input_is_a_sample_status_naming_it(tmp_path):
-    text = EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "-5 ft"')
+def test_drawn_input_out_of_range_is_a_sample_status_naming_it(tmp_path):
+    below = 'altitude = { distribution = "uniform", low = "-50 ft", high = "-5 ft" }'
     cfg = tmp_path / "mc.toml"
-    cfg.write_text(text)
+    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', below))
     run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial",
                    progress=False)
     status = ResultStore(tmp_path / "r.parquet").read()["status"]
-    assert status.str.startswith("altitude = ").all()
+    assert status.str.match(r"montecarlo.inputs.altitude = -[\d.]+ is not allowed: must be a "
+                            r"finite number > 0").all()
 
 
 @pytest.mark.parametrize("edit, message", [
@@ -114,6 +115,14 @@ def test_out_of_range_input_is_a_sample_status_naming_it(tmp_path):
     (('final_window = "10 s"', 'final_window = "10 ft"'), "montecarlo.inputs.final_window"),
     (('altitude = "1000 ft"', 'altitude = "1000 ft"\ntilt = "1 deg"'),
      "unknown input montecarlo.inputs.tilt"),
+    # fixed values out of range: refused at load time, with what is allowed
+    (('altitude = "1000 ft"', 'altitude = "-100 ft"'), "montecarlo.inputs.altitude = "
+     "'-100 ft' is not allowed: must be a finite number > 0"),
+    (('final_window = "10 s"', 'final_window = "0 s"'), "montecarlo.inputs.final_window = "
+     "'0 s' is not allowed: must be a finite number > 0"),
+    (('wind_speed = { distribution = "triangular", low = "0 ft/s", mode = "10 ft/s", '
+      'high = "30 ft/s" }', 'wind_speed = "-1 ft/s"'), "montecarlo.inputs.wind_speed = "
+     "'-1 ft/s' is not allowed: must be a finite number >= 0"),
 ])
 def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
     cfg = tmp_path / "mc.toml"
@@ -121,6 +130,7 @@ def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
     code, _, err = cli("montecarlo", cfg, "--samples", 2, "--seed", 1, "--out",
                        tmp_path / "r.parquet", "--scheduler", "serial")
     assert code == 2 and message in err
+    assert not (tmp_path / "r.parquet").exists()  # refused before any sample
 
 
 def test_local_cluster_gives_the_serial_results(tmp_path):

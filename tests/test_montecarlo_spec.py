@@ -83,8 +83,25 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("line, message", BAD)
-def test_bad_distributions_exit_2_naming_the_key(tmp_path, cli, line, message):
+#: Fixed values their key or runner input does not allow: refused when the study is loaded.
+OUT_OF_RANGE = [
+    ('height = "-100 ft"',
+     "montecarlo.inputs.height = '-100 ft' is not allowed: must be a finite number > 0"),
+    ('air_density = "0 slug/ft^3"',
+     "montecarlo.inputs.air_density = '0 slug/ft^3' is not allowed: must be a finite number > 0"),
+    ('final_window = "0 s"',
+     "montecarlo.inputs.final_window = '0 s' is not allowed: must be a finite number > 0"),
+    ('wind_speed = "-1 ft/s"',
+     "montecarlo.inputs.wind_speed = '-1 ft/s' is not allowed: must be a finite number >= 0"),
+    ('"aero.axial_force_coefficient" = -0.5', "montecarlo.inputs.aero.axial_force_coefficient "
+     "= -0.5 is not allowed: must be a finite number > 0"),
+    ('"system.parachute_count" = 2.5', "montecarlo.inputs.system.parachute_count = 2.5 is not "
+     "allowed: must be a whole number >= 1"),
+]
+
+
+@pytest.mark.parametrize("line, message", BAD + OUT_OF_RANGE)
+def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, line, message):
     cfg = write_config(tmp_path)
     text = cfg.read_text()
     key = line.split("=")[0].strip().strip('"')

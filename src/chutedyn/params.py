@@ -65,8 +65,11 @@ _RULES = {
 }
 
 
-def _check_value(section: str, name: str, value, check: str):
+def check_value(section: str, name: str, value, check: str):
     """Return ``value`` as float or read-only float array, or raise ParameterError.
+
+    ``check`` is a key of :data:`CHECKS`; ``section`` and ``name`` name the value in the
+    error (``section.name = value is not allowed: must be ...``).
 
     A Python float or int (a Monte Carlo sample's value, a TOML number) is checked without
     building an array: the same rule, a few microseconds less per field.
@@ -101,7 +104,7 @@ class _Validated:
         for f in fields(self):
             if "check" not in f.metadata:
                 continue
-            value = _check_value(self.SECTION, f.name, getattr(self, f.name), f.metadata["check"])
+            value = check_value(self.SECTION, f.name, getattr(self, f.name), f.metadata["check"])
             object.__setattr__(self, f.name, value)
         self._check_relations()
 
@@ -362,9 +365,9 @@ class EnvironmentParameters:
                 raise ParameterError(sec, "wind_profile", "...", "left out when wind_speed "
                                      "and wind_from give a constant wind")
             object.__setattr__(self, "wind_speed",
-                               _check_value(sec, "wind_speed", self.wind_speed, "nonnegative"))
+                               check_value(sec, "wind_speed", self.wind_speed, "nonnegative"))
             object.__setattr__(self, "wind_from",
-                               _check_value(sec, "wind_from", self.wind_from, "finite"))
+                               check_value(sec, "wind_from", self.wind_from, "finite"))
         if self.wind_profile is not None:
             object.__setattr__(self, "wind_profile", self._checked_profile(self.wind_profile))
 

@@ -20,10 +20,11 @@ from .runners import Quantity
 SHARED_INPUTS = {
     "initial_swing_angle": Quantity("angle", "swing angle theta_0 at t = 0"),
     "initial_swing_rate": Quantity("angular_rate", "swing rate theta_dot_0 at t = 0"),
-    "wind_speed": Quantity("velocity", "steady horizontal wind speed"),
+    "wind_speed": Quantity("velocity", "steady horizontal wind speed", "nonnegative"),
     "wind_direction": Quantity("angle", "direction the wind blows from, clockwise from north"),
     "swing_azimuth": Quantity("angle", "azimuth of the swing plane's n1 axis, from north"),
-    "final_window": Quantity("time", "window before touchdown for max_swing_final"),
+    "final_window": Quantity("time", "window before touchdown for max_swing_final",
+                             "positive"),
 }
 
 

@@ -33,8 +33,9 @@ from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
 INPUTS = {
-    "air_density": Quantity("density", "air density rho; V_inf = sqrt(2 q_inf/rho) (Eq. 17)"),
-    "height": Quantity("length", "height of the capsule above the ground at t = 0"),
+    "air_density": Quantity("density", "air density rho; V_inf = sqrt(2 q_inf/rho) (Eq. 17)",
+                            "positive"),
+    "height": Quantity("length", "height of the capsule above the ground at t = 0", "positive"),
     **SHARED_INPUTS,
 }
 
@@ -79,7 +80,8 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     scenario : Scenario
         One case (no array fields).
     inputs : dict
-        SI values of every name in :data:`INPUTS`.
+        SI values of every name in :data:`INPUTS`, within what each allows (checked by
+        the :class:`~.runners.Runner`).
     seed : int
         Unused: the model is deterministic.
 

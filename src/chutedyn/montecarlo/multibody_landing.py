@@ -35,14 +35,14 @@ from functools import partial
 
 import numpy as np
 
-from ..errors import ChutedynError
 from ..multibody import InitialCondition, MultibodyOptions, simulate_multibody
 from ..multibody.results import swing_angle
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
 INPUTS = {
-    "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0"),
+    "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0",
+                         "positive"),
     **SHARED_INPUTS,
 }
 
@@ -78,7 +78,8 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         One case; needs [flight], [riser], [cluster] (and [capsule] for a rigid capsule).
     inputs : dict
         SI values of every name in :data:`INPUTS`: altitude [m], angles [rad], rates
-        [rad/s], wind speed [m/s], final window [s].
+        [rad/s], wind speed [m/s], final window [s]; within what each allows (checked by
+        the :class:`~.runners.Runner`).
     seed : int
         Unused: the model is deterministic.
     options : MultibodyOptions
@@ -95,15 +96,9 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
     Raises
     ------
     ChutedynError
-        On an input out of its range (naming it), a scenario the model cannot fly, no
-        steady descent, or an integration that stops (its message gives time and cause).
+        On a scenario the model cannot fly, no steady descent, or an integration that
+        stops (its message gives time and cause).
     """
-    for name in ("altitude", "final_window"):
-        if not inputs[name] > 0:
-            raise ChutedynError(f"{name} = {inputs[name]!r} is not allowed: must be > 0")
-    if not inputs["wind_speed"] >= 0:
-        raise ChutedynError(f"wind_speed = {inputs['wind_speed']!r} m/s is not allowed: "
-                            "must be >= 0")
     e1, e2 = plane_axes(inputs["swing_azimuth"])
     wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
     start = InitialCondition(inputs["altitude"], inputs["initial_swing_angle"],

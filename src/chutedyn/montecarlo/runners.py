@@ -6,7 +6,8 @@ declaration of what it needs and what it returns:
 - ``scenario`` is the base scenario with this sample's config-key values applied
   (validated);
 - ``inputs`` maps each name of :attr:`Runner.inputs` (quantities that are not scenario
-  keys: wind, initial swing, ...) to this sample's SI value;
+  keys: wind, initial swing, ...) to this sample's SI value, within what its
+  :class:`Quantity` allows (checked before the call);
 - ``seed`` is the sample's own seed (an int < 2**64) for any randomness inside the model;
 - the result maps each name of :attr:`Runner.outputs` to an SI float (landing quantities).
 
@@ -25,19 +26,31 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from ..errors import ChutedynError
+from ..params import CHECKS, check_value
 from ..units import SI_UNITS
+
+#: Where a config gives a runner's inputs: the prefix of their names in messages.
+INPUTS_TABLE = "montecarlo.inputs"
 
 
 @dataclass(frozen=True)
 class Quantity:
-    """A declared input or output: its kind (:data:`chutedyn.units.SI_UNITS`) and meaning."""
+    """A declared input or output: its kind (:data:`chutedyn.units.SI_UNITS`) and meaning.
+
+    ``check`` (a key of :data:`chutedyn.params.CHECKS`, e.g. ``"positive"``) is what an
+    input may be: a fixed value outside it is refused when the study is loaded, a drawn
+    one makes its sample fail (:meth:`Runner.__call__`). Outputs leave it as it is.
+    """
 
     kind: str
     doc: str
+    check: str = "finite"
 
     def __post_init__(self):
         if self.kind not in SI_UNITS:
             raise ValueError(f"unknown kind of quantity {self.kind!r}")
+        if self.check not in CHECKS:
+            raise ValueError(f"unknown check {self.check!r}; use one of {', '.join(CHECKS)}")
 
 
 @dataclass(frozen=True)
@@ -67,6 +80,10 @@ class Runner:
     settings: Mapping[str, object] = field(default_factory=dict, compare=False)
 
     def __call__(self, scenario, inputs, seed) -> dict:
+        """The function's outputs as floats, after each input is checked (its
+        :attr:`Quantity.check`: :class:`~chutedyn.params.ParameterError` names it)."""
+        for name, q in self.inputs.items():
+            check_value(INPUTS_TABLE, name, inputs[name], q.check)
         result = self.function(scenario, inputs, seed)
         missing = [k for k in self.outputs if k not in result]
         if missing:

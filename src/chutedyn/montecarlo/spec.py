@@ -27,10 +27,10 @@ from pathlib import Path
 
 from ..config import scenario_from_dict
 from ..errors import ChutedynError, ConfigError
-from ..params import Scenario
+from ..params import ParameterError, Scenario, check_value
 from ..studies.keys import KEYS, get_value
 from .distributions import Fixed, parse_distribution
-from .runners import Runner, resolve_runner
+from .runners import INPUTS_TABLE, Runner, resolve_runner
 
 SECTION = "montecarlo"
 
@@ -80,7 +80,10 @@ def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
     ConfigError
         Naming the file and the key: unknown keys or inputs, a missing runner input, a bad
         distribution (unknown name, std <= 0, crossed bounds, mode outside them, wrong
-        unit), or a count (``system.parachute_count``) that is not fixed.
+        unit), a count (``system.parachute_count``) that is not fixed, or a fixed value
+        that its key or runner input does not allow (``altitude = "-100 ft"``: the check of
+        the field or of the runner's :class:`~.runners.Quantity`). A distribution that
+        reaches outside what is allowed is not an error: its samples there fail.
     """
     if not isinstance(section, dict):
         raise ConfigError(f"{source}: [{SECTION}] must be a table")
@@ -104,15 +107,20 @@ def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
             p = KEYS[name]
             if getattr(scenario, p.section) is None:
                 raise ConfigError(f"{source}: {key}: the scenario has no [{p.section}] section")
-            kind = p.kind
         elif name in runner.inputs:
-            kind = runner.inputs[name].kind
+            p = runner.inputs[name]
         else:
             raise ConfigError(f"{source}: unknown input {key}; allowed are the scenario keys "
                               f"and the inputs of runner {runner.name}: {', '.join(allowed)}")
-        dist = parse_distribution(key, inputs[name], kind, source)
-        if name in KEYS and KEYS[name].check == "count" and not isinstance(dist, Fixed):
+        dist = parse_distribution(key, inputs[name], p.kind, source)
+        if p.check == "count" and not isinstance(dist, Fixed):
             raise ConfigError(f"{source}: {key} is a count and cannot follow a distribution")
+        if isinstance(dist, Fixed):  # the check each sample would fail: refused here
+            try:
+                check_value(INPUTS_TABLE, name, dist.value, p.check)
+            except ParameterError as exc:
+                raise ConfigError(f"{source}: {key} = {inputs[name]!r} is not allowed: must "
+                                  f"be {exc.allowed}") from None
         out[name] = dist
     missing = [n for n in runner.inputs if n not in out]
     if missing:
