@@ -3,6 +3,7 @@
 import math
 from importlib import resources
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -13,7 +14,11 @@ from chutedyn.montecarlo.multibody_landing import (
     MULTIBODY_LANDING,
     MULTIBODY_LANDING_RIGID,
     OPTIONS,
+    TOLERANCE,
+    multibody_runner,
 )
+from chutedyn.montecarlo.sampling import column, evaluate_chunk
+from chutedyn.montecarlo.spec import MonteCarloSpec, Study
 from chutedyn.multibody import InitialCondition, simulate_multibody
 
 EXAMPLE = resources.files("chutedyn") / "data" / "montecarlo_multibody.toml"
@@ -94,14 +99,15 @@ def test_rigid_capsule_reports_its_tilt():
     assert 0 < got["tilt"] < math.radians(10)
 
 
-def test_out_of_range_input_is_a_sample_status_naming_it(tmp_path):
-    text = EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "-5 ft"')
+def test_drawn_input_out_of_range_is_a_sample_status_naming_it(tmp_path):
+    below = 'altitude = { distribution = "uniform", low = "-50 ft", high = "-5 ft" }'
     cfg = tmp_path / "mc.toml"
-    cfg.write_text(text)
+    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', below))
     run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial",
                    progress=False)
     status = ResultStore(tmp_path / "r.parquet").read()["status"]
-    assert status.str.startswith("altitude = ").all()
+    assert status.str.match(r"montecarlo.inputs.altitude = -[\d.]+ is not allowed: must be a "
+                            r"finite number > 0").all()
 
 
 @pytest.mark.parametrize("edit, message", [
@@ -109,6 +115,14 @@ def test_out_of_range_input_is_a_sample_status_naming_it(tmp_path):
     (('final_window = "10 s"', 'final_window = "10 ft"'), "montecarlo.inputs.final_window"),
     (('altitude = "1000 ft"', 'altitude = "1000 ft"\ntilt = "1 deg"'),
      "unknown input montecarlo.inputs.tilt"),
+    # fixed values out of range: refused at load time, with what is allowed
+    (('altitude = "1000 ft"', 'altitude = "-100 ft"'), "montecarlo.inputs.altitude = "
+     "'-100 ft' is not allowed: must be a finite number > 0"),
+    (('final_window = "10 s"', 'final_window = "0 s"'), "montecarlo.inputs.final_window = "
+     "'0 s' is not allowed: must be a finite number > 0"),
+    (('wind_speed = { distribution = "triangular", low = "0 ft/s", mode = "10 ft/s", '
+      'high = "30 ft/s" }', 'wind_speed = "-1 ft/s"'), "montecarlo.inputs.wind_speed = "
+     "'-1 ft/s' is not allowed: must be a finite number >= 0"),
 ])
 def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
     cfg = tmp_path / "mc.toml"
@@ -116,6 +130,7 @@ def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
     code, _, err = cli("montecarlo", cfg, "--samples", 2, "--seed", 1, "--out",
                        tmp_path / "r.parquet", "--scheduler", "serial")
     assert code == 2 and message in err
+    assert not (tmp_path / "r.parquet").exists()  # refused before any sample
 
 
 def test_local_cluster_gives_the_serial_results(tmp_path):
@@ -130,3 +145,48 @@ def test_local_cluster_gives_the_serial_results(tmp_path):
     local = ResultStore(tmp_path / "local.parquet").read()
     assert (serial["status"] == "ok").all() and len(serial) == n
     pd.testing.assert_frame_equal(local, serial, check_exact=True)
+
+
+def _with_runner(study, runner):
+    return Study(study.scenario, MonteCarloSpec(runner, study.spec.inputs), study.texts)
+
+
+def test_tolerance_is_recorded_and_part_of_the_digest():
+    study = load_study(EXAMPLE)
+    settings = study.describe()["runner_settings"]
+    assert settings["rtol"] == settings["atol"] == TOLERANCE == OPTIONS.rtol
+    assert settings["max_steps"] == MAX_STEPS
+    tighter = multibody_runner("multibody-landing", OPTIONS.replace(rtol=1e-6, atol=1e-6))
+    assert _with_runner(study, tighter).digest() != study.digest()  # no resuming across it
+
+
+#: Bounds of the convergence test (docs/montecarlo.md, "Integration tolerance"): error
+#: relative to the quantity's spread across samples (its standard deviation).
+MEDIAN_ERROR, P90_ERROR, PERCENTILE_ERROR = 3e-3, 1.5e-2, 3e-2
+#: A sample is "sensitive" where a quantity is off by more than this share of the spread;
+#: at most SENSITIVE_SHARE of the samples may be.
+SENSITIVE_ERROR, SENSITIVE_SHARE = 0.05, 0.05
+
+
+def test_runner_tolerance_converges_against_a_tight_reference(tmp_path):
+    """The built-in runner (rtol = atol = TOLERANCE) against rtol = atol = 1e-9, 100 samples
+    of the shipped example from the paper's 4,500 ft."""
+    cfg = tmp_path / "mc.toml"
+    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "4500 ft"'))
+    study = load_study(cfg)
+    n = 100
+    got = evaluate_chunk(study, 1, 0, n).to_pandas()
+    tight = multibody_runner("tight", OPTIONS.replace(rtol=1e-9, atol=1e-9))
+    ref = evaluate_chunk(_with_runner(study, tight), 1, 0, n).to_pandas()
+    assert (got["status"] == "ok").all() and (ref["status"] == "ok").all()
+    sensitive = set()
+    for name, q in MULTIBODY_LANDING.outputs.items():
+        c = column(name, q.kind)
+        spread = ref[c].std()
+        error = (got[c] - ref[c]).abs() / spread
+        assert error.median() < MEDIAN_ERROR and error.quantile(0.9) < P90_ERROR, name
+        points = [5, 50, 95]
+        gap = np.abs(np.percentile(got[c], points) - np.percentile(ref[c], points)) / spread
+        assert gap.max() < PERCENTILE_ERROR, name
+        sensitive |= set(error.index[error > SENSITIVE_ERROR])
+    assert len(sensitive) <= SENSITIVE_SHARE * n

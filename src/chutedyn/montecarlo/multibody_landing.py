@@ -35,14 +35,14 @@ from functools import partial
 
 import numpy as np
 
-from ..errors import ChutedynError
 from ..multibody import InitialCondition, MultibodyOptions, simulate_multibody
-from ..multibody.results import swing_angles
+from ..multibody.results import swing_angle
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
 INPUTS = {
-    "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0"),
+    "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0",
+                         "positive"),
     **SHARED_INPUTS,
 }
 
@@ -78,7 +78,8 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         One case; needs [flight], [riser], [cluster] (and [capsule] for a rigid capsule).
     inputs : dict
         SI values of every name in :data:`INPUTS`: altitude [m], angles [rad], rates
-        [rad/s], wind speed [m/s], final window [s].
+        [rad/s], wind speed [m/s], final window [s]; within what each allows (checked by
+        the :class:`~.runners.Runner`).
     seed : int
         Unused: the model is deterministic.
     options : MultibodyOptions
@@ -95,15 +96,9 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
     Raises
     ------
     ChutedynError
-        On an input out of its range (naming it), a scenario the model cannot fly, no
-        steady descent, or an integration that stops (its message gives time and cause).
+        On a scenario the model cannot fly, no steady descent, or an integration that
+        stops (its message gives time and cause).
     """
-    for name in ("altitude", "final_window"):
-        if not inputs[name] > 0:
-            raise ChutedynError(f"{name} = {inputs[name]!r} is not allowed: must be > 0")
-    if not inputs["wind_speed"] >= 0:
-        raise ChutedynError(f"wind_speed = {inputs['wind_speed']!r} m/s is not allowed: "
-                            "must be >= 0")
     e1, e2 = plane_axes(inputs["swing_azimuth"])
     wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
     start = InitialCondition(inputs["altitude"], inputs["initial_swing_angle"],
@@ -112,7 +107,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
                                                              float(wind @ e2), 0.0)),
                              initial=start, until="ground", max_steps=max_steps)
     land, Y = run.landing, run.states
-    final = swing_angles(run.model, Y[run.t >= land.time - inputs["final_window"]])[2]
+    final = swing_angle(run.model, Y[run.t >= land.time - inputs["final_window"]])
     where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
     out = {
         "time_to_ground": land.time,
@@ -139,8 +134,11 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
 
         CONSTANT = multibody_runner("multibody-constant-density",
                                     MultibodyOptions(density="constant"))
+        TIGHT = multibody_runner("multibody-landing-1e-8",
+                                 OPTIONS.replace(rtol=1e-8, atol=1e-8))
 
-    and ``runner = "mymodels:CONSTANT"`` in the config.
+    and ``runner = "mymodels:CONSTANT"`` in the config. The options and ``max_steps``
+    are the runner's :attr:`~.runners.Runner.settings` (recorded with the results).
 
     Parameters
     ----------
@@ -153,15 +151,28 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
         Limit on integrator steps per sample.
     """
     outputs = {**OUTPUTS, **(TILT if options.capsule == "rigid" else {})}
-    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs)
+    settings = {k: getattr(options, k) for k in ("capsule", "aero", "density", "rtol", "atol",
+                                                 "dt_out", "trim")}
+    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs,
+                  {**settings, "max_steps": max_steps})
 
+
+#: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,
+#: over 200 samples of the shipped example from 4,500 ft, every landing quantity's median
+#: error is <= 1.5e-3 of its spread across samples (peak_riser_tension, sampled at the
+#: steps; the others <= 5e-5), its 90th percentile <= 6.1e-3, and the 5/50/95 % points
+#: agree within 1.3e-2 of the spread, for 23 % less time per sample than 1e-6; 3 of the
+#: 200 samples are sensitive to the integration (a quantity off by > 5 % of its spread; 1
+#: at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
+TOLERANCE = 1e-5
 
 #: The built-in runners' modelling choices: the ``cubic`` canopy model, smooth through
 #: alpha = 0, which the swings of a wide distribution reach (the ``linear`` model's normal
 #: force jumps there: with the shipped example's distributions, 1 of the first 60 samples
 #: stops from 1,000 ft and 14 of 60 from 4,500 ft, none with ``cubic``); the US Standard
-#: Atmosphere 1976; default tolerances.
-OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled")
+#: Atmosphere 1976; rtol = atol = :data:`TOLERANCE`.
+OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled", rtol=TOLERANCE,
+                           atol=TOLERANCE)
 
 #: Particle capsule (``"multibody-landing"``).
 MULTIBODY_LANDING = multibody_runner("multibody-landing", OPTIONS)
