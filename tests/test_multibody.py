@@ -222,6 +222,17 @@ def test_solver_failure_reports_time_and_cause():
     trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
     y0[7] = np.nan
     assert integrate(y0, trim.model.tuple, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
+    # a degenerate state (canopy 1 at the attachment point: zero riser length) divides by
+    # zero: NumPy's error model (chutedyn.compiled) makes it a non-finite derivative, which
+    # the integrator reports at t = 0, not a ZeroDivisionError from compiled code
+    _, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    y0[6:9] = y0[0:3]
+    dy, diag = np.empty_like(y0), np.empty((2, ND))
+    evaluate(y0, trim.model.tuple, dy, diag)
+    assert not np.all(np.isfinite(dy))
+    t, _, status, t_stop, *_ = integrate(y0, trim.model.tuple, 10.0, 0.1, 1e-6, 1e-6, True,
+                                         0.01, 1000)
+    assert status == 2 and t_stop == 0.0
 
 
 def test_missing_sections_and_bad_options_are_named():

@@ -28,8 +28,8 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..errors import ChutedynError
 
 #: Model names, indexed by the integer code the compiled core uses.
@@ -42,7 +42,7 @@ TABLES = {
 }
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def coefficients(alpha, model, alpha_0, slope, c_a, table):
     """Normal and axial force coefficients ``(C_N, C_A)`` at angle of attack ``alpha``.
 

@@ -18,8 +18,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..errors import ChutedynError
 
 #: Altitude range of the US Standard Atmosphere 1976 in ``ambiance`` [m].
@@ -159,7 +159,7 @@ def wind_on_grid(h, wind):
     return np.broadcast_to(w, (h.size, 3))
 
 
-@njit(cache=True)
+@kernel()
 def environment_at(h, h0, dh, values):
     """Interpolate the environment table at altitude ``h``.
 

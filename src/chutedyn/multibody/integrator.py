@@ -26,8 +26,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from .physics import D_TENSION, evaluate
 
 #: Status codes returned by :func:`integrate`, and their meaning.
@@ -55,7 +55,7 @@ D4, D5 = -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0
 D6, D7 = -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0
 
 
-@njit(cache=True)
+@kernel()
 def _dense(cont, theta, out):
     """Evaluate the continuous extension at step fraction ``theta`` into ``out``."""
     t1 = 1.0 - theta
@@ -64,14 +64,14 @@ def _dense(cont, theta, out):
             cont[3, k] + t1 * cont[4, k])))
 
 
-@njit(cache=True)
+@kernel()
 def _copy(src, dst):
     """``dst[:] = src``: an explicit loop compiles seconds faster than array assignment."""
     for k in range(src.shape[0]):
         dst[k] = src[k]
 
 
-@njit(cache=True)
+@kernel()
 def _locate(cont, f_old, f_new, work):
     """Step fraction in [0, 1] where the interpolated capsule height ``y[2]`` is 0.
 
@@ -101,7 +101,7 @@ def _locate(cont, f_old, f_new, work):
     return th
 
 
-@njit(cache=True)
+@kernel()
 def _finite(a):
     for k in range(a.shape[0]):
         if not math.isfinite(a[k]):
@@ -109,7 +109,7 @@ def _finite(a):
     return True
 
 
-@njit(cache=True)
+@kernel()
 def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
     """Integrate the multibody model from ``t = 0``.
 

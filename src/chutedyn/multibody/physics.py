@@ -34,8 +34,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..core.aero_models import coefficients
 from ..core.atmosphere import environment_at
 
@@ -66,7 +66,7 @@ D_ALPHA, D_TENSION, D_Q, D_LENGTH = 0, 1, 2, 3
 ND = 4
 
 
-@njit(cache=True)
+@kernel()
 def rotation(y, R):
     """Fill ``R`` (3 x 3, body -> N) from the normalised quaternion ``y[6:10]``."""
     q0, q1, q2, q3 = y[6], y[7], y[8], y[9]
@@ -83,7 +83,7 @@ def rotation(y, R):
     R[2, 2] = 1.0 - 2.0 * (q1 * q1 + q2 * q2)
 
 
-@njit(cache=True)
+@kernel()
 def attachment(y, J, r_att):
     """Position and velocity in N of the riser attachment point (two 3-tuples).
 
@@ -106,13 +106,13 @@ def attachment(y, J, r_att):
     return att, vatt
 
 
-@njit(cache=True)
+@kernel()
 def canopy_mass(rho, P):
     """Mass of one canopy at density ``rho``: dry mass plus entrapped air ``~ rho`` [kg]."""
     return P[P_MDRY] + P[P_MAIR] * rho / P[P_RHOREF]
 
 
-@njit(cache=True)
+@kernel()
 def evaluate(y, M, dy, diag):
     """Time derivative ``dy`` of state ``y`` and per-canopy diagnostics ``diag``.
 
@@ -204,7 +204,7 @@ def evaluate(y, M, dy, diag):
     rigid_body_rates(y, J, J_inv, r_att, (fx, fy, fz), dy)
 
 
-@njit(cache=True)
+@kernel()
 def rigid_body_rates(y, J, J_inv, r_att, f_att, dy):
     """Quaternion rate and Euler's equations of the capsule (``dy[6:13]``).
 

@@ -23,8 +23,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..errors import ChutedynError
 from .interpreted import python_version
 from .model import MultibodyModel, riser_directions
@@ -95,7 +95,7 @@ class Trim:
         return (self.velocity[2] - self.wind[2]) * math.sqrt(rho_trim / rho)
 
 
-@njit(cache=True)
+@kernel()
 def _place(y, altitude, velocity, offsets, M):
     """Fill ``y``: the capsule's attachment point at ``altitude`` (level capsule), the
     canopies at ``offsets`` from it, every body moving with ``velocity``."""
@@ -125,7 +125,7 @@ def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
     return y
 
 
-@njit(cache=True)
+@kernel()
 def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     """Trim equations at unknowns ``x = (V1, V3, offsets, l0)`` into ``out``.
 
@@ -153,7 +153,7 @@ def _residual(x, M, altitude, wind, length, y, dy, diag, out):
         out[3 + 3 * n + i] = (d - length) * (P[P_G] / length)
 
 
-@njit(cache=True)
+@kernel()
 def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
     """Least-squares root of the trim equations (:func:`_residual`) from ``x0``.
 
