@@ -102,7 +102,7 @@ def test_rigid_capsule_reports_its_tilt():
 def test_drawn_input_out_of_range_is_a_sample_status_naming_it(tmp_path):
     below = 'altitude = { distribution = "uniform", low = "-50 ft", high = "-5 ft" }'
     cfg = tmp_path / "mc.toml"
-    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', below))
+    cfg.write_text(EXAMPLE.read_text().replace('altitude = "4500 ft"', below))
     run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial",
                    progress=False)
     status = ResultStore(tmp_path / "r.parquet").read()["status"]
@@ -111,12 +111,12 @@ def test_drawn_input_out_of_range_is_a_sample_status_naming_it(tmp_path):
 
 
 @pytest.mark.parametrize("edit, message", [
-    (('altitude = "1000 ft"', ""), "missing input montecarlo.inputs.altitude"),
+    (('altitude = "4500 ft"', ""), "missing input montecarlo.inputs.altitude"),
     (('final_window = "10 s"', 'final_window = "10 ft"'), "montecarlo.inputs.final_window"),
-    (('altitude = "1000 ft"', 'altitude = "1000 ft"\ntilt = "1 deg"'),
+    (('altitude = "4500 ft"', 'altitude = "4500 ft"\ntilt = "1 deg"'),
      "unknown input montecarlo.inputs.tilt"),
     # fixed values out of range: refused at load time, with what is allowed
-    (('altitude = "1000 ft"', 'altitude = "-100 ft"'), "montecarlo.inputs.altitude = "
+    (('altitude = "4500 ft"', 'altitude = "-100 ft"'), "montecarlo.inputs.altitude = "
      "'-100 ft' is not allowed: must be a finite number > 0"),
     (('final_window = "10 s"', 'final_window = "0 s"'), "montecarlo.inputs.final_window = "
      "'0 s' is not allowed: must be a finite number > 0"),
@@ -168,12 +168,10 @@ MEDIAN_ERROR, P90_ERROR, PERCENTILE_ERROR = 3e-3, 1.5e-2, 3e-2
 SENSITIVE_ERROR, SENSITIVE_SHARE = 0.05, 0.05
 
 
-def test_runner_tolerance_converges_against_a_tight_reference(tmp_path):
+def test_runner_tolerance_converges_against_a_tight_reference():
     """The built-in runner (rtol = atol = TOLERANCE) against rtol = atol = 1e-9, 100 samples
     of the shipped example from the paper's 4,500 ft."""
-    cfg = tmp_path / "mc.toml"
-    cfg.write_text(EXAMPLE.read_text().replace('altitude = "1000 ft"', 'altitude = "4500 ft"'))
-    study = load_study(cfg)
+    study = load_study(EXAMPLE)
     n = 100
     got = evaluate_chunk(study, 1, 0, n).to_pandas()
     tight = multibody_runner("tight", OPTIONS.replace(rtol=1e-9, atol=1e-9))
