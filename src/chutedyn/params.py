@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
+from functools import cache
 
 import numpy as np
 
@@ -95,25 +96,65 @@ def check_value(section: str, name: str, value, check: str):
     return arr
 
 
+@cache
+def _checks(cls) -> dict:
+    """``{field name: its check, or None}`` of the dataclass ``cls``."""
+    return {f.name: f.metadata.get("check") for f in fields(cls)}
+
+
+def copy_with(obj, changes: dict):
+    """A copy of the frozen dataclass instance ``obj`` with the fields ``changes`` set.
+
+    The copy is made without ``__init__`` (and so without ``__post_init__``), which costs
+    a fraction of :func:`dataclasses.replace`: the caller checks what it changes. Only
+    for dataclasses whose instance dictionary holds their fields alone.
+
+    Raises
+    ------
+    TypeError
+        If a name in ``changes`` is not a field of ``obj`` (as
+        :func:`dataclasses.replace`).
+    """
+    cls = type(obj)
+    names = _checks(cls)
+    for name in changes:
+        if name not in names:
+            raise TypeError(f"{cls.__name__} has no field {name!r}")
+    new = object.__new__(cls)
+    new.__dict__.update(obj.__dict__)
+    new.__dict__.update(changes)
+    return new
+
+
 class _Validated:
     """Mixin: validate every :func:`qfield` on construction."""
 
     SECTION = ""
 
     def __post_init__(self):
-        for f in fields(self):
-            if "check" not in f.metadata:
-                continue
-            value = check_value(self.SECTION, f.name, getattr(self, f.name), f.metadata["check"])
-            object.__setattr__(self, f.name, value)
+        for name, check in _checks(type(self)).items():
+            if check is not None:
+                object.__setattr__(self, name,
+                                   check_value(self.SECTION, name, getattr(self, name), check))
         self._check_relations()
 
     def _check_relations(self):
         """Cross-field checks; overridden where a section has them."""
 
     def replace(self, **changes):
-        """Return a copy with ``changes`` applied (validated again)."""
-        return replace(self, **changes)
+        """Return a copy with ``changes`` applied.
+
+        The changed fields are checked (:func:`check_value`), then the relations between
+        fields; the others were checked when this instance was made.
+        """
+        checks = _checks(type(self))
+        new = copy_with(self, changes)
+        for name, value in changes.items():
+            if checks[name] is not None:
+                object.__setattr__(new, name, check_value(self.SECTION, name, value,
+                                                          checks[name]))
+        new._check_relations()
+        return new
 
 
 @dataclass(frozen=True, eq=False)
@@ -209,7 +250,7 @@ class Scenario:
 
     def replace(self, **changes):
         """Return a copy with whole sections (or the name) replaced."""
-        return replace(self, **changes)
+        return copy_with(self, changes)
 
 
 #: The scenario sections, in file order: TOML section name -> dataclass.

@@ -140,8 +140,9 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
 def wind_on_grid(h, wind):
     """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` (the wind of Sec. II, Fig. 2a).
 
-    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table. The
-    result may be a read-only view (a constant wind is broadcast).
+    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table. A
+    constant wind comes back as that vector, shape ``(3,)``, which broadcasts to every
+    altitude.
     """
     if wind is None:
         return np.zeros((h.size, 3))
@@ -154,9 +155,9 @@ def wind_on_grid(h, wind):
             raise ChutedynError("a wind table must hold finite numbers")
         return np.column_stack([np.interp(h, hw, w[:, k]) for k in range(3)])
     w = np.asarray(wind, dtype=float)
-    if w.shape != (3,) or not np.all(np.isfinite(w)):
+    if w.shape != (3,) or not np.isfinite(w).all():
         raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
-    return np.broadcast_to(w, (h.size, 3))
+    return w
 
 
 @kernel()

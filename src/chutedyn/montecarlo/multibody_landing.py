@@ -107,7 +107,8 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
                                                              float(wind @ e2), 0.0)),
                              initial=start, until="ground", max_steps=max_steps)
     land, Y = run.landing, run.states
-    final = swing_angle(run.model, Y[run.t >= land.time - inputs["final_window"]])
+    # the rows with t >= touchdown - final_window (t increases)
+    final = swing_angle(run.model, Y[np.searchsorted(run.t, land.time - inputs["final_window"]):])
     where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
     out = {
         "time_to_ground": land.time,
@@ -115,7 +116,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         "vertical_speed": land.vertical_speed,
         "swing_angle": land.swing_angle,
         "swing_rate": land.swing_rate,
-        "max_swing_final": float(np.max(final)),
+        "max_swing_final": float(final.max()),
         "peak_riser_tension": land.peak_tension,
         "landing_east": float(where[0]),
         "landing_north": float(where[1]),

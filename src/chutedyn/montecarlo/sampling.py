@@ -11,6 +11,7 @@ workers or scheduler, and a sample can be recomputed from its recorded seed alon
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -37,11 +38,30 @@ def column(name: str, kind: str) -> str:
     return f"{name} [{pretty_unit(SI_UNITS[kind])}]"
 
 
+class _Layout(NamedTuple):
+    """What each sample of a study looks up, worked out once per chunk."""
+
+    inputs: tuple  # (name, column) of each varied input, in draw order
+    outputs: tuple  # (name, column) of each runner output
+    keys: tuple  # the inputs that are scenario keys, in draw order
+    runner_inputs: tuple  # the runner's inputs
+
+    @property
+    def columns(self) -> list[str]:
+        return (["sample", "seed"] + [c for _, c in self.inputs]
+                + [c for _, c in self.outputs] + ["status"])
+
+
+def _layout(study: Study) -> _Layout:
+    spec = study.spec
+    return _Layout(tuple((n, column(n, spec.kind(n))) for n in spec.varied),
+                   tuple((n, column(n, q.kind)) for n, q in spec.runner.outputs.items()),
+                   tuple(k for k in spec.inputs if k in KEYS), tuple(spec.runner.inputs))
+
+
 def columns(study: Study) -> list[str]:
     """Results columns: sample, seed, varied inputs, runner outputs, status."""
-    spec = study.spec
-    return (["sample", "seed"] + [column(n, spec.kind(n)) for n in spec.varied]
-            + [column(n, q.kind) for n, q in spec.runner.outputs.items()] + ["status"])
+    return _layout(study).columns
 
 
 def evaluate(study: Study, seed: int, index: int) -> dict:
@@ -50,19 +70,26 @@ def evaluate(study: Study, seed: int, index: int) -> dict:
     A sample whose values are not allowed (e.g. a negative C_A drawn from a normal) or that
     the runner cannot evaluate gets NaN outputs and the reason as its status.
     """
-    spec = study.spec
+    return _evaluate(study, _layout(study), seed, index)
+
+
+def _evaluate(study: Study, layout: _Layout, seed: int, index: int) -> dict:
+    """:func:`evaluate` with the study's :class:`_Layout`."""
+    runner = study.spec.runner
     s = sample_seed(seed, index)
     values = draw_inputs(study, s)
     row = {"sample": index, "seed": s}
-    row.update({column(n, spec.kind(n)): values[n] for n in spec.varied})
+    for name, col in layout.inputs:
+        row[col] = values[name]
     try:
-        scenario = apply_values(study.scenario, {k: v for k, v in values.items() if k in KEYS})
-        result = spec.runner(scenario, {k: values[k] for k in spec.runner.inputs}, s)
+        scenario = apply_values(study.scenario, {k: values[k] for k in layout.keys})
+        result = runner(scenario, {k: values[k] for k in layout.runner_inputs}, s)
         status = "ok"
     except ChutedynError as exc:
-        result = dict.fromkeys(spec.runner.outputs, math.nan)
+        result = dict.fromkeys(runner.outputs, math.nan)
         status = str(exc)
-    row.update({column(n, q.kind): result[n] for n, q in spec.runner.outputs.items()})
+    for name, col in layout.outputs:
+        row[col] = result[name]
     row["status"] = status
     return row
 
@@ -71,8 +98,9 @@ def evaluate_chunk(study: Study, seed: int, start: int, stop: int):
     """Samples ``start .. stop - 1`` as a :class:`pyarrow.Table` (columns of :func:`columns`)."""
     import pyarrow as pa
 
-    rows = [evaluate(study, seed, i) for i in range(start, stop)]
-    names = columns(study)
+    layout = _layout(study)
+    rows = [_evaluate(study, layout, seed, i) for i in range(start, stop)]
+    names = layout.columns
     data = {n: [r[n] for r in rows] for n in names}
     types = {"sample": pa.int64(), "seed": pa.uint64(), "status": pa.string()}
     return pa.table({n: pa.array(data[n], type=types.get(n, pa.float64())) for n in names})

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -26,10 +27,14 @@ from ..core import aerodynamics, pivot
 from ..core.aero_models import TABLES, AeroModel, read_table
 from ..core.atmosphere import EnvironmentTable, make_environment
 from ..errors import ChutedynError, ConfigError
-from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario
+from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
 from . import physics as ph
 
 CAPSULES = ("particle", "rigid")
+
+#: The inertia tensor and its inverse of a particle capsule (unused; read-only, shared).
+_IDENTITY = np.eye(3)
+_IDENTITY.setflags(write=False)
 TRIM_SOLVERS = ("interpreted", "compiled")
 
 
@@ -96,9 +101,9 @@ class MultibodyOptions:
 
     def replace(self, **changes) -> MultibodyOptions:
         """A copy with ``changes`` applied (validated again)."""
-        from dataclasses import replace
-
-        return replace(self, **changes)
+        new = copy_with(self, changes)
+        new.__post_init__()
+        return new
 
     def resolved(self, scenario: Scenario) -> MultibodyOptions:
         """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
@@ -182,6 +187,12 @@ class MultibodyModel:
         """Length of the state vector."""
         return (13 if self.rigid else 6) + 6 * self.n
 
+    @property
+    def canopy_offsets(self) -> np.ndarray:
+        """Canopy positions from the attachment point in the symmetric steady descent,
+        cluster axis vertical [m] (read-only, :func:`cluster_geometry`)."""
+        return cluster_geometry(self.n, self.flyout, self.riser_length)[1]
+
     def base(self, i: int) -> int:
         """Index of canopy ``i``'s position in the state vector."""
         return (13 if self.rigid else 6) + 6 * i
@@ -194,9 +205,7 @@ class MultibodyModel:
 
     def with_l0(self, l0) -> MultibodyModel:
         """A copy with unstretched riser lengths ``l0`` [m]."""
-        from dataclasses import replace
-
-        return replace(self, l0=np.array(l0, dtype=float))
+        return copy_with(self, {"l0": np.array(l0, dtype=float)})
 
 
 def _need(scenario: Scenario, section: str, why: str):
@@ -221,6 +230,30 @@ def riser_directions(azimuth, flyout) -> np.ndarray:
     s, c = math.sin(flyout), math.cos(flyout)
     return np.column_stack([s * np.cos(azimuth), s * np.sin(azimuth),
                             np.full(np.shape(azimuth), -c)])
+
+
+@lru_cache(maxsize=16)
+def cluster_geometry(n: int, flyout: float, length: float):
+    """The symmetric steady-descent geometry of ``n`` canopies, cluster axis vertical.
+
+    Each canopy at ``length`` [m] from the attachment point, flown out by ``flyout``
+    [rad]. Cached, and so read-only: every sample of a Monte Carlo run has the same.
+
+    Returns
+    -------
+    azimuth : ndarray, shape (n,)
+        :func:`canopy_azimuths` [rad].
+    positions : ndarray, shape (n, 3)
+        Canopy positions from the attachment point (:func:`riser_directions`) [m].
+    d0 : ndarray, shape (n, n)
+        Distances between the canopies, the proximity rest lengths [m].
+    """
+    az = canopy_azimuths(n)
+    pos = length * riser_directions(az, flyout)
+    d0 = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
+    for a in (az, pos, d0):
+        a.setflags(write=False)
+    return az, pos, d0
 
 
 def resolve_aero(spec: str, scenario: Scenario, flyout: float) -> tuple[AeroModel, float]:
@@ -290,13 +323,13 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max)
     if options.capsule == "rigid":
         cap = _need(scenario, "capsule", "the rigid capsule")
-        inertia = cap.inertia
+        inertia = np.array(cap.inertia, dtype=float)
         inertia_inv = np.linalg.inv(inertia)
-        r_att = cap.attachment
+        r_att = np.array(cap.attachment, dtype=float)
         cds = cap.drag_area
     else:  # a particle's inertia is unused: the identity, its own inverse
         cap = scenario.capsule
-        inertia, inertia_inv = np.eye(3), np.eye(3)
+        inertia = inertia_inv = _IDENTITY
         r_att = np.zeros(3)
         cds = cap.drag_area if cap is not None else 0.0
     P = np.zeros(ph.NP)
@@ -320,13 +353,11 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     P[ph.P_H0] = env.h0
     P[ph.P_DH] = env.dh
     length = sysp.riser_length / math.cos(psi)
-    az = canopy_azimuths(n)
-    pos = length * riser_directions(az, psi)
-    d0 = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
+    az, _, d0 = cluster_geometry(n, float(psi), float(length))
     return MultibodyModel(scenario=scenario, options=options, n=n,
                           rigid=options.capsule == "rigid", P=P, l0=np.full(n, length),
-                          d0=d0, inertia=np.array(inertia, dtype=float),
-                          inertia_inv=inertia_inv, r_att=np.array(r_att, dtype=float),
+                          d0=d0.copy(),  # writable, as the compiled code was typed for
+                          inertia=inertia, inertia_inv=inertia_inv, r_att=r_att,
                           environment=env, aero=aero, riser_length=length, flyout=psi,
                           azimuth=az, rho_ref=rho_ref, unsteady=unsteady,
                           kappa=kappa, pivot_distance=l_l)

@@ -32,7 +32,7 @@ def _from_vertical(d):
     ``d3 / |d|``."""
     norm = np.linalg.norm(d, axis=-1)
     u = d[..., 2] / norm
-    return np.arccos(np.clip(u, -1.0, 1.0)), norm, u
+    return np.arccos(u.clip(-1.0, 1.0)), norm, u
 
 
 def line_angles(d, dd):
@@ -48,9 +48,10 @@ def line_angles(d, dd):
     theta = np.arctan2(d1, d3)
     theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
     swing, norm, u = _from_vertical(d)
-    u_dot = dd[..., 2] / norm - d3 * np.sum(d * dd, axis=-1) / norm**3
+    u_dot = dd[..., 2] / norm - d3 * (d * dd).sum(axis=-1) / norm**3
     sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
-    swing_rate = np.where(sin_s > 1e-12, -u_dot / np.where(sin_s > 1e-12, sin_s, 1.0), 0.0)
+    moving = sin_s > 1e-12
+    swing_rate = np.where(moving, -u_dot / np.where(moving, sin_s, 1.0), 0.0)
     return theta, theta_dot, swing, swing_rate
 
 

@@ -27,7 +27,7 @@ import numpy as np
 from ..compiled import kernel
 from ..errors import ChutedynError
 from .interpreted import python_version
-from .model import MultibodyModel, riser_directions
+from .model import MultibodyModel
 from .physics import D_ALPHA, D_TENSION, ND, P_G, P_N, P_RIGID, canopy_mass, evaluate
 
 
@@ -51,6 +51,11 @@ class Trim:
         Riser tensions [N] and total angles of attack [rad].
     residual : float
         Largest remaining acceleration [m/s^2].
+    density : float
+        Air density at the trim altitude [kg/m^3].
+    state : ndarray
+        The state vector of the steady descent (read-only): the attachment point at
+        ``altitude``, the canopies at ``offsets`` from it, every body at ``velocity``.
     """
 
     model: MultibodyModel
@@ -61,6 +66,8 @@ class Trim:
     tension: np.ndarray
     alpha: np.ndarray
     residual: float
+    density: float
+    state: np.ndarray
 
     @property
     def descent_rate(self) -> float:
@@ -91,8 +98,7 @@ class Trim:
 
         Every steady force is ``~ rho V^2``, so ``V3 ~ rho^-1/2``.
         """
-        rho_trim = self.model.environment.at(self.altitude)[0]
-        return (self.velocity[2] - self.wind[2]) * math.sqrt(rho_trim / rho)
+        return (self.velocity[2] - self.wind[2]) * math.sqrt(self.density / rho)
 
 
 @kernel()
@@ -241,20 +247,20 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     rho, *wind = model.environment.at(altitude)
     wind = np.array(wind)
     sysp = model.scenario.system
-    dirs = riser_directions(model.azimuth, model.flyout)
     tension = model.total_weight / (n * math.cos(model.flyout))
+    M = model.tuple
     best = None
     for glide in glide_guesses(model):
         c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
         speed = math.sqrt(2 * model.total_weight / (
             rho * n * sysp.reference_area * c_a * math.cos(model.flyout)))
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
-                             (length * dirs).ravel(),
+                             model.canopy_offsets.ravel(),
                              np.full(n, length - tension / model.P[8])])
-        work = (model.tuple[0], model.tuple[1].copy(), *model.tuple[2:])  # l0 is an unknown
+        work = (M[0], M[1].copy(), *M[2:])  # l0 is an unknown
         solver = gauss_newton if compiled else _gauss_newton_interpreted
         x, fun = solver(x0, work, float(altitude), wind, length)
-        worst = float(np.max(np.abs(fun))) if np.all(np.isfinite(x)) else math.inf
+        worst = float(np.abs(fun).max()) if np.isfinite(x).all() else math.inf
         if best is None or worst < best[2]:
             best = (x, fun, worst)
         if worst <= 1e-7 * sysp.gravity:
@@ -268,11 +274,13 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     velocity = np.array([x[0], 0.0, x[1]]) + wind
     dy = np.empty(model.state_size)
     diag = np.empty((n, ND))
-    evaluate(_state(trimmed, altitude, velocity, offsets), trimmed.tuple, dy, diag)
-    if np.any(diag[:, D_TENSION] <= 0):
+    y = _state(trimmed, altitude, velocity, offsets)
+    evaluate(y, trimmed.tuple, dy, diag)
+    if (diag[:, D_TENSION] <= 0).any():
         raise ChutedynError("the steady descent found has a slack riser")
+    y.setflags(write=False)
     return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
-                diag[:, D_ALPHA].copy(), worst)
+                diag[:, D_ALPHA].copy(), worst, rho, y)
 
 
 def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
@@ -309,9 +317,10 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
         The state vector.
     """
     model = trim.model
-    y = _state(model, trim.altitude, trim.velocity, trim.offsets)
+    y = trim.state.copy()
     b_star = mass_centre(model, y)
     shift = np.array([0.0, 0.0, -altitude]) - b_star
+    centre = b_star + shift
     c, s = math.cos(theta), math.sin(theta)
     rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
     v_b = trim.velocity if velocity is None else (
@@ -320,7 +329,7 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
     bodies = [0] + [model.base(i) for i in range(model.n)]
     for b in bodies:
         rel = rot @ (y[b:b + 3] - b_star)
-        y[b:b + 3] = b_star + shift + rel
+        y[b:b + 3] = centre + rel
         y[b + 3:b + 6] = v_b + (theta_dot * rel[2], 0.0, -theta_dot * rel[0])  # w x rel
     if model.rigid:
         y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
