@@ -183,7 +183,7 @@ class SystemParameters(_Validated):
     def _check_relations(self):
         # m_C includes the dry mass W_C/g: the entrapped-air mass cannot be negative.
         air = self.parachute_mass * self.gravity - self.parachute_dry_weight
-        if np.any(air < 0):
+        if (air < 0).any() if isinstance(air, np.ndarray) else air < 0:  # a sweep, or a float
             raise ParameterError(
                 self.SECTION, "parachute_mass", self.parachute_mass,
                 "at least the dry mass parachute_dry_weight/gravity (entrapped air >= 0)")

@@ -94,8 +94,17 @@ class EnvironmentTable:
 
     def density(self, h) -> np.ndarray:
         """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
-        grid = self.h0 + self.dh * np.arange(self.values.shape[0])
+        grid = _table_grid(self.h0, self.dh, self.values.shape[0])
         return np.interp(np.asarray(h, dtype=float), grid, self.values[:, 0])
+
+
+@lru_cache(maxsize=16)
+def _table_grid(h0: float, dh: float, n: int) -> np.ndarray:
+    """The altitudes ``h0 + dh k`` of an :class:`EnvironmentTable`'s ``n`` rows, read-only
+    (cached: a Monte Carlo run's tables share one grid)."""
+    grid = h0 + dh * np.arange(n)
+    grid.setflags(write=False)
+    return grid
 
 
 def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0,

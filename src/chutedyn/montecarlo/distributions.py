@@ -22,6 +22,7 @@ own, so a sample's values do not depend on which other samples are drawn.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.special import log_ndtr, ndtr, ndtri, ndtri_exp
@@ -100,17 +101,24 @@ class TruncatedNormal:
     low: float
     high: float
 
-    def draw(self, rng: np.random.Generator) -> float:
+    @cached_property
+    def _standard_bounds(self) -> tuple:
+        """``(a, b, Phi(a), Phi(b) - Phi(a))``: the bounds in standard deviations from the
+        mean, the probability below ``a`` and between them (once, not every draw)."""
         a = (self.low - self.mean) / self.std
         b = (self.high - self.mean) / self.std
+        pa = ndtr(a)
+        return a, b, pa, ndtr(b) - pa
+
+    def draw(self, rng: np.random.Generator) -> float:
+        a, b, pa, between = self._standard_bounds
         u = rng.uniform()
         if b <= 0:
             z = _lower_tail(a, b, u)
         elif a >= 0:  # the mirror image of a lower tail
             z = -_lower_tail(-b, -a, 1.0 - u)
         else:
-            pa = ndtr(a)
-            z = ndtri(pa + u * (ndtr(b) - pa))
+            z = ndtri(pa + u * between)
         # clipped to [low, high] as np.clip would, without its overhead on a scalar
         return float(min(max(self.mean + self.std * z, self.low), self.high))
 

@@ -108,7 +108,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
                              initial=start, until="ground", max_steps=max_steps)
     land, Y = run.landing, run.states
     # the rows with t >= touchdown - final_window (t increases)
-    final = swing_angle(run.model, Y[np.searchsorted(run.t, land.time - inputs["final_window"]):])
+    final = swing_angle(run.model, Y[run.t.searchsorted(land.time - inputs["final_window"]):])
     where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
     out = {
         "time_to_ground": land.time,
@@ -116,7 +116,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         "vertical_speed": land.vertical_speed,
         "swing_angle": land.swing_angle,
         "swing_rate": land.swing_rate,
-        "max_swing_final": float(final.max()),
+        "max_swing_final": float(np.maximum.reduce(final)),
         "peak_riser_tension": land.peak_tension,
         "landing_east": float(where[0]),
         "landing_north": float(where[1]),

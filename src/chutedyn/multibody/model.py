@@ -100,9 +100,11 @@ class MultibodyOptions:
                 raise ChutedynError(f"{key} = {v!r} is not allowed: must be a finite number > 0")
 
     def replace(self, **changes) -> MultibodyOptions:
-        """A copy with ``changes`` applied (validated again)."""
+        """A copy with ``changes`` applied (validated again; the wind is checked where it
+        is tabulated, :func:`chutedyn.core.atmosphere.make_environment`)."""
         new = copy_with(self, changes)
-        new.__post_init__()
+        if changes.keys() - {"wind"}:
+            new.__post_init__()
         return new
 
     def resolved(self, scenario: Scenario) -> MultibodyOptions:
@@ -301,7 +303,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
     riser = _need(scenario, "riser", "the multibody model")
     cluster = _need(scenario, "cluster", "the multibody model")
-    if np.ndim(sysp.riser_length) or np.ndim(riser.stiffness):
+    if isinstance(sysp.riser_length, np.ndarray) or isinstance(riser.stiffness, np.ndarray):
         raise ConfigError("the multibody model takes one parameter set, not arrays")
     n = int(sysp.parachute_count)
     if n > 1 and cluster.proximity_stiffness <= 0:
@@ -355,7 +357,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     length = sysp.riser_length / math.cos(psi)
     az, _, d0 = cluster_geometry(n, float(psi), float(length))
     return MultibodyModel(scenario=scenario, options=options, n=n,
-                          rigid=options.capsule == "rigid", P=P, l0=np.full(n, length),
+                          rigid=options.capsule == "rigid", P=P, l0=np.array([length] * n),
                           d0=d0.copy(),  # writable, as the compiled code was typed for
                           inertia=inertia, inertia_inv=inertia_inv, r_att=r_att,
                           environment=env, aero=aero, riser_length=length, flyout=psi,

@@ -30,9 +30,9 @@ def _vec(prefix, body, r, doc):
 def _from_vertical(d):
     """Angle of the lines ``d`` from the vertical, ``arccos(d3 / |d|)`` [rad]; ``|d|``;
     ``d3 / |d|``."""
-    norm = np.linalg.norm(d, axis=-1)
+    norm = np.sqrt(np.add.reduce(d * d, axis=-1))  # np.linalg.norm's sum, without its checks
     u = d[..., 2] / norm
-    return np.arccos(u.clip(-1.0, 1.0)), norm, u
+    return np.arccos(np.minimum(np.maximum(u, -1.0), 1.0)), norm, u
 
 
 def line_angles(d, dd):

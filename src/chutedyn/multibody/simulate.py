@@ -20,6 +20,9 @@ from .model import MultibodyModel, MultibodyOptions, build_model
 from .results import Landing, build_series
 from .trim import Trim, initial_state, solve_trim
 
+#: What an initial condition's values may be.
+_NUMBERS = (int, float)
+
 
 @dataclass(frozen=True)
 class InitialCondition:
@@ -35,8 +38,8 @@ class InitialCondition:
     velocity: tuple | None = None
 
     def __post_init__(self):
-        vals = [self.altitude, self.theta, self.theta_dot] + list(self.velocity or ())
-        if not all(isinstance(v, int | float) and math.isfinite(v) for v in vals):
+        vals = (self.altitude, self.theta, self.theta_dot, *(self.velocity or ()))
+        if not all(isinstance(v, _NUMBERS) and math.isfinite(v) for v in vals):
             raise ChutedynError(f"initial condition values must be finite numbers: {self}")
         if self.altitude <= 0:
             raise ChutedynError(f"initial altitude {self.altitude!r} m must be > 0")
@@ -154,7 +157,7 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
     landing = None
     if status == 1:
         rho_ground = float(model.environment.density(0.0))
-        landing = Landing.from_states(model, t, Y, float(np.max(peak)),
+        landing = Landing.from_states(model, t, Y, float(np.maximum.reduce(peak)),
                                       trim.descent_rate_at(rho_ground))
     stats = {"accepted": int(counts[0]), "rejected": int(counts[1]), "evaluations": int(counts[2])}
     return MultibodyResult(t, Y, landing, trim, model, stats, meta)

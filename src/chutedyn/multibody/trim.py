@@ -256,11 +256,13 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
             rho * n * sysp.reference_area * c_a * math.cos(model.flyout)))
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              model.canopy_offsets.ravel(),
-                             np.full(n, length - tension / model.P[8])])
+                             [length - tension / model.P[8]] * n])
         work = (M[0], M[1].copy(), *M[2:])  # l0 is an unknown
         solver = gauss_newton if compiled else _gauss_newton_interpreted
         x, fun = solver(x0, work, float(altitude), wind, length)
-        worst = float(np.abs(fun).max()) if np.isfinite(x).all() else math.inf
+        # the reductions of fun.max() and x.all(), without their Python wrappers
+        finite = np.logical_and.reduce(np.isfinite(x))
+        worst = float(np.maximum.reduce(np.abs(fun))) if finite else math.inf
         if best is None or worst < best[2]:
             best = (x, fun, worst)
         if worst <= 1e-7 * sysp.gravity:
@@ -276,7 +278,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     diag = np.empty((n, ND))
     y = _state(trimmed, altitude, velocity, offsets)
     evaluate(y, trimmed.tuple, dy, diag)
-    if (diag[:, D_TENSION] <= 0).any():
+    if np.logical_or.reduce(diag[:, D_TENSION] <= 0):
         raise ChutedynError("the steady descent found has a slack riser")
     y.setflags(write=False)
     return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
