@@ -23,6 +23,7 @@ calls; :class:`AeroModel` is the validated, vectorised Python face of the same c
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -129,7 +130,7 @@ class AeroModel:
             object.__setattr__(self, "table", check_table(self.table, self.name or "table"))
             return
         for key in ("alpha_0", "slope", "c_a"):
-            if not np.isfinite(getattr(self, key)):
+            if not math.isfinite(getattr(self, key)):
                 raise ChutedynError(f"aerodynamic model {key} must be finite")
         if self.c_a <= 0:
             raise ChutedynError(f"aerodynamic model c_a = {self.c_a!r} must be > 0")
@@ -149,11 +150,14 @@ class AeroModel:
     def __call__(self, alpha):
         """``(C_N, C_A)`` arrays at angles ``alpha`` [rad] (any shape)."""
         alpha = np.asarray(alpha, dtype=float)
+        args = (self.code, self.alpha_0, self.slope, self.c_a, self.table_array)
+        if alpha.ndim == 0:  # one angle (a trim's guess, a dumbbell step): no loop
+            cn, ca = coefficients.py_func(float(alpha), *args)
+            return np.array(cn, dtype=float), np.array(ca, dtype=float)
         cn = np.empty(alpha.shape)
         ca = np.empty(alpha.shape)
         for i, a in np.ndenumerate(alpha):  # the compiled function's Python source
-            cn[i], ca[i] = coefficients.py_func(float(a), self.code, self.alpha_0, self.slope,
-                                                self.c_a, self.table_array)
+            cn[i], ca[i] = coefficients.py_func(float(a), *args)
         return cn, ca
 
     def trims(self) -> np.ndarray:

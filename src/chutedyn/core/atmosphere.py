@@ -164,7 +164,7 @@ def wind_on_grid(h, wind):
             raise ChutedynError("a wind table must hold finite numbers")
         return np.column_stack([np.interp(h, hw, w[:, k]) for k in range(3)])
     w = np.asarray(wind, dtype=float)
-    if w.shape != (3,) or not np.isfinite(w).all():
+    if w.shape != (3,) or not np.logical_and.reduce(np.isfinite(w)):
         raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
     return w
 

@@ -109,7 +109,7 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
     land, Y = run.landing, run.states
     # the rows with t >= touchdown - final_window (t increases)
     final = swing_angle(run.model, Y[run.t.searchsorted(land.time - inputs["final_window"]):])
-    where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
+    d1, d2 = Y[-1, 0] - Y[0, 0], Y[-1, 1] - Y[0, 1]  # over the ground, along n1 and n2
     out = {
         "time_to_ground": land.time,
         "horizontal_speed": land.horizontal_speed,
@@ -118,8 +118,8 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         "swing_rate": land.swing_rate,
         "max_swing_final": float(np.maximum.reduce(final)),
         "peak_riser_tension": land.peak_tension,
-        "landing_east": float(where[0]),
-        "landing_north": float(where[1]),
+        "landing_east": float(d1 * e1[0] + d2 * e2[0]),
+        "landing_north": float(d1 * e1[1] + d2 * e2[1]),
     }
     if options.capsule == "rigid":
         out["tilt"] = land.tilt

@@ -48,7 +48,7 @@ def line_angles(d, dd):
     theta = np.arctan2(d1, d3)
     theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
     swing, norm, u = _from_vertical(d)
-    u_dot = dd[..., 2] / norm - d3 * (d * dd).sum(axis=-1) / norm**3
+    u_dot = dd[..., 2] / norm - d3 * np.add.reduce(d * dd, axis=-1) / norm**3
     sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
     moving = sin_s > 1e-12
     swing_rate = np.where(moving, -u_dot / np.where(moving, sin_s, 1.0), 0.0)
@@ -198,11 +198,12 @@ class Landing:
             Steady descent rate at ground-level density [m/s].
         """
         last = Y[-1:]
-        theta, theta_dot, swing, swing_rate = (float(a[0]) for a in swing_angles(model, last))
+        theta, theta_dot, swing, swing_rate = swing_angles(model, last)
         tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
         return cls(time=float(t[-1]), horizontal_speed=float(np.hypot(last[0, 3], last[0, 4])),
-                   vertical_speed=float(last[0, 5]), swing_angle=swing, swing_rate=swing_rate,
-                   theta=theta, theta_dot=theta_dot, tilt=tilt,
+                   vertical_speed=float(last[0, 5]), swing_angle=float(swing[0]),
+                   swing_rate=float(swing_rate[0]), theta=float(theta[0]),
+                   theta_dot=float(theta_dot[0]), tilt=tilt,
                    peak_tension=float(peak_tension), steady_descent_rate=float(steady_rate))
 
     def to_dict(self, units: str = "us") -> dict:

@@ -159,5 +159,5 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
         rho_ground = float(model.environment.density(0.0))
         landing = Landing.from_states(model, t, Y, float(np.maximum.reduce(peak)),
                                       trim.descent_rate_at(rho_ground))
-    stats = {"accepted": int(counts[0]), "rejected": int(counts[1]), "evaluations": int(counts[2])}
+    stats = dict(zip(("accepted", "rejected", "evaluations"), counts.tolist(), strict=True))
     return MultibodyResult(t, Y, landing, trim, model, stats, meta)

@@ -244,8 +244,8 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     """
     n = model.n
     length = model.riser_length
-    rho, *wind = model.environment.at(altitude)
-    wind = np.array(wind)
+    air = model.environment.at(altitude)
+    rho, wind = air[0], air[1:]
     sysp = model.scenario.system
     tension = model.total_weight / (n * math.cos(model.flyout))
     M = model.tuple
@@ -327,13 +327,14 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
     rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
     v_b = trim.velocity if velocity is None else (
         np.array([velocity[0], 0.0, velocity[1]]) + trim.wind)
-    w = np.array([0.0, theta_dot, 0.0])
     bodies = [0] + [model.base(i) for i in range(model.n)]
     for b in bodies:
         rel = rot @ (y[b:b + 3] - b_star)
         y[b:b + 3] = centre + rel
-        y[b + 3:b + 6] = v_b + (theta_dot * rel[2], 0.0, -theta_dot * rel[0])  # w x rel
+        # v_b + w x rel, w = theta_dot n2
+        y[b + 3], y[b + 4], y[b + 5] = (v_b[0] + theta_dot * rel[2], v_b[1] + 0.0,
+                                        v_b[2] + -theta_dot * rel[0])
     if model.rigid:
         y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
-        y[10:13] = rot.T @ w
+        y[10:13] = rot.T @ np.array([0.0, theta_dot, 0.0])  # omega
     return y
