@@ -14,6 +14,7 @@ SI units: m, kg/m^3, m/s.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -164,7 +165,7 @@ def wind_on_grid(h, wind):
             raise ChutedynError("a wind table must hold finite numbers")
         return np.column_stack([np.interp(h, hw, w[:, k]) for k in range(3)])
     w = np.asarray(wind, dtype=float)
-    if w.shape != (3,) or not np.logical_and.reduce(np.isfinite(w)):
+    if w.shape != (3,) or not all(map(math.isfinite, w.tolist())):
         raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
     return w
 

@@ -62,12 +62,18 @@ def tilt_angles(Y):
     return np.arccos(np.clip(r33, -1.0, 1.0))
 
 
-def centroid(model, Y):
-    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
-    c = np.zeros((len(Y), 6))
+def _canopy_mean(model, Y, width: int):
+    """Mean over the canopies of their first ``width`` state columns at the rows of ``Y``."""
+    c = np.zeros((len(Y), width))
     for i in range(model.n):
         b = model.base(i)
-        c += Y[:, b:b + 6] / model.n
+        c += Y[:, b:b + width] / model.n
+    return c
+
+
+def centroid(model, Y):
+    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
+    c = _canopy_mean(model, Y, 6)
     return c[:, 0:3], c[:, 3:6]
 
 
@@ -86,7 +92,7 @@ def swing_angles(model, Y):
 def swing_angle(model, Y):
     """``swing`` alone of :func:`swing_angles` at the rows of ``Y`` [rad] (a third of the
     cost of all four)."""
-    return _from_vertical(Y[:, 0:3] - centroid(model, Y)[0])[0]
+    return _from_vertical(Y[:, 0:3] - _canopy_mean(model, Y, 3))[0]  # positions alone
 
 
 def diagnostics(Y, model_tuple) -> np.ndarray:

@@ -260,8 +260,8 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
         work = (M[0], M[1].copy(), *M[2:])  # l0 is an unknown
         solver = gauss_newton if compiled else _gauss_newton_interpreted
         x, fun = solver(x0, work, float(altitude), wind, length)
-        # the reductions of fun.max() and x.all(), without their Python wrappers
-        finite = np.logical_and.reduce(np.isfinite(x))
+        finite = all(map(math.isfinite, x.tolist()))
+        # fun.max()'s reduction (NaN wins), without its Python wrapper
         worst = float(np.maximum.reduce(np.abs(fun))) if finite else math.inf
         if best is None or worst < best[2]:
             best = (x, fun, worst)
@@ -278,7 +278,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     diag = np.empty((n, ND))
     y = _state(trimmed, altitude, velocity, offsets)
     evaluate(y, trimmed.tuple, dy, diag)
-    if np.logical_or.reduce(diag[:, D_TENSION] <= 0):
+    if any(t <= 0 for t in diag[:, D_TENSION].tolist()):
         raise ChutedynError("the steady descent found has a slack riser")
     y.setflags(write=False)
     return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
