@@ -31,11 +31,11 @@ from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
 from . import physics as ph
 
 CAPSULES = ("particle", "rigid")
+TRIM_SOLVERS = ("interpreted", "compiled")
 
 #: The inertia tensor and its inverse of a particle capsule (unused; read-only, shared).
 _IDENTITY = np.eye(3)
 _IDENTITY.setflags(write=False)
-TRIM_SOLVERS = ("interpreted", "compiled")
 
 
 @dataclass(frozen=True, eq=False)
