@@ -14,6 +14,7 @@ SI units: m, kg/m^3, m/s.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -94,8 +95,17 @@ class EnvironmentTable:
 
     def density(self, h) -> np.ndarray:
         """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
-        grid = self.h0 + self.dh * np.arange(self.values.shape[0])
+        grid = _table_grid(self.h0, self.dh, self.values.shape[0])
         return np.interp(np.asarray(h, dtype=float), grid, self.values[:, 0])
+
+
+@lru_cache(maxsize=16)
+def _table_grid(h0: float, dh: float, n: int) -> np.ndarray:
+    """The altitudes ``h0 + dh k`` of an :class:`EnvironmentTable`'s ``n`` rows, read-only
+    (cached: a Monte Carlo run's tables share one grid)."""
+    grid = h0 + dh * np.arange(n)
+    grid.setflags(write=False)
+    return grid
 
 
 def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0,
@@ -140,8 +150,9 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
 def wind_on_grid(h, wind):
     """Wind velocity ``(n, 3)`` [m/s] at altitudes ``h`` (the wind of Sec. II, Fig. 2a).
 
-    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table. The
-    result may be a read-only view (a constant wind is broadcast).
+    ``wind`` is a :func:`make_environment` spec: None, a constant vector or a table. A
+    constant wind comes back as that vector, shape ``(3,)``, which broadcasts to every
+    altitude.
     """
     if wind is None:
         return np.zeros((h.size, 3))
@@ -154,9 +165,9 @@ def wind_on_grid(h, wind):
             raise ChutedynError("a wind table must hold finite numbers")
         return np.column_stack([np.interp(h, hw, w[:, k]) for k in range(3)])
     w = np.asarray(wind, dtype=float)
-    if w.shape != (3,) or not np.all(np.isfinite(w)):
+    if w.shape != (3,) or not all(map(math.isfinite, w.tolist())):
         raise ChutedynError(f"a constant wind is three finite components, not {wind!r}")
-    return np.broadcast_to(w, (h.size, 3))
+    return w
 
 
 @kernel()

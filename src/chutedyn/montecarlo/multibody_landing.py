@@ -107,18 +107,19 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
                                                              float(wind @ e2), 0.0)),
                              initial=start, until="ground", max_steps=max_steps)
     land, Y = run.landing, run.states
-    final = swing_angle(run.model, Y[run.t >= land.time - inputs["final_window"]])
-    where = (Y[-1, 0] - Y[0, 0]) * e1 + (Y[-1, 1] - Y[0, 1]) * e2
+    # the rows with t >= touchdown - final_window (t increases)
+    final = swing_angle(run.model, Y[run.t.searchsorted(land.time - inputs["final_window"]):])
+    d1, d2 = Y[-1, 0] - Y[0, 0], Y[-1, 1] - Y[0, 1]  # over the ground, along n1 and n2
     out = {
         "time_to_ground": land.time,
         "horizontal_speed": land.horizontal_speed,
         "vertical_speed": land.vertical_speed,
         "swing_angle": land.swing_angle,
         "swing_rate": land.swing_rate,
-        "max_swing_final": float(np.max(final)),
+        "max_swing_final": float(np.maximum.reduce(final)),
         "peak_riser_tension": land.peak_tension,
-        "landing_east": float(where[0]),
-        "landing_north": float(where[1]),
+        "landing_east": float(d1 * e1[0] + d2 * e2[0]),
+        "landing_north": float(d1 * e1[1] + d2 * e2[1]),
     }
     if options.capsule == "rigid":
         out["tilt"] = land.tilt

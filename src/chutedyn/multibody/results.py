@@ -30,9 +30,9 @@ def _vec(prefix, body, r, doc):
 def _from_vertical(d):
     """Angle of the lines ``d`` from the vertical, ``arccos(d3 / |d|)`` [rad]; ``|d|``;
     ``d3 / |d|``."""
-    norm = np.linalg.norm(d, axis=-1)
+    norm = np.sqrt(np.add.reduce(d * d, axis=-1))  # np.linalg.norm's sum, without its checks
     u = d[..., 2] / norm
-    return np.arccos(np.clip(u, -1.0, 1.0)), norm, u
+    return np.arccos(np.minimum(np.maximum(u, -1.0), 1.0)), norm, u
 
 
 def line_angles(d, dd):
@@ -48,9 +48,10 @@ def line_angles(d, dd):
     theta = np.arctan2(d1, d3)
     theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
     swing, norm, u = _from_vertical(d)
-    u_dot = dd[..., 2] / norm - d3 * np.sum(d * dd, axis=-1) / norm**3
+    u_dot = dd[..., 2] / norm - d3 * np.add.reduce(d * dd, axis=-1) / norm**3
     sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
-    swing_rate = np.where(sin_s > 1e-12, -u_dot / np.where(sin_s > 1e-12, sin_s, 1.0), 0.0)
+    moving = sin_s > 1e-12
+    swing_rate = np.where(moving, -u_dot / np.where(moving, sin_s, 1.0), 0.0)
     return theta, theta_dot, swing, swing_rate
 
 
@@ -61,12 +62,18 @@ def tilt_angles(Y):
     return np.arccos(np.clip(r33, -1.0, 1.0))
 
 
-def centroid(model, Y):
-    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
-    c = np.zeros((len(Y), 6))
+def _canopy_mean(model, Y, width: int):
+    """Mean over the canopies of their first ``width`` state columns at the rows of ``Y``."""
+    c = np.zeros((len(Y), width))
     for i in range(model.n):
         b = model.base(i)
-        c += Y[:, b:b + 6] / model.n
+        c += Y[:, b:b + width] / model.n
+    return c
+
+
+def centroid(model, Y):
+    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
+    c = _canopy_mean(model, Y, 6)
     return c[:, 0:3], c[:, 3:6]
 
 
@@ -85,7 +92,7 @@ def swing_angles(model, Y):
 def swing_angle(model, Y):
     """``swing`` alone of :func:`swing_angles` at the rows of ``Y`` [rad] (a third of the
     cost of all four)."""
-    return _from_vertical(Y[:, 0:3] - centroid(model, Y)[0])[0]
+    return _from_vertical(Y[:, 0:3] - _canopy_mean(model, Y, 3))[0]  # positions alone
 
 
 def diagnostics(Y, model_tuple) -> np.ndarray:
@@ -197,11 +204,12 @@ class Landing:
             Steady descent rate at ground-level density [m/s].
         """
         last = Y[-1:]
-        theta, theta_dot, swing, swing_rate = (float(a[0]) for a in swing_angles(model, last))
+        theta, theta_dot, swing, swing_rate = swing_angles(model, last)
         tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
         return cls(time=float(t[-1]), horizontal_speed=float(np.hypot(last[0, 3], last[0, 4])),
-                   vertical_speed=float(last[0, 5]), swing_angle=swing, swing_rate=swing_rate,
-                   theta=theta, theta_dot=theta_dot, tilt=tilt,
+                   vertical_speed=float(last[0, 5]), swing_angle=float(swing[0]),
+                   swing_rate=float(swing_rate[0]), theta=float(theta[0]),
+                   theta_dot=float(theta_dot[0]), tilt=tilt,
                    peak_tension=float(peak_tension), steady_descent_rate=float(steady_rate))
 
     def to_dict(self, units: str = "us") -> dict:
