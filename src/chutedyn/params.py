@@ -132,11 +132,16 @@ class _Validated:
     SECTION = ""
 
     def __post_init__(self):
-        for name, check in _checks(type(self)).items():
-            if check is not None:
-                object.__setattr__(self, name,
-                                   check_value(self.SECTION, name, getattr(self, name), check))
+        self._check_fields(_checks(type(self)))
         self._check_relations()
+
+    def _check_fields(self, names):
+        """Check the fields ``names`` (:func:`check_value`) and store the checked values."""
+        checks = _checks(type(self))
+        for name in names:
+            if checks[name] is not None:
+                object.__setattr__(self, name, check_value(self.SECTION, name,
+                                                           getattr(self, name), checks[name]))
 
     def _check_relations(self):
         """Cross-field checks; overridden where a section has them."""
@@ -147,12 +152,8 @@ class _Validated:
         The changed fields are checked (:func:`check_value`), then the relations between
         fields; the others were checked when this instance was made.
         """
-        checks = _checks(type(self))
         new = copy_with(self, changes)
-        for name, value in changes.items():
-            if checks[name] is not None:
-                object.__setattr__(new, name, check_value(self.SECTION, name, value,
-                                                          checks[name]))
+        new._check_fields(changes)
         new._check_relations()
         return new
 

@@ -50,22 +50,22 @@ def us1976_density(h):
 
 
 @lru_cache(maxsize=16)
-def _grid(h_min: float, h_max: float, dh: float) -> np.ndarray:
-    """The altitudes of :func:`make_environment`'s table, read-only (cached with
-    :func:`_us1976_on_grid`: a Monte Carlo run builds one table per sample on one grid)."""
-    h = np.arange(h_min, h_max + dh, dh)
-    h.setflags(write=False)
-    return h
+def _grid(h0: float, dh: float, n: int) -> np.ndarray:
+    """The altitudes ``h0 + dh k``, ``k = 0 .. n - 1``, of an environment table, read-only
+    (cached: a Monte Carlo run builds one table per sample on one grid)."""
+    grid = h0 + dh * np.arange(n)
+    grid.setflags(write=False)
+    return grid
 
 
 @lru_cache(maxsize=16)
-def _us1976_on_grid(h_min: float, h_max: float, dh: float) -> np.ndarray:
-    """:func:`us1976_density` on the grid of :func:`make_environment`, read-only.
+def _us1976_on_grid(h0: float, dh: float, n: int) -> np.ndarray:
+    """:func:`us1976_density` on :func:`_grid`, read-only.
 
     Cached: tabulating the 1976 model costs about a millisecond, more than a trim, and a
     Monte Carlo run builds one model per sample on the same grid.
     """
-    rho = us1976_density(_grid(h_min, h_max, dh))
+    rho = us1976_density(_grid(h0, dh, n))
     rho.setflags(write=False)
     return rho
 
@@ -95,17 +95,8 @@ class EnvironmentTable:
 
     def density(self, h) -> np.ndarray:
         """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
-        grid = _table_grid(self.h0, self.dh, self.values.shape[0])
+        grid = _grid(self.h0, self.dh, self.values.shape[0])
         return np.interp(np.asarray(h, dtype=float), grid, self.values[:, 0])
-
-
-@lru_cache(maxsize=16)
-def _table_grid(h0: float, dh: float, n: int) -> np.ndarray:
-    """The altitudes ``h0 + dh k`` of an :class:`EnvironmentTable`'s ``n`` rows, read-only
-    (cached: a Monte Carlo run's tables share one grid)."""
-    grid = h0 + dh * np.arange(n)
-    grid.setflags(write=False)
-    return grid
 
 
 def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0,
@@ -130,13 +121,15 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=5.0
     -------
     EnvironmentTable
     """
-    h = _grid(float(h_min), float(h_max), float(dh))
+    # the points h_min + dh k up to the first at or above h_max (np.arange's count)
+    grid = (float(h_min), float(dh), math.ceil((h_max + dh - h_min) / dh))
+    h = _grid(*grid)
     if density == "constant":
         if rho is None or not np.isfinite(rho) or rho <= 0:
             raise ChutedynError(f"constant density needs a finite density > 0, not {rho!r}")
         rho_h = np.full(h.shape, float(rho))
     elif density == "us1976":
-        rho_h = _us1976_on_grid(float(h_min), float(h_max), float(dh))
+        rho_h = _us1976_on_grid(*grid)
     else:
         raise ChutedynError(f"density model {density!r} is not known; use 'constant' or "
                             f"'us1976'")

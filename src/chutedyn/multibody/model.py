@@ -33,10 +33,6 @@ from . import physics as ph
 CAPSULES = ("particle", "rigid")
 TRIM_SOLVERS = ("interpreted", "compiled")
 
-#: The inertia tensor and its inverse of a particle capsule (unused; read-only, shared).
-_IDENTITY = np.eye(3)
-_IDENTITY.setflags(write=False)
-
 
 @dataclass(frozen=True, eq=False)
 class MultibodyOptions:
@@ -136,8 +132,11 @@ class MultibodyModel:
         Unstretched riser lengths [m] (set by the trim, :func:`.trim.solve_trim`).
     d0 : ndarray
         Proximity rest lengths [m], N x N.
-    inertia, inertia_inv, r_att : ndarray
-        Capsule inertia tensor and inverse [kg m^2], attachment point in body axes [m].
+    inertia, inertia_inv : ndarray or None
+        Capsule inertia tensor and inverse [kg m^2]; ``None`` for the particle capsule,
+        which the compiled code resolves at compile time (:mod:`.physics`).
+    r_att : ndarray
+        Attachment point in body axes [m].
     environment : EnvironmentTable
     aero : AeroModel
         The canopy's coefficient model (after calibration).
@@ -164,8 +163,8 @@ class MultibodyModel:
     P: np.ndarray
     l0: np.ndarray
     d0: np.ndarray
-    inertia: np.ndarray
-    inertia_inv: np.ndarray
+    inertia: np.ndarray | None
+    inertia_inv: np.ndarray | None
     r_att: np.ndarray
     environment: EnvironmentTable
     aero: AeroModel
@@ -180,9 +179,8 @@ class MultibodyModel:
     @property
     def tuple(self) -> tuple:
         """The model tuple ``M`` of :mod:`.physics`."""
-        body = (self.inertia, self.inertia_inv) if self.rigid else (None, None)
-        return (self.P, self.l0, self.d0, *body, self.r_att, self.environment.values,
-                self.aero.table_array)
+        return (self.P, self.l0, self.d0, self.inertia, self.inertia_inv, self.r_att,
+                self.environment.values, self.aero.table_array)
 
     @property
     def state_size(self) -> int:
@@ -329,9 +327,9 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
         inertia_inv = np.linalg.inv(inertia)
         r_att = np.array(cap.attachment, dtype=float)
         cds = cap.drag_area
-    else:  # a particle's inertia is unused: the identity, its own inverse
+    else:  # a particle has no inertia tensor
         cap = scenario.capsule
-        inertia = inertia_inv = _IDENTITY
+        inertia = inertia_inv = None
         r_att = np.zeros(3)
         cds = cap.drag_area if cap is not None else 0.0
     P = np.zeros(ph.NP)
