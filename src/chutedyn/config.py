@@ -13,13 +13,14 @@ whose message names the file, the key, the value and what is allowed.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import re
-import tomllib
 from dataclasses import fields
 from pathlib import Path
 
 from .errors import ConfigError
+from .files import read_text, read_toml
 from .params import (
     CHECKS,
     DENSITY_MODELS,
@@ -189,10 +190,11 @@ def _profile_csv(source, key, path: Path):
     """``(altitude, speed, from)`` lists [SI] of a CSV file with headers ``name [unit]``."""
     where = f"{source}: {key} = {str(path)!r}"
     try:
-        with path.open(newline="", encoding="utf-8") as f:
-            lines = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
-    except OSError as exc:
-        raise ConfigError(f"{where}: cannot read the file ({exc.strerror})") from None
+        text = read_text(path)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {key}: {exc}") from None
+    lines = [r for r in csv.reader(io.StringIO(text, newline=""))
+             if r and any(c.strip() for c in r)]
     if not lines:
         raise ConfigError(f"{where}: the file is empty")
     factors = {}
@@ -243,14 +245,7 @@ def load_scenario(path) -> Scenario:
         If the file cannot be read, is not valid TOML, or has invalid content.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read the file ({exc.strerror})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+    data, _ = read_toml(path)
     return scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
 
 

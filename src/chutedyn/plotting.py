@@ -10,6 +10,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .files import written  # noqa: E402
+
 #: One colour per case of Table 3, used in every figure.
 CASE_COLOURS = {"a": "tab:blue", "b": "tab:orange", "c": "tab:green", "d": "tab:red",
                 "e": "tab:purple", "f": "tab:brown"}
@@ -34,6 +36,9 @@ def finish(fig, path, title: str) -> Path:
     fig.suptitle(title, fontsize=12)
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        with written(path) as tmp:
+            fig.savefig(tmp, dpi=110)
+    finally:
+        plt.close(fig)
     return path

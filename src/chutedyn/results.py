@@ -17,6 +17,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .errors import ChutedynError
+from .files import written
 from .units import display_unit, from_si, pretty_unit
 
 
@@ -124,6 +125,13 @@ class TimeSeries:
         """Write CSV or Parquet, chosen by the suffix of ``path`` (``.csv``, ``.parquet``)."""
         path = Path(path)
         suffix = path.suffix.lower()
+        if suffix not in (".csv", ".parquet", ".pq"):
+            raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
+        with written(path) as tmp:
+            self._write(tmp, suffix, units)
+        return path
+
+    def _write(self, path, suffix, units):
         if suffix == ".csv":
             write_csv(path, self.labelled(units))
         elif suffix in (".parquet", ".pq"):
@@ -140,9 +148,6 @@ class TimeSeries:
                       for v in columns]
             meta = {"chutedyn": json.dumps({k: str(v) for k, v in self.meta.items()})}
             pq.write_table(pa.Table.from_arrays(arrays, names=list(data), metadata=meta), path)
-        else:
-            raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
-        return path
 
 
 def write_csv(path, data: Mapping[str, np.ndarray]) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import tokenize
 
 import numpy as np
 import pint
@@ -132,6 +133,66 @@ class QuantityError(ValueError):
     """Raised by :func:`parse_quantity` with a message that says what is allowed."""
 
 
+def quantity(text: str):
+    """``ureg.Quantity(text)``, refusing text pint cannot read or could not evaluate in time.
+
+    pint evaluates integer arithmetic exactly, so a power such as ``"9**9**9 ft"`` would
+    compute a number of 370 million digits. Text with a power is therefore first evaluated
+    with every number as a float, where such a power overflows at once; only text whose
+    value is a finite float is then read as written.
+
+    Parameters
+    ----------
+    text : str
+        A number with a unit (``"235 ft"``), a unit (``"ft/s"``) or a plain number.
+
+    Returns
+    -------
+    pint.Quantity or number
+
+    Raises
+    ------
+    QuantityError
+        If pint cannot read the text, or a power in it is too large (the value of the
+        expression, or one of its parts, beyond about 1e308).
+    """
+    try:
+        if "**" in text or "^" in text:
+            _check_powers(text)
+        return ureg.Quantity(text)
+    except QuantityError:
+        raise
+    except Exception as exc:  # pint raises several kinds of errors on bad text
+        raise QuantityError(
+            f"cannot read it as a number with a unit ({exc.__class__.__name__})") from None
+
+
+def _check_powers(text: str) -> None:
+    """Raise :class:`QuantityError` if ``text`` with float numbers is not finite."""
+    from pint.pint_eval import tokenizer
+    from pint.util import string_preprocessor
+
+    tokens = []
+    for tok in tokenizer(string_preprocessor(text)):
+        number = tok.type == tokenize.NUMBER
+        tokens.append((tok.type, repr(_float_literal(tok.string)) if number else tok.string))
+    try:
+        q = ureg.Quantity(tokenize.untokenize(tokens))
+        finite = math.isfinite(float(getattr(q, "magnitude", q)))
+    except (OverflowError, ZeroDivisionError):
+        finite = False
+    if not finite:
+        raise QuantityError("a power in it is too large to evaluate (the value, or a part "
+                            "of it, is beyond 1e308)")
+
+
+def _float_literal(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:  # 0x.., 0o.., 0b.. literals
+        return float(int(text, 0))
+
+
 def parse_quantity(raw, kind: str) -> float:
     """Parse a configuration value of kind ``kind`` and return it in SI units.
 
@@ -163,11 +224,7 @@ def parse_quantity(raw, kind: str) -> float:
         raise QuantityError(f"a bare number has no unit; write it with a unit of {_expected(kind)}")
     if not isinstance(raw, str):
         raise QuantityError(f"expected a string such as '1.0 {pretty_unit(si_unit)}'")
-    try:
-        q = ureg.Quantity(raw)
-    except Exception as exc:  # pint raises several kinds of errors on bad text
-        raise QuantityError(
-            f"cannot read it as a number with a unit ({exc.__class__.__name__})") from None
+    q = quantity(raw)
     if not isinstance(q, pint.Quantity):  # a plain number in a string
         q = ureg.Quantity(float(q), "")
     if kind == "dimensionless":

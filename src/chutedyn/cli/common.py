@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 from typing import TYPE_CHECKING
@@ -37,6 +38,33 @@ def scenario_from_args(args) -> Scenario:
 
         return load_scenario(args.config)
     raise ChutedynError("no scenario: give a CONFIG file or --case a..f")
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a finite number > 0 (argparse names the flag in its error)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: must be a finite number > 0")
+    return value
+
+
+def whole_number(minimum: int):
+    """argparse type: a whole number >= ``minimum`` (argparse names the flag in its error)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = None
+        if value is None or value < minimum:
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not allowed: must be a whole number >= {minimum}")
+        return value
+
+    parse.__name__ = f"whole number >= {minimum}"
+    return parse
 
 
 def dumps_json(obj) -> str:

@@ -64,11 +64,14 @@ def column_map(args):
 
 def run(args):
     from ..config import load_scenario
+    from ..files import output_folder
     from ..identify import identify_file
     from ..identify.plots import write_plots
     from ..identify.result import COUPLED_QUANTITIES, MODEL_QUANTITIES, QUANTITIES
 
     scenario = load_scenario(args.config) if args.config else None
+    if args.plot:
+        output_folder(args.plot, "--plot")
     result = identify_file(args.data, column_map(args), scenario)
     d = result.to_dict(args.units)
     paths = write_plots(result, args.plot, args.units) if args.plot else []

@@ -86,24 +86,25 @@ def _run(args):
 
 
 def _summarize(args):
+    from ..files import output_folder, write_text, written
     from ..montecarlo.plots import plot_summary
     from ..montecarlo.summary import summarize
 
     if args.results is None:
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
+    out = output_folder(args.plots or f"{Path(args.results).with_suffix('')}_summary",
+                        "--plots")
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
     table = s.percentiles_in(args.units)
-    out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"
-                                                   "_summary")
-    out.mkdir(parents=True, exist_ok=True)
-    table.to_csv(out / "percentiles.csv", index_label="output")
+    with written(out / "percentiles.csv") as tmp:
+        table.to_csv(tmp, index_label="output")
     figures = plot_summary(s, out, args.units)
     result = {"results": str(args.results), "samples": s.samples, "failed": s.failed,
               "failures": s.failures, "seed": s.manifest["seed"],
               "runner": s.manifest["runner"], "package": s.manifest["package"],
               "percentiles": table.reset_index(names="output").to_dict(orient="records"),
               "exceedance": s.exceedance, "figures": [str(f) for f in figures]}
-    (out / "summary.json").write_text(dumps_json(result))
+    write_text(out / "summary.json", dumps_json(result))
     if args.format == "json":
         print(dumps_json(result))
         return 0

@@ -17,11 +17,12 @@ def register(sub):
 
 
 def run(args):
-    from ..errors import ChutedynError
+    from ..files import output_folder
+    from ..limits import check_duration
     from ..reproduce import reproduce
 
-    if not args.t_end > 0:
-        raise ChutedynError(f"--t-end = {args.t_end}: must be a number of seconds > 0")
+    check_duration("--t-end", args.t_end)
+    output_folder(args.out, "--out")
     start = time.perf_counter()
     paths = reproduce(args.out, t_end=args.t_end)
     for f in paths["findings"]:

@@ -3,7 +3,19 @@
 from __future__ import annotations
 
 from ..errors import ChutedynError
-from .common import add_scenario_options, dumps_json, format_quantity_table, scenario_from_args
+from ..files import output_file
+from .common import (
+    add_scenario_options,
+    dumps_json,
+    format_quantity_table,
+    positive_float,
+    scenario_from_args,
+)
+
+#: Float64 values a sample of the dumbbell's run holds, for sizing its output before the
+#: run: the 22 columns of its time history (:func:`chutedyn.dumbbell.simulate_dumbbell`)
+#: and the solver's copy of the 6 states, with room.
+DUMBBELL_COLUMNS = 32
 
 #: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
 START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
@@ -39,22 +51,25 @@ def register(sub):
                         "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
                         "wind, else calm)")
     p.add_argument("--wind-n2", metavar="SPEED", help="constant wind along n2 (north)")
-    p.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
-    p.add_argument("--atol", type=float, default=1e-6, help="absolute tolerance (default 1e-6)")
-    p.add_argument("--dt-out", type=float, default=0.1, help="output spacing [s] (default 0.1)")
+    p.add_argument("--rtol", type=positive_float, default=1e-6,
+                   help="relative tolerance (default 1e-6)")
+    p.add_argument("--atol", type=positive_float, default=1e-6,
+                   help="absolute tolerance (default 1e-6)")
+    p.add_argument("--dt-out", type=positive_float, default=0.1,
+                   help="output spacing [s] (default 0.1)")
     p.set_defaults(func=run)
 
 
 def _until(text: str):
     if text == "ground":
         return "ground"
+    from ..limits import check_duration
+
     try:
         value = float(text)
     except ValueError:
         raise ChutedynError(f"--until {text!r}: use 'ground' or a number of seconds") from None
-    if not value > 0 or value == float("inf"):
-        raise ChutedynError(f"--until {text!r}: the time must be a finite number > 0")
-    return value
+    return check_duration("--until", value)
 
 
 def _wind(args):
@@ -99,6 +114,9 @@ def run(args):
     out = args.out
     if not str(out).lower().endswith((".csv", ".parquet", ".pq")):
         raise ChutedynError(f"--out {out}: use a .csv or .parquet file")
+    output_file(out, "--out")
+    if args.plot:
+        output_file(args.plot, "--plot")
     start = _start(args)
     if args.model == "multibody":
         from ..multibody import MultibodyOptions, simulate_multibody
@@ -135,8 +153,6 @@ def _dumbbell(scenario, args, start, until):
     if args.capsule != "particle":
         raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
                             "particle")
-    import numpy as np
-
     from ..multibody import MultibodyOptions
 
     env = MultibodyOptions(density=args.density, wind=_wind(args)).resolved(scenario)
@@ -147,9 +163,12 @@ def _dumbbell(scenario, args, start, until):
     from ..dumbbell import simulate_dumbbell
 
     # v0 None: the dumbbell's own steady trim (speed V_inf along gamma = -alpha_0)
+    from ..limits import sample_times
+
+    t_eval = sample_times(f"--until {until:g} s at --dt-out {args.dt_out:g} s", until,
+                          args.dt_out, DUMBBELL_COLUMNS)
     series = simulate_dumbbell(scenario, t_end=until, theta0=start.theta,
                                theta_dot0=start.theta_dot, r0=(0.0, -start.altitude),
                                v0=start.velocity, rtol=args.rtol, atol=args.atol,
-                               t_eval=np.arange(0.0, until + args.dt_out / 2, args.dt_out),
-                               aero=args.aero, density=env.density)
+                               t_eval=t_eval, aero=args.aero, density=env.density)
     return series, {}

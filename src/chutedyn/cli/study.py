@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
+from ..files import output_file, output_folder, write_text
 from .common import add_scenario_options, dumps_json, scenario_from_args
 
 DEFAULT_CASE = "a"
@@ -81,6 +81,7 @@ def run_pivot(args):
     from ..units import QuantityError, parse_quantity
 
     scenario = _scenario(args)
+    out = output_folder(args.out, "--out")
     ranges = {}
     for spec in args.range:
         var, _, rng = spec.partition("=")
@@ -92,8 +93,6 @@ def run_pivot(args):
         except QuantityError as exc:
             raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
     study = pivot_study(scenario, ranges=ranges, reference_density=rho)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     figures = plot_pivot_study(study, out, args.units)
     summary = {"scenario": study.scenario,
                "reference_density [kg/m^3]": study.reference_density,
@@ -109,7 +108,7 @@ def run_pivot(args):
         trends = ", ".join(f"{cu.label}: {cu.trend}" for cu in c.curves)
         print(f"{c.number}) {c.statement}: {'holds' if c.holds else 'DOES NOT hold'} "
               f"here [{trends}]; holds for {c.holds_for}")
-    (out / "pivot_summary.json").write_text(dumps_json(summary))
+    write_text(out / "pivot_summary.json", dumps_json(summary))
     print(f"wrote {len(figures)} figures, tables and pivot_summary.json to {out}")
     return 0
 
@@ -122,6 +121,7 @@ def run_map(args):
     from ..studies.sweep import parse_range, parse_sweep
 
     scenario = _scenario(args)
+    out = output_folder(args.out, "--out")
     x = parse_sweep(args.x) if args.x else None
     y = parse_sweep(args.y) if args.y else None
     unsteady = parse_range("C_N_alpha_dot", args.unsteady, "time_per_angle") \
@@ -130,8 +130,6 @@ def run_map(args):
     coupled = None if args.no_coupled else coupled_model()
     m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
                    coupled=coupled)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     fig = plot_design_map(m, out / "design_map.png", args.units)
     write_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
     write_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
@@ -146,7 +144,7 @@ def run_sweep(args):
     from ..studies.sweep import parse_sweep, sweep
 
     scenario = _scenario(args)
-    path = check_table_path(args.out)
+    path = output_file(check_table_path(args.out), "--out")
     result = sweep(scenario, [parse_sweep(s) for s in args.sweep])
     df = result.to_pandas(args.units)
     write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))

@@ -32,6 +32,7 @@ import numpy as np
 
 from ..compiled import kernel
 from ..errors import ChutedynError
+from ..files import read_text
 
 #: Model names, indexed by the integer code the compiled core uses.
 MODELS = ("linear", "cubic", "table")
@@ -208,10 +209,7 @@ def read_table(path) -> AeroModel:
     if str(path) in TABLES:
         path = resources.files("chutedyn") / "data" / TABLES[str(path)][0]
     name = Path(str(path)).name
-    try:
-        text = Path(str(path)).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ChutedynError(f"{path}: cannot read the table ({exc.strerror})") from None
+    text = read_text(Path(str(path)))
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     header = [h.strip() for h in lines[0].split(",")] if lines else []
     if header != ["alpha [deg]", "C_N", "C_A"]:

@@ -20,11 +20,11 @@ Headers without a unit take the map's ``length_unit``, ``velocity_unit``,
 from __future__ import annotations
 
 import re
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ChutedynError
+from ..files import read_toml
 
 NED = ("north", "east", "down")
 GEODETIC = ("lat", "lon", "alt")
@@ -163,12 +163,7 @@ class ColumnMap:
             On a missing file, invalid TOML, unknown or missing keys.
         """
         path = Path(path)
-        try:
-            data = tomllib.loads(path.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise ChutedynError(f"{path}: cannot read the column map ({exc.strerror})") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise ChutedynError(f"{path}: not valid TOML: {exc}") from None
+        data, _ = read_toml(path)
         top = {"time", "time_unit", "length_unit", "velocity_unit", "angle_unit", "capsule",
                "canopy"}
         unknown = sorted(set(data) - top)

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import output_folder
 from ..plotting import finish, new_figure
 from ..units import display_unit, from_si, pretty_unit
 from .result import IdentifyResult
@@ -83,8 +84,7 @@ def plot_plane(result: IdentifyResult, path) -> Path:
 
 def write_plots(result: IdentifyResult, out_dir, units: str = "us") -> list[Path]:
     """Write ``swing.png``, ``pivot.png`` and ``plane.png`` into ``out_dir``."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out_dir)
     return [plot_swing(result, out / "swing.png"),
             plot_pivot(result, out / "pivot.png", units),
             plot_plane(result, out / "plane.png")]

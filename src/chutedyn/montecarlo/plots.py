@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import output_folder
 from ..plotting import finish, new_figure
 from ..units import display_unit, pretty_unit
 from .summary import Summary
@@ -76,8 +77,7 @@ def plot_footprint(s: Summary, path, units: str = "us") -> Path | None:
 
 def plot_summary(s: Summary, out_dir, units: str = "us") -> list[Path]:
     """Histograms, scatter and footprint PNGs in ``out_dir`` (those the outputs allow)."""
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    out_dir = output_folder(out_dir)
     paths = [plot_histograms(s, out_dir / "histograms.png", units),
              plot_scatter(s, out_dir / "swing_vs_horizontal_speed.png", units),
              plot_footprint(s, out_dir / "footprint.png", units)]

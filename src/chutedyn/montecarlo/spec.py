@@ -21,12 +21,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..config import scenario_from_dict
 from ..errors import ChutedynError, ConfigError
+from ..files import read_toml
 from ..params import ParameterError, Scenario, check_value
 from ..studies.keys import KEYS, get_value
 from .distributions import Fixed, parse_distribution
@@ -131,17 +131,6 @@ def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
     return MonteCarloSpec(runner, out)
 
 
-def _read_toml(path: Path) -> tuple[dict, str]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read the file ({exc.strerror})") from None
-    try:
-        return tomllib.loads(text), text
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
-
-
 @dataclass(frozen=True, eq=False)
 class Study:
     """A loaded Monte Carlo config.
@@ -183,13 +172,13 @@ def load_study(config, distributions=None) -> Study:
         no file has a [montecarlo] section.
     """
     path = Path(config)
-    data, text = _read_toml(path)
+    data, text = read_toml(path)
     section = data.pop(SECTION, None)
     source = str(path)
     texts = {path.name: text}
     if distributions is not None:
         dpath = Path(distributions)
-        ddata, dtext = _read_toml(dpath)
+        ddata, dtext = read_toml(dpath, "--distributions")
         extra = sorted(set(ddata) - {SECTION})
         if extra:
             raise ConfigError(f"{dpath}: unknown section [{extra[0]}]; a distributions file "

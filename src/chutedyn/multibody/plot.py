@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import written
 from ..results import TimeSeries
 
 
@@ -45,6 +46,9 @@ def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Pa
         fig.suptitle(title)
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        with written(path) as tmp:
+            fig.savefig(tmp, dpi=110)
+    finally:
+        plt.close(fig)
     return path

@@ -13,6 +13,7 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import ChutedynError
+from ..limits import check_duration, check_output_grid
 from ..params import Scenario
 from ..results import TimeSeries
 from .integrator import STATUS, integrate
@@ -137,10 +138,11 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
     if ground:
         t_end = 3.0 * initial.altitude / max(trim.descent_rate, 1e-3) + 120.0
     else:
-        if isinstance(until, bool) or not isinstance(until, int | float) or not (
-                math.isfinite(until) and until > 0):
-            raise ChutedynError(f"until = {until!r} is not allowed: 'ground' or a time > 0 s")
-        t_end = float(until)
+        t_end = check_duration("until", until)
+    what = (f"a descent of up to {t_end:.4g} s" if ground else f"until = {t_end:g} s") + \
+        f" at dt_out = {options.dt_out:g} s"
+    # the integrator's output, then the time history derived from it: about 3 values a state
+    check_output_grid(what, t_end, options.dt_out, 3 * y0.size)
     t, Y, status, t_stop, peak, counts = integrate(
         y0, model.tuple, t_end, options.dt_out, options.rtol, options.atol, ground,
         min(0.01, options.dt_out), max_steps)

@@ -26,6 +26,7 @@ import sys
 import numpy as np
 
 from ..core import aerodynamics, pivot
+from ..files import written
 from ..presets import preset
 from .model import MultibodyOptions
 from .simulate import InitialCondition, simulate_multibody
@@ -106,8 +107,11 @@ def figure(series, path):
         ax.legend()
     np.atleast_1d(axes)[0].set_ylabel("swing angle from vertical [deg]")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        with written(path) as tmp:
+            fig.savefig(tmp, dpi=110)
+    finally:
+        plt.close(fig)
 
 
 def main(argv=None):

@@ -7,11 +7,10 @@ Writes Table 3 (CSV and Markdown), Figs. 4-10 (closed form, Sec. IV.A), Figs. 11
 from __future__ import annotations
 
 import time
-from pathlib import Path
-
-import numpy as np
 
 from ..analysis import analyze
+from ..files import output_folder, write_text, written
+from ..limits import sample_times
 from ..presets import preset
 from ..response import closed_form_response
 from ..units import ureg
@@ -27,11 +26,15 @@ from .table3 import table3_frame, table3_markdown
 #: Cases of Figs. 4-10.
 CASES_IV_A = ("a", "b", "c", "d", "e")
 
+#: Float64 values a sample of one case's closed-form response holds (its columns, with
+#: room), for sizing Figs. 4-10 before they are computed.
+RESPONSE_COLUMNS = 64
+
 
 def sec4a_responses(t_end: float = 60.0, dt: float = 0.02) -> dict:
     """Closed-form responses of cases a-e with Sec. IV.A's initial conditions (the
     defaults of :func:`chutedyn.response.closed_form_response`)."""
-    t = np.arange(0.0, t_end + dt / 2, dt)
+    t = sample_times("t_end", t_end, dt, RESPONSE_COLUMNS * len(CASES_IV_A))
     return {c: closed_form_response(preset(c), t) for c in CASES_IV_A}
 
 
@@ -77,16 +80,15 @@ def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
         "findings"}``.
     """
     start = time.perf_counter()
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out_dir)
+    responses = sec4a_responses(t_end)
     df = table3_frame()
     csv_path = out / "table3.csv"
-    df.to_csv(csv_path, index=False)
+    with written(csv_path) as tmp:
+        df.to_csv(tmp, index=False)
     table_md = table3_markdown(df)
-    md_path = out / "table3.md"
-    md_path.write_text(table_md + "\n", encoding="utf-8")
+    md_path = write_text(out / "table3.md", table_md + "\n")
 
-    responses = sec4a_responses(t_end)
     figures = {num: draw(responses, out / f"fig{num:02d}.png") for num, draw in FIGURES.items()}
     L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
     L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import markdown
 
+from ..files import write_text
+
 
 def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findings,
                  notes: list[str], elapsed_s: float) -> tuple[Path, Path]:
@@ -56,14 +58,12 @@ def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findi
             lines += [f"*The paper:* {f.claim}", "", f"*Ours:* {f.measured}. {verdict}", ""]
     lines += [f"---\nReproduced in {elapsed_s:.1f} s."]
     text = "\n".join(lines)
-    md_path = out_dir / "report.md"
-    md_path.write_text(text, encoding="utf-8")
+    md_path = write_text(out_dir / "report.md", text)
     body = markdown.markdown(text, extensions=["tables"])
     html = ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>chutedyn "
             "reproduction</title><style>body{font-family:sans-serif;max-width:1100px;"
             "margin:auto;padding:1em}img{max-width:100%}table{border-collapse:collapse}"
             "td,th{border:1px solid #bbb;padding:2px 6px}</style></head><body>\n"
             f"{body}\n</body></html>\n")
-    html_path = out_dir / "report.html"
-    html_path.write_text(html, encoding="utf-8")
+    html_path = write_text(out_dir / "report.html", html)
     return md_path, html_path

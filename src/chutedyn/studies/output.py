@@ -8,6 +8,7 @@ from pathlib import Path
 from .. import __version__
 from ..config import scenario_to_toml
 from ..errors import ChutedynError
+from ..files import written
 from ..params import Scenario
 
 SUFFIXES = (".csv", ".parquet", ".pq")
@@ -39,9 +40,9 @@ def write_table(df, path, scenario: Scenario, study: str, **meta) -> Path:
         Further JSON-serialisable metadata.
     """
     path = check_table_path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     if path.suffix.lower() == ".csv":
-        df.to_csv(path, index=False)
+        with written(path) as tmp:
+            df.to_csv(tmp, index=False)
         return path
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -51,5 +52,6 @@ def write_table(df, path, scenario: Scenario, study: str, **meta) -> Path:
             **meta}
     schema_meta = dict(table.schema.metadata or {})
     schema_meta[b"chutedyn"] = json.dumps(info).encode()
-    pq.write_table(table.replace_schema_metadata(schema_meta), path)
+    with written(path) as tmp:
+        pq.write_table(table.replace_schema_metadata(schema_meta), tmp)
     return path
