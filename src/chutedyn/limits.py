@@ -79,7 +79,8 @@ def check_duration(what: str, t_end: float) -> float:
     """
     if isinstance(t_end, bool) or not isinstance(t_end, int | float) or not (
             math.isfinite(t_end) and 0 < t_end <= MAX_DURATION):
-        raise ChutedynError(f"{what} = {t_end!r} s is not allowed: must be a time > 0 s and "
+        value = f"{t_end:g}" if isinstance(t_end, float) else repr(t_end)
+        raise ChutedynError(f"{what} = {value} s is not allowed: must be a time > 0 s and "
                             f"at most {MAX_DURATION:g} s (a day of flight)")
     return float(t_end)
 

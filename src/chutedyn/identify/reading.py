@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import ChutedynError
+from ..files import read_text
 from ..units import ureg
 from .columns import BodyColumns, ColumnMap, split_header
 from .geodetic import geodetic_to_ned
@@ -69,7 +71,9 @@ def read_table(path):
     if not path.is_file():
         raise ChutedynError(f"{path}: no such file")
     try:
-        return pd.read_csv(path) if suffix == ".csv" else pd.read_parquet(path)
+        if suffix == ".csv":
+            return pd.read_csv(io.StringIO(read_text(path)))
+        return pd.read_parquet(path)
     except (OSError, ValueError) as exc:
         raise ChutedynError(f"{path}: cannot read it: {exc}") from None
 

@@ -37,7 +37,7 @@ from ..params import Scenario
 from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
 from .keys import apply_values, get_value
-from .sweep import SweepAxis, grid_values, parse_range, parse_sweep
+from .sweep import SweepAxis, check_grid, grid_values, parse_range, parse_sweep
 
 #: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
 CoupledModel = Callable[[Scenario], tuple[float, float]]
@@ -237,6 +237,7 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
     U = readonly(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
                 if unsteady is None else unsteady)
     S = readonly(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
+    check_grid((U.size, S.size), ("C_N_alpha_dot", "C_N_alpha"))
     la_s = linear_analysis(sysp, replace(aero, normal_force_slope=S))
     stable = la_s.omega_n2 > 0
     L_C = np.where(stable, la_s.L_C, np.nan)

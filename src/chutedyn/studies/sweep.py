@@ -12,6 +12,7 @@ closed-form linear analysis (:func:`chutedyn.analysis.linear_analysis`, Eqs. 3-4
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, fields
 
@@ -19,6 +20,7 @@ import numpy as np
 
 from ..analysis import LinearAnalysis, linear_analysis
 from ..errors import ChutedynError
+from ..limits import GRID_POINT_BYTES, check_size
 from ..params import Scenario
 from ..units import SI_UNITS, QuantityError, display_unit, from_si, parse_quantity, pretty_unit
 from .keys import ParameterKey, apply_values, parameter_key
@@ -81,6 +83,7 @@ def parse_range(key: str, spec: str, kind: str) -> np.ndarray:
                             ) from None
     if count < 1 or (count == 1 and start != stop):
         raise ChutedynError(f"sweep {key}: count {count} must be >= 2 (or 1 with START = STOP)")
+    check_size(f"sweep {key}={spec}", count, GRID_POINT_BYTES, "grid points")
     return np.linspace(start, stop, count)
 
 
@@ -131,9 +134,23 @@ class Sweep:
         return pd.concat([pd.DataFrame(cols, index=table.index), table], axis=1)
 
 
+def check_grid(sizes, names) -> int:
+    """The number of points of the outer product of axes of ``sizes``, checked against
+    :data:`chutedyn.limits.MAX_BYTES` (:func:`chutedyn.limits.check_size`).
+
+    Raises
+    ------
+    ChutedynError
+        ``"the grid aero.x (100000) x aero.y (100000) would store 1e+10 grid points ..."``.
+    """
+    what = "the grid " + " x ".join(f"{n} ({s})" for n, s in zip(names, sizes, strict=True))
+    return check_size(what, math.prod(sizes), GRID_POINT_BYTES, "grid points")
+
+
 def grid_values(axes) -> dict:
     """``{key: array}`` with axis k of the grid along dimension k (for broadcasting)."""
     n = len(axes)
+    check_grid([a.values.size for a in axes], [a.key for a in axes])
     out = {}
     for k, a in enumerate(axes):
         shape = [1] * n
