@@ -38,7 +38,8 @@ def files(tmp_path_factory):
         "bomb.toml": scenario.replace('"235 ft"', '"9**9**9 ft"').encode(),
         "bomb_unit.toml": scenario.replace('"235 ft"', '"1 ft**9**9**9"').encode(),
         "wind_latin1.toml": (scenario + '\n[environment]\nwind_profile = "wind.csv"\n').encode(),
-        "wind.csv": "altitude [ft],speed [kn],from [\u00b0]\n0,5,90\n1000,10,90\n".encode("latin-1"),
+        "wind.csv": "altitude [ft],speed [kn],from [\u00b0]\n0,5,90\n1000,10,90\n"
+        .encode("latin-1"),
         "wind_bomb.toml": (scenario + '\n[environment]\nwind_profile = "wind_bomb.csv"\n')
         .encode(),
         "wind_bomb.csv": b"altitude [ft**9**9**9],speed [kn],from [deg]\n0,5,90\n1000,10,90\n",
