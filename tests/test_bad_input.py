@@ -198,7 +198,7 @@ CASES = [
     ("reproduce-out-is-a-file", ["reproduce", "--out", "{a_file}"],
      ["--out", "a_file", "not a folder"], None),
     ("reproduce-out-under-a-file", ["reproduce", "--out", "{a_file}/report"],
-     ["--out", "a_file", "not a folder"], None),
+     ["--out", "a_file/report", "cannot create"], None),
     ("simulate-out-under-a-file", ["simulate", "--case", "a", "--model", "dumbbell",
                                    "--until", "1", "--out", "{a_file}/x.csv"],
      ["--out", "a_file", "not a folder"], None),
