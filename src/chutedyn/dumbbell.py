@@ -211,7 +211,8 @@ def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
     args = (p, density) if variant == "nonlinear" else (p,)
     if variant == "nonlinear":
         if not dumbbell_rhs.canopy_air_velocity_b(y0, p)[0] > 0:
-            raise ChutedynError(f"v0 = {tuple(y0[2:4])!r} m/s with theta0 = {y0[4]!r} rad is "
+            raise ChutedynError(f"v0 = ({y0[2]:.6g}, {y0[3]:.6g}) m/s with theta0 = "
+                                f"{math.degrees(y0[4]):.6g} deg is "
                                 "not allowed: the canopy's air-relative velocity must have a "
                                 "positive component along b1 (|alpha| < 90 deg, Eq. 22)")
         options["events"] = _backflow_event(p)

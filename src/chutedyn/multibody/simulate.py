@@ -43,7 +43,8 @@ class InitialCondition:
         if not all(isinstance(v, _NUMBERS) and math.isfinite(v) for v in vals):
             raise ChutedynError(f"initial condition values must be finite numbers: {self}")
         if self.altitude <= 0:
-            raise ChutedynError(f"initial altitude {self.altitude!r} m must be > 0")
+            raise ChutedynError(f"initial altitude {self.altitude:.6g} m is not allowed: must "
+                                "be > 0")
         if self.velocity is not None and len(self.velocity) != 2:
             raise ChutedynError("initial velocity is (v1, v3)")
 
