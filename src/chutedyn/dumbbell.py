@@ -107,8 +107,8 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear
         C_N_alpha=ae.normal_force_slope,
         C_N_alpha_dot=aerodynamics.unsteady_derivative(ae.damping_total,
                                                        ae.normal_force_slope, L_C, V),
-        alpha_0=ae.trim_angle, rho=2.0 * float(la.q_inf) / V**2, L_C=L_C, V_inf=V,
-        wind_x=wx, wind_z=wz, aero=model)
+        alpha_0=ae.trim_angle, rho=aerodynamics.flight_density(float(la.q_inf), V), L_C=L_C,
+        V_inf=V, wind_x=wx, wind_z=wz, aero=model)
 
 
 def _table_trim(model, aero, name):

@@ -64,6 +64,24 @@ def equilibrium_dynamic_pressure(W_tot, S_ref, C_A, n_p=2):
     return W_tot / (n_p * S_ref * C_A)
 
 
+def flight_density(q, V):
+    """Air density of dynamic pressure ``q`` [Pa] at airspeed ``V`` [m/s]:
+    ``rho = 2 q / V^2`` [kg/m^3] (``q = rho V^2 / 2``, the q_inf of Eqs. 17-18)."""
+    return 2.0 * q / V**2
+
+
+def airspeed(q, rho):
+    """Airspeed of dynamic pressure ``q`` [Pa] in air of density ``rho`` [kg/m^3]:
+    ``V = sqrt(2 q / rho)`` [m/s] (``q = rho V^2 / 2``, Eqs. 17-18)."""
+    return np.sqrt(2.0 * q / rho)
+
+
+def equilibrium_airspeed(W_tot, rho, S_ref, C_A, n_p=2):
+    """Steady descent speed through air of density ``rho`` [m/s]: the airspeed of the
+    equilibrium dynamic pressure, ``W_tot = n_p q S_ref C_A`` (Sec. III.E)."""
+    return airspeed(equilibrium_dynamic_pressure(W_tot, S_ref, C_A, n_p), rho)
+
+
 def theta_ddot_nonlinear(theta, theta_dot, m_C, g, W_C, L, W_tot, C_A, C_N_alpha, damping_total):
     """Angular acceleration of Eq. 28 (sin(theta) kept, aerodynamics linear) [rad/s^2].
 

@@ -147,7 +147,7 @@ def local_parameters(y, p: DumbbellParams, density=None) -> DumbbellParams:
         return p
     rho = density(canopy_altitude(y, p))
     m_dry = p.W_C / p.g
-    return p._replace(rho=rho, m_C=m_dry + (p.m_C - m_dry) * rho / p.rho)
+    return p._replace(rho=rho, m_C=dynamics.mass_at_density(m_dry, p.m_C - m_dry, rho, p.rho))
 
 
 def aerodynamics_state(y, p: DumbbellParams, density=None):

@@ -11,6 +11,17 @@ from __future__ import annotations
 import numpy as np
 
 
+def mass_at_density(m_dry, m_air, rho, rho_ref):
+    """Parachute mass with its entrapped air at density ``rho`` [kg].
+
+    ``m_dry + m_air rho / rho_ref``: the entrapped air fills the same canopy volume at
+    every altitude, so its mass ``m_air`` (at density ``rho_ref``) scales with the density;
+    the dry mass does not change. With ``m_dry = W_C / g`` and ``m_air = m_C - W_C / g``
+    this is the m_C of Eqs. 3-16 at the local density.
+    """
+    return m_dry + m_air * rho / rho_ref
+
+
 def mass_centre_distances(m_C, m_L, L):
     """Distances ``(R_L, R_C)`` from B* to P_L and to P_C (Eqs. 3-4) [m]."""
     m = m_C + m_L

@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from ..analysis import analyze
-from ..core import kinematics, linear
+from ..core import aerodynamics, kinematics, linear
 from ..core.aerodynamics import normal_force_linear
 from ..core.dynamics import acceleration_mass_centre_b
 from ..errors import ChutedynError
@@ -103,7 +103,7 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     b, w2 = float(la.b), float(la.omega_n2)
     L_L, R_L, m_L, W_tot = float(la.L_L), float(la.R_L), float(la.m_L), float(la.W_tot)
     q = float(la.q_inf)
-    V = math.sqrt(2.0 * q / inputs["air_density"])
+    V = float(aerodynamics.airspeed(q, inputs["air_density"]))
     a0 = aero.trim_angle
     vQ1, vQ3 = -V * math.sin(a0), V * math.cos(a0)  # gamma = -alpha_0
     th0, thd0, h = inputs["initial_swing_angle"], inputs["initial_swing_rate"], inputs["height"]

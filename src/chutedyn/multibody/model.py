@@ -311,7 +311,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
     c_a = scenario.aero.axial_force_coefficient
     q_inf = aerodynamics.equilibrium_dynamic_pressure(w_tot, sysp.reference_area, c_a, n)
-    rho_ref = 2 * q_inf / flight.airspeed**2
+    rho_ref = aerodynamics.flight_density(q_inf, flight.airspeed)
     m_l = sysp.capsule_weight / g
     l_l = pivot.pivot_distance(sysp.parachute_mass, g, sysp.parachute_dry_weight, w_tot, c_a,
                                scenario.aero.normal_force_slope, sysp.riser_length)

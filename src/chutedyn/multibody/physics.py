@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 from ..compiled import kernel
+from ..core import dynamics
 from ..core.aero_models import coefficients
 from ..core.atmosphere import environment_at
 
@@ -106,10 +107,14 @@ def attachment(y, J, r_att):
     return att, vatt
 
 
+_mass_at_density = kernel()(dynamics.mass_at_density)
+
+
 @kernel()
 def canopy_mass(rho, P):
-    """Mass of one canopy at density ``rho``: dry mass plus entrapped air ``~ rho`` [kg]."""
-    return P[P_MDRY] + P[P_MAIR] * rho / P[P_RHOREF]
+    """Mass of one canopy at density ``rho``: dry mass plus entrapped air ``~ rho`` [kg]
+    (:func:`chutedyn.core.dynamics.mass_at_density`)."""
+    return _mass_at_density(P[P_MDRY], P[P_MAIR], rho, P[P_RHOREF])
 
 
 @kernel()

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..compiled import kernel
+from ..core.aerodynamics import equilibrium_airspeed
 from ..errors import ChutedynError
 from .interpreted import python_version
 from .model import MultibodyModel
@@ -252,8 +253,9 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     best = None
     for glide in glide_guesses(model):
         c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
-        speed = math.sqrt(2 * model.total_weight / (
-            rho * n * sysp.reference_area * c_a * math.cos(model.flyout)))
+        # each riser carries the weight's share along its flyout angle
+        speed = float(equilibrium_airspeed(model.total_weight, rho, sysp.reference_area,
+                                           c_a * math.cos(model.flyout), n))
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              model.canopy_offsets.ravel(),
                              [length - tension / model.P[8]] * n])

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis import analyze
+from ..core import aerodynamics
 from ..core.atmosphere import US1976_RANGE, us1976_density
 from ..errors import ChutedynError
 from ..params import Scenario
@@ -55,23 +56,4 @@ def flight_density(scenario: Scenario) -> float:
     if scenario.flight is None:
         raise ChutedynError("the air density needs [flight] airspeed (rho = 2 q_inf/V_inf^2) "
                             "or an altitude (standard atmosphere)")
-    return float(2.0 * analyze(scenario).q_inf / scenario.flight.airspeed**2)
-
-
-def descent_rate(W_tot, rho, n_p, S_ref, C_A):
-    """Steady descent speed ``sqrt(2 W_tot / (rho n_p S_ref C_A))`` [m/s].
-
-    Eq. 17 in equilibrium, ``W_tot = n_p q S_ref C_A``, with ``q = rho V^2 / 2``.
-    """
-    return np.sqrt(2.0 * W_tot / (rho * n_p * S_ref * C_A))
-
-
-def air_mass_at_density(m_C, W_C, g, rho, rho_ref):
-    """Parachute mass with its entrapped air scaled by density [kg].
-
-    ``m_C(rho) = W_C/g + (m_C - W_C/g) rho / rho_ref``: the entrapped air fills the same
-    canopy volume at every altitude, so its mass is proportional to the density; the dry
-    mass W_C/g does not change.
-    """
-    dry = W_C / g
-    return dry + (m_C - dry) * rho / rho_ref
+    return float(aerodynamics.flight_density(analyze(scenario).q_inf, scenario.flight.airspeed))

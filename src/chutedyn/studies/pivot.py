@@ -33,17 +33,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..analysis import linear_analysis
+from ..core.aerodynamics import equilibrium_airspeed
+from ..core.dynamics import mass_at_density
 from ..errors import ChutedynError
 from ..params import Scenario
 from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
-from .atmosphere import (
-    air_mass_at_density,
-    descent_rate,
-    flight_density,
-    standard_altitude,
-    standard_density,
-)
+from .atmosphere import flight_density, standard_altitude, standard_density
 from .sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
@@ -195,7 +191,8 @@ def _curve_values(system, aero, rho, n_p):
     valid = la.omega_n2 > 0
     L_L = np.where(valid, la.L_L, np.nan)
     period = np.where(valid & np.isfinite(la.period), la.period, np.nan)
-    v = descent_rate(la.W_tot, rho, n_p, system.reference_area, aero.axial_force_coefficient)
+    v = equilibrium_airspeed(la.W_tot, rho, system.reference_area, aero.axial_force_coefficient,
+                             n_p)
     return {"L_L": readonly(L_L), "period": readonly(period),
             "descent_rate": readonly(np.broadcast_to(v, L_L.shape))}
 
@@ -332,7 +329,7 @@ def pivot_study(scenario: Scenario, *, ranges: dict | None = None,
     # 4: altitude -> density -> entrapped-air mass
     x = _axis("altitude", ranges, scenario)
     rho = standard_density(x)
-    m_C_h = air_mass_at_density(m_C, W_C, g, rho, rho_ref)
+    m_C_h = mass_at_density(W_C / g, m_C - W_C / g, rho, rho_ref)
     curves = []
     for cna in _slopes(cna0, air_edge, 0.0):
         vals = _curve_values(replace(sysp, parachute_mass=m_C_h),
