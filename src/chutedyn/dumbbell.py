@@ -23,6 +23,7 @@ from scipy.integrate import solve_ivp
 
 from .analysis import analyze
 from .core import aerodynamics, dumbbell_rhs, kinematics, pivot
+from .core.aero_models import canopy_model
 from .core.dumbbell_rhs import DumbbellParams
 from .errors import ChutedynError
 from .params import Scenario
@@ -86,9 +87,8 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear
     wx, wz = _pair("wind", wind)
     model = None
     if aero != "linear":
-        from .multibody.model import resolve_aero
-
-        model, _ = resolve_aero(aero, scenario, 0.0)
+        model, _ = canopy_model(aero, scenario.aero.trim_angle, scenario.aero.normal_force_slope,
+                                scenario.aero.axial_force_coefficient, 0.0)
         if model.kind == "table":
             scenario = scenario.replace(aero=_table_trim(model, scenario.aero, aero))
     sy, ae = scenario.system, scenario.aero

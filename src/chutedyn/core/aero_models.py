@@ -223,3 +223,51 @@ def read_table(path) -> AeroModel:
         raise ChutedynError(f"{path}: every row needs three numbers")
     rows[:, 0] = np.deg2rad(rows[:, 0])
     return AeroModel("table", table=check_table(rows, name), name=name)
+
+
+def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
+                 axial_force_coefficient: float, flyout: float) -> tuple[AeroModel, float]:
+    """One canopy's coefficient model in a cluster flown out by ``flyout`` [rad], and its
+    ``kappa``.
+
+    The paper's coefficients (``trim_angle`` alpha_0 [rad], ``normal_force_slope``
+    C_N_alpha [1/rad], ``axial_force_coefficient`` C_A, Eqs. 17-19) are the cluster's in
+    the pendulum plane. A canopy flown out by ``psi`` with the cluster trimmed at alpha_0
+    sees the total angle ``alpha_t = arccos(cos(alpha_0) cos(psi))``; the analytic models
+    are set so that the cluster reproduces the in-plane coefficients to first order: trim
+    at alpha_t, ``C_A,t = C_A / cos(psi)``, and slope (and unsteady derivative) scaled by
+    ``kappa = sin^2(alpha_t) / (cos(psi) sin^2(alpha_0))``. With ``psi = 0`` these are the
+    paper's values and ``kappa = 1``.
+
+    Parameters
+    ----------
+    spec : str
+        ``"linear"`` or ``"cubic"`` (calibrated as above), a shipped table name
+        (:data:`TABLES`) or the path of a CSV table (:func:`read_table`), used as it is.
+    trim_angle, normal_force_slope, axial_force_coefficient : float
+        The scenario's [aero] values, SI.
+    flyout : float
+        The canopy's flyout angle psi [rad]; 0 for the planar dumbbell.
+
+    Returns
+    -------
+    (AeroModel, float)
+        The model and ``kappa`` (1 for a table).
+
+    Raises
+    ------
+    ChutedynError
+        If the trim angle is not > 0 with a flyout (the calibration needs alpha_0 > 0), or
+        the table cannot be read.
+    """
+    if spec not in ("linear", "cubic"):
+        return read_table(spec), 1.0
+    a0, psi = trim_angle, flyout
+    if psi > 0 and a0 <= 0:
+        raise ChutedynError("aero.trim_angle must be > 0 for the linear and cubic canopy "
+                            "models when the flyout angle is > 0")
+    alpha_t = math.acos(math.cos(a0) * math.cos(psi))
+    kappa = 1.0 if psi == 0 else math.sin(alpha_t) ** 2 / (math.cos(psi) * math.sin(a0) ** 2)
+    model = AeroModel(spec, alpha_0=alpha_t, slope=kappa * normal_force_slope,
+                      c_a=axial_force_coefficient / math.cos(psi), name=spec)
+    return model, kappa

@@ -5,14 +5,10 @@
 of :mod:`.physics` (SI floats and arrays) and the derived quantities it came from.
 
 Canopy calibration (docs/multibody.md, "Flyout"): the scenario's [aero] section gives
-the cluster's coefficients in the pendulum plane (the paper's effective parachute).
-A canopy flown out by ``psi`` with the cluster trimmed at ``alpha_0`` in that plane sees
-the total angle ``alpha_t = arccos(cos(alpha_0) cos(psi))``. The analytic canopy
-models are set so that the cluster reproduces the paper's in-plane coefficients to
-first order: trim at ``alpha_t``, ``C_A,t = C_A / cos(psi)``, and slope and unsteady
-derivative scaled by ``kappa = sin^2(alpha_t) / (cos(psi) sin^2(alpha_0))``. With one
-canopy or ``psi = 0`` these are the paper's values. The unsteady derivative is Eq. 25
-solved, ``C_N_alpha_dot = (C_N_alpha_dot)_tot - C_N_alpha L_C / V_inf``.
+the cluster's coefficients in the pendulum plane (the paper's effective parachute); each
+canopy's model is :func:`chutedyn.core.aero_models.canopy_model` at the cluster's flyout,
+and its unsteady derivative is Eq. 25 solved, ``C_N_alpha_dot = (C_N_alpha_dot)_tot -
+C_N_alpha L_C / V_inf``, scaled by the same ``kappa``.
 """
 
 from __future__ import annotations
@@ -24,7 +20,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..core import aerodynamics, pivot
-from ..core.aero_models import TABLES, AeroModel, read_table
+from ..core.aero_models import TABLES, AeroModel, canopy_model
 from ..core.atmosphere import EnvironmentTable, make_environment
 from ..errors import ChutedynError, ConfigError
 from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
@@ -256,27 +252,6 @@ def cluster_geometry(n: int, flyout: float, length: float):
     return az, pos, d0
 
 
-def resolve_aero(spec: str, scenario: Scenario, flyout: float) -> tuple[AeroModel, float]:
-    """The canopy coefficient model named by ``spec`` (checked by
-    :class:`MultibodyOptions`), calibrated, and its ``kappa``.
-
-    ``kappa`` scales the in-plane slope and unsteady derivative to the canopy's (module
-    docstring); it is 1 for a table, which is used as it is.
-    """
-    aero = scenario.aero
-    if spec in ("linear", "cubic"):
-        a0, psi = aero.trim_angle, flyout
-        if psi > 0 and a0 <= 0:
-            raise ConfigError("aero.trim_angle must be > 0 for the linear and cubic canopy "
-                              "models when the flyout angle is > 0")
-        alpha_t = math.acos(math.cos(a0) * math.cos(psi))
-        kappa = 1.0 if psi == 0 else math.sin(alpha_t) ** 2 / (math.cos(psi) * math.sin(a0) ** 2)
-        model = AeroModel(spec, alpha_0=alpha_t, slope=kappa * aero.normal_force_slope,
-                          c_a=aero.axial_force_coefficient / math.cos(psi), name=spec)
-        return model, kappa
-    return read_table(spec), 1.0
-
-
 def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
                 h_max: float = 12000.0) -> MultibodyModel:
     """Build the multibody model of ``scenario``; the risers' ``l0`` is set later by trim.
@@ -318,7 +293,9 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     unsteady_plane = aerodynamics.unsteady_derivative(
         scenario.aero.damping_total, scenario.aero.normal_force_slope,
         sysp.riser_length - l_l, flight.airspeed)
-    aero, kappa = resolve_aero(options.aero, scenario, psi)
+    aero, kappa = canopy_model(options.aero, scenario.aero.trim_angle,
+                               scenario.aero.normal_force_slope,
+                               scenario.aero.axial_force_coefficient, psi)
     unsteady = kappa * unsteady_plane
     env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max)
     if options.capsule == "rigid":
