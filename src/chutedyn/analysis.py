@@ -16,6 +16,7 @@ import numpy as np
 from .core import linear, pivot
 from .core.aerodynamics import equilibrium_dynamic_pressure
 from .core.dynamics import mass_centre_distances
+from .core.linear import SwingModel
 from .params import AeroParameters, Scenario, SystemParameters
 from .results import readonly
 from .units import display_unit, from_si, pretty_unit
@@ -158,3 +159,21 @@ def linear_analysis(system: SystemParameters, aero: AeroParameters) -> LinearAna
 def analyze(scenario: Scenario) -> LinearAnalysis:
     """:func:`linear_analysis` of a scenario."""
     return linear_analysis(scenario.system, scenario.aero)
+
+
+def swing_model(scenario: Scenario, la: LinearAnalysis | None = None) -> SwingModel:
+    """The linear time-domain model of a single scenario
+    (:class:`chutedyn.core.linear.SwingModel`, SI floats).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        One case (no array fields).
+    la : LinearAnalysis, optional
+        Its linear analysis, if already computed.
+    """
+    la = analyze(scenario) if la is None else la
+    sysp, aero = scenario.system, scenario.aero
+    return SwingModel(float(la.omega_n2), float(la.b), float(la.W_tot),
+                      float(la.m_L) + sysp.parachute_mass, float(la.q_inf), sysp.reference_area,
+                      aero.normal_force_slope, aero.damping_total, sysp.parachute_count)

@@ -13,10 +13,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .analysis import analyze
+from .analysis import analyze, swing_model
 from .core import kinematics, linear
-from .core.aerodynamics import normal_force_linear
-from .core.dynamics import acceleration_mass_centre_b, acceleration_mass_centre_n
+from .core.dynamics import acceleration_mass_centre_n
 from .errors import ChutedynError
 from .params import Scenario
 from .results import TimeSeries
@@ -68,20 +67,11 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
         raise ChutedynError("t must be increasing sample times starting at 0 s")
-    la = analyze(scenario)
-    sysp, aero = scenario.system, scenario.aero
-    b, omega_n2 = float(la.b), float(la.omega_n2)
-    W_tot, m_tot = float(la.W_tot), float(la.m_L) + sysp.parachute_mass
-    q, S, n_p = float(la.q_inf), sysp.reference_area, sysp.parachute_count
-
-    def state(tt):
-        th, thd, thdd = linear.closed_form(tt, theta0, theta_dot0, omega_n2, b)
-        A_z = normal_force_linear(th, thd, q, S, aero.normal_force_slope, aero.damping_total, n_p)
-        return th, thd, thdd, A_z
+    model = swing_model(scenario)
 
     def trajectory_rhs(tt, y):
-        th, _, _, A_z = state(tt)
-        a1, a3 = acceleration_mass_centre_n(th, W_tot, A_z, W_tot, m_tot)  # Eq. 13
+        th, _, _, A_x, A_z, _, _ = linear.swing_response(tt, theta0, theta_dot0, model)
+        a1, a3 = acceleration_mass_centre_n(th, A_x, A_z, model.W_tot, model.m_tot)  # Eq. 13
         return [y[2], y[3], a1, a3]
 
     sol = solve_ivp(trajectory_rhs, (t[0], t[-1]), [r0[0], r0[1], v0[0], v0[1]],
@@ -90,9 +80,7 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
         raise ChutedynError(f"integration of Eq. 13 failed: {sol.message}")
     xB, zB, vxB, vzB = sol.y
 
-    th, thd, thdd, A_z = state(t)
-    A_x = np.full_like(t, W_tot)  # Eq. 17 at the equilibrium dynamic pressure
-    aB1, aB3 = acceleration_mass_centre_b(th, A_x, A_z, W_tot, m_tot)  # Eq. 12
+    th, thd, thdd, A_x, A_z, aB1, aB3 = linear.swing_response(t, theta0, theta_dot0, model)
     vB1, vB3 = kinematics.n_to_b(th, vxB, vzB)
     b1_n1, b1_n3 = kinematics.b1_in_n(th)
 

@@ -217,19 +217,20 @@ def rhs(t, y, p: DumbbellParams, density=None):
     return np.array([*_translation_rhs(y, p, A_x, A_z), y[5], theta_ddot])
 
 
-def reduced_coefficients(p: DumbbellParams):
-    """``(q_inf, damping_total, b, omega_n2)`` of the reduced model, SI.
+def reduced_model(p: DumbbellParams) -> linear.SwingModel:
+    """The linear time-domain model of the reduced dumbbell (:class:`linear.SwingModel`).
 
     q_inf from equilibrium ``W_tot = n_p q_inf S_ref C_A`` (Sec. III.E), the total damping
     ``C_N_alpha_dot + C_N_alpha L_C / V_inf`` (Eq. 25), b (Eq. 31) and omega_n^2 (Eq. 32).
     """
-    W_tot = p.W_L + p.W_C
+    W_tot, m_tot, _, _ = masses(p)
     q_inf = aerodynamics.equilibrium_dynamic_pressure(W_tot, p.S_ref, p.C_A, p.n_p)
     total = aerodynamics.total_damping(p.C_N_alpha_dot, p.C_N_alpha, p.L_C, p.V_inf)
     b = linear.damping_rate(W_tot, p.m_C, p.L, p.C_A, total)
     omega_n2 = linear.natural_frequency_squared(p.m_C, p.g, p.W_C, p.L, W_tot, p.C_A,
                                                 p.C_N_alpha)
-    return q_inf, total, b, omega_n2
+    return linear.SwingModel(omega_n2, b, W_tot, m_tot, q_inf, p.S_ref, p.C_N_alpha, total,
+                             p.n_p)
 
 
 def reduced_aerodynamics_state(y, p: DumbbellParams):
@@ -239,15 +240,14 @@ def reduced_aerodynamics_state(y, p: DumbbellParams):
     -------
     alpha, q, A_x, A_z : ndarray
         ``alpha = alpha_0 + theta + L_C theta_dot / V_inf`` (Eqs. 23-24) [rad], ``q = q_inf``
-        [Pa], ``A_x = n_p q_inf S_ref C_A = W_tot`` (Eq. 17) and A_z of Eq. 26 [N].
+        [Pa], and the forces of the linear model (:func:`linear.swing_forces`): ``A_x =
+        W_tot`` (Eq. 17 in equilibrium) and A_z of Eq. 26 [N].
     """
     theta, theta_dot = y[4], y[5]
-    q_inf, total, _, _ = reduced_coefficients(p)
+    model = reduced_model(p)
     alpha = aerodynamics.angle_of_attack_small(p.alpha_0 + theta, theta_dot, p.L_C, p.V_inf)
-    q = np.full_like(np.asarray(theta, dtype=float), q_inf)
-    A_x = aerodynamics.axial_force(q, p.S_ref, p.C_A, p.n_p)
-    A_z = aerodynamics.normal_force_linear(theta, theta_dot, q, p.S_ref, p.C_N_alpha, total,
-                                           p.n_p)
+    q = np.full_like(np.asarray(theta, dtype=float), model.q_inf)
+    A_x, A_z = linear.swing_forces(theta, theta_dot, model)
     return alpha, q, A_x, A_z
 
 
@@ -255,11 +255,12 @@ def rhs_reduced(t, y, p: DumbbellParams):
     """Time derivative of the reduced dumbbell's state (Eqs. 13, 17, 26, 29).
 
     Same state, parameters and return value as :func:`rhs`; theta obeys the linear
-    Eq. 29, ``theta_ddot = -2 b theta_dot - omega_n^2 theta``, independent of translation.
+    Eq. 29, ``theta_ddot = -2 b theta_dot - omega_n^2 theta``, independent of translation
+    (the model of :func:`linear.swing_response`, integrated).
     """
-    _, _, A_x, A_z = reduced_aerodynamics_state(y, p)
-    _, _, b, omega_n2 = reduced_coefficients(p)
-    rotation = linear.small_angle_rhs(t, (y[4], y[5]), b, omega_n2)
+    model = reduced_model(p)
+    A_x, A_z = linear.swing_forces(y[4], y[5], model)
+    rotation = linear.small_angle_rhs(t, (y[4], y[5]), model.b, model.omega_n2)
     return np.array([*_translation_rhs(y, p, A_x, A_z), *rotation])
 
 

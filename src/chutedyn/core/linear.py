@@ -20,7 +20,11 @@ Since ``c' = -D s`` and ``s' = c``, ``theta_dot = exp(-b t) [(theta_dot_0 + b th
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
+
+from . import aerodynamics, dynamics
 
 #: Regime names, indexed by the codes :func:`regime_code` returns.
 REGIMES = (
@@ -130,3 +134,52 @@ def small_angle_rhs(t, y, b, omega_n2):
     """Right-hand side of Eq. 29 as a first-order system, ``y = (theta, theta_dot)``."""
     theta, theta_dot = y
     return np.array([theta_dot, -2.0 * b * theta_dot - omega_n2 * theta])
+
+
+class SwingModel(NamedTuple):
+    """Parameters of the linear time-domain model of the dumbbell, SI.
+
+    ``omega_n2`` (Eq. 32) [rad^2/s^2], ``b`` (Eq. 31) [1/s], ``W_tot`` [N], ``m_tot``
+    [kg], ``q_inf`` (equilibrium, Sec. III.E) [Pa], ``S_ref`` [m^2], ``C_N_alpha``
+    [1/rad], ``damping_total`` (Eq. 25) [s/rad] and ``n_p``.
+    """
+
+    omega_n2: float
+    b: float
+    W_tot: float
+    m_tot: float
+    q_inf: float
+    S_ref: float
+    C_N_alpha: float
+    damping_total: float
+    n_p: float
+
+
+def swing_forces(theta, theta_dot, m: SwingModel):
+    """Aerodynamic resultants of the linear model at swing angle and rate [N].
+
+    ``A_x = W_tot`` (Eq. 17 at the equilibrium dynamic pressure, Sec. III.E) and
+    ``A_z`` of Eq. 26, broadcast to the shape of ``theta``.
+    """
+    A_z = aerodynamics.normal_force_linear(theta, theta_dot, m.q_inf, m.S_ref, m.C_N_alpha,
+                                           m.damping_total, m.n_p)
+    return np.full(np.shape(A_z), m.W_tot), A_z
+
+
+def swing_response(t, theta_0, theta_dot_0, m: SwingModel):
+    """The linear time-domain model: swing, forces and the acceleration of B*.
+
+    theta from the closed form of Eq. 29 (:func:`closed_form`), the forces of
+    :func:`swing_forces`, and B*'s acceleration from Eq. 12 -- what the closed-form
+    response of Sec. IV.A and the linear Monte Carlo runner are made of; the reduced
+    dumbbell integrates the same model (:func:`small_angle_rhs` with :func:`swing_forces`).
+
+    Returns
+    -------
+    theta, theta_dot, theta_ddot, A_x, A_z, a_B1, a_B3 : ndarray
+        [rad], [rad/s], [rad/s^2], [N], [N] and B*'s acceleration along b1, b3 [m/s^2].
+    """
+    theta, theta_dot, theta_ddot = closed_form(t, theta_0, theta_dot_0, m.omega_n2, m.b)
+    A_x, A_z = swing_forces(theta, theta_dot, m)
+    a_B1, a_B3 = dynamics.acceleration_mass_centre_b(theta, A_x, A_z, m.W_tot, m.m_tot)
+    return theta, theta_dot, theta_ddot, A_x, A_z, a_B1, a_B3

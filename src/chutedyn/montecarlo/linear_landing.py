@@ -24,10 +24,8 @@ import math
 
 import numpy as np
 
-from ..analysis import analyze
+from ..analysis import analyze, swing_model
 from ..core import aerodynamics, kinematics, linear
-from ..core.aerodynamics import normal_force_linear
-from ..core.dynamics import acceleration_mass_centre_b
 from ..errors import ChutedynError
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
@@ -60,10 +58,6 @@ WINDOW_POINTS = 101
 
 #: Samples of the grid step that brackets touchdown (linear interpolation between them).
 REFINE_POINTS = 65
-
-
-def _swing(t, theta0, theta_dot0, omega_n2, b):
-    return linear.closed_form(t, theta0, theta_dot0, omega_n2, b)
 
 
 def _first_crossing(f):
@@ -100,10 +94,10 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     if not float(la.omega_n2) > 0:
         raise ChutedynError("statically divergent (omega_n^2 <= 0): no pivot point, Eq. 41")
     sysp, aero = scenario.system, scenario.aero
-    b, w2 = float(la.b), float(la.omega_n2)
-    L_L, R_L, m_L, W_tot = float(la.L_L), float(la.R_L), float(la.m_L), float(la.W_tot)
-    q = float(la.q_inf)
-    V = float(aerodynamics.airspeed(q, inputs["air_density"]))
+    model = swing_model(scenario, la)
+    b, w2 = model.b, model.omega_n2
+    L_L, R_L, m_L = float(la.L_L), float(la.R_L), float(la.m_L)
+    V = float(aerodynamics.airspeed(model.q_inf, inputs["air_density"]))
     a0 = aero.trim_angle
     vQ1, vQ3 = -V * math.sin(a0), V * math.cos(a0)  # gamma = -alpha_0
     th0, thd0, h = inputs["initial_swing_angle"], inputs["initial_swing_rate"], inputs["height"]
@@ -115,25 +109,20 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     t_char = 2.0 * math.pi / math.sqrt(w2 + b * b)
     n = max(2 * POINTS_PER_PERIOD, math.ceil(POINTS_PER_PERIOD * t_max / t_char))
     t = np.linspace(0.0, t_max, n + 1)
-    th, thd, thdd = _swing(t, th0, thd0, w2, b)
+    th = linear.closed_form(t, th0, thd0, w2, b)[0]
     k = _first_crossing(descended(t, th))
     if k is None:
         raise ChutedynError(f"the capsule does not descend {h:.6g} m")
     fine = np.linspace(t[k - 1], t[k], REFINE_POINTS)
-    f = descended(fine, _swing(fine, th0, thd0, w2, b)[0])
+    f = descended(fine, linear.closed_form(fine, th0, thd0, w2, b)[0])
     j = _first_crossing(f)
     t_land = fine[j - 1] + (fine[j] - fine[j - 1]) * f[j - 1] / (f[j - 1] - f[j])
 
     # the final window ends at touchdown; the descent is the coarse grid, then the window
     window = np.linspace(max(0.0, t_land - inputs["final_window"]), t_land, WINDOW_POINTS)
-    th_w, thd_w, thdd_w = _swing(window, th0, thd0, w2, b)
-    keep = t < window[0]
-    th, thd, thdd = (np.concatenate([a[keep], w]) for a, w in
-                     ((th, th_w), (thd, thd_w), (thdd, thdd_w)))
-    A_z = normal_force_linear(th, thd, q, sysp.reference_area, aero.normal_force_slope,
-                              aero.damping_total, sysp.parachute_count)
-    m_tot = m_L + sysp.parachute_mass
-    aB1, aB3 = acceleration_mass_centre_b(th, W_tot, A_z, W_tot, m_tot)  # Eq. 12, A_x = W_tot
+    samples = np.concatenate([t[t < window[0]], window])
+    th, thd, thdd, _, _, aB1, aB3 = linear.swing_response(samples, th0, thd0, model)
+    th_w = th[-WINDOW_POINTS:]
     aL1, _ = kinematics.point_acceleration_b(aB1, aB3, R_L, thd, thdd)  # Eq. 8
     tension = sysp.capsule_weight * np.cos(th) - m_L * aL1
 
