@@ -8,7 +8,7 @@ from chutedyn.core import dumbbell_rhs
 from chutedyn.core.atmosphere import us1976_density
 from chutedyn.dumbbell import dumbbell_parameters
 from chutedyn.errors import ChutedynError
-from chutedyn.modes import fit_damped_sinusoid
+from chutedyn.sinusoid import fit_damped_sinusoid
 
 T = np.linspace(0.0, 60.0, 601)
 

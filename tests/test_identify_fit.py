@@ -4,12 +4,12 @@ import numpy as np
 import pytest
 
 from chutedyn.errors import ChutedynError
-from chutedyn.identify.sinusoid import (
+from chutedyn.identify.swing import swing_angle
+from chutedyn.sinusoid import (
     check_oscillation,
     dominant_frequency,
     fit_damped_sinusoid,
 )
-from chutedyn.identify.swing import swing_angle
 
 
 def signal(t, b=0.02, w=0.43, amp=0.1, phase=0.4, offset=0.01):

@@ -11,12 +11,8 @@ from chutedyn import ChutedynError, analyze, preset
 from chutedyn.cli import main
 from chutedyn.core import dumbbell_rhs
 from chutedyn.dumbbell import dumbbell_parameters, simulate_dumbbell
-from chutedyn.modes import (
-    fit_damped_sinusoid,
-    jacobian,
-    modal_analysis,
-    participation_factors,
-)
+from chutedyn.modes import jacobian, modal_analysis, participation_factors
+from chutedyn.sinusoid import check_oscillation, fit_damped_sinusoid
 
 CASES = "abcdef"
 
@@ -152,10 +148,10 @@ def test_fit_recovers_a_synthetic_damped_sinusoid():
     t = np.linspace(5.0, 80.0, 3001)
     y = 0.2 + 0.7 * np.exp(-0.03 * (t - 5.0)) * np.sin(0.9 * (t - 5.0) + 0.4)
     fit = fit_damped_sinusoid(t, y)
-    assert (fit.b, fit.omega_d, fit.amplitude, fit.offset) == pytest.approx(
+    assert (fit.b, fit.omega_d, fit.amplitude_at(5.0), fit.offset) == pytest.approx(
         (0.03, 0.9, 0.7, 0.2), rel=1e-9)
-    with pytest.raises(ChutedynError, match="1 zero crossings"):
-        fit_damped_sinusoid(t, np.tanh(t - 40.0))
+    with pytest.raises(ChutedynError, match="no oscillation found"):
+        check_oscillation(fit_damped_sinusoid(t, np.tanh(t - 40.0)))
 
 
 def test_to_dict_units():

@@ -32,7 +32,6 @@ import numpy as np
 from .analysis import LinearAnalysis, analyze
 from .core import dumbbell_rhs
 from .dumbbell import STATE_NAMES, dumbbell_parameters
-from .errors import ChutedynError
 from .params import Scenario
 from .results import readonly
 from .units import display_unit, from_si, pretty_unit
@@ -289,77 +288,6 @@ def _mode(name, lam, v4, p4, reference) -> Mode:
     part[list(DYNAMIC)] = p4
     return Mode(name, complex(lam), readonly(v / v[reference], None), readonly(part, None),
                 reference)
-
-
-@dataclass(frozen=True)
-class DampedSinusoidFit:
-    """Least-squares fit ``y = exp(-b t') (A cos(omega_d t') + B sin(omega_d t')) + c``.
-
-    ``t'`` is time from the first sample. Attributes: ``b`` [1/s], ``omega_d`` [rad/s],
-    ``amplitude`` ``sqrt(A^2 + B^2)`` at the first sample, ``offset`` c, and ``rms`` of
-    the residual (units of y).
-    """
-
-    b: float
-    omega_d: float
-    amplitude: float
-    offset: float
-    rms: float
-
-
-def fit_damped_sinusoid(t, y) -> DampedSinusoidFit:
-    """Fit one damped sinusoid plus a constant to samples ``y(t)``.
-
-    The start values come from the signal itself: omega_d from the mean spacing of its
-    zero crossings (about its mean), b from the trend of the log of its half-cycle peaks.
-    A, B and c are then solved linearly for each (b, omega_d), which
-    :func:`scipy.optimize.least_squares` refines (variable projection).
-
-    Parameters
-    ----------
-    t, y : array_like, shape (n,)
-        Sample times [s] (increasing) and values; at least three zero crossings.
-
-    Returns
-    -------
-    DampedSinusoidFit
-
-    Raises
-    ------
-    ChutedynError
-        If the signal has fewer than three zero crossings about its mean.
-    """
-    from scipy.optimize import least_squares
-
-    t = np.asarray(t, dtype=float) - float(t[0])
-    y = np.asarray(y, dtype=float)
-    yc = y - y.mean()
-    i = np.flatnonzero(np.signbit(yc[:-1]) != np.signbit(yc[1:]))
-    if i.size < 3:
-        raise ChutedynError(f"cannot fit a damped sinusoid: the signal has {i.size} zero "
-                            "crossings about its mean; at least 3 are needed")
-    tc = t[i] - yc[i] * (t[i + 1] - t[i]) / (yc[i + 1] - yc[i])
-    omega0 = math.pi / np.mean(np.diff(tc))
-    peaks = [(t[a + np.argmax(np.abs(yc[a:c]))], np.max(np.abs(yc[a:c])))
-             for a, c in zip(i[:-1], i[1:], strict=True)]
-    tp, ap = np.array(peaks).T
-    b0 = -np.polyfit(tp, np.log(ap), 1)[0]
-
-    def basis(x):
-        decay = np.exp(-x[0] * t)
-        return np.stack([decay * np.cos(x[1] * t), decay * np.sin(x[1] * t),
-                         np.ones_like(t)], axis=1)
-
-    def residual(x):
-        M = basis(x)
-        return M @ np.linalg.lstsq(M, y, rcond=None)[0] - y
-
-    sol = least_squares(residual, [b0, omega0], x_scale=[omega0, omega0], xtol=1e-14,
-                        ftol=1e-14, gtol=1e-14)
-    A, B, c = np.linalg.lstsq(basis(sol.x), y, rcond=None)[0]
-    return DampedSinusoidFit(b=float(sol.x[0]), omega_d=float(sol.x[1]),
-                             amplitude=float(math.hypot(A, B)), offset=float(c),
-                             rms=float(np.sqrt(np.mean(sol.fun**2))))
 
 
 def _ratio_unit(unit, ref_unit) -> str:

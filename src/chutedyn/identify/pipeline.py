@@ -6,8 +6,8 @@ The steps, each in its own module:
 2. screen outliers with local cubic fits (:func:`~chutedyn.identify.smoothing.reject_outliers`);
 3. on the samples kept: the swing angle and pendulum plane
    (:func:`~chutedyn.identify.swing.swing_angle`) and the damped-sinusoid fit
-   (:func:`~chutedyn.identify.sinusoid.fit_damped_sinusoid`), which must show a real
-   oscillation (:func:`~chutedyn.identify.sinusoid.check_oscillation`);
+   (:func:`~chutedyn.sinusoid.fit_damped_sinusoid`), which must show a real
+   oscillation (:func:`~chutedyn.sinusoid.check_oscillation`);
 4. accelerations of the capsule and of the cluster from smoothing splines with the cut-off
    ``cutoff_factor x omega_d`` (second derivative of positions, or first of velocities
    where the file has them), and their noise;
@@ -25,12 +25,12 @@ import numpy as np
 
 from ..errors import ChutedynError
 from ..params import Scenario
+from ..sinusoid import check_oscillation, fit_damped_sinusoid
 from .columns import ColumnMap
 from .inversion import invert_linear_model
 from .pivot_search import pivot_search
 from .reading import Trajectory, read_trajectory
 from .result import IdentifyResult
-from .sinusoid import check_oscillation, fit_damped_sinusoid
 from .smoothing import reject_outliers, segments, smoothed_derivative
 from .swing import swing_angle
 

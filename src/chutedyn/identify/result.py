@@ -9,10 +9,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..results import readonly
+from ..sinusoid import DampedSinusoidFit
 from ..units import display_unit, from_si, pretty_unit
 from .inversion import ModelComparison
 from .pivot_search import PivotSearch
-from .sinusoid import DampedSinusoidFit
 
 if TYPE_CHECKING:  # chutedyn.identify.modal needs chutedyn.modes, which may be absent
     from .modal import CoupledInversion

@@ -1,23 +1,22 @@
 """What the paper says of Figs. 11 and 12, checked against our dumbbell and multibody runs.
 
 Amplitude, period and mean of each speed come from a damped-sinusoid fit
-(:func:`chutedyn.modes.fit_damped_sinusoid`) of the finished series; agreement is the RMS
+(:func:`chutedyn.sinusoid.fit_damped_sinusoid`, the amplitude at the first sample) of the
+finished series; agreement is the RMS
 difference between the models on common times. Nothing here integrates physics.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from ..modes import fit_damped_sinusoid
+from ..sinusoid import fit_damped_sinusoid
 from .findings import Finding
 
 
 def _fit(run, name, model):
     f = fit_damped_sinusoid(run.dumbbell.t, run.speed(name, model))
-    return f.amplitude, 2 * math.pi / f.omega_d, f.offset
+    return f.amplitude_at(run.dumbbell.t[0]), f.period, f.offset
 
 
 def _rms(run, name, a, b):

@@ -1,7 +1,10 @@
-"""Damped-sinusoid fit of the swing angle: period and damping rate (paper Eqs. 30, 33-34).
+"""Damped-sinusoid fit: period, damping rate and amplitude of a swing (paper Eqs. 30, 33-34).
 
-The model is Eq. 33 about a reference time ``t_ref`` (the middle of the record, which
-decorrelates the damping rate from the amplitude), plus a constant offset::
+The one fit of the package: flight-test identification fits the measured swing angle
+with it (:mod:`chutedyn.identify`), the coupled-mode checks and the reproduction of
+Figs. 11-12 fit simulated series. The model is Eq. 33 about a reference time ``t_ref``
+(the middle of the record, which decorrelates the damping rate from the amplitude), plus
+a constant offset::
 
     theta(t) = c0 + exp(-b tau) [C1 sin(omega_d tau) + C2 cos(omega_d tau)],  tau = t - t_ref
 
@@ -22,7 +25,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.signal import lombscargle
 
-from ..errors import ChutedynError
+from .errors import ChutedynError
 
 #: Parameter order of :attr:`DampedSinusoidFit.params`.
 PARAMS = ("c0", "C1", "C2", "b", "omega_d")
@@ -49,13 +52,14 @@ class DampedSinusoidFit:
     Attributes
     ----------
     params : ndarray, shape (5,)
-        ``c0`` [rad], ``C1``, ``C2`` [rad], ``b`` [1/s], ``omega_d`` [rad/s] (:data:`PARAMS`).
+        ``c0``, ``C1``, ``C2`` (units of the data: [rad] for a swing angle), ``b`` [1/s],
+        ``omega_d`` [rad/s] (:data:`PARAMS`).
     covariance : ndarray, shape (5, 5)
         Their covariance (see the module docstring).
     t_ref : float
         Reference time of the model [s].
     rms : float
-        Root-mean-square residual [rad].
+        Root-mean-square residual (units of the data).
     span : float
         Time spanned by the data [s].
     n : int
@@ -79,7 +83,7 @@ class DampedSinusoidFit:
             object.__setattr__(self, name, arr)
 
     def model(self, t):
-        """The fitted swing angle at times ``t`` [rad]."""
+        """The fitted curve at times ``t`` (units of the data)."""
         c0, C1, C2, b, w = self.params
         tau = np.asarray(t, dtype=float) - self.t_ref
         return c0 + np.exp(-b * tau) * (C1 * np.sin(w * tau) + C2 * np.cos(w * tau))
@@ -111,12 +115,22 @@ class DampedSinusoidFit:
 
     @property
     def amplitude(self) -> float:
-        """Amplitude ``sqrt(C1^2 + C2^2)`` at ``t_ref`` [rad]."""
+        """Amplitude ``sqrt(C1^2 + C2^2)`` at ``t_ref`` (units of the data)."""
         return float(np.hypot(self.params[1], self.params[2]))
+
+    def amplitude_at(self, t: float) -> float:
+        """Amplitude of the oscillation at time ``t`` [s]: :attr:`amplitude` times
+        ``exp(-b (t - t_ref))`` (units of the data)."""
+        return self.amplitude * float(np.exp(-self.b * (t - self.t_ref)))
+
+    @property
+    def offset(self) -> float:
+        """The constant ``c0`` about which the data oscillate (units of the data)."""
+        return float(self.params[0])
 
     @property
     def amplitude_sigma(self) -> float:
-        """Standard error of :attr:`amplitude` [rad] (first-order propagation)."""
+        """Standard error of :attr:`amplitude` (first-order propagation)."""
         g = np.array([0.0, self.params[1], self.params[2], 0.0, 0.0]) / self.amplitude
         return float(np.sqrt(g @ self.covariance @ g))
 
@@ -156,7 +170,7 @@ def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
     t : array_like
         Increasing times [s] (any spacing).
     y : array_like
-        Swing angle [rad].
+        Values: a swing angle [rad], a speed [m/s], ...
     omega0 : float, optional
         Starting frequency [rad/s]; default :func:`dominant_frequency`.
 
