@@ -28,12 +28,21 @@ def normal_force_coefficient(alpha, alpha_dot_Q, C_N_alpha, C_N_alpha_dot, alpha
     return C_N_alpha * (alpha - alpha_0) + C_N_alpha_dot * alpha_dot_Q
 
 
-def angle_of_attack(alpha_Q, theta_dot, L_C, V_inf):
-    """Angle of attack at P_C from the pivot's (Eq. 22), without small-angle step [rad].
+def angle_of_attack(v_b1, v_b3):
+    """Angle of attack of a velocity relative to the air, ``atan2(v.b3, v.b1)`` [rad].
 
-    ``tan(alpha) = (V sin(alpha_Q) + L_C theta_dot) / (V cos(alpha_Q))``.
+    Eq. 22's first equality, ``tan(alpha) = v.b3 / v.b1``, taken on the whole circle
+    (no small-angle step): alpha is the angle from b1 to the air-relative velocity,
+    positive towards b3.
     """
-    return np.arctan2(V_inf * np.sin(alpha_Q) + L_C * theta_dot, V_inf * np.cos(alpha_Q))
+    return np.arctan2(v_b3, v_b1)
+
+
+def angle_of_attack_from_pivot(alpha_Q, theta_dot, L_C, V_inf):
+    """Angle of attack at P_C from the pivot point's (Eqs. 20-22), no small-angle step
+    [rad]: :func:`angle_of_attack` of Eq. 21's velocity,
+    ``tan(alpha) = (V sin(alpha_Q) + L_C theta_dot) / (V cos(alpha_Q))``."""
+    return angle_of_attack(V_inf * np.cos(alpha_Q), V_inf * np.sin(alpha_Q) + L_C * theta_dot)
 
 
 def angle_of_attack_small(alpha_Q, theta_dot, L_C, V_inf):

@@ -108,16 +108,6 @@ def masses(p: DumbbellParams):
     return p.W_L + p.W_C, m_L + p.m_C, R_L, R_C
 
 
-def angle_of_attack(v_b1, v_b3):
-    """Angle of attack from a velocity relative to the air, ``atan2(v.b3, v.b1)`` [rad].
-
-    Eq. 22's first equality, ``tan(alpha) = v.b3 / v.b1``, taken on the whole circle
-    (no small-angle step): alpha is the angle from b1 to the air-relative velocity,
-    positive towards b3.
-    """
-    return np.arctan2(v_b3, v_b1)
-
-
 def canopy_air_velocity_b(y, p: DumbbellParams):
     """Velocity of P_C relative to the air, components ``(b1, b3)`` (Eq. 5) [m/s].
 
@@ -171,7 +161,7 @@ def aerodynamics_state(y, p: DumbbellParams, density=None):
     """
     p = local_parameters(y, p, density)
     v_b1, v_b3 = canopy_air_velocity_b(y, p)
-    alpha = angle_of_attack(v_b1, v_b3)
+    alpha = aerodynamics.angle_of_attack(v_b1, v_b3)
     q = 0.5 * p.rho * (v_b1 * v_b1 + v_b3 * v_b3)
     if p.aero is None:
         C_A = p.C_A
