@@ -26,9 +26,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-import sympy as sp
-from sympy.physics.mechanics import KanesMethod, Particle, Point, ReferenceFrame, dynamicsymbols
-from sympy.physics.vector import vlatex, vsprint
+from .extras import require
+
+require("symbolic", "chutedyn.symbolic (the derivation by Kane's method)")
+
+import sympy as sp  # noqa: E402
+from sympy.physics.mechanics import (  # noqa: E402
+    KanesMethod,
+    Particle,
+    Point,
+    ReferenceFrame,
+    dynamicsymbols,
+)
+from sympy.physics.vector import vlatex, vsprint  # noqa: E402
 
 #: Time [s].
 t = dynamicsymbols._t
