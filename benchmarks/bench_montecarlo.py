@@ -27,7 +27,7 @@ multibody benchmark of issue 4, 10,000 two-canopy descents to the ground::
    ``nodes * cores * K / (K c + o)`` and ``K / s``, after the warm-up ``u``.
 
 The local clusters are started with the engine's worker settings
-(:data:`chutedyn.montecarlo.engine.LOCAL_WORKERS`).
+(:data:`chutedyn.montecarlo.cluster.LOCAL_WORKERS`).
 
 The store's bytes per sample give the disk a million samples take.
 """
@@ -47,7 +47,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))  # the example config of the tests
 
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo  # noqa: E402
-from chutedyn.montecarlo.engine import LOCAL_WORKERS  # noqa: E402
+from chutedyn.montecarlo.cluster import LOCAL_WORKERS  # noqa: E402
 from chutedyn.montecarlo.sampling import evaluate_chunk  # noqa: E402
 from mc_helpers import config_text  # noqa: E402
 

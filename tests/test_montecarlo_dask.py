@@ -116,7 +116,7 @@ def test_sigint_leaves_a_valid_partial_file_and_the_rerun_completes_it(tmp_path,
 
 
 def test_local_cluster_workers_run_without_profiler_and_trim_threshold(tmp_path):
-    """The engine's own local cluster applies engine.LOCAL_WORKERS in its workers."""
+    """The engine's own local cluster applies cluster.LOCAL_WORKERS in its workers."""
     out = tmp_path / "probe.parquet"
     run_montecarlo(load_study(write_config(tmp_path, runner="mc_helpers:PROBE")), out, 2, 1,
                    scheduler="local", workers=1, progress=False)

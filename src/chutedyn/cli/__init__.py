@@ -4,7 +4,8 @@ Each subcommand lives in its own module of this package, which defines
 ``register(subparsers)``; the module list is :data:`COMMANDS`. No physics lives here:
 the commands parse arguments, call the library and print or write its results.
 Errors caused by input (:class:`~chutedyn.errors.ChutedynError`) print one message
-on standard error and exit with code 2, without a traceback.
+on standard error and exit with code 2, without a traceback; Ctrl-C prints one line (the
+command's own, if its :class:`KeyboardInterrupt` carries one) and exits with code 130.
 """
 
 from __future__ import annotations
@@ -58,14 +59,16 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Entry point of the ``chutedyn`` console script; returns the exit code."""
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    args.argv = argv
     try:
         return args.func(args) or 0
     except ChutedynError as exc:
         print(f"chutedyn {args.command}: error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"chutedyn {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        print(f"chutedyn {args.command}: {str(exc) or 'interrupted'}", file=sys.stderr)
         return 130
     except BrokenPipeError:
         # the reader of standard output went away (``chutedyn ... | head``): quiet exit,

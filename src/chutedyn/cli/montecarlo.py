@@ -8,6 +8,8 @@ percentiles and exceedance probabilities and draws the figures.
 from __future__ import annotations
 
 import os
+import shlex
+import sys
 from pathlib import Path
 
 from ..errors import ChutedynError
@@ -41,6 +43,9 @@ def register(sub):
     run.add_argument("--chunk-size", type=int, default=200, metavar="K",
                      help="samples per task and part file (default 200)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--dashboard", action="store_true",
+                     help="open the local cluster's Dask dashboard on 127.0.0.1 (its address "
+                          "is printed on standard error)")
     summ = p.add_argument_group("summarize options")
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
                       help="exceedance limit, e.g. horizontal_speed>10ft/s (repeatable)")
@@ -74,9 +79,14 @@ def _run(args):
     if args.limit:
         raise ChutedynError(f"--limit is an option of '{SUMMARIZE}'")
     study = load_study(args.config, args.distributions)
-    report = run_montecarlo(study, args.out, args.samples, args.seed,
-                            chunk_size=args.chunk_size, scheduler=args.scheduler,
-                            workers=args.workers, progress=not args.no_progress)
+    try:
+        report = run_montecarlo(study, args.out, args.samples, args.seed,
+                                chunk_size=args.chunk_size, scheduler=args.scheduler,
+                                workers=args.workers, dashboard=args.dashboard,
+                                progress=not args.no_progress)
+    except KeyboardInterrupt as exc:
+        again = shlex.join(["chutedyn", *args.argv])
+        raise KeyboardInterrupt(f"interrupted, {exc}; to continue, run: {again}") from None
     rate = report.computed / report.compute_time if report.compute_time > 0 else float("nan")
     print(f"{report.path}: {report.done_before + report.computed} samples "
           f"({report.done_before} already done, {report.computed} computed in "
@@ -92,6 +102,9 @@ def _summarize(args):
     if args.results is None:
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
+    for d in s.damaged:
+        print(f"chutedyn {SUMMARIZE}: damaged part {d}; its samples are counted as missing",
+              file=sys.stderr)
     table = s.percentiles_in(args.units)
     out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"
                                                    "_summary")
@@ -99,7 +112,9 @@ def _summarize(args):
     table.to_csv(out / "percentiles.csv", index_label="output")
     figures = plot_summary(s, out, args.units)
     result = {"results": str(args.results), "samples": s.samples, "failed": s.failed,
-              "failures": s.failures, "seed": s.manifest["seed"],
+              "failures": s.failures, "missing": s.missing,
+              "damaged": [{"part": str(d.path), "reason": d.reason} for d in s.damaged],
+              "seed": s.manifest["seed"],
               "runner": s.manifest["runner"], "package": s.manifest["package"],
               "percentiles": table.reset_index(names="output").to_dict(orient="records"),
               "exceedance": s.exceedance, "figures": [str(f) for f in figures]}
@@ -107,7 +122,7 @@ def _summarize(args):
     if args.format == "json":
         print(dumps_json(result))
         return 0
-    print(f"{args.results}: {s.samples} samples, {s.failed} failed "
+    print(f"{args.results}: {s.samples} samples, {s.failed} failed, {s.missing} missing "
           f"(seed {s.manifest['seed']}, runner {s.manifest['runner']}, {s.manifest['package']})")
     for msg, n in s.failures.items():
         print(f"  failed x{n}: {msg}")

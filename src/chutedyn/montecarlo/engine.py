@@ -6,21 +6,21 @@
 
 - ``scheduler="serial"``: in this process, one chunk after the other;
 - ``scheduler="local"`` (the default): on a :class:`distributed.LocalCluster` of
-  ``workers`` single-threaded worker processes on this machine (with the settings of
-  :data:`LOCAL_WORKERS`);
+  ``workers`` single-threaded worker processes on this machine
+  (:mod:`chutedyn.montecarlo.cluster`: no HTTP server, workers deaf to Ctrl-C);
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
 At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
 its own part (:mod:`chutedyn.montecarlo.store`), so memory stays bounded whatever the
 number of samples. A worker that dies costs a retry of the chunks it held: the scheduler
 reruns them elsewhere, and since a chunk's key names its sample range and the client writes
-each range once, no sample is lost or duplicated. Ctrl-C stops the run with every finished
-chunk on disk; the same command continues it.
+each range once, no sample is lost or duplicated; each task carries the study, so no
+worker holds data that the others need. Ctrl-C stops the run with every finished chunk on
+disk; the same command continues it, after checking every part it finds.
 """
 
 from __future__ import annotations
 
-import logging
 import sys
 import time
 from dataclasses import dataclass
@@ -34,18 +34,6 @@ from .store import ResultStore, pending_chunks
 #: Each chunk is retried this many times if its task raises (a worker's death is handled
 #: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
 RETRIES = 2
-
-#: Dask settings of the workers of the engine's own local cluster: no statistical
-#: profiler (it samples the worker's threads every 10 ms for a dashboard the engine does
-#: not start), and glibc's own memory trimming instead of the ``MALLOC_TRIM_THRESHOLD_``
-#: that Dask's nanny sets (it fixes glibc's mmap threshold at 128 KiB, so the integrator's
-#: output arrays, about 1 MB from 4,500 ft, are mapped and faulted in anew every sample).
-#: Measured on the multibody example from 4,500 ft: a worker's chunk took 7 % longer than
-#: the same samples serially with Dask's defaults, 2.6 % with these.
-LOCAL_WORKERS = {
-    "distributed.worker.profile.enabled": False,
-    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
-}
 
 
 @dataclass(frozen=True)
@@ -70,6 +58,8 @@ class RunReport:
     scheduler : str
     workers : int
         Worker threads that ran the chunks (1 for serial).
+    damaged : tuple of Damaged
+        Damaged parts found in the store, set aside and computed again.
     """
 
     path: str
@@ -81,13 +71,15 @@ class RunReport:
     compute_time: float
     scheduler: str
     workers: int
+    damaged: tuple = ()
 
 
-def manifest_for(study: Study, seed: int) -> dict:
-    """The store manifest of a run of ``study`` with root ``seed``."""
+def manifest_for(study: Study, seed: int, samples: int) -> dict:
+    """The store manifest of a run of ``samples`` samples of ``study`` with root ``seed``."""
     spec = study.spec
     return {
         "seed": seed,
+        "samples": samples,
         "runner": spec.runner.name,
         "digest": study.digest(),
         "package": f"chutedyn {__version__}",
@@ -99,7 +91,7 @@ def manifest_for(study: Study, seed: int) -> dict:
     }
 
 
-def _check(samples, seed, chunk_size, workers):
+def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
     if not (isinstance(samples, int) and samples >= 1):
         raise ChutedynError(f"samples = {samples!r}: must be a whole number >= 1")
     if not (isinstance(seed, int) and 0 <= seed < 2**128):
@@ -108,6 +100,9 @@ def _check(samples, seed, chunk_size, workers):
         raise ChutedynError(f"chunk size = {chunk_size!r}: must be a whole number >= 1")
     if workers is not None and not (isinstance(workers, int) and workers >= 1):
         raise ChutedynError(f"workers = {workers!r}: must be a whole number >= 1")
+    if dashboard and scheduler != "local":
+        raise ChutedynError(f"scheduler {scheduler!r}: a dashboard is opened only for the local "
+                            "cluster; a cluster started by hand serves its own")
 
 
 def _progress_bar(total, initial, enabled):
@@ -119,8 +114,12 @@ def _progress_bar(total, initial, enabled):
 
 def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: int = 200,
                    scheduler: str = "local", workers: int | None = None,
-                   progress: bool = True, on_chunk=None) -> RunReport:
+                   dashboard: bool = False, progress: bool = True, on_chunk=None) -> RunReport:
     """Run (or continue) ``samples`` samples of ``study`` into the store ``out``.
+
+    The parts already in ``out`` are checked first (:meth:`ResultStore.scan`): a damaged
+    one is reported on standard error, set aside (:meth:`ResultStore.set_aside`) and its
+    samples are computed again.
 
     Parameters
     ----------
@@ -138,6 +137,9 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
         ``"serial"``, ``"local"`` or a Dask scheduler address.
     workers : int, optional
         Worker processes of the local cluster (default: the number of CPUs).
+    dashboard : bool
+        Open the local cluster's dashboard on 127.0.0.1 (its address is printed on
+        standard error).
     progress : bool
         Show a progress bar (rate and ETA) on standard error.
     on_chunk : callable, optional
@@ -150,20 +152,27 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
     Raises
     ------
     ChutedynError
-        On bad arguments or a store of another run.
+        On bad arguments, a store of another run or a damaged manifest.
     KeyboardInterrupt
-        On Ctrl-C, after the cluster is shut down; finished parts stay on disk.
+        On Ctrl-C, after the cluster is shut down; finished parts stay on disk, and the
+        message says how many samples the store holds.
     """
-    _check(samples, seed, chunk_size, workers)
+    _check(samples, seed, chunk_size, workers, scheduler, dashboard)
     t0 = time.perf_counter()
-    store = ResultStore.open(out, manifest_for(study, seed))
-    done = store.done_ranges()
-    done_before = sum(b - a for a, b in done)
-    chunks = pending_chunks(done, samples, chunk_size)
+    store = ResultStore.open(out, manifest_for(study, seed, samples))
+    found = store.scan()
+    for d in found.damaged:
+        moved = store.set_aside(d.path)
+        print(f"damaged part {d}; set aside as {moved.name}, its samples are computed again",
+              file=sys.stderr)
+    saved = done_before = found.count
+    chunks = pending_chunks(found.ranges, samples, chunk_size)
     bar = _progress_bar(samples, min(done_before, samples), progress)
 
     def write(start, stop, table):
+        nonlocal saved
         store.write_part(table, start, stop)
+        saved += stop - start
         bar.update(stop - start)
         if on_chunk is not None:
             on_chunk(start, stop)
@@ -175,61 +184,51 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
                 write(start, stop, evaluate_chunk(study, seed, start, stop))
             threads = 1
         else:
-            t1, threads = _run_dask(study, seed, chunks, scheduler, workers, write)
+            t1, threads = _run_dask(study, seed, chunks, scheduler, workers, dashboard, write)
+    except KeyboardInterrupt:
+        raise KeyboardInterrupt(f"{saved} of {samples} samples saved in {out}") from None
     finally:
         bar.close()
     t2 = time.perf_counter()
     computed = sum(b - a for a, b in chunks)
     return RunReport(str(out), samples, done_before, computed, len(chunks), t2 - t0, t2 - t1,
-                     scheduler, threads)
+                     scheduler, threads, tuple(found.damaged))
 
 
-def _run_dask(study, seed, chunks, scheduler, workers, write):
-    """Evaluate ``chunks`` on Dask; returns (start time of the computation, threads)."""
-    import dask
-    from distributed import Client, LocalCluster, as_completed
+def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):
+    """Evaluate ``chunks`` on Dask; returns (start time of the computation, threads).
 
-    cluster = None
-    if scheduler == "local":
-        with dask.config.set(LOCAL_WORKERS):
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=logging.ERROR)
-        client = Client(cluster)
-    elif "://" in scheduler:
-        try:
-            client = Client(scheduler, timeout="30s")
-        except OSError as exc:
-            raise ChutedynError(f"cannot reach the Dask scheduler {scheduler}: {exc}") from None
-    else:
-        raise ChutedynError(f"scheduler {scheduler!r}: use serial, local or an address "
-                            "such as tcp://HOST:PORT")
-    inflight = {}
-    try:
+    Each task carries the study itself (a few kB pickled), so any worker may be lost at
+    any moment: no task depends on data that only one worker holds.
+    """
+    from distributed import as_completed
+
+    from .cluster import connect
+
+    with connect(scheduler, workers, dashboard) as client:
         threads = max(1, sum(client.nthreads().values()))
-        study_f = client.scatter(study, broadcast=True)
         tag = study.digest()[:16]
         todo = iter(chunks)
+        inflight = {}
         pending = as_completed()
         t1 = time.perf_counter()
 
         def submit():
             for start, stop in todo:
-                f = client.submit(evaluate_chunk, study_f, seed, start, stop, retries=RETRIES,
+                f = client.submit(evaluate_chunk, study, seed, start, stop, retries=RETRIES,
                                   key=f"chutedyn-chunk-{tag}-{seed}-{start}-{stop}")
                 inflight[f.key] = (f, start, stop)
                 pending.add(f)
                 return
 
-        for _ in range(2 * threads):
-            submit()
-        for f in pending:
-            _, start, stop = inflight.pop(f.key)
-            write(start, stop, f.result())
-            f.release()
-            submit()
-        return t1, threads
-    finally:
-        client.cancel([f for f, _, _ in inflight.values()])
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        try:
+            for _ in range(2 * threads):
+                submit()
+            for f in pending:
+                _, start, stop = inflight.pop(f.key)
+                write(start, stop, f.result())
+                f.release()
+                submit()
+        finally:
+            client.cancel([f for f, _, _ in inflight.values()])
+    return t1, threads

@@ -19,6 +19,7 @@ from ..errors import ChutedynError
 from ..studies.keys import KEYS, apply_values
 from ..units import SI_UNITS, pretty_unit
 from .spec import Study
+from .store import part_schema
 
 
 def sample_seed(seed: int, index: int) -> int:
@@ -100,7 +101,5 @@ def evaluate_chunk(study: Study, seed: int, start: int, stop: int):
 
     layout = _layout(study)
     rows = [_evaluate(study, layout, seed, i) for i in range(start, stop)]
-    names = layout.columns
-    data = {n: [r[n] for r in rows] for n in names}
-    types = {"sample": pa.int64(), "seed": pa.uint64(), "status": pa.string()}
-    return pa.table({n: pa.array(data[n], type=types.get(n, pa.float64())) for n in names})
+    schema = part_schema(layout.columns)
+    return pa.table({f.name: pa.array([r[f.name] for r in rows], type=f.type) for f in schema})

@@ -5,7 +5,8 @@ A *limit* is ``NAME OP VALUE``, e.g. ``horizontal_speed>10ft/s`` or ``max_swing_
 exceedance probability is estimated by the fraction ``k/n`` of the successful samples that
 meet it, with a two-sided confidence interval: Clopper-Pearson (exact, from the beta
 distribution; the default) or Wilson (score interval). Samples whose status is not ``ok``
-(values not allowed, or a model failure) are counted and reported, never silently dropped.
+(values not allowed, or a model failure) are counted and reported, never silently dropped;
+so are the samples of the store's damaged parts and those never computed (missing).
 """
 
 from __future__ import annotations
@@ -95,7 +96,7 @@ class Summary:
     ----------
     manifest : dict
     samples : int
-        Samples in the store.
+        Samples in the store's sound parts (each counted once).
     failed : int
         Samples whose status is not ``ok``.
     failures : dict
@@ -108,6 +109,10 @@ class Summary:
         ``interval``.
     data : pandas.DataFrame
         The successful samples (SI columns).
+    missing : int
+        Samples the store should hold but does not: never computed, or in a damaged part.
+    damaged : list of Damaged
+        The damaged parts (:meth:`~chutedyn.montecarlo.store.ResultStore.scan`).
     """
 
     manifest: dict
@@ -117,6 +122,8 @@ class Summary:
     percentiles: object
     exceedance: list
     data: object
+    missing: int
+    damaged: list
 
     @property
     def outputs(self) -> dict:
@@ -155,6 +162,12 @@ def summarize(path, limits=(), *, percentiles=DEFAULT_PERCENTILES, confidence: f
     confidence : float
         Confidence level of the intervals.
     method : {"clopper-pearson", "wilson"}
+
+    Raises
+    ------
+    ChutedynError
+        On a bad limit or option, a damaged manifest, or no sound part; damaged parts are
+        listed in :attr:`Summary.damaged` and their samples counted as missing.
     """
     import pandas as pd
 
@@ -162,7 +175,8 @@ def summarize(path, limits=(), *, percentiles=DEFAULT_PERCENTILES, confidence: f
     manifest = store.manifest()
     parsed = [parse_limit(t, manifest["outputs"]) for t in limits]
     interval(0, 1, confidence, method)  # validate before the work
-    df = store.read()
+    found = store.scan(keep=True)
+    df = found.frame()
     ok = df["status"] == "ok"
     failures = df.loc[~ok, "status"].value_counts().to_dict()
     data = df.loc[ok].reset_index(drop=True)
@@ -186,4 +200,5 @@ def summarize(path, limits=(), *, percentiles=DEFAULT_PERCENTILES, confidence: f
         lo, hi = interval(k, n, confidence, method)
         exceed.append({"limit": lim.text, "k": k, "n": n, "p": k / n if n else math.nan,
                        "low": lo, "high": hi, "confidence": confidence, "interval": method})
-    return Summary(manifest, len(df), int((~ok).sum()), failures, table, exceed, data)
+    return Summary(manifest, len(df), int((~ok).sum()), failures, table, exceed, data,
+                   found.missing, found.damaged)
