@@ -103,8 +103,7 @@ def _summarize(args):
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
     for d in s.damaged:
-        print(f"chutedyn {SUMMARIZE}: damaged part {d}; its samples are counted as missing",
-              file=sys.stderr)
+        print(f"damaged part {d}; its samples are counted as missing", file=sys.stderr)
     table = s.percentiles_in(args.units)
     out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"
                                                    "_summary")

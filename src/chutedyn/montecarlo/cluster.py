@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import importlib.util
 import logging
+import multiprocessing.resource_tracker
 import signal
 import sys
 import warnings
@@ -126,7 +127,12 @@ def _announce(link):
 @contextmanager
 def _sigint_blocked():
     """SIGINT blocked in this thread meanwhile: threads and processes started meanwhile
-    keep it blocked; one that arrives meanwhile is delivered on exit."""
+    keep it blocked; one that arrives meanwhile is delivered on exit.
+
+    multiprocessing's resource tracker is started first: starting it unblocks SIGINT in the
+    thread that starts it.
+    """
+    multiprocessing.resource_tracker.ensure_running()
     old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         yield
