@@ -18,10 +18,42 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Seconds the slowed runner sleeps per sample, so that a kill or SIGINT lands mid-run.
 DELAY = 0.01
 
+#: Environment variable naming a folder where each process that runs the slowed runner
+#: signs in (a file named by its pid, holding the time it started its first sample).
+STARTED = "CHUTEDYN_TEST_STARTED"
+
 
 def _slow_landing(scenario, inputs, seed):
+    _sign_in()
     time.sleep(DELAY)
     return landing(scenario, inputs, seed)
+
+
+def _sign_in():
+    folder = os.environ.get(STARTED)
+    if folder and not (Path(folder) / str(os.getpid())).exists():
+        tmp = Path(folder) / f".{os.getpid()}"
+        tmp.write_text(str(time.monotonic_ns()))
+        os.replace(tmp, tmp.with_name(str(os.getpid())))
+
+
+def started(folder) -> list[int]:
+    """Pids of the processes that started a sample of :data:`SLOW`, the first first."""
+    marks = [(int(p.read_text()), int(p.name)) for p in Path(folder).iterdir()
+             if not p.name.startswith(".")]
+    return [pid for _, pid in sorted(marks)]
+
+
+def kill_started(folder, rank, timeout=60.0) -> int:
+    """SIGKILL the ``rank``-th process to start a sample of :data:`SLOW` (waiting for it to
+    start); returns its pid."""
+    deadline = time.monotonic() + timeout
+    while len(pids := started(folder)) <= rank:
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"only {len(pids)} processes started a sample")
+        time.sleep(0.005)
+    os.kill(pids[rank], signal.SIGKILL)
+    return pids[rank]
 
 
 #: The linear-landing runner slowed by DELAY per sample (same results).
@@ -122,28 +154,36 @@ class DaskProcesses:
         self.scheduler: subprocess.Popen | None = None
 
     def __enter__(self):
-        from distributed import Client
-
-        quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env())
         try:
             self.scheduler = subprocess.Popen(dask_command(
                 "scheduler", "--host", "127.0.0.1", "--port", str(self.port),
-                "--no-dashboard"), **quiet)
-            for i in range(self.n_workers):
-                self.workers.append(subprocess.Popen(dask_command(
-                    "worker", self.address, "--nthreads", "1", "--no-nanny", "--host",
-                    "127.0.0.1", "--no-dashboard", "--name", f"w{i}", "--death-timeout",
-                    str(int(self.timeout))), **quiet))
-            with Client(self.address, timeout=self.timeout) as c:
-                c.wait_for_workers(self.n_workers, timeout=self.timeout)
+                "--no-dashboard"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                env=env())
+            for _ in range(self.n_workers):
+                self._start_worker()
+            self._wait_for_workers(self.n_workers)
         except BaseException:
             self.close()
             raise
         return self
 
-    def kill_worker(self, i=0):
-        self.workers[i].send_signal(signal.SIGKILL)
-        self.workers[i].wait(timeout=10)
+    def _start_worker(self):
+        i = len(self.workers)
+        self.workers.append(subprocess.Popen(dask_command(
+            "worker", self.address, "--nthreads", "1", "--no-nanny", "--host", "127.0.0.1",
+            "--no-dashboard", "--name", f"w{i}", "--death-timeout", str(int(self.timeout))),
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env()))
+
+    def _wait_for_workers(self, n):
+        from distributed import Client
+
+        with Client(self.address, timeout=self.timeout) as c:
+            c.wait_for_workers(n, timeout=self.timeout)
+
+    def add_worker(self):
+        """Start one more worker; return once it has joined the scheduler."""
+        self._start_worker()
+        self._wait_for_workers(len(self.workers))
 
     def close(self):
         for p in [*self.workers, self.scheduler]:
