@@ -28,6 +28,7 @@ import sys
 import warnings
 from contextlib import contextmanager
 
+import dask
 from distributed import Client, LocalCluster, WorkerPlugin
 
 from ..errors import ChutedynError
@@ -64,13 +65,12 @@ def connect(scheduler: str, workers: int | None = None, dashboard: bool = False)
         Worker processes of the local cluster (default: the number of CPUs).
     dashboard : bool
         Open the local cluster's dashboard on 127.0.0.1 and print its address on standard
-        error.
+        error (a scheduler started elsewhere serves its own).
 
     Raises
     ------
     ChutedynError
-        On an unknown scheduler, one that cannot be reached, or a dashboard asked of a
-        cluster that this process does not start.
+        On an unknown scheduler, or one that cannot be reached.
     """
     if scheduler == "local":
         with _local(workers, dashboard) as client:
@@ -79,9 +79,6 @@ def connect(scheduler: str, workers: int | None = None, dashboard: bool = False)
     if "://" not in scheduler:
         raise ChutedynError(f"scheduler {scheduler!r}: use serial, local or an address "
                             "such as tcp://HOST:PORT")
-    if dashboard:
-        raise ChutedynError(f"a dashboard is opened only for the local cluster; the scheduler "
-                            f"{scheduler} serves its own (dask scheduler --dashboard-address)")
     try:
         client = Client(scheduler, timeout="30s")
     except OSError as exc:
@@ -93,8 +90,6 @@ def connect(scheduler: str, workers: int | None = None, dashboard: bool = False)
 @contextmanager
 def _local(workers, dashboard):
     """A client of a new local cluster (see the module docstring); both closed on exit."""
-    import dask
-
     cluster = client = None
     try:
         with (dask.config.set({**LOCAL_WORKERS, **({} if dashboard else NO_HTTP_ROUTES)}),
