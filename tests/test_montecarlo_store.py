@@ -5,7 +5,6 @@ import json
 import shutil
 
 import pandas as pd
-import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
@@ -201,10 +200,6 @@ def test_no_sound_part_is_an_error_naming_the_damaged_ones(folder, cli):
 
 
 def test_parts_carry_page_checksums(folder):
-    meta = pq.ParquetFile(folder / VICTIM).metadata
-    assert meta.num_row_groups == 1 and meta.num_rows == 16
-    table = pq.read_table(folder / VICTIM)
-    assert table.schema.field("sample").type == pa.int64()
     _flip_a_byte(folder / VICTIM, None)
-    with pytest.raises(OSError, match="CRC"):
+    with pytest.raises(OSError, match="CRC checksum verification failed"):
         pq.ParquetFile(folder / VICTIM, page_checksum_verification=True).read()

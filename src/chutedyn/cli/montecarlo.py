@@ -85,8 +85,9 @@ def _run(args):
                                 workers=args.workers, dashboard=args.dashboard,
                                 progress=not args.no_progress)
     except KeyboardInterrupt as exc:
+        saved = f", {exc}" if str(exc) else ""
         again = shlex.join(["chutedyn", *args.argv])
-        raise KeyboardInterrupt(f"interrupted, {exc}; to continue, run: {again}") from None
+        raise KeyboardInterrupt(f"interrupted{saved}; to continue, run: {again}") from None
     rate = report.computed / report.compute_time if report.compute_time > 0 else float("nan")
     print(f"{report.path}: {report.done_before + report.computed} samples "
           f"({report.done_before} already done, {report.computed} computed in "
