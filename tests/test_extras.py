@@ -50,3 +50,19 @@ def test_derive_names_the_symbolic_extra(tmp_path):
     assert r.returncode == 2
     assert 'pip install "chutedyn[symbolic]"' in r.stderr
     assert "sympy" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.slow
+def test_montecarlo_on_dask_names_its_extra_and_serial_runs_without(tmp_path):
+    sys.path.insert(0, str(ROOT / "tests"))
+    from mc_helpers import write_config
+
+    config = write_config(tmp_path)
+    run = ["montecarlo", config, "--samples", "4", "--seed", "1", "--no-progress"]
+    r = run_without({"dask", "distributed"}, [*run, "--out", "local.parquet"], tmp_path)
+    assert r.returncode == 2
+    assert 'pip install "chutedyn[montecarlo]"' in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "local.parquet").exists()
+    r = run_without({"dask", "distributed"},
+                    [*run, "--out", "serial.parquet", "--scheduler", "serial"], tmp_path)
+    assert r.returncode == 0, r.stderr

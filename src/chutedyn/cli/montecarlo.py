@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from ..errors import ChutedynError
-from .common import dumps_json
+from .common import dumps_json, whole_number
 
 SUMMARIZE = "summarize"
 
@@ -30,17 +30,18 @@ def register(sub):
                                                     f"'{SUMMARIZE}'")
     p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
     run = p.add_argument_group("run options")
-    run.add_argument("--samples", type=int, metavar="N", help="number of samples (required)")
-    run.add_argument("--seed", type=int, metavar="S", help="root seed (required)")
+    run.add_argument("--samples", type=whole_number(1), metavar="N",
+                     help="number of samples (required)")
+    run.add_argument("--seed", type=whole_number(0), metavar="S", help="root seed (required)")
     run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet")
     run.add_argument("--distributions", metavar="FILE",
                      help="TOML file with the [montecarlo] section (instead of CONFIG's)")
     run.add_argument("--scheduler", default="local", metavar="ADDRESS",
                      help="'local' (a LocalCluster of processes, the default), 'serial' "
                           "(this process) or a Dask scheduler address tcp://HOST:PORT")
-    run.add_argument("--workers", type=int, metavar="W",
+    run.add_argument("--workers", type=whole_number(1), metavar="W",
                      help=f"worker processes of the local cluster (default {os.cpu_count()})")
-    run.add_argument("--chunk-size", type=int, default=200, metavar="K",
+    run.add_argument("--chunk-size", type=whole_number(1), default=200, metavar="K",
                      help="samples per task and part file (default 200)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.add_argument("--dashboard", action="store_true",

@@ -27,6 +27,8 @@ from dataclasses import dataclass
 
 from .. import __version__
 from ..errors import ChutedynError
+from ..extras import require
+from ..limits import check_size
 from .sampling import columns, evaluate_chunk
 from .spec import Study
 from .store import ResultStore, pending_chunks
@@ -95,11 +97,13 @@ def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
     if not (isinstance(samples, int) and samples >= 1):
         raise ChutedynError(f"samples = {samples!r}: must be a whole number >= 1")
     if not (isinstance(seed, int) and 0 <= seed < 2**128):
-        raise ChutedynError(f"seed = {seed!r}: must be a whole number >= 0")
+        raise ChutedynError(f"seed = {seed!r}: must be a whole number >= 0 and < 2**128")
     if not (isinstance(chunk_size, int) and chunk_size >= 1):
         raise ChutedynError(f"chunk size = {chunk_size!r}: must be a whole number >= 1")
     if workers is not None and not (isinstance(workers, int) and workers >= 1):
         raise ChutedynError(f"workers = {workers!r}: must be a whole number >= 1")
+    if scheduler != "serial":
+        require("montecarlo", "a Monte Carlo run on Dask (--scheduler serial runs without it)")
     if dashboard and scheduler != "local":
         raise ChutedynError(f"scheduler {scheduler!r}: a dashboard is opened only for the local "
                             "cluster; a cluster started by hand serves its own")
@@ -158,6 +162,8 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
         message says how many samples the store holds.
     """
     _check(samples, seed, chunk_size, workers, scheduler, dashboard)
+    # summarize holds every sample's row in memory
+    check_size(f"samples = {samples}", samples, 8 * (len(columns(study)) + 1))
     t0 = time.perf_counter()
     store = ResultStore.open(out, manifest_for(study, seed, samples))
     found = store.scan()
