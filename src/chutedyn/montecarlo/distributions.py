@@ -176,8 +176,9 @@ def parse_distribution(key: str, raw, kind: str, source: str):
     if not isinstance(raw, dict):
         return Fixed(_quantity(source, key, raw, kind))
     name = raw.get("distribution")
-    if name not in DISTRIBUTIONS:
-        raise ConfigError(f"{source}: {key}.distribution = {name!r} is not known; use one of "
+    if not isinstance(name, str) or name not in DISTRIBUTIONS:
+        got = "is missing" if name is None else f"= {name!r} is not known"
+        raise ConfigError(f"{source}: {key}.distribution {got}; use one of "
                           f"{', '.join(DISTRIBUTIONS)} (or a fixed value)")
     cls, params = DISTRIBUTIONS[name]
     extra = sorted(set(raw) - set(params) - {"distribution"})

@@ -64,6 +64,9 @@ OUTPUTS = {
 #: limit costs.
 MAX_STEPS = 100_000
 
+#: The scenario sections every multibody runner needs (the rigid capsule's also [capsule]).
+SECTIONS = ("flight", "riser", "cluster")
+
 #: The rigid capsule's extra output.
 TILT = {"tilt": Quantity("angle", "capsule tilt (body z from vertical) at touchdown")}
 
@@ -150,12 +153,17 @@ def multibody_runner(name: str, options: MultibodyOptions, *,
         (its wind is the sample's).
     max_steps : int
         Limit on integrator steps per sample.
+
+    The runner needs the scenario's :data:`SECTIONS` (and [capsule] for
+    ``capsule="rigid"``): a study without one is refused when it is loaded.
     """
-    outputs = {**OUTPUTS, **(TILT if options.capsule == "rigid" else {})}
+    rigid = options.capsule == "rigid"
+    outputs = {**OUTPUTS, **(TILT if rigid else {})}
     settings = {k: getattr(options, k) for k in ("capsule", "aero", "density", "rtol", "atol",
                                                  "dt_out", "trim")}
     return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs,
-                  {**settings, "max_steps": max_steps})
+                  {**settings, "max_steps": max_steps},
+                  SECTIONS + (("capsule",) if rigid else ()))
 
 
 #: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,

@@ -23,14 +23,19 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 from ..errors import ChutedynError
-from ..params import CHECKS, check_value
+from ..params import CHECKS, Scenario, check_value
 from ..units import SI_UNITS
 
 #: Where a config gives a runner's inputs: the prefix of their names in messages.
 INPUTS_TABLE = "montecarlo.inputs"
+
+#: The scenario sections a file may leave out, which a runner may need
+#: (:attr:`Runner.sections`); [system] and [aero] are always there.
+SCENARIO_SECTIONS = tuple(f.name for f in fields(Scenario)
+                          if f.name not in ("system", "aero", "name"))
 
 
 @dataclass(frozen=True)
@@ -71,6 +76,10 @@ class Runner:
         The function's fixed modelling and solver choices (JSON-ready), e.g. the
         multibody runner's tolerances: recorded with the results and part of the study's
         digest, so that a run is continued only with the same.
+    sections : tuple of str
+        The optional scenario sections the function needs (:data:`SCENARIO_SECTIONS`,
+        e.g. ``("flight", "riser", "cluster")``): a study whose scenario lacks one is
+        refused when it is loaded, instead of every sample failing.
     """
 
     name: str
@@ -78,6 +87,13 @@ class Runner:
     inputs: Mapping[str, Quantity]
     outputs: Mapping[str, Quantity]
     settings: Mapping[str, object] = field(default_factory=dict, compare=False)
+    sections: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        unknown = [s for s in self.sections if s not in SCENARIO_SECTIONS]
+        if unknown:
+            raise ValueError(f"unknown scenario section {unknown[0]!r}; use one of "
+                             f"{', '.join(SCENARIO_SECTIONS)}")
 
     def __call__(self, scenario, inputs, seed) -> dict:
         """The function's outputs as floats, after each input is checked (its
@@ -109,20 +125,21 @@ def resolve_runner(name: str) -> Runner:
     Raises
     ------
     ChutedynError
-        If the name is unknown, the module cannot be imported, or the attribute is not a
-        :class:`Runner`.
+        If the name is not a string or is unknown, the module cannot be imported (any
+        error its import raises), or the attribute is not a :class:`Runner`.
     """
     builtin = _builtin()
-    if name in builtin:
+    if isinstance(name, str) and name in builtin:
         return builtin[name]
-    if ":" not in name:
+    if not isinstance(name, str) or ":" not in name:
         raise ChutedynError(f"runner {name!r} is not known; use one of "
                             f"{', '.join(builtin)} or 'package.module:attribute'")
     module, _, attr = name.partition(":")
     try:
         obj = getattr(importlib.import_module(module), attr)
-    except (ImportError, AttributeError) as exc:
-        raise ChutedynError(f"runner {name!r} cannot be loaded: {exc}") from None
+    except Exception as exc:  # the user's module: any error of its import, or a bad name
+        raise ChutedynError(f"runner {name!r} cannot be loaded: {exc.__class__.__name__}: "
+                            f"{exc}") from None
     if not isinstance(obj, Runner):
         raise ChutedynError(f"runner {name!r} is a {type(obj).__name__}, not a "
                             "chutedyn.montecarlo.Runner")

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import reprlib
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +34,10 @@ from .distributions import Fixed, parse_distribution
 from .runners import INPUTS_TABLE, Runner, resolve_runner
 
 SECTION = "montecarlo"
+
+#: A value in a message, its nested tables and long texts cut short (``{...}``).
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxdict, _SHORT.maxlist, _SHORT.maxstring = 2, 3, 3, 40
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,33 +65,51 @@ class MonteCarloSpec:
         return KEYS[name].kind if name in KEYS else self.runner.inputs[name].kind
 
 
-def _flatten(table: dict, prefix: str = "") -> dict:
-    """Dotted TOML keys become ``"a.b"``; an inline table with ``distribution`` is a leaf."""
+def _flatten(table: dict, names, prefix: str = "") -> dict:
+    """Dotted TOML keys become ``"a.b"``; a table named by one of ``names`` (an input) or
+    with a ``distribution`` key is a leaf."""
     out = {}
     for k, v in table.items():
         name = f"{prefix}{k}"
-        if isinstance(v, dict) and "distribution" not in v:
-            out.update(_flatten(v, f"{name}."))
+        if isinstance(v, dict) and "distribution" not in v and name not in names:
+            out.update(_flatten(v, names, f"{name}."))
         else:
             out[name] = v
     return out
 
 
-def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
+def _check_sections(runner: Runner, scenario: Scenario, source: str):
+    """Refuse a scenario without a section that ``runner`` needs (every sample would fail)."""
+    missing = [s for s in runner.sections if getattr(scenario, s) is None]
+    if missing:
+        raise ConfigError(f"{source}: missing section [{missing[0]}]: runner {runner.name} "
+                          f"({SECTION}.runner) needs "
+                          f"{', '.join(f'[{s}]' for s in runner.sections)}")
+
+
+def parse_spec(section, scenario: Scenario, source: str,
+               scenario_source: str | None = None) -> MonteCarloSpec:
     """Validate a ``[montecarlo]`` table against the scenario schema and the runner.
+
+    ``source`` is the file of the table, ``scenario_source`` that of the scenario (in
+    messages about its sections; ``source`` by default).
 
     Raises
     ------
     ConfigError
-        Naming the file and the key: unknown keys or inputs, a missing runner input, a bad
-        distribution (unknown name, std <= 0, crossed bounds, mode outside them, wrong
-        unit), a count (``system.parachute_count``) that is not fixed, or a fixed value
-        that its key or runner input does not allow (``altitude = "-100 ft"``: the check of
-        the field or of the runner's :class:`~.runners.Quantity`). A distribution that
-        reaches outside what is allowed is not an error: its samples there fail.
+        Naming the file and the key: a value of the wrong type (``[montecarlo]`` or
+        ``inputs`` not a table, a runner that is not a name), unknown keys or inputs, a
+        missing runner input, a scenario without a section the runner needs
+        (:attr:`~.runners.Runner.sections`), a bad distribution (unknown name, std <= 0,
+        crossed bounds, mode outside them, wrong unit), a count
+        (``system.parachute_count``) that is not fixed, or a fixed value that its key or
+        runner input does not allow (``altitude = "-100 ft"``: the check of the field or
+        of the runner's :class:`~.runners.Quantity`). A distribution that reaches outside
+        what is allowed is not an error: its samples there fail.
     """
     if not isinstance(section, dict):
-        raise ConfigError(f"{source}: [{SECTION}] must be a table")
+        raise ConfigError(f"{source}: [{SECTION}] must be a table (runner = ..., "
+                          f"[{SECTION}.inputs]), not {_SHORT.repr(section)}")
     extra = sorted(set(section) - {"runner", "inputs"})
     if extra:
         raise ConfigError(f"{source}: unknown key {SECTION}.{extra[0]}; allowed keys in "
@@ -98,8 +121,13 @@ def parse_spec(section, scenario: Scenario, source: str) -> MonteCarloSpec:
         runner = resolve_runner(section["runner"])
     except ChutedynError as exc:
         raise ConfigError(f"{source}: {SECTION}.runner: {exc}") from None
-    inputs = _flatten(section.get("inputs", {}))
+    _check_sections(runner, scenario, scenario_source or source)
+    table = section.get("inputs", {})
+    if not isinstance(table, dict):
+        raise ConfigError(f"{source}: {SECTION}.inputs must be a table [{SECTION}.inputs] of "
+                          f"name = value or distribution, not {_SHORT.repr(table)}")
     allowed = list(KEYS) + list(runner.inputs)
+    inputs = _flatten(table, allowed)
     out = {}
     for name in sorted(inputs):
         key = f"{SECTION}.inputs.{name}"
@@ -202,4 +230,4 @@ def load_study(config, distributions=None) -> Study:
         raise ConfigError(f"{path}: missing section [{SECTION}] (the runner and the input "
                           "distributions); or give --distributions FILE")
     scenario = scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
-    return Study(scenario, parse_spec(section, scenario, source), texts)
+    return Study(scenario, parse_spec(section, scenario, source, str(path)), texts)
