@@ -87,10 +87,14 @@ def _run(args):
 
 def _summarize(args):
     from ..montecarlo.plots import plot_summary
-    from ..montecarlo.summary import summarize
+    from ..montecarlo.summary import interval, summarize
 
     if args.results is None:
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
+    try:
+        interval(0, 1, args.confidence)  # its check of the level, named as the flag
+    except ChutedynError as exc:
+        raise ChutedynError(f"--confidence: {exc}") from None
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
     table = s.percentiles_in(args.units)
     out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"

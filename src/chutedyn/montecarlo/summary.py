@@ -44,7 +44,8 @@ def parse_limit(text: str, outputs: dict) -> Limit:
     Raises
     ------
     ChutedynError
-        On bad syntax, an unknown output (named, with the known ones) or a wrong unit.
+        On bad syntax, an unknown output (named, with the known ones), a wrong unit or a
+        value that is not finite (``nan``, ``inf``: no sample can be compared with it).
     """
     m = _LIMIT.match(text)
     if not m:
@@ -59,6 +60,8 @@ def parse_limit(text: str, outputs: dict) -> Limit:
         value = parse_quantity(raw if kind != "dimensionless" else float(raw), kind)
     except (QuantityError, ValueError) as exc:
         raise ChutedynError(f"limit {text!r}: {exc}") from None
+    if not math.isfinite(value):
+        raise ChutedynError(f"limit {text!r}: the value {raw!r} must be a finite number")
     return Limit(name, op, value, text.strip())
 
 
