@@ -114,10 +114,12 @@ def test_inline_columns():
     (lambda df: df.rename(columns={"t": "clock"}), "no time column"),
     (lambda df: df.iloc[[0, 2, 1, 3, 4]], "not strictly increasing"),
     (lambda df: df.iloc[[0, 1, 1, 2, 3]], "not strictly increasing"),
-    (lambda df: df.assign(capsule_n=["x"] + [1.0] * (N - 1)), "not a number"),
+    (lambda df: df.assign(capsule_n=["x"] + [1.0] * (N - 1)), "not a finite number"),
     (lambda df: df.assign(t=["noon"] + [1.0] * (N - 1)), "neither a number nor a date-time"),
     (lambda df: df.iloc[0:0], "no rows"),
-    (lambda df: df.assign(canopy1_n=np.nan), "no row has all"),
+    (lambda df: df.assign(canopy1_n=np.nan), "column 'canopy1_n' is empty"),
+    (lambda df: df.assign(canopy1_n=np.where(np.arange(N) % 2, np.nan, 1.0),
+                          canopy1_e=np.where(np.arange(N) % 2, 1.0, np.nan)), "no row has all"),
 ])
 def test_bad_files(tmp_path, change, message):
     with pytest.raises(ChutedynError, match=message):

@@ -7,6 +7,7 @@ percentiles and exceedance probabilities and draws the figures.
 
 from __future__ import annotations
 
+import argparse
 import os
 from pathlib import Path
 
@@ -44,7 +45,7 @@ def register(sub):
     summ = p.add_argument_group("summarize options")
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
                       help="exceedance limit, e.g. horizontal_speed>10ft/s (repeatable)")
-    summ.add_argument("--confidence", type=float, default=0.95, help="default 0.95")
+    summ.add_argument("--confidence", type=_confidence, default=0.95, help="default 0.95")
     summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
                       default="clopper-pearson", help="confidence interval (default exact)")
     summ.add_argument("--plots", metavar="DIR",
@@ -52,6 +53,18 @@ def register(sub):
     summ.add_argument("--units", choices=("us", "si"), default="us", help="default us")
     summ.add_argument("--format", choices=("table", "json"), default="table")
     p.set_defaults(func=run_command)
+
+
+def _confidence(text: str) -> float:
+    """argparse type of ``--confidence``: a level in (0, 1) (argparse names the flag)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: must be a number in "
+                                         "(0, 1), e.g. 0.95")
+    return value
 
 
 def run_command(args):
@@ -87,14 +100,10 @@ def _run(args):
 
 def _summarize(args):
     from ..montecarlo.plots import plot_summary
-    from ..montecarlo.summary import interval, summarize
+    from ..montecarlo.summary import summarize
 
     if args.results is None:
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
-    try:
-        interval(0, 1, args.confidence)  # its check of the level, named as the flag
-    except ChutedynError as exc:
-        raise ChutedynError(f"--confidence: {exc}") from None
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
     table = s.percentiles_in(args.units)
     out = Path(args.plots) if args.plots else Path(f"{Path(args.results).with_suffix('')}"

@@ -75,6 +75,13 @@ class ColumnMap:
     time_unit, length_unit, velocity_unit, angle_unit : str
         Units (pint spelling) of headers that do not carry one; ``time_unit`` may be
         ``"datetime"`` to read text timestamps.
+
+    Raises
+    ------
+    ChutedynError
+        If no canopy is given, bodies mix geodetic and NED positions or give velocities
+        for some only, or one column is mapped to two quantities. (Its units are checked
+        when a file is read: :func:`~chutedyn.identify.reading.read_trajectory`.)
     """
 
     time: str
@@ -95,6 +102,24 @@ class ColumnMap:
         if len({b.velocity is None for b in bodies}) > 1:
             raise ChutedynError("velocity columns are given for some bodies only: give them "
                                 "for the capsule and every canopy, or for none")
+        seen = {}
+        for role, column in self._roles():
+            if column in seen:
+                raise ChutedynError(f"column {column!r} is mapped twice, as {seen[column]} and "
+                                    f"as {role}: each needs a column of its own")
+            seen[column] = role
+
+    def _roles(self):
+        """``(role, column)`` of every mapped column: ``("capsule.north", "x_PL")``, ..."""
+        yield "time", self.time
+        named = [("capsule", self.capsule)] + [(f"canopy[{i}]", b)
+                                               for i, b in enumerate(self.canopies)]
+        for who, body in named:
+            keys = GEODETIC if body.geodetic else NED
+            yield from ((f"{who}.{k}", c) for k, c in zip(keys, body.position, strict=True))
+            if body.velocity:
+                yield from ((f"{who}.{k}", c) for k, c in zip(VELOCITY, body.velocity,
+                                                              strict=True))
 
     @property
     def geodetic(self) -> bool:
@@ -160,7 +185,8 @@ class ColumnMap:
         Raises
         ------
         ChutedynError
-            On a missing file, invalid TOML, unknown or missing keys.
+            On a missing file, invalid TOML, unknown or missing keys, and as the class
+            (naming the file).
         """
         path = Path(path)
         try:
@@ -185,11 +211,14 @@ class ColumnMap:
             raise ChutedynError(f"{path}: canopy must be a table [[canopy]], one per canopy")
         units = {k: _string(path, k, data[k]) for k in top - {"time", "capsule", "canopy"}
                  if k in data}
-        return cls(time=_string(path, "time", data["time"]),
-                   capsule=_body_from_table(path, "capsule", data["capsule"]),
-                   canopies=tuple(_body_from_table(path, f"canopy[{i}]", c)
-                                  for i, c in enumerate(canopy)),
-                   **units)
+        fields = dict(time=_string(path, "time", data["time"]),
+                      capsule=_body_from_table(path, "capsule", data["capsule"]),
+                      canopies=tuple(_body_from_table(path, f"canopy[{i}]", c)
+                                     for i, c in enumerate(canopy)), **units)
+        try:
+            return cls(**fields)
+        except ChutedynError as exc:
+            raise ChutedynError(f"{path}: {exc}") from None
 
 
 def body_from_names(names, *, geodetic=False, velocity=None, what="body") -> BodyColumns:

@@ -95,8 +95,11 @@ def read_trajectory(path, columns: ColumnMap | None = None) -> Trajectory:
     Raises
     ------
     ChutedynError
-        If the file cannot be read, a named column is missing or not numeric, or time is
-        not strictly increasing.
+        If the file cannot be read, has no rows, or a mapped column is missing, matched
+        by more than one header, empty, or holds a value that is not a finite number (or
+        date-time, for time), or time is not strictly increasing. A bad value is named
+        as the file has it, at its line (CSV, the header is line 1) or row (Parquet, the
+        first row is 1).
     """
     df = read_table(path)
     if len(df) == 0:
@@ -110,13 +113,8 @@ def read_trajectory(path, columns: ColumnMap | None = None) -> Trajectory:
     ok = np.isfinite(t) & np.all([np.all(np.isfinite(p), axis=1) for p in pos + vel], axis=0)
     if not np.any(ok):
         raise ChutedynError(f"{path}: no row has all of the time, capsule and canopy values")
+    reader.check_increasing(t, ok)
     t = t[ok]
-    steps = np.diff(t)
-    if np.any(steps <= 0):
-        i = int(np.argmax(steps <= 0)) + 1
-        raise ChutedynError(f"{path}: time is not strictly increasing: sample {i} has "
-                            f"t = {t[i]:.6g} s after t = {t[i - 1]:.6g} s; sort the file "
-                            "and remove repeated samples")
     pos = [p[ok] for p in pos]
     if cmap.geodetic:
         origin = tuple(pos[0][0])
@@ -129,57 +127,145 @@ def read_trajectory(path, columns: ColumnMap | None = None) -> Trajectory:
         canopy_count=len(cmap.canopies), missing=int(np.count_nonzero(~ok)), source=str(path))
 
 
+#: SI unit of each unit field of a :class:`ColumnMap` (degrees for angles).
+_MAP_UNITS = {"time_unit": "s", "length_unit": "m", "velocity_unit": "m/s", "angle_unit": "deg"}
+
+
+def _to_si(values, unit: str, si_unit: str):
+    """``values`` in ``unit`` converted to ``si_unit``, or ChutedynError naming the unit."""
+    try:
+        return ureg.Quantity(values, unit).to(si_unit).magnitude
+    except Exception as exc:  # pint: undefined unit, bad syntax or wrong dimension
+        raise ChutedynError(f"unit {unit!r} is not a unit of {si_unit} "
+                            f"({exc.__class__.__name__})") from None
+
+
+def _csv_rows(path):
+    """``(line, fields)`` of each row of a CSV file as pandas reads it: the header first,
+    blank lines skipped, ``line`` the file's line number where the row starts."""
+    import csv
+
+    with open(path, encoding="utf-8-sig", errors="replace", newline="") as f:
+        rows = csv.reader(f)
+        end = 0
+        for fields in rows:
+            if len(fields) > 1 or "".join(fields).strip():
+                yield end + 1, fields
+            end = rows.line_num
+
+
 class _Columns:
     """Look up mapped columns of a DataFrame and convert them to SI."""
 
     def __init__(self, df, cmap: ColumnMap, source: str):
         self.df, self.cmap, self.source = df, cmap, source
+        self.csv = Path(source).suffix.lower() == ".csv"
+        for key, si_unit in _MAP_UNITS.items():
+            unit = getattr(cmap, key)
+            if not (key == "time_unit" and unit == "datetime"):
+                try:
+                    _to_si(1.0, unit, si_unit)
+                except ChutedynError as exc:
+                    raise ChutedynError(f"{source}: the column map's {key}: {exc}") from None
+        # the headers as the file has them (pandas renames a repeated one "name.1")
+        written = next(_csv_rows(source))[1] if self.csv else df.columns
+        self.written = dict(zip(df.columns, written, strict=False))
         self.by_name = {}
-        for h in df.columns:
-            self.by_name.setdefault(str(h), h)
-            self.by_name.setdefault(split_header(h)[0], h)
+        for h, w in self.written.items():
+            for name in {str(w), split_header(w)[0]}:
+                self.by_name.setdefault(name, []).append(h)
 
     def _header(self, name):
-        try:
-            return self.by_name[name]
-        except KeyError:
+        matches = self.by_name.get(name, [])
+        if len(matches) > 1:
+            shown = ", ".join(f"{self.df.columns.get_loc(h) + 1}: {str(self.written[h])!r}"
+                              for h in matches)
+            raise ChutedynError(f"{self.source}: column {name!r} is ambiguous: {len(matches)} "
+                                f"columns match it ({shown}); rename or remove all but one")
+        if not matches:
             shown = ", ".join(repr(str(h)) for h in list(self.df.columns)[:12])
             raise ChutedynError(f"{self.source}: no column {name!r}; the file has [{shown}"
-                                f"{', ...' if len(self.df.columns) > 12 else ''}]") from None
+                                f"{', ...' if len(self.df.columns) > 12 else ''}]")
+        return matches[0]
+
+    def _cell(self, header, i: int) -> tuple[str, str]:
+        """Where data row ``i`` is (``"line 7"``: CSV, the header is line 1; ``"row 6"``:
+        Parquet, the first row is 1) and the column's value there as the file has it."""
+        if self.csv:
+            line, fields = next(r for k, r in enumerate(_csv_rows(self.source)) if k == i + 1)
+            k = self.df.columns.get_loc(header)
+            return f"line {line}", repr(fields[k] if k < len(fields) else "")
+        value = self.df[header].iloc[i]
+        return f"row {i + 1}", repr(getattr(value, "item", lambda: value)())
+
+    def _refuse_bad(self, header, bad, what: str):
+        """Raise naming the first row of the mask ``bad``, if any."""
+        if np.any(bad):
+            where, value = self._cell(header, int(np.argmax(bad)))
+            raise ChutedynError(f"{self.source}: column {str(header)!r} {where} holds {value}, "
+                                f"{what}")
+
+    def _refuse_empty(self, header, present):
+        if not np.any(present):
+            raise ChutedynError(f"{self.source}: column {str(header)!r} is empty: no row holds "
+                                "a value")
 
     def _numbers(self, name, default_unit, si_unit):
         import pandas as pd
 
         header = self._header(name)
-        values = pd.to_numeric(self.df[header], errors="coerce").to_numpy(dtype=float)
-        bad = self.df[header].notna().to_numpy() & ~np.isfinite(values)
-        if np.any(bad):
-            i = int(np.argmax(bad))
-            raise ChutedynError(f"{self.source}: column {str(header)!r} row {i + 1} holds "
-                                f"{self.df[header].iloc[i]!r}, not a number")
+        col = self.df[header]
+        values = (np.full(len(col), np.nan) if pd.api.types.is_bool_dtype(col)
+                  else pd.to_numeric(col, errors="coerce").to_numpy(dtype=float))
+        self._refuse_bad(header, col.notna().to_numpy() & ~np.isfinite(values),
+                         "not a finite number")
+        self._refuse_empty(header, np.isfinite(values))
         unit = split_header(header)[1] or default_unit
         try:
-            return ureg.Quantity(values, unit).to(si_unit).magnitude
-        except Exception as exc:  # pint: undefined unit or wrong dimension
-            raise ChutedynError(f"{self.source}: column {str(header)!r}: unit {unit!r} is not "
-                                f"a unit of {si_unit} ({exc.__class__.__name__})") from None
+            return _to_si(values, unit, si_unit)
+        except ChutedynError as exc:
+            raise ChutedynError(f"{self.source}: column {str(header)!r}: {exc}") from None
+
+    def _is_datetime(self, col) -> bool:
+        """Whether the time column holds date-times: by the map's ``time_unit``, its type,
+        or text whose first value is not a number."""
+        import pandas as pd
+
+        if self.cmap.time_unit == "datetime" or pd.api.types.is_datetime64_any_dtype(col):
+            return True
+        if pd.api.types.is_numeric_dtype(col):
+            return False
+        return bool(pd.to_numeric(col.dropna().iloc[:1], errors="coerce").isna().all())
 
     def time(self):
         import pandas as pd
 
         header = self._header(self.cmap.time)
         col = self.df[header]
-        if self.cmap.time_unit == "datetime" or not pd.api.types.is_numeric_dtype(col):
-            stamps = pd.to_datetime(col, errors="coerce", utc=True, format="ISO8601")
-            bad = col.notna().to_numpy() & stamps.isna().to_numpy()
-            if np.any(bad):
-                i = int(np.argmax(bad))
-                raise ChutedynError(f"{self.source}: time column {str(header)!r} row {i + 1} "
-                                    f"holds {col.iloc[i]!r}, neither a number nor a date-time")
-            ns = stamps.to_numpy(dtype="datetime64[ns]").astype("int64")
-            seconds = (ns - ns[stamps.notna().to_numpy()].min()) * 1e-9
-            return np.where(stamps.isna().to_numpy(), np.nan, seconds)
-        return self._numbers(self.cmap.time, self.cmap.time_unit, "s")
+        if not self._is_datetime(col):
+            return self._numbers(self.cmap.time, self.cmap.time_unit, "s")
+        stamps = pd.to_datetime(col, errors="coerce", utc=True, format="ISO8601")
+        self._refuse_bad(header, col.notna().to_numpy() & stamps.isna().to_numpy(),
+                         "not a date-time (ISO 8601)" if self.cmap.time_unit == "datetime"
+                         else "neither a number nor a date-time")
+        valid = stamps.notna().to_numpy()
+        self._refuse_empty(header, valid)
+        ns = stamps.to_numpy(dtype="datetime64[ns]").astype("int64")
+        return np.where(valid, (ns - ns[valid].min()) * 1e-9, np.nan)
+
+    def check_increasing(self, t, ok):
+        """Refuse a time that does not increase from one kept row (mask ``ok``) to the
+        next, naming both rows and their values as the file has them."""
+        rows = np.flatnonzero(ok)
+        back = np.diff(t[rows]) <= 0
+        if np.any(back):
+            k = int(np.argmax(back))
+            header = self._header(self.cmap.time)
+            (where, value), (before, previous) = (self._cell(header, rows[j])
+                                                  for j in (k + 1, k))
+            raise ChutedynError(f"{self.source}: time is not strictly increasing: column "
+                                f"{str(header)!r} {where} holds {value}, after {previous} on "
+                                f"{before}; sort the file and remove repeated samples")
 
     def position(self, body: BodyColumns):
         if body.geodetic:

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import reprlib
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,10 +33,6 @@ from .distributions import Fixed, parse_distribution
 from .runners import INPUTS_TABLE, Runner, resolve_runner
 
 SECTION = "montecarlo"
-
-#: A value in a message, its nested tables and long texts cut short (``{...}``).
-_SHORT = reprlib.Repr()
-_SHORT.maxlevel, _SHORT.maxdict, _SHORT.maxlist, _SHORT.maxstring = 2, 3, 3, 40
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,6 +58,13 @@ class MonteCarloSpec:
     def kind(self, name: str) -> str:
         """Kind of quantity of input ``name``."""
         return KEYS[name].kind if name in KEYS else self.runner.inputs[name].kind
+
+
+def _shown(value) -> str:
+    """A value in a message: an array of tables (``[[montecarlo]]``) by its type, any
+    other value as written."""
+    tables = isinstance(value, list) and any(isinstance(v, dict) for v in value)
+    return "an array of tables" if tables else repr(value)
 
 
 def _flatten(table: dict, names, prefix: str = "") -> dict:
@@ -109,7 +111,7 @@ def parse_spec(section, scenario: Scenario, source: str,
     """
     if not isinstance(section, dict):
         raise ConfigError(f"{source}: [{SECTION}] must be a table (runner = ..., "
-                          f"[{SECTION}.inputs]), not {_SHORT.repr(section)}")
+                          f"[{SECTION}.inputs]), not {_shown(section)}")
     extra = sorted(set(section) - {"runner", "inputs"})
     if extra:
         raise ConfigError(f"{source}: unknown key {SECTION}.{extra[0]}; allowed keys in "
@@ -125,7 +127,7 @@ def parse_spec(section, scenario: Scenario, source: str,
     table = section.get("inputs", {})
     if not isinstance(table, dict):
         raise ConfigError(f"{source}: {SECTION}.inputs must be a table [{SECTION}.inputs] of "
-                          f"name = value or distribution, not {_SHORT.repr(table)}")
+                          f"name = value or distribution, not {_shown(table)}")
     allowed = list(KEYS) + list(runner.inputs)
     inputs = _flatten(table, allowed)
     out = {}
