@@ -244,7 +244,9 @@ class _Columns:
         col = self.df[header]
         if not self._is_datetime(col):
             return self._numbers(self.cmap.time, self.cmap.time_unit, "s")
-        stamps = pd.to_datetime(col, errors="coerce", utc=True, format="ISO8601")
+        # numbers under time_unit = "datetime" are read as text (not as epochs): refused
+        text = col.astype("string") if pd.api.types.is_numeric_dtype(col) else col
+        stamps = pd.to_datetime(text, errors="coerce", utc=True, format="ISO8601")
         self._refuse_bad(header, col.notna().to_numpy() & stamps.isna().to_numpy(),
                          "not a date-time (ISO 8601)" if self.cmap.time_unit == "datetime"
                          else "neither a number nor a date-time")
