@@ -113,6 +113,7 @@ BAD_PARQUET = {
     "text among numbers": (_row(LAT, "abc", 7), [f"column '{LAT}' row 8 holds 'abc'"]),
     "booleans": (_frame().assign(**{LAT: True}), [f"column '{LAT}' row 1 holds True"]),
     "empty column": (_frame().assign(**{LAT: np.nan}), [f"column '{LAT}' is empty"]),
+    "no date-time in time": (_frame().assign(**{T: pd.NaT}), [f"column '{T}' is empty"]),
     "no rows": (_frame().iloc[0:0], ["the file has no rows"]),
 }
 
