@@ -7,6 +7,7 @@ never a traceback, a hang, or an output file under the requested name.
 
 from __future__ import annotations
 
+import faulthandler
 import signal
 from pathlib import Path
 
@@ -49,6 +50,7 @@ def files(tmp_path_factory):
         "dist_latin1.toml": LATIN1 + b'[montecarlo]\nrunner = "linear-landing"\n',
         "columns.toml": LATIN1 + b'time = "t [s]"\n',
         "data_latin1.csv": LATIN1 + DROP.read_bytes(),
+        "data_bomb.csv": DROP.read_bytes().replace(b"capsule_alt [m]", b"capsule_alt [m**9**9**9]"),
         "a_file": b"not a folder\n",
     }
     for name, data in made.items():
@@ -82,6 +84,8 @@ def run_cli(argv):
     err = io.StringIO()
     old = signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(TIME_LIMIT)
+    # a hang inside one C call (a huge integer power) never returns to the alarm's handler
+    faulthandler.dump_traceback_later(4 * TIME_LIMIT, exit=True)
     try:
         with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
             try:
@@ -89,6 +93,7 @@ def run_cli(argv):
             except SystemExit as exc:  # argparse usage errors
                 code = exc.code
     finally:
+        faulthandler.cancel_dump_traceback_later()
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
     return code, err.getvalue()
@@ -199,6 +204,8 @@ CASES = [
     ("bomb-limit", ["montecarlo", "summarize", "{results}", "--limit",
                     "horizontal_speed>9**9**9 ft/s", "--plots", "{out}"],
      ["horizontal_speed>9**9**9 ft/s", "too large"], None),
+    ("bomb-trajectory-header", ["identify", "{data_bomb.csv}"],
+     ["capsule_alt [m**9**9**9]", "too large"], None),
     # output paths: a file where a folder is wanted, a folder under a file
     ("pivot-out-is-a-file", ["study", "pivot", "--case", "a", "--out", "{a_file}"],
      ["--out", "a_file", "not a folder"], None),

@@ -223,7 +223,9 @@ def parse_quantity(raw, kind: str) -> float:
             return float(raw)
         raise QuantityError(f"a bare number has no unit; write it with a unit of {_expected(kind)}")
     if not isinstance(raw, str):
-        raise QuantityError(f"expected a string such as '1.0 {pretty_unit(si_unit)}'")
+        example = "a number" if kind == "dimensionless" else \
+            f"a string such as '1.0 {pretty_unit(si_unit)}'"
+        raise QuantityError(f"expected {example}")
     q = quantity(raw)
     if not isinstance(q, pint.Quantity):  # a plain number in a string
         q = ureg.Quantity(float(q), "")

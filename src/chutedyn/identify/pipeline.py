@@ -77,14 +77,14 @@ def identify(trajectory: Trajectory, scenario: Scenario | None = None, *,
             raise ChutedynError(f"{name} = {value!r} is not allowed: must be a number > {low:g}")
     rng = np.random.default_rng(seed)
     t = trajectory.t
-    _check_count(len(t), "in the file")
+    _check_count(len(t), f"in {trajectory.source}")
     bodies = [trajectory.capsule, trajectory.canopy]
     if trajectory.has_velocity:
         bodies += [trajectory.capsule_velocity, trajectory.canopy_velocity]
     values = np.hstack(bodies)
     keep = reject_outliers(t, values, segments(t, gap_factor), outlier_threshold)
     t, values = t[keep], values[keep]
-    _check_count(len(t), "after removing outliers")
+    _check_count(len(t), f"in {trajectory.source} after removing outliers")
     segs = segments(t, gap_factor)
     _check_geometry(t, values[:, 0:3] - values[:, 3:6])
 

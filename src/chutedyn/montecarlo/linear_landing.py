@@ -27,6 +27,7 @@ import numpy as np
 from ..analysis import analyze, swing_model
 from ..core import aerodynamics, kinematics, linear
 from ..errors import ChutedynError
+from ..limits import check_size
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
@@ -108,6 +109,7 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     t_max = (h + 2.0 * L_L) / vQ3  # cos(theta) - cos(theta_0) >= -2
     t_char = 2.0 * math.pi / math.sqrt(w2 + b * b)
     n = max(2 * POINTS_PER_PERIOD, math.ceil(POINTS_PER_PERIOD * t_max / t_char))
+    check_size(f"a descent of {t_max:.4g} s from height {h:.6g} m", n, 8 * 8)
     t = np.linspace(0.0, t_max, n + 1)
     th = linear.closed_form(t, th0, thd0, w2, b)[0]
     k = _first_crossing(descended(t, th))
