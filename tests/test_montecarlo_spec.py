@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from chutedyn.montecarlo import load_study
+from chutedyn.errors import ChutedynError
+from chutedyn.montecarlo import Runner, load_study
 from chutedyn.montecarlo.distributions import Fixed, Normal, Triangular, TruncatedNormal, Uniform
 from mc_helpers import write_config
 
@@ -141,3 +142,42 @@ def test_cli_usage_errors(tmp_path, cli):
                                        tmp_path / "o")[2]
     assert "did you mean" in cli("montecarlo", cfg, "extra")[2]
     assert "needs a RESULTS folder" in cli("montecarlo", "summarize")[2]
+
+
+def test_a_registered_runner_is_found_by_name(tmp_path):
+    from chutedyn.montecarlo import register_runner, resolve_runner, runner_names
+    from mc_helpers import SLOW
+
+    assert resolve_runner("linear-landing").name == "linear-landing"
+    mine = Runner("registered-slow-landing", SLOW.function, SLOW.inputs, SLOW.outputs)
+    assert register_runner(mine) is mine
+    assert resolve_runner("registered-slow-landing") is mine
+    assert "registered-slow-landing" in runner_names()
+    study = load_study(write_config(tmp_path, runner="registered-slow-landing"))
+    assert study.spec.runner is mine
+    other = Runner("registered-slow-landing", SLOW.function, SLOW.inputs, {})
+    with pytest.raises(ChutedynError, match="registered already"):
+        register_runner(other)
+    assert register_runner(other, replace=True) is other
+    with pytest.raises(ChutedynError, match="not a chutedyn.montecarlo.Runner"):
+        register_runner(print)
+
+
+def test_a_runner_is_found_by_an_installed_entry_point(monkeypatch):
+    from importlib.metadata import EntryPoint
+
+    from chutedyn.montecarlo import registry
+
+    points = [EntryPoint("entry-slow", "mc_helpers:SLOW", registry.ENTRY_POINT_GROUP),
+              EntryPoint("entry-broken", "mc_helpers:nothing", registry.ENTRY_POINT_GROUP)]
+
+    def entry_points(group, name=None):
+        return [p for p in points if p.group == group and name in (None, p.name)]
+
+    monkeypatch.setattr(registry, "entry_points", entry_points)
+    from mc_helpers import SLOW
+
+    assert registry.resolve_runner("entry-slow") is SLOW
+    assert "entry-slow" in registry.runner_names()
+    with pytest.raises(ChutedynError, match="'entry-broken' cannot be loaded"):
+        registry.resolve_runner("entry-broken")

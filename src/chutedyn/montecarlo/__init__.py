@@ -6,6 +6,7 @@
 - :mod:`.runners` -- the pluggable per-sample model ``run_sample(scenario, inputs, seed)``;
   the built-in ones are :mod:`.linear_landing` (the paper's linear analysis) and
   :mod:`.multibody_landing` (the multibody descent), on the map of :mod:`.landing_frame`;
+  :mod:`.registry` finds a runner by name (:func:`register_runner`, entry points);
 - :mod:`.sampling` -- per-sample seeds (:class:`numpy.random.SeedSequence`), draws and
   evaluation of a chunk;
 - :mod:`.store` -- the resumable Parquet dataset of results;
@@ -15,7 +16,8 @@
 """
 
 from .engine import RunReport, run_montecarlo
-from .runners import Quantity, Runner, resolve_runner
+from .registry import register_runner, resolve_runner, runner_names
+from .runners import Quantity, Runner
 from .spec import MonteCarloSpec, Study, load_study
 from .store import ResultStore
 
@@ -27,6 +29,8 @@ __all__ = [
     "Runner",
     "Study",
     "load_study",
+    "register_runner",
     "resolve_runner",
     "run_montecarlo",
+    "runner_names",
 ]

@@ -12,20 +12,15 @@ declaration of what it needs and what it returns:
 - the result maps each name of :attr:`Runner.outputs` to an SI float (landing quantities).
 
 A run raises :class:`~chutedyn.errors.ChutedynError` for a sample it cannot evaluate; the
-engine records the message and keeps going. Runners are named in the config
-(``[montecarlo] runner = "linear-landing"``): a built-in name (:func:`runner_names`:
-``linear-landing``, ``multibody-landing``, ``multibody-landing-rigid``) or
-``"package.module:attribute"`` of any importable :class:`Runner`, which is how a model that
-lives elsewhere plugs in.
+engine records the message and keeps going. A config names its runner
+(``[montecarlo] runner = "linear-landing"``); :mod:`.registry` finds it by that name.
 """
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields
 
-from ..errors import ChutedynError
 from ..params import CHECKS, Scenario, check_value
 from ..units import SI_UNITS
 
@@ -105,42 +100,3 @@ class Runner:
         if missing:
             raise RuntimeError(f"runner {self.name} did not return {missing[0]!r}")
         return {k: float(result[k]) for k in self.outputs}
-
-
-def _builtin() -> dict:
-    from .linear_landing import LINEAR_LANDING
-    from .multibody_landing import MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID
-
-    return {r.name: r for r in (LINEAR_LANDING, MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID)}
-
-
-def runner_names() -> list[str]:
-    """Names of the built-in runners."""
-    return list(_builtin())
-
-
-def resolve_runner(name: str) -> Runner:
-    """The runner called ``name``: a built-in name or ``"module:attribute"``.
-
-    Raises
-    ------
-    ChutedynError
-        If the name is not a string or is unknown, the module cannot be imported (any
-        error its import raises), or the attribute is not a :class:`Runner`.
-    """
-    builtin = _builtin()
-    if isinstance(name, str) and name in builtin:
-        return builtin[name]
-    if not isinstance(name, str) or ":" not in name:
-        raise ChutedynError(f"runner {name!r} is not known; use one of "
-                            f"{', '.join(builtin)} or 'package.module:attribute'")
-    module, _, attr = name.partition(":")
-    try:
-        obj = getattr(importlib.import_module(module), attr)
-    except Exception as exc:  # the user's module: any error of its import, or a bad name
-        raise ChutedynError(f"runner {name!r} cannot be loaded: {exc.__class__.__name__}: "
-                            f"{exc}") from None
-    if not isinstance(obj, Runner):
-        raise ChutedynError(f"runner {name!r} is a {type(obj).__name__}, not a "
-                            "chutedyn.montecarlo.Runner")
-    return obj

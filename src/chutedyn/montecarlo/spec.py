@@ -30,7 +30,8 @@ from ..files import read_toml
 from ..params import ParameterError, Scenario, check_value
 from ..studies.keys import KEYS, get_value
 from .distributions import Fixed, parse_distribution
-from .runners import INPUTS_TABLE, Runner, resolve_runner
+from .registry import resolve_runner
+from .runners import INPUTS_TABLE, Runner
 
 SECTION = "montecarlo"
 
