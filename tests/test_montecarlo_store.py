@@ -172,7 +172,7 @@ MANIFESTS = {
                    "damaged manifest: entry 'outputs' is not a JSON dict"),
     "unknown kind": (lambda m: json.dumps({**m, "outputs": {"x": {"kind": "mood"}}}),
                      "damaged manifest: output 'x' has no known kind"),
-    "not UTF-8": (lambda m: "\udcff", "cannot be read ("),
+    "not UTF-8": (lambda m: "\udcff", "not UTF-8 text"),
 }
 
 

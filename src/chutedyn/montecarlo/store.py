@@ -33,6 +33,7 @@ from typing import NamedTuple
 
 from .. import __version__
 from ..errors import ChutedynError
+from ..files import read_text
 
 MANIFEST = "_chutedyn.json"
 FORMAT = "chutedyn-montecarlo/1"
@@ -153,13 +154,10 @@ class ResultStore:
             an entry (the message names the file and what is wrong).
         """
         p = self.manifest_path
-        try:
-            text = p.read_text(encoding="utf-8")
-        except FileNotFoundError:
+        if not p.exists():
             raise ChutedynError(f"{self.path}: not a chutedyn Monte Carlo result "
-                                f"(no {MANIFEST})") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ChutedynError(f"{p}: cannot be read ({exc})") from None
+                                f"(no {MANIFEST})")
+        text = read_text(p)
         try:
             manifest = json.loads(text)
         except json.JSONDecodeError as exc:
