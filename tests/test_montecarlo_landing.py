@@ -50,8 +50,8 @@ def test_swing_at_touchdown_is_the_closed_form_and_the_capsule_is_on_the_ground(
     r = landing(s, inputs(initial_swing_rate=thd0, height=500.0), 0)
     t = r["time_to_ground"]
     th, thd, _ = linear.closed_form(t, 0.0, thd0, float(la.omega_n2), float(la.b))
-    assert r["swing_angle"] == pytest.approx(float(th), rel=1e-9, abs=1e-12)
-    assert r["swing_rate"] == pytest.approx(float(thd), rel=1e-9, abs=1e-12)
+    assert r["swing_angle"] == pytest.approx(abs(float(th)), rel=1e-9, abs=1e-12)
+    assert r["swing_rate"] == pytest.approx(np.sign(th) * float(thd), rel=1e-9, abs=1e-12)
     V = math.sqrt(2 * float(la.q_inf) / RHO)
     drop = V * math.cos(s.aero.trim_angle) * t + float(la.L_L) * (math.cos(th) - 1.0)
     assert drop == pytest.approx(500.0, abs=1e-6)
@@ -67,3 +67,14 @@ def test_statically_divergent_case_is_refused():
     s = s.replace(aero=s.aero.replace(normal_force_slope=-2.0))
     with pytest.raises(ChutedynError, match="statically divergent"):
         landing(s, inputs(), 0)
+
+
+@pytest.mark.parametrize("thd0", [-0.1, -0.03, 0.03, 0.1])
+def test_swing_angle_is_the_angle_from_the_vertical_as_in_the_multibody_runner(thd0):
+    s = preset("a")
+    r = landing(s, inputs(initial_swing_rate=thd0, height=400.0), 0)
+    la = analyze(s)
+    th, thd, _ = linear.closed_form(r["time_to_ground"], 0.0, thd0, float(la.omega_n2),
+                                    float(la.b))
+    assert r["swing_angle"] >= 0 and r["swing_angle"] == pytest.approx(abs(float(th)))
+    assert r["swing_rate"] == pytest.approx(float(np.sign(th) * thd))

@@ -42,8 +42,10 @@ OUTPUTS = {
     "time_to_ground": Quantity("time", "time from t = 0 to touchdown"),
     "horizontal_speed": Quantity("velocity", "capsule speed over the ground at touchdown"),
     "vertical_speed": Quantity("velocity", "capsule descent speed at touchdown (down > 0)"),
-    "swing_angle": Quantity("angle", "swing angle theta at touchdown (= capsule tilt)"),
-    "swing_rate": Quantity("angular_rate", "swing rate theta_dot at touchdown"),
+    "swing_angle": Quantity("angle", "swing angle from the vertical |theta| at touchdown "
+                                     "(= capsule tilt)"),
+    "swing_rate": Quantity("angular_rate", "rate of that angle, sign(theta) theta_dot, at "
+                                           "touchdown"),
     "max_swing_final": Quantity("angle", "largest |theta| during the final window"),
     "peak_riser_tension": Quantity("force", "largest riser tension T during the descent"),
     "landing_east": Quantity("length", "touchdown point east of the start"),
@@ -141,8 +143,8 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
         "time_to_ground": float(t_land),
         "horizontal_speed": float(np.hypot(*ground_v)),
         "vertical_speed": float(v3),
-        "swing_angle": float(thL),
-        "swing_rate": float(thdL),
+        "swing_angle": abs(float(thL)),
+        "swing_rate": math.copysign(1.0, thL) * float(thdL),
         "max_swing_final": float(np.max(np.abs(th_w))),
         "peak_riser_tension": float(np.max(tension)),
         "landing_east": float(where[0]),
