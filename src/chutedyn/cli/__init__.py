@@ -21,7 +21,7 @@ from ..errors import ChutedynError
 
 #: Subcommand modules of this package, in help order.
 COMMANDS = ("analyze", "config", "derive", "modes", "simulate", "reproduce", "study",
-            "montecarlo", "identify")
+            "montecarlo", "identify", "examples")
 
 
 class _Version(argparse.Action):
