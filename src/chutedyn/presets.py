@@ -45,6 +45,7 @@ TABLE3 = {
     "f": {"C_A": 0.425, "C_N_alpha": 0.30, "damping": 0.0, "L_L": 135.52, "q_inf": 2.391},
 }
 
+#: The case letters of Table 3, ``("a", ..., "f")``: ``preset(case)`` and ``--case``.
 CASES = tuple(TABLE3)
 
 #: Sec. IV.B: |v_B*(0)| = |-5.94 n1 + 33.67 n3| ft/s for C_A = 0.85 and

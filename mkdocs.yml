@@ -1,0 +1,133 @@
+site_name: chutedyn
+site_description: >-
+  Pendulum dynamics of a payload under a cluster of parachutes: the NESC two-parachute
+  dumbbell, its linear analysis and pivot point, a multibody simulation, Monte Carlo landing
+  dispersions and flight-test identification.
+docs_dir: docs
+site_dir: site
+strict: true
+
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.top
+    - navigation.footer
+    - search.highlight
+    - content.code.copy
+    - toc.follow
+  palette:
+    - scheme: default
+      primary: indigo
+      toggle:
+        icon: material/weather-night
+        name: dark mode
+    - scheme: slate
+      primary: indigo
+      toggle:
+        icon: material/weather-sunny
+        name: light mode
+
+markdown_extensions:
+  - admonition
+  - attr_list
+  - def_list
+  - footnotes
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.details
+  - pymdownx.highlight
+  - pymdownx.inlinehilite
+  - pymdownx.superfences
+
+hooks:
+  - docs/hooks/crossrefs.py
+
+exclude_docs: |
+  hooks/
+
+validation:
+  omitted_files: warn
+  not_found: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
+
+plugins:
+  - search
+  - autorefs
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: numpy
+            extensions:
+              - docs/hooks/griffe_exports.py
+            heading_level: 2
+            show_root_heading: true
+            show_root_full_path: true
+            show_source: false
+            show_signature_annotations: true
+            separate_signature: true
+            signature_crossrefs: true
+            merge_init_into_class: true
+            members_order: source
+            filters: ["!^_[^_]", "!^__all__$"]
+            summary: true
+
+nav:
+  - Home: index.md
+  - User guide:
+      - Installing: installing.md
+      - The command line: cli.md
+      - Scenario files: scenarios.md
+      - Model your own vehicle: model-your-own-vehicle.md
+      - Studies: studies.md
+      - Monte Carlo: montecarlo.md
+      - Flight-test identification: identify.md
+  - Theory:
+      - Model and equation map: model.md
+      - Nonlinear dumbbell: dumbbell.md
+      - Coupled modes: modes.md
+      - Multibody model: multibody.md
+  - API reference:
+      - api/index.md
+      - Package:
+          - chutedyn: api/chutedyn.md
+      - Model:
+          - chutedyn.params: api/params.md
+          - chutedyn.config: api/config.md
+          - chutedyn.presets: api/presets.md
+          - chutedyn.analysis: api/analysis.md
+          - chutedyn.response: api/response.md
+          - chutedyn.modes: api/modes.md
+          - chutedyn.dumbbell: api/dumbbell.md
+          - chutedyn.multibody: api/multibody.md
+          - chutedyn.symbolic: api/symbolic.md
+      - Studies and data:
+          - chutedyn.studies: api/studies.md
+          - chutedyn.montecarlo: api/montecarlo.md
+          - chutedyn.identify: api/identify.md
+          - chutedyn.sinusoid: api/sinusoid.md
+          - chutedyn.results: api/results.md
+          - chutedyn.examples: api/examples.md
+          - chutedyn.reproduce: api/reproduce.md
+      - Numeric core:
+          - chutedyn.core: api/core/index.md
+          - chutedyn.core.kinematics: api/core/kinematics.md
+          - chutedyn.core.dynamics: api/core/dynamics.md
+          - chutedyn.core.aerodynamics: api/core/aerodynamics.md
+          - chutedyn.core.linear: api/core/linear.md
+          - chutedyn.core.pivot: api/core/pivot.md
+          - chutedyn.core.dumbbell_rhs: api/core/dumbbell_rhs.md
+          - chutedyn.core.aero_models: api/core/aero_models.md
+          - chutedyn.core.atmosphere: api/core/atmosphere.md
+      - Support:
+          - chutedyn.units: api/units.md
+          - chutedyn.errors: api/errors.md
+          - chutedyn.limits: api/limits.md
+          - chutedyn.files: api/files.md
+          - chutedyn.extras: api/extras.md

@@ -1,0 +1,148 @@
+"""The documentation site (``mkdocs.yml``, ``docs/``).
+
+``mkdocs build --strict`` fails on a broken link or anchor, a page left out of the
+navigation and a cross-reference that does not resolve; it does not notice a public name
+that no API page shows. The tests here build the site and check that every public name
+(``chutedyn.__all__``, each subpackage's ``__all__``, the public functions and classes of
+every other public module, the numeric core's included) has an anchor on an API page and a
+docstring there.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import os
+import pkgutil
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+for _module in ("mkdocs", "material", "mkdocstrings_handlers.python", "griffe"):
+    pytest.importorskip(_module, reason='the docs tools: pip install -e ".[docs]"')
+
+import griffe  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: Modules that are not part of the Python API: the command line (documented on the site's
+#: command-line page), the compilation decorator, the plotting helpers.
+INTERNAL = {"chutedyn.__main__", "chutedyn.cli", "chutedyn.compiled", "chutedyn.plotting"}
+
+#: Subpackages whose public names are their ``__all__`` (their modules are not pages).
+SUBPACKAGES = ("chutedyn.identify", "chutedyn.montecarlo", "chutedyn.multibody",
+               "chutedyn.studies")
+
+
+def public_modules() -> list[str]:
+    """The modules that must each have an API page: the package, its top-level modules and
+    subpackages (less :data:`INTERNAL`), and the modules of :mod:`chutedyn.core`."""
+    import chutedyn.core
+
+    names = ["chutedyn", "chutedyn.core"]
+    names += [f"chutedyn.{m.name}" for m in pkgutil.iter_modules(chutedyn.__path__)]
+    names += [f"chutedyn.core.{m.name}" for m in pkgutil.iter_modules(chutedyn.core.__path__)]
+    return sorted(set(names) - INTERNAL)
+
+
+def public_names(module_name: str) -> list[tuple[str, str]]:
+    """A module's public names as ``(public path, path where defined)``: its ``__all__``
+    for the package and the subpackages, else the functions and classes it defines without
+    a leading ``_``. The second path tells a function from a module of the same name
+    (``chutedyn.studies.sweep`` is both; the page shows ``chutedyn.studies.sweep.sweep``)."""
+    module = importlib.import_module(module_name)
+    if module_name == "chutedyn" or module_name in SUBPACKAGES:
+        names = list(module.__all__)
+    elif module_name == "chutedyn.core":
+        names = []
+    else:
+        names = [n for n, o in vars(module).items()
+                 if not n.startswith("_") and (inspect.isfunction(o) or inspect.isclass(o))
+                 and o.__module__ == module_name]
+    out = []
+    for name in names:
+        obj = getattr(module, name)
+        defined = (f"{obj.__module__}.{obj.__qualname__}"
+                   if inspect.isfunction(obj) or inspect.isclass(obj) else "")
+        out.append((f"{module_name}.{name}", defined))
+    return out
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory) -> Path:
+    """The site built with ``mkdocs build --strict`` into a temporary folder."""
+    out = tmp_path_factory.mktemp("site")
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
+    proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict",
+                           "--site-dir", str(out)],
+                          cwd=ROOT, env=env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-6000:]
+    assert "WARNING" not in proc.stderr, proc.stderr[-6000:]
+    return out
+
+
+@pytest.fixture(scope="module")
+def api_ids(site) -> set[str]:
+    """Every ``id`` attribute of the API pages."""
+    ids = set()
+    for page in (site / "api").rglob("*.html"):
+        ids.update(re.findall(r'\bid="([^"]+)"', page.read_text(encoding="utf-8")))
+    return ids
+
+
+@pytest.fixture(scope="module")
+def documented():
+    """The package as the API pages' generator reads it (griffe, with the site's
+    extension)."""
+    extensions = griffe.load_extensions(str(ROOT / "docs" / "hooks" / "griffe_exports.py"))
+    return griffe.load("chutedyn", search_paths=[str(ROOT / "src")], extensions=extensions,
+                       docstring_parser="numpy")
+
+
+#: Pages of the navigation, as built (``NAME/index.html``; the home page at the top).
+PAGES = ("index.html", "installing", "cli", "scenarios", "model-your-own-vehicle", "studies",
+         "montecarlo", "identify", "model", "dumbbell", "modes", "multibody", "api",
+         "api/chutedyn")
+
+
+@pytest.mark.slow
+def test_site_builds_strict_with_every_page(site):
+    missing = [p for p in PAGES
+               if not (site / p).is_file() and not (site / p / "index.html").is_file()]
+    assert not missing, missing
+
+
+@pytest.mark.slow
+def test_every_public_module_has_an_api_page(api_ids):
+    missing = [m for m in public_modules() if m not in api_ids]
+    assert not missing, f"no API page shows {missing}: add docs/api/....md with '::: NAME'"
+
+
+@pytest.mark.slow
+def test_every_public_name_is_on_an_api_page(api_ids):
+    missing = [path for m in public_modules() for path, defined in public_names(m)
+               if path not in api_ids and defined not in api_ids]
+    assert not missing, f"no API page shows {missing} (a name without a docstring is left out)"
+
+
+def test_every_public_name_has_a_docstring_for_the_api_pages(documented):
+    def docstring(path, defined):
+        obj = documented[path.removeprefix("chutedyn.")] if path != "chutedyn" else documented
+        if defined and obj.is_module:  # a module of the function's name hides it
+            obj = documented[defined.removeprefix("chutedyn.")]
+        return obj.docstring
+
+    missing = [p for m in public_modules() for p, d in public_names(m) if not docstring(p, d)]
+    assert not missing, f"{missing} have no docstring (for a constant: a '#:' comment above it)"
+
+
+def test_the_readme_links_files_that_exist():
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    links = [t.split("#")[0] for t in re.findall(r"\]\(([^)\s]+)\)", text)
+             if not t.startswith(("http://", "https://", "#"))]
+    assert links, "the README links the documentation"
+    missing = [t for t in links if not (ROOT / t).exists()]
+    assert not missing, missing
