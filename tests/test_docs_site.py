@@ -10,21 +10,21 @@ docstring there.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import inspect
+import io
 import os
 import pkgutil
 import re
+import shlex
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-for _module in ("mkdocs", "material", "mkdocstrings_handlers.python", "griffe"):
-    pytest.importorskip(_module, reason='the docs tools: pip install -e ".[docs]"')
-
-import griffe  # noqa: E402
+from chutedyn.cli import build_parser
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -71,9 +71,16 @@ def public_names(module_name: str) -> list[tuple[str, str]]:
     return out
 
 
+def docs_tools():
+    """Skip unless the site's tools are installed (the docs extra, part of dev)."""
+    for module in ("mkdocs", "material", "mkdocstrings_handlers.python", "griffe"):
+        pytest.importorskip(module, reason='the docs tools: pip install -e ".[docs]"')
+
+
 @pytest.fixture(scope="module")
 def site(tmp_path_factory) -> Path:
     """The site built with ``mkdocs build --strict`` into a temporary folder."""
+    docs_tools()
     out = tmp_path_factory.mktemp("site")
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
     proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict",
@@ -97,6 +104,9 @@ def api_ids(site) -> set[str]:
 def documented():
     """The package as the API pages' generator reads it (griffe, with the site's
     extension)."""
+    docs_tools()
+    import griffe
+
     extensions = griffe.load_extensions(str(ROOT / "docs" / "hooks" / "griffe_exports.py"))
     return griffe.load("chutedyn", search_paths=[str(ROOT / "src")], extensions=extensions,
                        docstring_parser="numpy")
@@ -146,3 +156,84 @@ def test_the_readme_links_files_that_exist():
     assert links, "the README links the documentation"
     missing = [t for t in links if not (ROOT / t).exists()]
     assert not missing, missing
+
+
+def code_blocks(path: Path) -> list[tuple[str, str]]:
+    """``(language, text)`` of each fenced code block of a Markdown file."""
+    blocks, kind, lines = [], None, []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        fence = re.match(r"\s*```(\w*)", line)
+        if fence and kind is None:
+            kind, lines = fence[1], []
+        elif fence:
+            blocks.append((kind, "\n".join(lines) + "\n"))
+            kind = None
+        elif kind is not None:
+            lines.append(line)
+    return blocks
+
+
+def doc_commands():
+    """``(file, command)`` for every ``chutedyn`` command in a code block of the README and
+    the pages: the lines of ``bash`` blocks, the ``$`` lines of ``console`` and plain blocks,
+    each part of a ``&&`` chain; synopses (``[--flag]``, ``CONFIG``, ``N``) left out."""
+    out = []
+    for path in [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]:
+        for kind, block in code_blocks(path):
+            if kind not in ("bash", "console", ""):
+                continue
+            for line in block.replace("\\\n", " ").splitlines():
+                line = line.strip()
+                if kind != "bash":
+                    if not line.startswith("$ "):
+                        continue
+                    line = line[2:]
+                for part in line.split("&&"):
+                    words = shlex.split(part, comments=True)
+                    for stop in (">", "|"):
+                        words = words[:words.index(stop)] if stop in words else words
+                    if words[:1] != ["chutedyn"] or any(
+                            "[" in w or "..." in w or re.fullmatch(r"[A-Z][A-Z_]*", w)
+                            for w in words):
+                        continue
+                    out.append((path.relative_to(ROOT).as_posix(), words))
+    return out
+
+
+def test_every_command_in_the_docs_is_one_the_command_line_takes():
+    parser = build_parser()
+    commands = doc_commands()
+    assert len(commands) > 20
+    wrong = []
+    for where, words in commands:
+        err = io.StringIO()
+        try:
+            with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+                parser.parse_args(words[1:])
+        except SystemExit as exc:
+            if exc.code:
+                wrong.append(f"{where}: {shlex.join(words)}: {err.getvalue().strip()}")
+    assert not wrong, "\n".join(wrong)
+
+
+def page_blocks(page: str, kind: str) -> list[str]:
+    return [text for k, text in code_blocks(ROOT / "docs" / page) if k == kind]
+
+
+def test_the_own_vehicle_page_shows_what_its_file_gives(cli, tmp_path):
+    """docs/model-your-own-vehicle.md: its TOML blocks make a valid scenario and a valid
+    Monte Carlo study, and the analysis it prints is what chutedyn prints for them."""
+    from chutedyn.montecarlo import load_study
+
+    tomls = page_blocks("model-your-own-vehicle.md", "toml")
+    study = [b for b in tomls if "[montecarlo]" in b]
+    (tmp_path / "vehicle.toml").write_text("\n".join(b for b in tomls if b not in study))
+    (tmp_path / "dispersion.toml").write_text(study[0])
+    shown = next(b for b in page_blocks("model-your-own-vehicle.md", "console")
+                 if b.startswith("$ chutedyn analyze vehicle.toml --units si\n"))
+    code, out, err = cli("analyze", tmp_path / "vehicle.toml", "--units", "si")
+    assert code == 0, err
+    assert out.split() == shown.split("\n", 1)[1].split()
+    loaded = load_study(tmp_path / "vehicle.toml", tmp_path / "dispersion.toml")
+    assert loaded.spec.runner.name == "multibody-landing"
+    assert loaded.scenario.capsule is not None and loaded.scenario.environment is not None
