@@ -11,6 +11,7 @@ theme:
   name: material
   features:
     - navigation.sections
+    - navigation.indexes
     - navigation.top
     - navigation.footer
     - search.highlight
@@ -75,8 +76,12 @@ plugins:
             signature_crossrefs: true
             merge_init_into_class: true
             members_order: source
-            filters: ["!^_[^_]", "!^__all__$"]
-            summary: true
+            filters: ["!^_", "^__version__$", "^__call__$"]
+            summary:
+              attributes: true
+              classes: true
+              functions: true
+              modules: false
 
 nav:
   - Home: index.md

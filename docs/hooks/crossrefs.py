@@ -8,7 +8,9 @@ A relative or unqualified target (``.kinematics``, ``linear_analysis``) is looke
 the module that the page documents (its first ``::: module`` directive).
 
 On the other pages, a code span that is a full ``chutedyn`` path (``chutedyn.core.pivot``,
-the equation map's functions) becomes an optional cross-reference as well.
+the equation map's functions) becomes an optional cross-reference as well, and so do the
+short names after it in the same table cell (``b3_in_n`` after
+``chutedyn.core.kinematics.b1_in_n``: ``chutedyn.core.kinematics.b3_in_n``).
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ import re
 ROLE = re.compile(r":(?:py:)?(?:func|class|mod|data|meth|attr|exc|obj|const):"
                   r"<code>(?P<target>[^<]+)</code>")
 PATH = re.compile(r"<code>(?P<target>chutedyn(?:\.\w+)+)</code>")
+CELL = re.compile(r"<td>(?P<cell>.*?)</td>", re.S)
+SHORT = re.compile(r"<code>(?P<name>[A-Za-z_]\w*(?:\.\w+)?)</code>")
 DIRECTIVE = re.compile(r"^::: +(?P<module>[\w.]+)", re.MULTILINE)
 
 #: The module each API page documents, by page source path.
@@ -67,4 +71,24 @@ def on_page_content(html_text: str, page, **kwargs) -> str:
             return match[0]  # already a link, or a code block
         return f'<autoref identifier="{match["target"]}" optional>{match[0]}</autoref>'
 
-    return PATH.sub(link, html_text)
+    html_text = PATH.sub(link, html_text)
+    return CELL.sub(_link_short_names, html_text)
+
+
+def _link_short_names(match: re.Match) -> str:
+    """In one table cell, link the short names that follow a full path, from its module
+    (``name``) or its package (``module.name``)."""
+    cell = match["cell"]
+    full = PATH.search(cell)
+    if full is None:
+        return match[0]
+    module = full["target"].rsplit(".", 1)[0]
+    package = module.rsplit(".", 1)[0]
+
+    def link(m: re.Match) -> str:
+        if m["name"].startswith("chutedyn"):
+            return m[0]
+        base = package if "." in m["name"] else module
+        return f'<autoref identifier="{base}.{m["name"]}" optional>{m[0]}</autoref>'
+
+    return f"<td>{cell[:full.end()]}{SHORT.sub(link, cell[full.end():])}</td>"
