@@ -29,6 +29,9 @@ theme:
         icon: material/weather-sunny
         name: light mode
 
+extra_css:
+  - stylesheets/extra.css
+
 markdown_extensions:
   - admonition
   - attr_list
