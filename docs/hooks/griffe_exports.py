@@ -50,6 +50,10 @@ class ChutedynExports(griffe.Extension):
             return
         exports = ast.literal_eval(str(pkg["_EXPORTS"].value))
         for name, module in exports.items():
+            if isinstance(pkg.members.get(name), griffe.Module):
+                # a function named as its module (chutedyn.simulate.simulate): the module
+                # stays in the tree (its page documents the function) and is not replaced
+                continue
             pkg.set_member(name, griffe.Alias(name, f"chutedyn.{module}.{name}", parent=pkg))
         version = griffe.Attribute("__version__", annotation="str", parent=pkg)
         version.docstring = griffe.Docstring(
