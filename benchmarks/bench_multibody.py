@@ -20,8 +20,8 @@ import time
 
 from chutedyn import preset
 from chutedyn.multibody import InitialCondition, MultibodyOptions, simulate_multibody
-from chutedyn.multibody.integrator import integrate
 from chutedyn.multibody.interpreted import solve_ivp_run
+from chutedyn.multibody.physics import integrate
 from chutedyn.multibody.simulate import prepare
 
 
@@ -38,7 +38,7 @@ def main():
     init = InitialCondition.sec4b("a")
     options = MultibodyOptions(rtol=args.rtol, atol=args.atol)
     trim, y0 = prepare(scen, options, init)
-    M = trim.model.tuple
+    M = trim.model.compiled
     t_end = 3 * init.altitude / trim.descent_rate + 120
 
     def compiled():

@@ -15,9 +15,8 @@ from chutedyn.multibody import (
     simulate_multibody,
     solve_trim,
 )
-from chutedyn.multibody.integrator import integrate
 from chutedyn.multibody.interpreted import evaluate_py
-from chutedyn.multibody.physics import D_TENSION, ND, canopy_mass, evaluate
+from chutedyn.multibody.physics import D_TENSION, ND, canopy_mass, evaluate, integrate
 from chutedyn.multibody.simulate import prepare
 
 FT = 0.3048
@@ -126,7 +125,7 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
     opts = MultibodyOptions(capsule=capsule, aero=aero, density="us1976", wind=(3.0, -1.0, 0.0))
     trim, y0 = prepare(scen, opts, InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
     rng = np.random.default_rng(1)
-    M = trim.model.tuple
+    M = trim.model.compiled
     for _ in range(5):
         y = y0 + rng.normal(0, 0.5, y0.size)
         a, b = np.empty_like(y), np.empty_like(y)
@@ -139,7 +138,7 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
 
 def test_riser_is_tension_only():
     trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
-    M = trim.model.tuple
+    M = trim.model.compiled
     dy = np.empty_like(y0)
     diag = np.empty((2, ND))
     y = y0.copy()
@@ -155,11 +154,11 @@ def test_slack_riser_in_flight_recovers():
     """A canopy started 5 m inside its riser length flies slack, then snaps taut."""
     trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
     y0[6:9] += 5.0 * (y0[0:3] - y0[6:9]) / np.linalg.norm(y0[0:3] - y0[6:9])
-    t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.tuple, 20.0, 0.05, 1e-7, 1e-7,
+    t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.compiled, 20.0, 0.05, 1e-7, 1e-7,
                                                    False, 0.01, 10**6)
     from chutedyn.multibody.results import diagnostics
 
-    tension = diagnostics(Y, trim.model.tuple)[:, 0, D_TENSION]
+    tension = diagnostics(Y, trim.model.compiled)[:, 0, D_TENSION]
     assert status == 0 and tension[0] == 0.0
     assert np.any(tension[1:] > 0) and np.all(np.isfinite(Y))
     assert peak[0] > trim.tension[0]  # snatch load above the steady tension
@@ -184,7 +183,7 @@ def test_six_dof_capsule_attached_at_mass_centre_moves_as_particle():
     part = simulate_multibody(scen, opts, initial=init, until=60.0).series
     trim, y0 = prepare(scen, opts.replace(capsule="rigid"), init)
     y0[10:13] = [0.3, -0.2, 0.5]  # a tumbling capsule: its rotation must not matter
-    t, Y, status, *_ = integrate(y0, trim.model.tuple, 60.0, 0.1, 1e-9, 1e-9, False, 0.01,
+    t, Y, status, *_ = integrate(y0, trim.model.compiled, 60.0, 0.1, 1e-9, 1e-9, False, 0.01,
                                  10**6)
     assert status == 0
     assert Y[:, 0:3] == pytest.approx(np.column_stack([part["r1_L"], part["r2_L"],
@@ -221,16 +220,16 @@ def test_solver_failure_reports_time_and_cause():
         simulate_multibody(preset("a"), initial=InitialCondition.sec4b("a"), max_steps=50)
     trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
     y0[7] = np.nan
-    assert integrate(y0, trim.model.tuple, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
+    assert integrate(y0, trim.model.compiled, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
     # a degenerate state (canopy 1 at the attachment point: zero riser length) divides by
     # zero: NumPy's error model (chutedyn.compiled) makes it a non-finite derivative, which
     # the integrator reports at t = 0, not a ZeroDivisionError from compiled code
     _, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
     y0[6:9] = y0[0:3]
     dy, diag = np.empty_like(y0), np.empty((2, ND))
-    evaluate(y0, trim.model.tuple, dy, diag)
+    evaluate(y0, trim.model.compiled, dy, diag)
     assert not np.all(np.isfinite(dy))
-    t, _, status, t_stop, *_ = integrate(y0, trim.model.tuple, 10.0, 0.1, 1e-6, 1e-6, True,
+    t, _, status, t_stop, *_ = integrate(y0, trim.model.compiled, 10.0, 0.1, 1e-6, 1e-6, True,
                                          0.01, 1000)
     assert status == 2 and t_stop == 0.0
 
@@ -343,7 +342,7 @@ def test_torque_free_rigid_capsule_conserves_angular_momentum_and_energy():
     trim, y0 = prepare(scen, MultibodyOptions(capsule="rigid"), InitialCondition(2000.0))
     model = trim.model.with_l0(10 * trim.model.l0)  # every riser slack
     y0[10:13] = [0.4, -0.7, 1.1]
-    t, Y, status, *_ = integrate(y0, model.tuple, 5.0, 0.05, 1e-10, 1e-10, False, 0.01, 10**6)
+    t, Y, status, *_ = integrate(y0, model.compiled, 5.0, 0.05, 1e-10, 1e-10, False, 0.01, 10**6)
     assert status == 0
     J = model.inertia
     from chutedyn.multibody.physics import rotation

@@ -16,7 +16,7 @@ def test_compiled_and_interpreted_trims_agree(case):
     b = solve_trim(model, 1371.6, compiled=True)
     np.testing.assert_allclose(a.velocity, b.velocity, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(a.offsets, b.offsets, rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(a.model.tuple[1], b.model.tuple[1], rtol=1e-10)  # l0
+    np.testing.assert_allclose(a.model.l0, b.model.l0, rtol=1e-10)  # l0
 
 
 def test_trim_solver_option_is_checked():

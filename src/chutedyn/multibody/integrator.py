@@ -1,4 +1,8 @@
-"""Compiled Dormand-Prince 5(4) integrator with dense output and ground-contact event.
+"""Compiled Dormand-Prince 5(4) integrator with dense output and a terminal event.
+
+:func:`dopri5` integrates any compiled right-hand side: the model passes its functions
+(numba compiles the integrator for them), so nothing here knows of risers or canopies;
+the multibody model's are :func:`chutedyn.multibody.physics.integrate`'s.
 
 Why adaptive DOPRI5 rather than a fixed step set by the riser frequency: the risers'
 axial mode (about 4 rad/s for the presets, 10-20 rad/s for the "stiff risers" of the
@@ -16,9 +20,17 @@ attempts than 0.04 at rtol 1e-6 and about as many at 1e-8, while 0.08 takes more
 at tight tolerances and 0.1 takes twice as many.
 
 Outputs are sampled on the uniform grid ``k dt_out`` by the method's 4th-order
-continuous extension (Hairer's ``contd5``); the ground event (capsule mass-centre
-altitude ``-y[2] = 0``) is located on that interpolant by the Illinois method to a
-step fraction of 1e-13.
+continuous extension (Hairer's ``contd5``); a terminal event (the event function
+crossing from below 0 to 0 or above) is located on that interpolant by the Illinois
+method to a step fraction of 1e-13.
+
+:func:`dopri5` and :func:`_locate` take functions as arguments, which numba types by the
+function itself: compiled standalone they could not be cached on disk (numba refers to
+such an argument by its address in the process). They are therefore inlined
+(``inline="always"``) into the model's compiled caller, which is cached with them (about
+0.4 s more compilation than a caller written for one model; numba checks only the
+caller's own file for changes, so after editing this module clear the cache, e.g.
+``find src -name "*.nbi" -delete``).
 """
 
 from __future__ import annotations
@@ -28,12 +40,11 @@ import math
 import numpy as np
 
 from ..compiled import kernel
-from .physics import D_TENSION, evaluate
 
-#: Status codes returned by :func:`integrate`, and their meaning.
+#: Status codes returned by :func:`dopri5`, and their meaning.
 STATUS = {
     0: "reached the end time",
-    1: "the capsule reached the ground",
+    1: "the terminal event occurred",
     2: "the state or its derivative became non-finite",
     3: "the step size fell below its minimum (1e-10 s): the problem is too stiff or singular",
     4: "the maximum number of steps was reached",
@@ -71,12 +82,12 @@ def _copy(src, dst):
         dst[k] = src[k]
 
 
-@kernel()
-def _locate(cont, f_old, f_new, work):
-    """Step fraction in [0, 1] where the interpolated capsule height ``y[2]`` is 0.
+@kernel(inline="always")
+def _locate(event, args, work, cont, f_old, f_new, yw):
+    """Step fraction in [0, 1] where the event function of the interpolated state is 0.
 
     The Illinois method on the continuous extension, from ``f_old < 0 <= f_new``;
-    ``work`` is scratch space of the state's length.
+    ``yw`` is scratch space of the state's length.
     """
     a, b = 0.0, 1.0
     fa, fb = f_old, f_new
@@ -84,8 +95,8 @@ def _locate(cont, f_old, f_new, work):
     th = 1.0
     for _ in range(100):
         th = (a * fb - b * fa) / (fb - fa)
-        _dense(cont, th, work)
-        f = work[2]
+        _dense(cont, th, yw)
+        f = event(yw, args, work)
         if abs(f) <= 1e-12 * (1.0 + abs(f_old)) or b - a < 1e-13:
             break
         if f * fb > 0.0:
@@ -109,28 +120,41 @@ def _finite(a):
     return True
 
 
-@kernel()
-def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
-    """Integrate the multibody model from ``t = 0``.
+@kernel(inline="always")
+def dopri5(rhs, event, observe, args, work, y0, t_end, dt_out, rtol, atol, terminal, h0,
+           max_steps):
+    """Integrate ``dy/dt = rhs(y)`` from ``t = 0`` (compiled; module docstring).
 
     Parameters
     ----------
+    rhs : compiled function
+        ``rhs(y, args, dy, work)`` writes the time derivative of state ``y`` into ``dy``
+        (and may write ``work``).
+    event : compiled function
+        ``event(y, args, work) -> float``; with ``terminal`` the run ends where it crosses
+        from below 0 to 0 or above between accepted steps.
+    observe : compiled function
+        ``observe(y, args, work)``, called at the start and after each accepted step, when
+        the last call of ``rhs`` was at ``y`` (the method's first-same-as-last stage): the
+        place to record in ``work`` what ``rhs`` computed there.
+    args
+        What the model's functions read (e.g. the compiled model), passed as it is.
+    work : ndarray
+        What they write besides ``dy``, passed as it is.
     y0 : ndarray
         Initial state.
-    M : tuple
-        The model (:mod:`.physics`).
     t_end : float
-        End time [s] (an upper bound when ``ground`` is set).
+        End time [s] (an upper bound with a terminal event).
     dt_out : float
         Output spacing [s].
     rtol, atol : float
         Relative and absolute error tolerances.
-    ground : bool
-        Stop when the capsule reaches the ground.
+    terminal : bool
+        Whether the event ends the run (status 1).
     h0 : float
         First trial step [s].
     max_steps : int
-        Maximum number of steps.
+        Maximum number of step attempts.
 
     Returns
     -------
@@ -142,18 +166,13 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
         Key of :data:`STATUS`.
     t_stop : float
         Time at which the run ended [s].
-    peak : ndarray
-        Largest tension of each riser at the accepted steps and outputs [N].
     counts : ndarray of int
         Accepted steps, rejected steps, right-hand side evaluations.
     """
     n = y0.shape[0]
-    nc = int(M[0][0])
     n_out = int(t_end / dt_out) + 2
     T = np.empty(n_out)
     Y = np.empty((n_out, n))
-    diag = np.empty((nc, 4))
-    peak = np.zeros(nc)
     k1 = np.empty(n)
     k2 = np.empty(n)
     k3 = np.empty(n)
@@ -166,10 +185,10 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
     y = y0.copy()
     cont = np.empty((5, n))
     counts = np.zeros(3, dtype=np.int64)
-    evaluate(y, M, k1, diag)
+    rhs(y, args, k1, work)
     counts[2] += 1
-    for i in range(nc):
-        peak[i] = max(peak[i], diag[i, D_TENSION])
+    observe(y, args, work)
+    f_old = event(y, args, work)
     T[0] = 0.0
     _copy(y, Y[0])
     i_out = 1
@@ -179,7 +198,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
     t_stop = 0.0
     err_old = 1e-4
     if not (_finite(y) and _finite(k1)):
-        return T[:1], Y[:1], 2, 0.0, peak, counts
+        return T[:1], Y[:1], 2, 0.0, counts
     while True:
         if counts[0] + counts[1] >= max_steps:
             status = 4
@@ -192,24 +211,24 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
             h = t_end - t
         for k in range(n):
             yt[k] = y[k] + h * A21 * k1[k]
-        evaluate(yt, M, k2, diag)
+        rhs(yt, args, k2, work)
         for k in range(n):
             yt[k] = y[k] + h * (A31 * k1[k] + A32 * k2[k])
-        evaluate(yt, M, k3, diag)
+        rhs(yt, args, k3, work)
         for k in range(n):
             yt[k] = y[k] + h * (A41 * k1[k] + A42 * k2[k] + A43 * k3[k])
-        evaluate(yt, M, k4, diag)
+        rhs(yt, args, k4, work)
         for k in range(n):
             yt[k] = y[k] + h * (A51 * k1[k] + A52 * k2[k] + A53 * k3[k] + A54 * k4[k])
-        evaluate(yt, M, k5, diag)
+        rhs(yt, args, k5, work)
         for k in range(n):
             yt[k] = y[k] + h * (A61 * k1[k] + A62 * k2[k] + A63 * k3[k] + A64 * k4[k]
                                 + A65 * k5[k])
-        evaluate(yt, M, k6, diag)
+        rhs(yt, args, k6, work)
         for k in range(n):
             y1[k] = y[k] + h * (A71 * k1[k] + A73 * k3[k] + A74 * k4[k] + A75 * k5[k]
                                 + A76 * k6[k])
-        evaluate(y1, M, k7, diag)
+        rhs(y1, args, k7, work)
         counts[2] += 6
         err = 0.0
         for k in range(n):
@@ -243,12 +262,12 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
             cont[4, k] = h * (D1 * k1[k] + D3 * k3[k] + D4 * k4[k] + D5 * k5[k]
                               + D6 * k6[k] + D7 * k7[k])
         t_new = t + h
-        for i in range(nc):
-            peak[i] = max(peak[i], diag[i, D_TENSION])
-        hit = ground and y1[2] >= 0.0
+        observe(y1, args, work)
+        f_new = event(y1, args, work)
+        hit = terminal and f_new >= 0.0
         t_stop = t_new
         if hit:
-            t_stop = t + h * _locate(cont, y[2], y1[2], yt)
+            t_stop = t + h * _locate(event, args, work, cont, f_old, f_new, yt)
         while i_out < n_out - 1 and i_out * dt_out <= t_stop - 1e-12 * dt_out:
             _dense(cont, (i_out * dt_out - t) / h, yt)
             T[i_out] = i_out * dt_out
@@ -262,6 +281,7 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
             status = 1
             break
         t = t_new
+        f_old = f_new
         for k in range(n):
             y[k] = y1[k]
             k1[k] = k7[k]
@@ -279,4 +299,4 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, ground, h0, max_steps):
         _copy(y, Y[i_out])
         i_out += 1
         t_stop = t
-    return T[:i_out], Y[:i_out], status, t_stop, peak, counts
+    return T[:i_out], Y[:i_out], status, t_stop, counts

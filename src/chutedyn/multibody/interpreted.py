@@ -15,7 +15,7 @@ import types
 import numpy as np
 from numba.core.registry import CPUDispatcher
 
-from .physics import ND, evaluate
+from .physics import ND, P_N, evaluate
 
 
 def python_version(dispatcher, _memo=None):
@@ -39,8 +39,9 @@ def python_version(dispatcher, _memo=None):
 evaluate_py = python_version(evaluate)
 
 
-def solve_ivp_run(model_tuple, y0, *, rtol, atol, t_end, first_step=0.01):
-    """Integrate the interpreted model with ``solve_ivp`` (RK45) until ground contact.
+def solve_ivp_run(M, y0, *, rtol, atol, t_end, first_step=0.01):
+    """Integrate the interpreted model ``M`` (:class:`.physics.Model`) with ``solve_ivp``
+    (RK45) until ground contact.
 
     Returns
     -------
@@ -49,12 +50,12 @@ def solve_ivp_run(model_tuple, y0, *, rtol, atol, t_end, first_step=0.01):
     """
     from scipy.integrate import solve_ivp
 
-    n = int(model_tuple[0][0])
+    n = int(M.P[P_N])
     diag = np.empty((n, ND))
 
     def rhs(t, y):
         dy = np.empty_like(y)
-        evaluate_py(y, model_tuple, dy, diag)
+        evaluate_py(y, M, dy, diag)
         return dy
 
     def ground(t, y):

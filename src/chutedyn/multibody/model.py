@@ -1,8 +1,9 @@
-"""The validated multibody model: options, canopy calibration, and the compiled tuple.
+"""The validated multibody model: options, canopy calibration, and the compiled model.
 
 :func:`build_model` turns a :class:`~chutedyn.params.Scenario` and
-:class:`MultibodyOptions` into a :class:`MultibodyModel`, which holds the model tuple
-of :mod:`.physics` (SI floats and arrays) and the derived quantities it came from.
+:class:`MultibodyOptions` into a :class:`MultibodyModel`, which holds the compiled model
+of :mod:`.physics` (:class:`.physics.Model`, SI floats and arrays) and the derived
+quantities it came from.
 
 Canopy calibration (docs/multibody.md, "Flyout"): the scenario's [aero] section gives
 the cluster's coefficients in the pendulum plane (the paper's effective parachute); each
@@ -111,7 +112,7 @@ class MultibodyOptions:
 
 @dataclass(frozen=True, eq=False)
 class MultibodyModel:
-    """A built model: the compiled tuple and what it was derived from (SI).
+    """A built model: the compiled model and what it was derived from (SI).
 
     Attributes
     ----------
@@ -173,10 +174,10 @@ class MultibodyModel:
     pivot_distance: float
 
     @property
-    def tuple(self) -> tuple:
-        """The model tuple ``M`` of :mod:`.physics`."""
-        return (self.P, self.l0, self.d0, self.inertia, self.inertia_inv, self.r_att,
-                self.environment.values, self.aero.table_array)
+    def compiled(self) -> ph.Model:
+        """The compiled model ``M`` of :mod:`.physics`."""
+        return ph.Model(self.P, self.l0, self.d0, self.inertia, self.inertia_inv, self.r_att,
+                        self.environment.values, self.aero.table_array)
 
     @property
     def state_size(self) -> int:

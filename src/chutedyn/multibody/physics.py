@@ -7,18 +7,19 @@ State ``y`` (SI, N axes, n3 down, origin O on the ground):
   body-axis angular velocity ``omega`` (10:13);
 - canopy ``i``: ``r_i``, ``v_i`` at ``base + 6 i`` with ``base = 6`` or ``13``.
 
-Model tuple ``M = (P, l0, d0, J, J_inv, r_att, env, table)`` (see :mod:`.model`): the
-scalar parameters ``P`` (indices ``P_*`` below), unstretched riser lengths ``l0`` (N),
-proximity rest lengths ``d0`` (N x N), inertia tensor and inverse (``None`` for the
-particle capsule), attachment point in body axes, the environment table
-(:mod:`chutedyn.core.atmosphere`) and the coefficient table
-(:mod:`chutedyn.core.aero_models`).
+The compiled model ``M`` is a :class:`Model`, a named tuple of arrays that numba passes
+to compiled functions (built by :mod:`.model`); the scalar parameters ``M.P`` are read
+through the indices ``P_*`` below.
 
 The capsule kind is a compile-time choice: :func:`attachment` and
 :func:`rigid_body_rates` test ``J is None``, a branch numba resolves from the argument's
 type and prunes, so the particle model is compiled without the rigid body's code and
 the rigid one without the particle's shortcut (each kind compiles on its first use; a
 cold particle run compiles some 1.5 s less than with a run-time branch).
+
+:func:`integrate` flies the model with the generic compiled integrator
+(:func:`.integrator.dopri5`), passing it the model's functions: :func:`evaluate`, the
+event :func:`ground` and the observer :func:`track_peak` (the peak riser tensions).
 
 Forces (docs/multibody.md): on each canopy the riser tension ``T c1`` (``c1`` the unit
 vector from the canopy to the attachment point, the paper's b1), the axial force
@@ -32,6 +33,7 @@ the capsule its weight, the risers' pull and optional drag at the mass centre.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -39,6 +41,7 @@ from ..compiled import kernel
 from ..core import dynamics
 from ..core.aero_models import coefficients
 from ..core.atmosphere import environment_at
+from .integrator import dopri5
 
 # indices into the scalar parameter vector P
 P_N = 0          # number of canopies
@@ -65,6 +68,40 @@ NP = 19
 #: Per-canopy diagnostics written by :func:`evaluate`: columns of ``diag``.
 D_ALPHA, D_TENSION, D_Q, D_LENGTH = 0, 1, 2, 3
 ND = 4
+#: The column after them in :func:`integrate`'s work array: the peak riser tension.
+D_PEAK = ND
+
+
+class Model(NamedTuple):
+    """The compiled model: what :func:`evaluate` reads (SI).
+
+    Attributes
+    ----------
+    P : ndarray, shape (NP,)
+        Scalar parameters, at the indices ``P_*`` of this module.
+    l0 : ndarray, shape (N,)
+        Unstretched riser lengths [m].
+    d0 : ndarray, shape (N, N)
+        Proximity rest lengths [m].
+    J, J_inv : ndarray, shape (3, 3), or None
+        Capsule inertia tensor and its inverse in body axes [kg m^2]; ``None`` for the
+        particle capsule (a compile-time choice, module docstring).
+    r_att : ndarray, shape (3,)
+        Riser attachment point in body axes [m].
+    env : ndarray
+        Environment table (:class:`chutedyn.core.atmosphere.EnvironmentTable` values).
+    table : ndarray
+        Coefficient table (:class:`chutedyn.core.aero_models.AeroModel` ``table_array``).
+    """
+
+    P: np.ndarray
+    l0: np.ndarray
+    d0: np.ndarray
+    J: np.ndarray | None
+    J_inv: np.ndarray | None
+    r_att: np.ndarray
+    env: np.ndarray
+    table: np.ndarray
 
 
 @kernel()
@@ -125,16 +162,16 @@ def evaluate(y, M, dy, diag):
     ----------
     y : ndarray
         State (module docstring).
-    M : tuple
-        Model (module docstring).
+    M : Model
+        The compiled model.
     dy : ndarray
         Output: ``dy/dt``, same length as ``y``.
     diag : ndarray, shape (N, ND)
         Output: angle of attack [rad], riser tension [N], dynamic pressure [Pa] and
         riser length [m] of each canopy.
     """
-    P, l0, d0, J, J_inv = M[0], M[1], M[2], M[3], M[4]
-    r_att, env, table = M[5], M[6], M[7]
+    P, l0, d0, J, J_inv = M.P, M.l0, M.d0, M.J, M.J_inv
+    r_att, env, table = M.r_att, M.env, M.table
     n = int(P[P_N])
     rigid = P[P_RIGID] > 0.5
     base = 13 if rigid else 6
@@ -241,3 +278,57 @@ def rigid_body_rates(y, J, J_inv, r_att, f_att, dy):
     dy[8] = 0.5 * (q0 * w[1] + q3 * w[0] - q1 * w[2])
     dy[9] = 0.5 * (q0 * w[2] + q1 * w[1] - q2 * w[0])
 
+
+
+
+@kernel(inline="always")
+def ground(y, M, work):
+    """The ground event: the capsule's depth below the ground, ``r_L . n3`` [m] (>= 0 on or
+    under it)."""
+    return y[2]
+
+
+@kernel(inline="always")
+def track_peak(y, M, work):
+    """Raise the peak riser tensions ``work[:, D_PEAK]`` to those of the last evaluation
+    (``work[:, D_TENSION]``, at ``y``)."""
+    for i in range(work.shape[0]):
+        work[i, D_PEAK] = max(work[i, D_PEAK], work[i, D_TENSION])
+
+
+@kernel()
+def integrate(y0, M, t_end, dt_out, rtol, atol, stop_at_ground, h0, max_steps):
+    """Fly the model from ``y0`` at ``t = 0`` (:func:`.integrator.dopri5`).
+
+    Parameters
+    ----------
+    y0 : ndarray
+        Initial state (module docstring).
+    M : Model
+        The compiled model.
+    t_end : float
+        End time [s] (an upper bound when ``stop_at_ground``).
+    dt_out : float
+        Output spacing [s].
+    rtol, atol : float
+        Relative and absolute error tolerances.
+    stop_at_ground : bool
+        Stop when the capsule reaches the ground (status 1).
+    h0 : float
+        First trial step [s].
+    max_steps : int
+        Maximum number of step attempts.
+
+    Returns
+    -------
+    t, Y, status, t_stop
+        As :func:`.integrator.dopri5`.
+    peak : ndarray
+        Largest tension of each riser at the start and the accepted steps [N].
+    counts : ndarray of int
+        Accepted steps, rejected steps, right-hand side evaluations.
+    """
+    work = np.zeros((int(M.P[P_N]), ND + 1))  # the diagnostics and D_PEAK
+    t, Y, status, t_stop, counts = dopri5(evaluate, ground, track_peak, M, work, y0, t_end,
+                                          dt_out, rtol, atol, stop_at_ground, h0, max_steps)
+    return t, Y, status, t_stop, work[:, D_PEAK].copy(), counts

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..results import TimeSeries
 from ..units import display_unit, from_si, pretty_unit
-from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, canopy_mass, evaluate
+from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, P_ML, P_N, canopy_mass, evaluate
 
 
 def _vec(prefix, body, r, doc):
@@ -95,28 +95,29 @@ def swing_angle(model, Y):
     return _from_vertical(Y[:, 0:3] - _canopy_mean(model, Y, 3))[0]  # positions alone
 
 
-def diagnostics(Y, model_tuple) -> np.ndarray:
+def diagnostics(Y, M) -> np.ndarray:
     """Per-canopy diagnostics (``diag`` of :func:`.physics.evaluate`) at every row of ``Y``.
 
-    Calls the compiled :func:`.physics.evaluate` with the argument types the integrator
-    compiled it for (about 3 microseconds a row; the interpreted twin takes 80).
+    Calls the compiled :func:`.physics.evaluate` on the compiled model ``M``
+    (:class:`.physics.Model`), with the argument types the integrator compiled it for
+    (about 3 microseconds a row; the interpreted twin takes 80).
 
     Returns
     -------
     ndarray, shape (len(Y), N, ND)
     """
     Y = np.ascontiguousarray(Y, dtype=float)
-    n = int(model_tuple[0][0])
+    n = int(M.P[P_N])
     out = np.empty((Y.shape[0], n, ND))
     dy = np.empty(Y.shape[1])
     for r in range(Y.shape[0]):
-        evaluate(Y[r], model_tuple, dy, out[r])
+        evaluate(Y[r], M, dy, out[r])
     return out
 
 
 def build_series(model, t, Y, meta) -> TimeSeries:
     """The :class:`TimeSeries` of a run: states and derived outputs (module docstring)."""
-    diag = diagnostics(Y, model.tuple)
+    diag = diagnostics(Y, model.compiled)
     cols = {}
     cols.update(_vec("r", "L", Y[:, 0:3], "capsule mass centre position"))
     cols.update(_vec("v", "L", Y[:, 3:6], "capsule mass centre velocity"))
@@ -127,9 +128,9 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         for k, ax in enumerate("xyz"):
             cols[f"omega_{ax}"] = ("angular_rate", Y[:, 10 + k], f"capsule body rate about {ax}")
         cols["tilt"] = ("angle", tilt_angles(Y), "capsule tilt: body z from vertical")
-    mass = np.full(len(t), model.P[3])
-    mr = model.P[3] * Y[:, 0:3]
-    mv = model.P[3] * Y[:, 3:6]
+    mass = np.full(len(t), model.P[P_ML])
+    mr = model.P[P_ML] * Y[:, 0:3]
+    mv = model.P[P_ML] * Y[:, 3:6]
     for i in range(model.n):
         b = model.base(i)
         r, v = Y[:, b:b + 3], Y[:, b + 3:b + 6]

@@ -16,10 +16,14 @@ from ..errors import ChutedynError
 from ..limits import check_duration, check_output_grid
 from ..params import Scenario
 from ..results import TimeSeries
-from .integrator import STATUS, integrate
+from . import integrator
 from .model import MultibodyModel, MultibodyOptions, build_model
+from .physics import integrate
 from .results import Landing, build_series
 from .trim import Trim, initial_state, solve_trim
+
+#: The integrator's status codes (:data:`.integrator.STATUS`), its event the ground contact.
+STATUS = {**integrator.STATUS, 1: "the capsule reached the ground"}
 
 #: What an initial condition's values may be.
 _NUMBERS = (int, float)
@@ -145,7 +149,7 @@ def simulate_multibody(scenario: Scenario, options: MultibodyOptions | None = No
     # the integrator's output, then the time history derived from it: about 3 values a state
     check_output_grid(what, t_end, options.dt_out, 3 * y0.size)
     t, Y, status, t_stop, peak, counts = integrate(
-        y0, model.tuple, t_end, options.dt_out, options.rtol, options.atol, ground,
+        y0, model.compiled, t_end, options.dt_out, options.rtol, options.atol, ground,
         min(0.01, options.dt_out), max_steps)
     if status >= 2:
         raise ChutedynError(f"multibody simulation stopped at t = {t_stop:.6g} s: "

@@ -29,7 +29,18 @@ from ..core.aerodynamics import equilibrium_airspeed
 from ..errors import ChutedynError
 from .interpreted import python_version
 from .model import MultibodyModel
-from .physics import D_ALPHA, D_TENSION, ND, P_G, P_N, P_RIGID, canopy_mass, evaluate
+from .physics import (
+    D_ALPHA,
+    D_TENSION,
+    ND,
+    P_G,
+    P_K,
+    P_ML,
+    P_N,
+    P_RIGID,
+    canopy_mass,
+    evaluate,
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,7 +117,7 @@ class Trim:
 def _place(y, altitude, velocity, offsets, M):
     """Fill ``y``: the capsule's attachment point at ``altitude`` (level capsule), the
     canopies at ``offsets`` from it, every body moving with ``velocity``."""
-    P, r_att = M[0], M[5]
+    P, r_att = M.P, M.r_att
     rigid = P[P_RIGID] > 0.5
     base = 13 if rigid else 6
     y[:] = 0.0
@@ -128,7 +139,7 @@ def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
     """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
     y = np.empty(model.state_size)
     _place.py_func(y, float(altitude), np.asarray(velocity, dtype=float),
-                   np.asarray(offsets, dtype=float), model.tuple)
+                   np.asarray(offsets, dtype=float), model.compiled)
     return y
 
 
@@ -140,9 +151,9 @@ def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     itself) at the uniform translation ``(V1, 0, V3)`` through the air, then the N loaded
     riser lengths minus ``length``, scaled by ``g / length``.
     """
-    P = M[0]
+    P = M.P
     n = int(P[P_N])
-    M[1][:] = x[2 + 3 * n:]  # the work copy of l0 (solve_trim); M keeps evaluate's types
+    M.l0[:] = x[2 + 3 * n:]  # the work copy of l0 (solve_trim); M keeps evaluate's types
     offsets = np.empty((n, 3))
     for i in range(n):
         for k in range(3):
@@ -174,8 +185,8 @@ def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
     x, fun : ndarray
         The solution and the residual there.
     """
-    n = int(M[0][P_N])
-    y = np.empty((13 if M[0][P_RIGID] > 0.5 else 6) + 6 * n)
+    n = int(M.P[P_N])
+    y = np.empty((13 if M.P[P_RIGID] > 0.5 else 6) + 6 * n)
     dy = np.empty_like(y)
     diag = np.empty((n, ND))
     m = 3 + 4 * n
@@ -249,7 +260,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     rho, wind = air[0], air[1:]
     sysp = model.scenario.system
     tension = model.total_weight / (n * math.cos(model.flyout))
-    M = model.tuple
+    M = model.compiled
     best = None
     for glide in glide_guesses(model):
         c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
@@ -258,8 +269,8 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
                                            c_a * math.cos(model.flyout), n))
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              model.canopy_offsets.ravel(),
-                             [length - tension / model.P[8]] * n])
-        work = (M[0], M[1].copy(), *M[2:])  # l0 is an unknown
+                             [length - tension / model.P[P_K]] * n])
+        work = M._replace(l0=M.l0.copy())  # l0 is an unknown
         solver = gauss_newton if compiled else _gauss_newton_interpreted
         x, fun = solver(x0, work, float(altitude), wind, length)
         finite = all(map(math.isfinite, x.tolist()))
@@ -279,7 +290,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     dy = np.empty(model.state_size)
     diag = np.empty((n, ND))
     y = _state(trimmed, altitude, velocity, offsets)
-    evaluate(y, trimmed.tuple, dy, diag)
+    evaluate(y, trimmed.compiled, dy, diag)
     if any(t <= 0 for t in diag[:, D_TENSION].tolist()):
         raise ChutedynError("the steady descent found has a slack riser")
     y.setflags(write=False)
@@ -289,8 +300,8 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
 
 def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
     """Position of the system's mass centre B* [m] (canopy masses at local density)."""
-    num = model.P[3] * y[0:3]
-    den = model.P[3]
+    num = model.P[P_ML] * y[0:3]
+    den = model.P[P_ML]
     for i in range(model.n):
         b = model.base(i)
         m = canopy_mass.py_func(model.environment.at(-y[b + 2])[0], model.P)
