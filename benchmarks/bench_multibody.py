@@ -18,8 +18,7 @@ import os
 import statistics
 import time
 
-from chutedyn import preset
-from chutedyn.multibody import InitialCondition, MultibodyOptions, simulate_multibody
+from chutedyn import InitialCondition, ModelOptions, SolverOptions, preset, simulate
 from chutedyn.multibody.interpreted import solve_ivp_run
 from chutedyn.multibody.physics import integrate
 from chutedyn.multibody.simulate import prepare
@@ -36,8 +35,8 @@ def main():
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     scen = preset("a")
     init = InitialCondition.sec4b("a")
-    options = MultibodyOptions(rtol=args.rtol, atol=args.atol)
-    trim, y0 = prepare(scen, options, init)
+    solver = SolverOptions(rtol=args.rtol, atol=args.atol)
+    trim, y0 = prepare(scen, ModelOptions(), init)
     M = trim.model.compiled
     t_end = 3 * init.altitude / trim.descent_rate + 120
 
@@ -55,7 +54,7 @@ def main():
     _, _, status, t_land, _, counts = out
     assert status == 1, "the compiled run did not reach the ground"
     t0 = time.perf_counter()
-    simulate_multibody(scen, options, initial=init)
+    simulate(scen, "multibody", initial=init, solver=solver)
     full = time.perf_counter() - t0
 
     base_times = []
@@ -73,7 +72,7 @@ def main():
     print(f"  compiled DOPRI5 + numba rhs: {best * 1e3:.3f} ms best, {med * 1e3:.3f} ms median "
           f"of {args.repeat} ({counts[0]} steps, {counts[1]} rejected, {counts[2]} rhs calls)")
     print(f"  first call (load/compile)  : {first:.2f} s")
-    print(f"  simulate_multibody (trim, integration, outputs): {full * 1e3:.1f} ms")
+    print(f"  simulate(multibody) (trim, integration, landing): {full * 1e3:.1f} ms")
     print(f"  solve_ivp RK45 + NumPy rhs : {base * 1e3:.1f} ms best of {args.baseline_repeat} "
           f"({ref.nfev} rhs calls)")
     print(f"  ratio                      : {base / best:.0f}x")

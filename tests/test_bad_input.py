@@ -132,7 +132,7 @@ CASES = [
                    "--out", "{out}.csv"], ["--until", "nan"], "{out}.csv"),
     ("dt-out-tiny-dumbbell", ["simulate", "--case", "a", "--model", "dumbbell", "--until",
                               "100", "--dt-out", "1e-9", "--out", "{out}.csv"],
-     ["--dt-out", "would store", "GiB", "at most"], "{out}.csv"),
+     ["dt_out", "would store", "GiB", "at most"], "{out}.csv"),
     ("dt-out-tiny-multibody", ["simulate", "--case", "a", "--model", "multibody", "--dt-out",
                                "1e-9", "--out", "{out}.csv"],
      ["dt_out", "would store", "at most"], "{out}.csv"),

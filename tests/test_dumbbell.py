@@ -7,10 +7,18 @@ import numpy as np
 import pytest
 from scipy.integrate._ivp.ivp import OdeResult
 
-from chutedyn import ChutedynError, analyze, preset
+from chutedyn import (
+    ChutedynError,
+    InitialCondition,
+    ModelOptions,
+    SolverOptions,
+    analyze,
+    preset,
+    simulate,
+)
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.linear import closed_form
-from chutedyn.dumbbell import dumbbell_parameters, simulate_dumbbell
+from chutedyn.dumbbell import dumbbell_parameters
 from chutedyn.units import from_si
 
 FT = 0.3048
@@ -64,7 +72,7 @@ def test_rhs_broadcasts_over_stacked_states():
             np.testing.assert_allclose(stacked[:, k], fun(0.0, Y[:, k], p), rtol=1e-15)
 
 
-def test_density_function_of_altitude_is_used():
+def test_density_function_of_altitude_is_used(monkeypatch):
     p = dumbbell_parameters(preset("a"))
     y = dumbbell_rhs.trim_state(p, z=-1371.6)
     altitudes = []
@@ -77,8 +85,10 @@ def test_density_function_of_altitude_is_used():
     assert A_x == pytest.approx(2.0 * (p.W_L + p.W_C), rel=1e-14)
     R_C = dumbbell_rhs.masses(p)[3]
     assert altitudes == [pytest.approx(1371.6 + R_C)]  # the canopy is R_C above B* at trim
-    const = simulate_dumbbell(preset("a"), t_end=5.0, density=lambda h: p.rho + 0.0 * h)
-    plain = simulate_dumbbell(preset("a"), t_end=5.0)
+    plain = simulate(preset("a"), until=5.0).series
+    # the density model's function, here one that returns the equilibrium density
+    monkeypatch.setattr("chutedyn.dumbbell.us1976_density", lambda h: p.rho + 0.0 * h)
+    const = simulate(preset("a"), until=5.0, options=ModelOptions(density="us1976")).series
     np.testing.assert_array_equal(const["theta"], plain["theta"])
 
 
@@ -86,10 +96,9 @@ def test_density_function_of_altitude_is_used():
 def test_reduced_theta_is_the_closed_form_of_eq33(case):
     s = preset(case)
     la = analyze(s)
-    t = np.linspace(0.0, 60.0, 601)
-    ts = simulate_dumbbell(s, t_end=60.0, variant="reduced", theta0=0.01, theta_dot0=0.0873,
-                           t_eval=t, rtol=1e-12, atol=1e-12)
-    theta, theta_dot, _ = closed_form(t, 0.01, 0.0873, la.omega_n2, la.b)
+    ts = simulate(s, "reduced", initial=InitialCondition(theta=0.01, theta_dot=0.0873),
+                  until=60.0, solver=SolverOptions(rtol=1e-12, atol=1e-12)).series
+    theta, theta_dot, _ = closed_form(ts.t, 0.01, 0.0873, la.omega_n2, la.b)
     np.testing.assert_allclose(ts["theta"], theta, rtol=0, atol=1e-8)
     np.testing.assert_allclose(ts["theta_dot"], theta_dot, rtol=0, atol=1e-8)
     np.testing.assert_allclose(ts["A_x"], float(la.W_tot), rtol=1e-14)  # Eq. 17 at q_inf
@@ -106,24 +115,23 @@ def _zero_crossings(t, y):
 @pytest.mark.parametrize("case", UNDAMPED)
 def test_undamped_period_matches_eq32(case):
     s = preset(case)
-    t = np.linspace(0.0, 120.0, 24001)
-    ts = simulate_dumbbell(s, t_end=120.0, t_eval=t)
-    tc = _zero_crossings(t, ts["theta"])
+    ts = simulate(s, until=120.0, solver=SolverOptions(dt_out=0.005)).series
+    tc = _zero_crossings(ts.t, ts["theta"])
     period = 2.0 * (tc[-1] - tc[0]) / (len(tc) - 1)
     eq32 = 2.0 * math.pi / float(analyze(s).omega_n)
     assert abs(period / eq32 - 1.0) < 0.005
 
 
 def _final(rtol, method="DOP853"):
-    ts = simulate_dumbbell(preset("a"), t_end=60.0, t_eval=[60.0], rtol=rtol,
-                           atol=rtol * 1e-2, method=method)
-    return np.array([ts["theta"][0], ts["x_PL"][0], ts["v_PL_n1"][0], ts["v_PL_n3"][0]])
+    solver = SolverOptions(rtol=rtol, atol=rtol * 1e-2, method=method, dt_out=60.0)
+    ts = simulate(preset("a"), until=60.0, solver=solver).series
+    return np.array([ts["theta"][-1], ts["r_PL_n1"][-1], ts["v_PL_n1"][-1], ts["v_PL_n3"][-1]])
 
 
 def test_results_converge_as_tolerances_tighten():
     # Validation 5, the sweep of docs/dumbbell.md: error at t = 60 s against rtol = 1e-13
     ref = _final(1e-13)
-    scale = np.array([0.05, 100.0, 10.0, 10.0])  # typical theta, x_PL, v_PL_n1, v_PL_n3
+    scale = np.array([0.05, 100.0, 10.0, 10.0])  # typical theta, r_PL_n1, v_PL_n1, v_PL_n3
     errors = [np.max(np.abs(_final(r) - ref) / scale) for r in (1e-5, 1e-7, 1e-9, 1e-11)]
     assert all(e1 > e2 for e1, e2 in zip(errors, errors[1:], strict=False))
     assert errors[0] < 1e-3 and errors[-1] < 1e-10
@@ -133,20 +141,22 @@ def test_results_converge_as_tolerances_tighten():
 
 def test_output_columns_are_consistent():
     s = preset("b")
-    t = np.linspace(0.0, 20.0, 4001)
-    ts = simulate_dumbbell(s, t_end=20.0, t_eval=t, theta_dot0=0.05)
+    ts = simulate(s, until=20.0, initial=InitialCondition(theta_dot=0.05),
+                  solver=SolverOptions(dt_out=0.005)).series
+    t = ts.t
     L = s.system.riser_length
-    np.testing.assert_allclose(np.hypot(ts["x_PL"] - ts["x_PC"], ts["z_PL"] - ts["z_PC"]), L,
-                               rtol=1e-12)
-    np.testing.assert_allclose(np.arctan2(ts["x_PL"] - ts["x_PC"], ts["z_PL"] - ts["z_PC"]),
-                               ts["theta"], atol=1e-12)
+    d1, d3 = ts["r_PL_n1"] - ts["r_PC_n1"], ts["r_PL_n3"] - ts["r_PC_n3"]
+    np.testing.assert_allclose(np.hypot(d1, d3), L, rtol=1e-12)
+    np.testing.assert_allclose(np.arctan2(d1, d3), ts["theta"], atol=1e-12)
+    np.testing.assert_allclose(ts["swing"], np.abs(ts["theta"]), rtol=0)
+    np.testing.assert_allclose(ts["h_PL"], -ts["r_PL_n3"], rtol=0)
     for point in ("Bstar", "PL", "PC", "Q"):
-        for axis, n in (("x", "n1"), ("z", "n3")):
-            np.testing.assert_allclose(np.gradient(ts[f"{axis}_{point}"], t)[1:-1],
+        for n in ("n1", "n3"):
+            np.testing.assert_allclose(np.gradient(ts[f"r_{point}_{n}"], t)[1:-1],
                                        ts[f"v_{point}_{n}"][1:-1], atol=1e-4)
     L_L = float(analyze(s).L_L)
-    np.testing.assert_allclose(np.hypot(ts["x_PL"] - ts["x_Q"], ts["z_PL"] - ts["z_Q"]), L_L,
-                               rtol=1e-12)
+    np.testing.assert_allclose(np.hypot(ts["r_PL_n1"] - ts["r_Q_n1"],
+                                        ts["r_PL_n3"] - ts["r_Q_n3"]), L_L, rtol=1e-12)
     for name in ts.names:
         assert ts.kind(name) and ts.columns[name][2]
     assert "Eq." in ts.columns["A_z"][2] and "Eq." in ts.columns["v_PL_n1"][2]
@@ -155,29 +165,32 @@ def test_output_columns_are_consistent():
 
 def test_wind_only_translates_the_air_relative_motion():
     s = preset("e")
-    t = np.linspace(0.0, 30.0, 31)
-    calm = simulate_dumbbell(s, t_end=30.0, t_eval=t)
-    windy = simulate_dumbbell(s, t_end=30.0, t_eval=t, wind=(5.0, -0.5))
+    solver = SolverOptions(dt_out=1.0)
+    calm = simulate(s, until=30.0, solver=solver).series
+    windy = simulate(s, until=30.0, solver=solver,
+                     options=ModelOptions(wind=(5.0, 0.0, -0.5))).series
+    t = calm.t
     np.testing.assert_allclose(windy["theta"], calm["theta"], atol=1e-9)
-    np.testing.assert_allclose(windy["x_PL"] - 5.0 * t, calm["x_PL"], atol=1e-6)
-    np.testing.assert_allclose(windy["z_PC"] + 0.5 * t, calm["z_PC"], atol=1e-6)
+    np.testing.assert_allclose(windy["r_PL_n1"] - 5.0 * t, calm["r_PL_n1"], atol=1e-6)
+    np.testing.assert_allclose(windy["r_PC_n3"] + 0.5 * t, calm["r_PC_n3"], atol=1e-6)
 
 
-def test_non_finite_state_stops_with_time_and_cause():
+def test_non_finite_state_stops_with_time_and_cause(monkeypatch):
     # a density that turns NaN below 1360 m: the canopy starts at 1408 m and sinks 10.3 m/s
     rho = dumbbell_parameters(preset("a")).rho
+    monkeypatch.setattr("chutedyn.dumbbell.us1976_density",
+                        lambda h: np.where(h > 1360.0, rho, np.nan))
     with pytest.raises(ChutedynError, match=r"stopped at t = 4\.\d+ s: non-finite state "
                                             r"derivative \(dvx/dt = nan.*z = -13"):
-        simulate_dumbbell(preset("a"), t_end=10.0,
-                          density=lambda h: np.where(h > 1360.0, rho, np.nan))
+        simulate(preset("a"), until=10.0, options=ModelOptions(density="us1976"))
 
 
 def test_large_swing_past_90_deg_angle_of_attack_stops_with_time_and_cause():
     with pytest.raises(ChutedynError, match=r"stopped at t = \d+\.\d+ s: the angle of attack "
                                             r"at P_C reached \+/-90 deg"):
-        simulate_dumbbell(preset("a"), t_end=60.0, theta0=0.6)
-    with pytest.raises(ChutedynError, match=r"v0 = .* is not allowed: .*positive component"):
-        simulate_dumbbell(preset("a"), t_end=1.0, v0=(0.0, -10.0))
+        simulate(preset("a"), until=60.0, initial=InitialCondition(theta=0.6))
+    with pytest.raises(ChutedynError, match=r"the start .* is not allowed: .*positive component"):
+        simulate(preset("a"), until=1.0, initial=InitialCondition(velocity=(0.0, -10.0)))
 
 
 def test_solver_failure_stops_with_time_and_cause(monkeypatch):
@@ -185,32 +198,42 @@ def test_solver_failure_stops_with_time_and_cause(monkeypatch):
                        message="Required step size is less than spacing between numbers.")
     monkeypatch.setattr("chutedyn.dumbbell.solve_ivp", lambda *a, **k: failed)
     with pytest.raises(ChutedynError, match=r"t = 3.5 s: solver DOP853 failed: Required step"):
-        simulate_dumbbell(preset("a"), t_end=10.0)
+        simulate(preset("a"), until=10.0)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"t_end": -1.0}, r"t_end = -1.0 is not allowed: must be a finite number > 0"),
-    ({"t_end": 1.0, "variant": "full"}, r"variant = 'full' is not allowed: .*'nonlinear'"),
-    ({"t_end": 1.0, "method": "RK45"}, r"method = 'RK45' is not allowed"),
-    ({"t_end": 1.0, "r0": (1.0,)}, r"r0 = \(1.0,\) is not allowed: must be a pair"),
-    ({"t_end": 1.0, "v0": (1.0, math.inf)}, r"v0\[1\] = inf is not allowed"),
-    ({"t_end": 1.0, "wind": "calm"}, r"wind = 'calm' is not allowed"),
-    ({"t_end": 1.0, "theta0": "x"}, r"theta0 = 'x' is not allowed: must be a finite number"),
-    ({"t_end": 1.0, "rtol": 0.0}, r"rtol = 0.0 is not allowed"),
-    ({"t_end": 1.0, "max_step": -2}, r"max_step = -2 is not allowed"),
-    ({"t_end": 1.0, "t_eval": [0.0, 2.0]}, r"t_eval = .* within \[0, t_end = 1\] s"),
-    ({"t_end": 1.0, "variant": "reduced", "density": lambda h: 1.0},
-     r"density = .* with variant 'reduced'"),
+@pytest.mark.parametrize("call, message", [
+    (lambda: simulate(preset("a"), until=-1.0), r"until = -1 s is not allowed: must be a time"),
+    (lambda: simulate(preset("a"), "full"), r"model = 'full' is not allowed: .*'dumbbell'"),
+    (lambda: SolverOptions(method="RK45"), r"SolverOptions.method = 'RK45' is not allowed"),
+    (lambda: simulate(preset("a"), solver=SolverOptions(method="DOPRI5")),
+     r"SolverOptions.method = 'DOPRI5' is not allowed: must be one of 'DOP853', 'LSODA'"),
+    (lambda: InitialCondition(velocity=(1.0,)),
+     r"InitialCondition.velocity = \(1.0,\) is not allowed: must be \(v1, v3\)"),
+    (lambda: InitialCondition(velocity=(1.0, math.inf)),
+     r"InitialCondition.velocity\[1\] = inf is not allowed"),
+    (lambda: ModelOptions(wind="calm"), r"ModelOptions.wind = 'calm' is not allowed"),
+    (lambda: simulate(preset("a"), options=ModelOptions(wind=(1.0, 2.0, 0.0))),
+     r"wind = \(1.0, 2.0, 0.0\) .* not allowed with model 'dumbbell': .*\(w1, 0, w3\)"),
+    (lambda: InitialCondition(theta="x"),
+     r"InitialCondition.theta = 'x' is not allowed: must be a finite number"),
+    (lambda: SolverOptions(rtol=0.0), r"SolverOptions.rtol = 0.0 is not allowed"),
+    (lambda: SolverOptions(dt_out=0), r"SolverOptions.dt_out = 0 is not allowed"),
+    (lambda: simulate(preset("a"), solver=SolverOptions(max_steps=10)),
+     r"SolverOptions.max_steps = 10 is not allowed: must be None with model 'dumbbell'"),
+    (lambda: simulate(preset("a"), "reduced", options=ModelOptions(density="us1976")),
+     r"density = 'us1976' .*is not allowed with model 'reduced'"),
+    (lambda: simulate(preset("a"), options=ModelOptions(capsule="rigid")),
+     r"ModelOptions.capsule = 'rigid' is not allowed with model 'dumbbell'"),
 ])
-def test_bad_arguments_are_named(kwargs, message):
+def test_bad_arguments_are_named(call, message):
     with pytest.raises(ChutedynError, match=message):
-        simulate_dumbbell(preset("a"), **kwargs)
+        call()
 
 
 def test_scenario_without_flight_section_names_it():
     s = preset("a").replace(flight=None)
     with pytest.raises(ChutedynError, match=r"no \[flight\] section.*flight\.airspeed"):
-        simulate_dumbbell(s, t_end=1.0)
+        simulate(s, until=1.0)
 
 
 def test_swept_and_divergent_scenarios_are_refused():

@@ -3,14 +3,18 @@
 import numpy as np
 import pytest
 
-from chutedyn import preset, simulate_dumbbell
+from chutedyn import InitialCondition, ModelOptions, preset, simulate
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.atmosphere import us1976_density
 from chutedyn.dumbbell import dumbbell_parameters
 from chutedyn.errors import ChutedynError
 from chutedyn.sinusoid import fit_damped_sinusoid
 
-T = np.linspace(0.0, 60.0, 601)
+
+def run(case, until, aero="linear", density=None, theta_dot=0.02):
+    """The nonlinear dumbbell's time history, every 0.1 s."""
+    return simulate(preset(case), until=until, initial=InitialCondition(theta_dot=theta_dot),
+                    options=ModelOptions(aero=aero, density=density)).series
 
 
 @pytest.mark.parametrize("aero", ["linear", "cubic", "stable", "unstable"])
@@ -32,23 +36,20 @@ def test_table_sets_its_own_trim_and_slope():
 
 def test_cubic_agrees_with_linear_for_tiny_swings():
     """Same trim and slope: at 1e-4 rad/s the quadratic term of the cubic is negligible."""
-    runs = {a: simulate_dumbbell(preset("b"), t_end=60.0, theta_dot0=1e-4, aero=a, t_eval=T)
-            for a in ("linear", "cubic")}
+    runs = {a: run("b", 60.0, aero=a, theta_dot=1e-4) for a in ("linear", "cubic")}
     scale = np.max(np.abs(runs["linear"]["theta"]))
     np.testing.assert_allclose(runs["cubic"]["theta"], runs["linear"]["theta"],
                                atol=2e-3 * scale)
 
 
 def test_cubic_curvature_changes_moderate_swings():
-    lin = simulate_dumbbell(preset("b"), t_end=60.0, aero="linear", t_eval=T)
-    cub = simulate_dumbbell(preset("b"), t_end=60.0, aero="cubic", t_eval=T)
+    lin, cub = run("b", 60.0), run("b", 60.0, aero="cubic")
     assert np.max(np.abs(cub["theta"] - lin["theta"])) > 0.05 * np.max(np.abs(lin["theta"]))
 
 
 def test_unstable_curve_grows_into_pendulum_motion():
     """Fig. 1's solid curve with zero total damping at trim: the swing grows."""
-    r = simulate_dumbbell(preset("a"), t_end=100.0, aero="unstable",
-                          t_eval=np.linspace(0, 100, 1001))
+    r = run("a", 100.0, aero="unstable")
     assert fit_damped_sinusoid(r.t, r["theta"]).b < 0
 
 
@@ -67,24 +68,22 @@ def test_entrapped_air_follows_the_density():
 def test_us1976_descent_lengthens_the_period():
     """Descending from 4500 ft into denser air: more entrapped air, larger L_L (Eq. 41 with
     C_N_alpha above C_A W_C / W_tot), a longer period than at constant density."""
-    const = simulate_dumbbell(preset("a"), t_end=100.0, t_eval=np.linspace(0, 100, 1001))
-    atmo = simulate_dumbbell(preset("a"), t_end=100.0, density="us1976",
-                             t_eval=np.linspace(0, 100, 1001))
+    const, atmo = run("a", 100.0), run("a", 100.0, density="us1976")
     p_const = 2 * np.pi / fit_damped_sinusoid(const.t, const["theta"]).omega_d
     p_atmo = 2 * np.pi / fit_damped_sinusoid(atmo.t, atmo["theta"]).omega_d
     assert p_atmo > p_const * 1.005
     assert us1976_density(0.0) > dumbbell_parameters(preset("a")).rho
 
 
-@pytest.mark.parametrize("kwargs, needle", [
-    ({"variant": "reduced", "aero": "cubic"}, "reduced"),
-    ({"variant": "reduced", "density": "us1976"}, "reduced"),
-    ({"density": "thick"}, "density"),
-    ({"aero": "nonsense"}, "nonsense"),
+@pytest.mark.parametrize("model, options, needle", [
+    ("reduced", {"aero": "cubic"}, "reduced"),
+    ("reduced", {"density": "us1976"}, "reduced"),
+    ("dumbbell", {"density": "thick"}, "density"),
+    ("dumbbell", {"aero": "nonsense"}, "nonsense"),
 ])
-def test_bad_model_choices(kwargs, needle):
+def test_bad_model_choices(model, options, needle):
     with pytest.raises(ChutedynError, match=needle):
-        simulate_dumbbell(preset("a"), t_end=1.0, **kwargs)
+        simulate(preset("a"), model, until=1.0, options=ModelOptions(**options))
 
 
 def test_cli_dumbbell_with_table_and_atmosphere(cli, tmp_path):

@@ -6,9 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chutedyn import ConfigError, load_scenario, preset, scenario_to_toml
+from chutedyn import ConfigError, ModelOptions, load_scenario, preset, scenario_to_toml
 from chutedyn.cli import main
-from chutedyn.multibody import MultibodyOptions, build_model
+from chutedyn.multibody import build_model
 from chutedyn.params import EnvironmentParameters, ParameterError, wind_components
 
 KNOT = 1852.0 / 3600.0  # m/s
@@ -43,7 +43,7 @@ def test_constant_wind_and_density_reach_the_model(tmp_path):
 def test_options_override_the_file(tmp_path):
     scenario = load_scenario(write_config(tmp_path, 'density = "us1976"\n'
                                                     'wind_speed = "5 m/s"\nwind_from = "0 deg"\n'))
-    model = build_model(scenario, MultibodyOptions(density="constant", wind=(0.0, 0.0, 0.0)))
+    model = build_model(scenario, ModelOptions(density="constant", wind=(0.0, 0.0, 0.0)))
     assert model.options.density == "constant"
     assert model.environment.at(100.0)[1:] == pytest.approx((0.0, 0.0, 0.0))
     assert build_model(preset("a")).options.density == "constant"  # no [environment]
@@ -106,7 +106,7 @@ def test_constant_wind_drifts_the_landing_point_downwind(tmp_path):
     assert t == pytest.approx(a["t [s]"], rel=1e-6)
     w1, w2 = wind_components(15 * KNOT, math.radians(300.0))
     assert w1 < 0 and w2 < 0  # from the west-northwest: towards the east (-n1), south (-n2)
-    drift = (b["r1_L [m]"] - a["r1_L [m]"], b["r2_L [m]"] - a["r2_L [m]"])
+    drift = (b["r_PL_n1 [m]"] - a["r_PL_n1 [m]"], b["r_PL_n2 [m]"] - a["r_PL_n2 [m]"])
     assert drift == pytest.approx((w1 * t, w2 * t), rel=1e-4)
 
 
@@ -120,7 +120,7 @@ def test_cli_options_replace_the_file_environment(tmp_path):
     assert main(["simulate", str(calm), "--out", str(tmp_path / "c.csv"), *args]) == 0
     w, c = pd.read_csv(tmp_path / "w.csv"), pd.read_csv(tmp_path / "c.csv")
     assert w.equals(c)
-    assert w["v2_L [m/s]"].to_numpy() == pytest.approx(3.0, abs=1e-4)
+    assert w["v_PL_n2 [m/s]"].to_numpy() == pytest.approx(3.0, abs=1e-4)
 
 
 @pytest.mark.parametrize("env, words", [

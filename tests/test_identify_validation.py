@@ -97,10 +97,10 @@ def test_results_are_reproducible(tmp_path):
 
 def _dumbbell_frame(case, theta_dot0, seed=1):
     """A noisy, gappy file of the nonlinear dumbbell (the simulation issue's model)."""
-    from chutedyn import dumbbell
+    from chutedyn import InitialCondition, SolverOptions, simulate
 
-    ts = dumbbell.simulate_dumbbell(preset(case), t_end=150.0, theta0=0.0,
-                                    theta_dot0=theta_dot0, t_eval=np.arange(0.0, 150.0, 0.02))
+    ts = simulate(preset(case), until=150.0, initial=InitialCondition(theta_dot=theta_dot0),
+                  solver=SolverOptions(dt_out=0.02)).series
     names = ("PL", "PC")
     return synthetic_flight_data(ts, capsule=names[0], canopy=names[1], noise=0.05, seed=seed,
                                  **ROUGH)
@@ -142,19 +142,19 @@ def test_multibody_simulation(case, tmp_path):
     """Capsule under two canopy particles (the 3-D multibody model), written as a NED file
     with the two canopies and 5 cm noise: period within 0.5 %, L_L within 2 % of Eq. 41.
     Slow: the first run compiles the model."""
-    from chutedyn import multibody as mb
+    from chutedyn import InitialCondition, SolverOptions, simulate
 
-    res = mb.simulate_multibody(preset(case), mb.MultibodyOptions(dt_out=0.05),
-                                initial=mb.InitialCondition(altitude=1300.0, theta_dot=0.02),
-                                until=150.0)
+    res = simulate(preset(case), "multibody", until=150.0,
+                   initial=InitialCondition(altitude=1300.0, theta_dot=0.02),
+                   solver=SolverOptions(dt_out=0.05))
     ts = res.series
     rng = np.random.default_rng(0)
-    count = sum(1 for name in ts.names if name.startswith("r1_C") and name != "r1_C")
-    bodies = {"capsule": "L", **{f"canopy{i + 1}": f"C{i + 1}" for i in range(count)}}
+    count = sum(1 for name in ts.names if name.startswith("T_"))
+    bodies = {"capsule": "PL", **{f"canopy{i + 1}": f"PC{i + 1}" for i in range(count)}}
     data = {"t": ts.t}
     for body, key in bodies.items():
         for k, axis in enumerate("ned"):
-            data[f"{body}_{axis}"] = ts[f"r{k + 1}_{key}"] + 0.05 * rng.standard_normal(len(ts))
+            data[f"{body}_{axis}"] = ts[f"r_{key}_n{k + 1}"] + 0.05 * rng.standard_normal(len(ts))
     pd.DataFrame(data).to_csv(tmp_path / "m.csv", index=False)
     la = analyze(preset(case))
     r = identify(read_trajectory(tmp_path / "m.csv"))

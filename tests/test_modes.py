@@ -7,10 +7,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from chutedyn import ChutedynError, analyze, preset
+from chutedyn import ChutedynError, InitialCondition, SolverOptions, analyze, preset, simulate
 from chutedyn.cli import main
 from chutedyn.core import dumbbell_rhs
-from chutedyn.dumbbell import dumbbell_parameters, simulate_dumbbell
+from chutedyn.dumbbell import dumbbell_parameters
 from chutedyn.modes import jacobian, modal_analysis, participation_factors
 from chutedyn.sinusoid import check_oscillation, fit_damped_sinusoid
 
@@ -132,8 +132,9 @@ def test_coupled_pivot_point_confirms_eq41(case, rel):
 def test_small_amplitude_fit_matches_the_coupled_mode(case):
     s = preset(case)
     pend = modal_analysis(s).pendulum
-    t = np.linspace(0.0, 200.0, 4001)
-    ts = simulate_dumbbell(s, t_end=200.0, theta_dot0=0.002, t_eval=t, atol=1e-13)
+    ts = simulate(s, until=200.0, initial=InitialCondition(theta_dot=0.002),
+                  solver=SolverOptions(atol=1e-13, dt_out=0.05)).series
+    t = ts.t
     keep = t >= 20.0
     fit = fit_damped_sinusoid(t[keep], ts["theta"][keep])
     assert fit.omega_d == pytest.approx(pend.omega_d, rel=0.02)

@@ -7,19 +7,19 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chutedyn import preset
+from chutedyn import InitialCondition, preset, simulate
 from chutedyn.montecarlo import ResultStore, load_study, resolve_runner, run_montecarlo
 from chutedyn.montecarlo.multibody_landing import (
     MAX_STEPS,
     MULTIBODY_LANDING,
     MULTIBODY_LANDING_RIGID,
     OPTIONS,
+    SOLVER,
     TOLERANCE,
     multibody_runner,
 )
 from chutedyn.montecarlo.sampling import column, evaluate_chunk
 from chutedyn.montecarlo.spec import MonteCarloSpec, Study
-from chutedyn.multibody import InitialCondition, simulate_multibody
 
 EXAMPLE = resources.files("chutedyn") / "data" / "montecarlo_multibody.toml"
 
@@ -36,15 +36,15 @@ def test_builtin_runners_and_their_outputs():
     assert list(MULTIBODY_LANDING_RIGID.outputs) == [*MULTIBODY_LANDING.outputs, "tilt"]
 
 
-def test_outputs_are_those_of_simulate_multibody_called_directly():
+def test_outputs_are_those_of_simulate_called_directly():
     s = preset("a")
     got = MULTIBODY_LANDING(s, INPUTS, 0)
     w = INPUTS["wind_speed"]
     # n1 north, n2 east: the wind from 30 deg blows towards -(sin 30, cos 30) (east, north)
     wind = (-w * math.cos(INPUTS["wind_direction"]), -w * math.sin(INPUTS["wind_direction"]),
             0.0)
-    run = simulate_multibody(s, OPTIONS.replace(wind=wind), max_steps=MAX_STEPS,
-                             initial=InitialCondition(250.0, 0.05, 0.03))
+    run = simulate(s, "multibody", initial=InitialCondition(250.0, 0.05, 0.03),
+                   options=OPTIONS.replace(wind=wind), solver=SOLVER)
     land, ser = run.landing, run.series
     window = ser.t >= land.time - INPUTS["final_window"]
     assert got == {
@@ -55,11 +55,11 @@ def test_outputs_are_those_of_simulate_multibody_called_directly():
         "swing_rate": land.swing_rate,
         "max_swing_final": ser["swing"][window].max(),
         "peak_riser_tension": land.peak_tension,
-        "landing_east": ser["r2_L"][-1] - ser["r2_L"][0],
-        "landing_north": ser["r1_L"][-1] - ser["r1_L"][0],
+        "landing_east": ser["r_PL_n2"][-1] - ser["r_PL_n2"][0],
+        "landing_north": ser["r_PL_n1"][-1] - ser["r_PL_n1"][0],
     }
-    assert ser.t[-1] == land.time and ser["h_L"][-1] == pytest.approx(0.0, abs=1e-6)
-    assert window.sum() == pytest.approx(INPUTS["final_window"] / OPTIONS.dt_out, abs=1.0)
+    assert ser.t[-1] == land.time and ser["h_PL"][-1] == pytest.approx(0.0, abs=1e-6)
+    assert window.sum() == pytest.approx(INPUTS["final_window"] / SOLVER.dt_out, abs=1.0)
 
 
 def test_calm_descent_glides_against_n1_and_wind_carries_it():
@@ -92,9 +92,10 @@ def test_calm_descent_glides_against_n1_and_wind_carries_it():
 
 def test_rigid_capsule_reports_its_tilt():
     got = MULTIBODY_LANDING_RIGID(preset("a"), INPUTS, 0)
-    run = simulate_multibody(preset("a"), OPTIONS.replace(capsule="rigid", wind=(
-        -4.0 * math.cos(math.radians(30)), -4.0 * math.sin(math.radians(30)), 0.0)),
-        initial=InitialCondition(250.0, 0.05, 0.03), max_steps=MAX_STEPS)
+    run = simulate(preset("a"), "multibody", initial=InitialCondition(250.0, 0.05, 0.03),
+                   options=OPTIONS.replace(capsule="rigid", wind=(
+                       -4.0 * math.cos(math.radians(30)), -4.0 * math.sin(math.radians(30)),
+                       0.0)), solver=SOLVER)
     assert got["tilt"] == run.landing.tilt
     assert 0 < got["tilt"] < math.radians(10)
 
@@ -154,9 +155,10 @@ def _with_runner(study, runner):
 def test_tolerance_is_recorded_and_part_of_the_digest():
     study = load_study(EXAMPLE)
     settings = study.describe()["runner_settings"]
-    assert settings["rtol"] == settings["atol"] == TOLERANCE == OPTIONS.rtol
+    assert settings["rtol"] == settings["atol"] == TOLERANCE == SOLVER.rtol
     assert settings["max_steps"] == MAX_STEPS
-    tighter = multibody_runner("multibody-landing", OPTIONS.replace(rtol=1e-6, atol=1e-6))
+    tighter = multibody_runner("multibody-landing", OPTIONS,
+                               SOLVER.replace(rtol=1e-6, atol=1e-6))
     assert _with_runner(study, tighter).digest() != study.digest()  # no resuming across it
 
 
@@ -174,7 +176,7 @@ def test_runner_tolerance_converges_against_a_tight_reference():
     study = load_study(EXAMPLE)
     n = 100
     got = evaluate_chunk(study, 1, 0, n).to_pandas()
-    tight = multibody_runner("tight", OPTIONS.replace(rtol=1e-9, atol=1e-9))
+    tight = multibody_runner("tight", OPTIONS, SOLVER.replace(rtol=1e-9, atol=1e-9))
     ref = evaluate_chunk(_with_runner(study, tight), 1, 0, n).to_pandas()
     assert (got["status"] == "ok").all() and (ref["status"] == "ok").all()
     sensitive = set()

@@ -5,26 +5,28 @@ import math
 import numpy as np
 import pytest
 
-from chutedyn import ChutedynError, ConfigError, preset
+from chutedyn import (
+    ChutedynError,
+    ConfigError,
+    InitialCondition,
+    ModelOptions,
+    SolverOptions,
+    preset,
+    simulate,
+)
 from chutedyn.cli import main
 from chutedyn.core.atmosphere import us1976_density
-from chutedyn.multibody import (
-    InitialCondition,
-    MultibodyOptions,
-    build_model,
-    simulate_multibody,
-    solve_trim,
-)
+from chutedyn.multibody import build_model, solve_trim
 from chutedyn.multibody.interpreted import evaluate_py
 from chutedyn.multibody.physics import D_TENSION, ND, canopy_mass, evaluate, integrate
-from chutedyn.multibody.simulate import prepare
+from chutedyn.multibody.simulate import fly, prepare
 
 FT = 0.3048
 
 
 @pytest.fixture(scope="module")
 def run_a():
-    return simulate_multibody(preset("a"), initial=InitialCondition.sec4b("a"))
+    return simulate(preset("a"), "multibody", initial=InitialCondition.sec4b("a"))
 
 
 def test_trim_reproduces_the_paper_start_and_riser_length():
@@ -52,8 +54,9 @@ def test_steady_descent_rate_at_local_density(n):
     scen = preset("a")
     scen = scen.replace(system=scen.system.replace(parachute_count=n))
     aero = "linear" if n < 3 else "stable"
-    res = simulate_multibody(scen, MultibodyOptions(density="us1976", aero=aero),
-                             initial=InitialCondition(altitude=4500 * FT))
+    res = fly(scen, ModelOptions(density="us1976", aero=aero),
+              SolverOptions().for_model("multibody"),
+              InitialCondition(altitude=4500 * FT, theta_dot=0.0), "ground")
     s, model = res.series, res.model
     sysp = scen.system
     w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
@@ -64,9 +67,9 @@ def test_steady_descent_rate_at_local_density(n):
         c_n, c_at = model.aero(res.trim.alpha[0])
         c_a = c_at * math.cos(psi) - c_n * math.sin(psi)
     for h in (1200.0, 800.0, 400.0, 100.0):
-        k = np.argmin(abs(s["h_L"] - h))
-        v = np.array([s["v1_L"][k], s["v2_L"][k], s["v3_L"][k]])
-        rho = us1976_density(-s["r3_C"][k])  # at the canopies, where the drag acts
+        k = np.argmin(abs(s["h_PL"] - h))
+        v = np.array([s["v_PL_n1"][k], s["v_PL_n2"][k], s["v_PL_n3"][k]])
+        rho = us1976_density(-s["r_PC_n3"][k])  # at the canopies, where the drag acts
         expect = math.sqrt(2 * w_tot / (rho * n * sysp.reference_area * c_a))
         assert np.linalg.norm(v) == pytest.approx(expect, rel=2e-3)
         glide = scen.aero.trim_angle if n < 3 else 0.0
@@ -76,14 +79,14 @@ def test_steady_descent_rate_at_local_density(n):
 
 def test_ground_contact_is_located_and_recorded(run_a):
     s, land = run_a.series, run_a.landing
-    assert s["h_L"][-1] == pytest.approx(0.0, abs=1e-6)
-    assert np.all(s["h_L"][:-1] > 0)
+    assert s["h_PL"][-1] == pytest.approx(0.0, abs=1e-6)
+    assert np.all(s["h_PL"][:-1] > 0)
     assert land.time == s.t[-1] and 120 < land.time < 140
-    assert land.horizontal_speed == pytest.approx(abs(s["v1_L"][-1]))
-    assert land.vertical_speed == pytest.approx(s["v3_L"][-1])
+    assert land.horizontal_speed == pytest.approx(abs(s["v_PL_n1"][-1]))
+    assert land.vertical_speed == pytest.approx(s["v_PL_n3"][-1])
     assert land.swing_angle == pytest.approx(abs(s["theta"][-1]), abs=1e-9)  # planar run
     assert math.isnan(land.tilt)
-    peak = max(s["T_C1"].max(), s["T_C2"].max())
+    peak = max(s["T_1"].max(), s["T_2"].max())
     assert land.peak_tension >= peak and land.peak_tension < 1.01 * peak
     d = land.to_dict("us")
     assert d["time"]["unit"] == "s" and d["vertical_speed"]["unit"] == "ft/s"
@@ -91,26 +94,26 @@ def test_ground_contact_is_located_and_recorded(run_a):
 
 def test_results_are_labelled_and_written_with_units(run_a, tmp_path):
     s = run_a.series
-    for name in ("r1_L", "v3_L", "r2_C1", "alpha_C2", "T_C1", "r3_C", "v1_B", "theta",
-                 "theta_dot", "swing"):
+    for name in ("r_PL_n1", "v_PL_n3", "r_PC1_n2", "alpha_PC2", "T_1", "r_PC_n3", "v_Bstar_n1",
+                 "r_Q_n3", "v_Q_n1", "theta", "theta_dot", "swing"):
         assert name in s
-    assert s.kind("T_C1") == "force" and s.kind("alpha_C1") == "angle"
+    assert s.kind("T_1") == "force" and s.kind("alpha_PC1") == "angle"
     path = s.write(tmp_path / "a.csv", units="us")
     header = path.read_text().splitlines()[0]
-    assert "T_C1 [lbf]" in header and "v3_L [ft/s]" in header
+    assert "T_1 [lbf]" in header and "v_PL_n3 [ft/s]" in header
     pq = s.write(tmp_path / "a.parquet", units="si")
     import pandas as pd
 
-    assert "T_C1 [N]" in pd.read_parquet(pq).columns
+    assert "T_1 [N]" in pd.read_parquet(pq).columns
     # the planar start stays planar and symmetric
-    assert np.max(np.abs(s["r2_L"])) < 1e-6
-    assert s["T_C1"] == pytest.approx(s["T_C2"], rel=1e-9)
+    assert np.max(np.abs(s["r_PL_n2"])) < 1e-6
+    assert s["T_1"] == pytest.approx(s["T_2"], rel=1e-9)
 
 
 def test_swing_angle_matches_its_definition(run_a):
     s = run_a.series
-    d1 = s["r1_L"] - s["r1_C"]
-    d3 = s["r3_L"] - s["r3_C"]
+    d1 = s["r_PL_n1"] - s["r_PC_n1"]
+    d3 = s["r_PL_n3"] - s["r_PC_n3"]
     assert s["theta"] == pytest.approx(np.arctan2(d1, d3))
     num = np.gradient(s["theta"], s.t)
     assert s["theta_dot"][5:-5] == pytest.approx(num[5:-5], abs=2e-4)
@@ -122,7 +125,7 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
     scen = preset("b")
     scen = scen.replace(system=scen.system.replace(parachute_count=n),
                         capsule=scen.capsule.replace(drag_area=20.0))
-    opts = MultibodyOptions(capsule=capsule, aero=aero, density="us1976", wind=(3.0, -1.0, 0.0))
+    opts = ModelOptions(capsule=capsule, aero=aero, density="us1976", wind=(3.0, -1.0, 0.0))
     trim, y0 = prepare(scen, opts, InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
     rng = np.random.default_rng(1)
     M = trim.model.compiled
@@ -137,7 +140,7 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
 
 
 def test_riser_is_tension_only():
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
     M = trim.model.compiled
     dy = np.empty_like(y0)
     diag = np.empty((2, ND))
@@ -152,7 +155,7 @@ def test_riser_is_tension_only():
 
 def test_slack_riser_in_flight_recovers():
     """A canopy started 5 m inside its riser length flies slack, then snaps taut."""
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
     y0[6:9] += 5.0 * (y0[0:3] - y0[6:9]) / np.linalg.norm(y0[0:3] - y0[6:9])
     t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.compiled, 20.0, 0.05, 1e-7, 1e-7,
                                                    False, 0.01, 10**6)
@@ -179,21 +182,21 @@ def test_six_dof_capsule_attached_at_mass_centre_moves_as_particle():
     scen = preset("b")
     scen = scen.replace(capsule=scen.capsule.replace(attachment_z=0.0, inertia_xy=300.0))
     init = InitialCondition(altitude=2000.0, theta=0.05, theta_dot=0.02)
-    opts = MultibodyOptions(rtol=1e-9, atol=1e-9)
-    part = simulate_multibody(scen, opts, initial=init, until=60.0).series
-    trim, y0 = prepare(scen, opts.replace(capsule="rigid"), init)
+    part = simulate(scen, "multibody", initial=init, until=60.0,
+                    solver=SolverOptions(rtol=1e-9, atol=1e-9)).series
+    trim, y0 = prepare(scen, ModelOptions(capsule="rigid"), init)
     y0[10:13] = [0.3, -0.2, 0.5]  # a tumbling capsule: its rotation must not matter
     t, Y, status, *_ = integrate(y0, trim.model.compiled, 60.0, 0.1, 1e-9, 1e-9, False, 0.01,
                                  10**6)
     assert status == 0
-    assert Y[:, 0:3] == pytest.approx(np.column_stack([part["r1_L"], part["r2_L"],
-                                                        part["r3_L"]]), abs=1e-5)
+    assert Y[:, 0:3] == pytest.approx(np.column_stack([part["r_PL_n1"], part["r_PL_n2"],
+                                                        part["r_PL_n3"]]), abs=1e-5)
     assert np.linalg.norm(Y[:, 6:10], axis=1) == pytest.approx(1.0, abs=1e-6)
 
 
 def test_six_dof_capsule_with_offset_attachment_pendulums_and_tilts():
-    res = simulate_multibody(preset("a"), MultibodyOptions(capsule="rigid"),
-                             initial=InitialCondition.sec4b("a"))
+    res = simulate(preset("a"), "multibody", initial=InitialCondition.sec4b("a"),
+                   options=ModelOptions(capsule="rigid"))
     s = res.series
     assert "tilt" in s and s["tilt"].max() > 0.001
     assert res.landing.tilt == pytest.approx(s["tilt"][-1])
@@ -204,8 +207,8 @@ def test_six_dof_capsule_with_offset_attachment_pendulums_and_tilts():
 def test_convergence_as_tolerances_tighten():
     """Validation 5: landing time and the swing at 60 s converge (the sweep in the docs)."""
     rtols = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
-    runs = [simulate_multibody(preset("b"), MultibodyOptions(rtol=r, atol=r),
-                               initial=InitialCondition.sec4b("b")) for r in rtols]
+    runs = [simulate(preset("b"), "multibody", initial=InitialCondition.sec4b("b"),
+                     solver=SolverOptions(rtol=r, atol=r)) for r in rtols]
     ref = runs[-1]
     err_t = [abs(r.landing.time - ref.landing.time) for r in runs[:-1]]
     err_th = [np.max(np.abs(r.series["theta"][:600] - ref.series["theta"][:600]))
@@ -217,14 +220,15 @@ def test_convergence_as_tolerances_tighten():
 
 def test_solver_failure_reports_time_and_cause():
     with pytest.raises(ChutedynError, match=r"stopped at t = .* maximum number of steps"):
-        simulate_multibody(preset("a"), initial=InitialCondition.sec4b("a"), max_steps=50)
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+        simulate(preset("a"), "multibody", initial=InitialCondition.sec4b("a"),
+                 solver=SolverOptions(max_steps=50))
+    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
     y0[7] = np.nan
     assert integrate(y0, trim.model.compiled, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
     # a degenerate state (canopy 1 at the attachment point: zero riser length) divides by
     # zero: NumPy's error model (chutedyn.compiled) makes it a non-finite derivative, which
     # the integrator reports at t = 0, not a ZeroDivisionError from compiled code
-    _, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0))
+    _, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
     y0[6:9] = y0[0:3]
     dy, diag = np.empty_like(y0), np.empty((2, ND))
     evaluate(y0, trim.model.compiled, dy, diag)
@@ -237,15 +241,15 @@ def test_solver_failure_reports_time_and_cause():
 def test_missing_sections_and_bad_options_are_named():
     scen = preset("a").replace(riser=None)
     with pytest.raises(ConfigError, match=r"\[riser\]"):
-        simulate_multibody(scen, initial=InitialCondition(1000.0))
+        simulate(scen, "multibody", initial=InitialCondition(1000.0))
     with pytest.raises(ConfigError, match=r"\[capsule\]"):
-        build_model(preset("a").replace(capsule=None), MultibodyOptions(capsule="rigid"))
-    with pytest.raises(ChutedynError, match="capsule 'jelly'"):
-        MultibodyOptions(capsule="jelly")
+        build_model(preset("a").replace(capsule=None), ModelOptions(capsule="rigid"))
+    with pytest.raises(ChutedynError, match="capsule = 'jelly'"):
+        ModelOptions(capsule="jelly")
     with pytest.raises(ChutedynError, match="rtol"):
-        MultibodyOptions(rtol=-1)
+        SolverOptions(rtol=-1)
     with pytest.raises(ChutedynError, match="until"):
-        simulate_multibody(preset("a"), initial=InitialCondition(1000.0), until=-3.0)
+        simulate(preset("a"), "multibody", initial=InitialCondition(1000.0), until=-3.0)
     with pytest.raises(ChutedynError, match="altitude"):
         InitialCondition(altitude=-5.0)
 
@@ -254,7 +258,7 @@ def test_cli_simulate_writes_and_reports(tmp_path, capsys):
     out = tmp_path / "f.csv"
     assert main(["simulate", "--case", "f", "--model", "multibody", "--out", str(out),
                  "--until", "30", "--units", "si"]) == 0
-    assert "v3_L [m/s]" in out.read_text().splitlines()[0]
+    assert "v_PL_n3 [m/s]" in out.read_text().splitlines()[0]
     png = tmp_path / "a.png"
     assert main(["simulate", "--case", "a", "--model", "multibody", "--out",
                  str(tmp_path / "a.parquet"), "--plot", str(png)]) == 0
@@ -289,14 +293,14 @@ def test_cli_bad_config_value_names_the_key(tmp_path, capsys):
 def test_constant_wind_carries_the_steady_descent():
     wind = (4.0, -3.0, 0.0)
     calm = solve_trim(build_model(preset("a")), 1000.0)
-    windy = solve_trim(build_model(preset("a"), MultibodyOptions(wind=wind)), 1000.0)
+    windy = solve_trim(build_model(preset("a"), ModelOptions(wind=wind)), 1000.0)
     assert windy.velocity == pytest.approx(calm.velocity + np.array(wind), abs=1e-9)
     assert windy.airspeed == pytest.approx(calm.airspeed, rel=1e-12)
-    res = simulate_multibody(preset("a"), MultibodyOptions(wind=wind),
-                             initial=InitialCondition(altitude=1000.0), until=30.0)
+    res = simulate(preset("a"), "multibody", initial=InitialCondition(1000.0, theta_dot=0.0),
+                   until=30.0, options=ModelOptions(wind=wind))
     s = res.series
-    assert s["v1_L"] == pytest.approx(windy.velocity[0], abs=1e-5)
-    assert s["v2_L"] == pytest.approx(windy.velocity[1], abs=1e-5)
+    assert s["v_PL_n1"] == pytest.approx(windy.velocity[0], abs=1e-5)
+    assert s["v_PL_n2"] == pytest.approx(windy.velocity[1], abs=1e-5)
 
 
 def test_cli_wind_option(tmp_path, capsys):
@@ -305,7 +309,7 @@ def test_cli_wind_option(tmp_path, capsys):
                  "--until", "5", "--units", "si", "--wind-n2", "3 m/s"]) == 0
     import pandas as pd
 
-    assert pd.read_csv(out)["v2_L [m/s]"].to_numpy() == pytest.approx(3.0, abs=1e-4)
+    assert pd.read_csv(out)["v_PL_n2 [m/s]"].to_numpy() == pytest.approx(3.0, abs=1e-4)
     assert main(["simulate", "--case", "a", "--model", "multibody", "--out", str(out),
                  "--wind-n1", "fast"]) == 2
     assert "--wind-n1 'fast'" in capsys.readouterr().err
@@ -339,7 +343,7 @@ def test_torque_free_rigid_capsule_conserves_angular_momentum_and_energy():
     """Slack risers: the capsule spins freely; J omega in N and the rotational energy hold."""
     scen = preset("a")
     scen = scen.replace(capsule=scen.capsule.replace(inertia_xy=400.0, inertia_xz=-250.0))
-    trim, y0 = prepare(scen, MultibodyOptions(capsule="rigid"), InitialCondition(2000.0))
+    trim, y0 = prepare(scen, ModelOptions(capsule="rigid"), InitialCondition(2000.0, theta_dot=0.0))
     model = trim.model.with_l0(10 * trim.model.l0)  # every riser slack
     y0[10:13] = [0.4, -0.7, 1.1]
     t, Y, status, *_ = integrate(y0, model.compiled, 5.0, 0.05, 1e-10, 1e-10, False, 0.01, 10**6)

@@ -3,15 +3,15 @@
 import numpy as np
 import pytest
 
-from chutedyn import preset
+from chutedyn import ModelOptions, SolverOptions, preset
 from chutedyn.errors import ChutedynError
-from chutedyn.multibody.model import MultibodyOptions, build_model
+from chutedyn.multibody.model import build_model
 from chutedyn.multibody.trim import solve_trim
 
 
 @pytest.mark.parametrize("case", ["a", "f"])
 def test_compiled_and_interpreted_trims_agree(case):
-    model = build_model(preset(case), MultibodyOptions())
+    model = build_model(preset(case), ModelOptions())
     a = solve_trim(model, 1371.6, compiled=False)
     b = solve_trim(model, 1371.6, compiled=True)
     np.testing.assert_allclose(a.velocity, b.velocity, rtol=1e-9, atol=1e-12)
@@ -21,4 +21,4 @@ def test_compiled_and_interpreted_trims_agree(case):
 
 def test_trim_solver_option_is_checked():
     with pytest.raises(ChutedynError, match="trim = 'fast'"):
-        MultibodyOptions(trim="fast")
+        SolverOptions(trim="fast")

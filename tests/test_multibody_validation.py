@@ -5,10 +5,8 @@ of 5 deg, the riser length projected on the pendulum plane equal to L (the model
 definition: riser length L / cos(psi)), the paper's Sec. IV.B start, 60 s: the swing
 period within 1 % and the amplitude within 5 % for cases a, b, c and f. At the presets'
 10 deg flyout the cluster's flyout-breathing coupling moves case f's amplitude by
-about 5 % (docs/multibody.md, "Validation").
-
-Needs :func:`chutedyn.dumbbell.simulate_dumbbell` (built on a parallel branch); the
-test is skipped until that module is present.
+about 5 % (docs/multibody.md, "Validation"). Both run through :func:`chutedyn.simulate`
+and write the same columns for the same quantity.
 """
 
 import math
@@ -16,9 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from chutedyn import preset
-from chutedyn.multibody import InitialCondition, MultibodyOptions, simulate_multibody
-from chutedyn.presets import sec4b_start
+from chutedyn import InitialCondition, SolverOptions, preset, simulate
 
 
 def period_and_amplitude(t, theta):
@@ -36,22 +32,42 @@ def planar_scenario(case):
         cluster=scen.cluster.replace(flyout_angle=math.radians(5.0)))
 
 
+def both_models(case):
+    """The nonlinear dumbbell and the multibody model from the Sec. IV.B start, 60 s."""
+    scen, start = planar_scenario(case), InitialCondition.sec4b(case)
+    ref = simulate(scen, "dumbbell", initial=start, until=60.0,
+                   solver=SolverOptions(rtol=1e-10, atol=1e-10, dt_out=0.02)).series
+    mb = simulate(scen, "multibody", initial=start, until=60.0,
+                  solver=SolverOptions(rtol=1e-8, atol=1e-8, dt_out=0.02)).series
+    return ref, mb
+
+
 @pytest.mark.parametrize("case", ["a", "b", "c", "f"])
 def test_multibody_agrees_with_nonlinear_dumbbell(case):
-    from chutedyn import dumbbell
-
-    scen = planar_scenario(case)
-    start = sec4b_start(case)
-    ref = dumbbell.simulate_dumbbell(scen, t_end=60.0, theta0=start["theta"],
-                                     theta_dot0=start["theta_dot"],
-                                     r0=(0.0, -start["altitude"]), v0=start["velocity"],
-                                     rtol=1e-10, atol=1e-10)
-    mb = simulate_multibody(scen, MultibodyOptions(rtol=1e-8, atol=1e-8, dt_out=0.02),
-                            initial=InitialCondition.sec4b(case), until=60.0).series
-    p_ref, a_ref = period_and_amplitude(np.asarray(ref.t), np.asarray(ref["theta"]))
+    ref, mb = both_models(case)
+    p_ref, a_ref = period_and_amplitude(ref.t, ref["theta"])
     p_mb, a_mb = period_and_amplitude(mb.t, mb["theta"])
     assert p_mb == pytest.approx(p_ref, rel=0.01)
     assert a_mb == pytest.approx(a_ref, rel=0.05)
+
+
+def test_the_same_column_is_the_same_quantity_in_both_models():
+    """Case a: the swing of P_L and P_C about B* along n1 has the dumbbell's period within
+    1 % and amplitude within 5 % (the tolerances above); the paths of P_L and B* agree
+    within 1 % of the distance flown; Q is at B* in both (L_L = R_L in case a, Eq. 41)."""
+    ref, mb = both_models("a")
+    assert mb.t == pytest.approx(ref.t, abs=1e-9)
+    for point in ("PL", "PC"):
+        p_ref, a_ref = period_and_amplitude(ref.t, ref[f"r_{point}_n1"] - ref["r_Bstar_n1"])
+        p_mb, a_mb = period_and_amplitude(mb.t, mb[f"r_{point}_n1"] - mb["r_Bstar_n1"])
+        assert p_mb == pytest.approx(p_ref, rel=0.01), point
+        assert a_mb == pytest.approx(a_ref, rel=0.05), point
+    flown = np.max(np.abs(ref["r_Bstar_n1"]))
+    for name in ("r_PL_n1", "r_Bstar_n1", "r_PL_n3"):
+        assert np.max(np.abs(mb[name] - ref[name])) < 0.01 * flown, name
+        assert mb.unit(name, "us") == ref.unit(name, "us") == "ft"
+    for series in (ref, mb):
+        assert np.max(np.abs(series["r_Q_n1"] - series["r_Bstar_n1"])) < 1e-3
 
 
 def test_cli_simulate_dumbbell_writes_its_series(tmp_path):

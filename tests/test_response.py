@@ -44,8 +44,8 @@ def test_positions_velocities_accelerations_are_consistent(case, responses):
     (n basis): checks Eqs. 5-8, 12-13, 37 and Table 1 against each other."""
     r = responses[case]
     for p in POINTS:
-        for axis, comp in (("x", "n1"), ("z", "n3")):
-            v = np.gradient(r[f"{axis}_{p}"], r.t, edge_order=2)
+        for comp in ("n1", "n3"):
+            v = np.gradient(r[f"r_{p}_{comp}"], r.t, edge_order=2)
             a = np.gradient(r[f"v_{p}_{comp}"], r.t, edge_order=2)
             np.testing.assert_allclose(v[2:-2], r[f"v_{p}_{comp}"][2:-2], atol=2e-4)
             np.testing.assert_allclose(a[2:-2], r[f"a_{p}_{comp}"][2:-2], atol=2e-4)
@@ -54,14 +54,14 @@ def test_positions_velocities_accelerations_are_consistent(case, responses):
 def test_distance_between_particles_is_L(responses):
     r = responses["b"]
     L = preset("b").system.riser_length
-    d = np.hypot(r["x_PL"] - r["x_PC"], r["z_PL"] - r["z_PC"])
+    d = np.hypot(r["r_PL_n1"] - r["r_PC_n1"], r["r_PL_n3"] - r["r_PC_n3"])
     np.testing.assert_allclose(d, L, rtol=1e-12)
 
 
 def test_initial_conditions_of_sec4a(responses):
     r = responses["a"]
-    assert r.value("x_Bstar", "us")[0] == pytest.approx(-10.0)
-    assert r.value("z_Bstar", "us")[0] == pytest.approx(-4270.0)
+    assert r.value("r_Bstar_n1", "us")[0] == pytest.approx(-10.0)
+    assert r.value("r_Bstar_n3", "us")[0] == pytest.approx(-4270.0)
     assert r.value("v_Bstar_n1", "us")[0] == pytest.approx(-20.0)
     assert r.value("theta_dot", "si")[0] == pytest.approx(0.0873)
 
@@ -78,12 +78,12 @@ def test_result_converts_to_tables(responses, tmp_path):
     df = r.to_pandas("us")
     assert "a_Q_b3 [ft/s^2]" in df.columns and "theta [rad]" in df.columns
     ds = r.to_xarray("si")
-    assert ds["x_PL"].attrs["units"] == "m"
+    assert ds["r_PL_n1"].attrs["units"] == "m"
     path = r.write(tmp_path / "a.parquet")
     import pandas as pd
 
     back = pd.read_parquet(path)
-    np.testing.assert_allclose(back["x_PL [ft]"], df["x_PL [ft]"])
+    np.testing.assert_allclose(back["r_PL_n1 [ft]"], df["r_PL_n1 [ft]"])
 
 
 @pytest.mark.parametrize("case", "ae")

@@ -111,10 +111,9 @@ def test_parquet_is_written_without_pandas_and_reads_back(tmp_path):
 
 def test_a_particle_run_compiles_no_rigid_body_code():
     # the capsule kind is resolved at compile time (J is None): docs/multibody.md
-    out = python("from chutedyn.presets import preset; "
-                 "from chutedyn.multibody import InitialCondition, simulate_multibody; "
+    out = python("from chutedyn import InitialCondition, preset, simulate; "
                  "from chutedyn.multibody import physics; "
-                 "simulate_multibody(preset('a'), initial=InitialCondition.sec4b('a'), "
+                 "simulate(preset('a'), 'multibody', initial=InitialCondition.sec4b('a'), "
                  "until=1.0); print(len(physics.evaluate.signatures), "
                  "len(physics.rotation.signatures))")
     assert out.split() == ["1", "0"]

@@ -14,12 +14,14 @@ under I/O, plots and the command line (:mod:`chutedyn.cli`).
 _EXPORTS = {
     "LinearAnalysis": "analysis", "analyze": "analysis", "linear_analysis": "analysis",
     "load_scenario": "config", "scenario_from_dict": "config", "scenario_to_toml": "config",
-    "simulate_dumbbell": "dumbbell",
     "ChutedynError": "errors", "ConfigError": "errors",
     "ModalAnalysis": "modes", "modal_analysis": "modes",
+    "InitialCondition": "options", "ModelOptions": "options", "SolverOptions": "options",
+    "Landing": "outputs",
     "AeroParameters": "params", "FlightParameters": "params", "Scenario": "params",
     "SystemParameters": "params",
     "CASES": "presets", "preset": "presets",
+    "Simulation": "simulation", "simulate": "simulation",
 }
 
 

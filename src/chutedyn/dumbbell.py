@@ -1,9 +1,9 @@
 """Simulation of the planar dumbbell (paper Sec. III, IV.B): the model layer.
 
-:func:`simulate_dumbbell` integrates the nonlinear dumbbell
-(:func:`chutedyn.core.dumbbell_rhs.rhs`) or the paper's reduced variant
-(:func:`chutedyn.core.dumbbell_rhs.rhs_reduced`, the black curves of Figs. 11-12) with
-SciPy's ``solve_ivp`` and returns a :class:`~chutedyn.results.TimeSeries`.
+:func:`fly` integrates the nonlinear dumbbell (``model="dumbbell"``,
+:func:`chutedyn.core.dumbbell_rhs.rhs`) or the paper's reduced one (``model="reduced"``,
+:func:`chutedyn.core.dumbbell_rhs.rhs_reduced`, the black curves of Figs. 11-12) with
+SciPy's ``solve_ivp``: :func:`chutedyn.simulate` runs it for those models.
 :func:`dumbbell_parameters` turns a validated :class:`~chutedyn.params.Scenario` into the
 right-hand sides' plain parameter tuple.
 
@@ -12,6 +12,9 @@ Flight condition (Sec. IV.B): the pivot point's steady speed V_inf is
 ``rho = 2 q_inf / V_inf^2`` with ``W_tot = n_p q_inf S_ref C_A``, so that steady trim is an
 equilibrium; the unsteady derivative is ``C_N_alpha_dot = (C_N_alpha_dot)_tot -
 C_N_alpha L_C / V_inf`` (Eq. 25) so that each case has the paper's total damping.
+
+Ground contact (``until="ground"``) is the terminal event ``h_PL = 0``, the altitude of
+the capsule P_L (Table 1), located by ``solve_ivp`` and written as the last row.
 """
 
 from __future__ import annotations
@@ -22,21 +25,22 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .analysis import analyze
-from .core import aerodynamics, dumbbell_rhs, kinematics, pivot
+from .core import aerodynamics, dumbbell_rhs, pivot
 from .core.aero_models import canopy_model
+from .core.atmosphere import us1976_density
 from .core.dumbbell_rhs import DumbbellParams
 from .errors import ChutedynError
+from .limits import sample_times
+from .options import InitialCondition, ModelOptions, SolverOptions, end_time, request_text
+from .outputs import Landing, line_points, planar_swing, swing_columns
 from .params import Scenario
 from .results import TimeSeries
 
-#: Model variants of :func:`simulate_dumbbell`: name -> (right-hand side, forces function).
+#: The models of :func:`fly`: name -> (right-hand side, forces function).
 VARIANTS = {
-    "nonlinear": (dumbbell_rhs.rhs, dumbbell_rhs.aerodynamics_state),
+    "dumbbell": (dumbbell_rhs.rhs, dumbbell_rhs.aerodynamics_state),
     "reduced": (dumbbell_rhs.rhs_reduced, dumbbell_rhs.reduced_aerodynamics_state),
 }
-
-#: Integration methods of ``solve_ivp`` offered (explicit high order, and stiff/non-stiff).
-METHODS = ("DOP853", "LSODA")
 
 #: Names of the state components, in order.
 STATE_NAMES = ("x", "z", "vx", "vz", "theta", "theta_dot")
@@ -125,118 +129,120 @@ def _table_trim(model, aero, name):
                         normal_force_slope=float((cn[2] - cn[0]) / (2 * h)))
 
 
-def simulate_dumbbell(scenario: Scenario, *, t_end, theta0=0.0, theta_dot0=0.02,
-                      r0=(0.0, -1371.6), v0=None, variant="nonlinear", wind=(0.0, 0.0),
-                      rtol=1e-10, atol=1e-10, max_step=None, t_eval=None, method="DOP853",
-                      density=None, aero="linear") -> TimeSeries:
-    """Integrate the planar dumbbell from ``t = 0`` to ``t_end``.
+def fly(scenario: Scenario, model: str, options: ModelOptions, solver: SolverOptions,
+        initial: InitialCondition, until) -> tuple[TimeSeries, Landing | None]:
+    """Integrate the planar dumbbell ``model`` from ``t = 0`` (see :func:`chutedyn.simulate`).
 
     Parameters
     ----------
     scenario : Scenario
         System, aerodynamics and flight (V_inf) of one case.
-    t_end : float
-        Final time [s], > 0.
-    theta0, theta_dot0 : float
-        Initial swing angle [rad] and rate [rad/s] (Sec. IV.B: 0 and 0.02 rad/s).
-    r0 : pair of float
-        Initial position of B* along n1, n3 [m] (n3 down; default -4500 ft n3, Sec. IV.B).
-    v0 : pair of float, optional
-        Initial velocity of B* along n1, n3 [m/s]. ``None``: steady trim, speed V_inf
-        relative to the air along the flight path gamma = -alpha_0, plus the wind
-        (Sec. IV.B: -5.94 n1 + 33.67 n3 ft/s for C_A = 0.85).
-    variant : {"nonlinear", "reduced"}
+    model : {"dumbbell", "reduced"}
         The nonlinear dumbbell (Eqs. 13, 16-19, 22) or the paper's reduced one
         (Eqs. 13, 26, 29); see :mod:`chutedyn.core.dumbbell_rhs`.
-    wind : pair of float
-        Constant wind velocity along n1, n3 [m/s].
-    rtol, atol : float
-        Relative and absolute tolerances of ``solve_ivp`` (> 0).
-    max_step : float, optional
-        Largest step [s] (> 0); ``None``: unbounded.
-    t_eval : array_like, optional
-        Output times [s], increasing, within ``[0, t_end]``; ``None``: the solver's steps.
-    method : {"DOP853", "LSODA"}
-        ``solve_ivp`` method.
-    density : None, "constant", "us1976" or callable, optional
-        Air density at the canopy's altitude ``h = -z_C`` [m] (nonlinear variant only):
-        ``None`` or ``"constant"``: the constant equilibrium density; ``"us1976"``: the US
-        Standard Atmosphere 1976; a callable ``density(h)`` -> [kg/m^3], element-wise on
-        arrays. With a varying density the entrapped air scales with it
-        (:func:`chutedyn.core.dumbbell_rhs.local_parameters`).
-    aero : str
-        Coefficient model of the nonlinear variant (see :func:`dumbbell_parameters`).
+    options : ModelOptions
+        A particle capsule; the aerodynamics and density (the reduced dumbbell: linear and
+        constant); a constant wind in the pendulum plane, ``(w1, 0, w3)``.
+    solver : SolverOptions
+        Filled in for ``model`` (:meth:`SolverOptions.for_model`).
+    initial : InitialCondition
+        B* at ``(0, -altitude)`` in N; ``velocity`` relative to the air, or the steady trim
+        (speed V_inf along the flight path gamma = -alpha_0, Sec. IV.B: -5.94 n1 +
+        33.67 n3 ft/s for C_A = 0.85), plus the wind.
+    until : "ground" or float
+        Stop where the capsule reaches the ground, or at this time [s].
 
     Returns
     -------
-    TimeSeries
-        Columns (SI): for each point P of ``Bstar``, ``PL``, ``PC``, ``Q`` (B*, P_L, P_C, Q)
-        the position ``x_P``, ``z_P`` and velocity ``v_P_n1``, ``v_P_n3`` along n1, n3 (the
-        names of :mod:`chutedyn.response`); ``theta``, ``theta_dot``, ``alpha`` at P_C,
-        ``q``, ``A_x``, ``A_z``. ``meta`` holds the options.
+    series : TimeSeries
+        Rows every ``solver.dt_out`` (and the ground contact); columns
+        (:mod:`chutedyn.outputs`): each point ``Bstar``, ``PL``, ``PC``, ``Q`` along n1, n3,
+        ``h_PL``, the swing angles, ``alpha_PC``, ``q_PC``, ``A_x``, ``A_z``.
+    landing : Landing or None
+        The capsule's touchdown (``None`` when the run ends in the air).
 
     Raises
     ------
     ChutedynError
-        On invalid input (naming the argument, its value and what is allowed), a solver
-        failure, a non-finite state derivative, or (nonlinear variant) an angle of attack
-        at P_C reaching +/-90 deg, past which the linear C_N of Eq. 19 is meaningless
-        (giving the time and the cause).
+        On a choice the model does not have, a solver failure, a non-finite state
+        derivative, or (nonlinear dumbbell) an angle of attack at P_C reaching +/-90 deg,
+        past which the linear C_N of Eq. 19 is meaningless (giving the time and the cause).
     """
-    if variant not in VARIANTS:
-        raise ChutedynError(f"variant = {variant!r} is not allowed: must be one of "
-                            f"{', '.join(map(repr, VARIANTS))}")
-    if variant == "reduced" and aero != "linear":
-        raise ChutedynError(f"aero = {aero!r} is not allowed with variant 'reduced': the "
-                            "reduced dumbbell is linear by definition (Eqs. 26, 29)")
-    p = dumbbell_parameters(scenario, wind, aero)
-    density = _density(density)
-    if method not in METHODS:
-        raise ChutedynError(f"method = {method!r} is not allowed: must be one of "
-                            f"{', '.join(map(repr, METHODS))}")
-    if density is not None and variant != "nonlinear":
-        raise ChutedynError(f"density = {density!r} is not allowed with variant 'reduced': "
-                            "only the nonlinear dumbbell sees a varying density")
-    t_end = _number("t_end", t_end, positive=True)
-    rtol = _number("rtol", rtol, positive=True)
-    atol = _number("atol", atol, positive=True)
-    options = {} if max_step is None else {"max_step": _number("max_step", max_step,
-                                                               positive=True)}
-    if t_eval is not None:
-        options["t_eval"] = _times(t_eval, t_end)
-    velocity = dumbbell_rhs.trim_velocity(p) if v0 is None else _pair("v0", v0)
-    y0 = np.array([*_pair("r0", r0), *velocity, _number("theta0", theta0),
-                   _number("theta_dot0", theta_dot0)])
-    fun, forces = VARIANTS[variant]
-    args = (p, density) if variant == "nonlinear" else (p,)
-    if variant == "nonlinear":
+    options = options.resolved(scenario)
+    _check_choices(model, options)
+    p = dumbbell_parameters(scenario, _plane_wind(model, options.wind), options.aero)
+    density = us1976_density if options.density == "us1976" else None
+    fun, forces = VARIANTS[model]
+    args = (p,) if model == "reduced" else (p, density)
+    trim = dumbbell_rhs.trim_velocity(p)
+    velocity = trim if initial.velocity is None else (initial.velocity[0] + p.wind_x,
+                                                      initial.velocity[1] + p.wind_z)
+    y0 = np.array([0.0, -initial.altitude, *velocity, initial.theta, initial.theta_dot])
+    events = {}
+    if model == "dumbbell":
         if not dumbbell_rhs.canopy_air_velocity_b(y0, p)[0] > 0:
-            raise ChutedynError(f"v0 = ({y0[2]:.6g}, {y0[3]:.6g}) m/s with theta0 = "
-                                f"{math.degrees(y0[4]):.6g} deg is "
-                                "not allowed: the canopy's air-relative velocity must have a "
-                                "positive component along b1 (|alpha| < 90 deg, Eq. 22)")
-        options["events"] = _backflow_event(p)
-    sol = _integrate(fun, y0, t_end, args, method, rtol, atol, options)
-    meta = {"scenario": scenario.name, "model": "dumbbell", "variant": variant,
-            "method": method, "rtol": rtol, "atol": atol, "wind": f"{p.wind_x} {p.wind_z}",
-            "density": "constant" if density is None else getattr(density, "__name__", "callable"),
-            "aero": aero, "nfev": int(sol.nfev)}
-    local = dumbbell_rhs.local_parameters(sol.y, p, density) if variant == "nonlinear" else p
-    return TimeSeries(sol.t, _columns(sol.y, local, forces(sol.y, *args)), meta)
+            raise ChutedynError(f"the start (B* velocity ({y0[2]:.6g}, {y0[3]:.6g}) m/s, "
+                                f"theta = {math.degrees(y0[4]):.6g} deg) is not allowed: the "
+                                "canopy's air-relative velocity must have a positive component "
+                                "along b1 (|alpha| < 90 deg, Eq. 22)")
+        events["backflow"] = _backflow_event(p)
+    t_end, ground = end_time(until, initial.altitude, trim[1])
+    if ground:
+        events["ground"] = _ground_event(p, density)
+    # the time history's columns (counted on the start), t, and the solver's copy of y
+    width = len(_columns(y0[:, None], args, forces)) + 1 + y0.size
+    t_eval = sample_times(request_text(ground, t_end, solver.dt_out), t_end, solver.dt_out,
+                          width)
+    sol = _integrate(fun, y0, t_end, args, solver, t_eval, events)
+    t, y = sol.t, sol.y
+    landed = sol.status == 1
+    if landed:  # the ground event, after the grid's rows before it
+        keep = t < sol.t_events[-1][0] - 1e-12 * solver.dt_out
+        t = np.append(t[keep], sol.t_events[-1][0])
+        y = np.column_stack([y[:, keep], sol.y_events[-1][0]])
+    elif ground:
+        raise ChutedynError(f"the capsule did not reach the ground by t = {t[-1]:.6g} s")
+    meta = {"scenario": scenario.name, "model": model, "method": solver.method,
+            "rtol": solver.rtol, "atol": solver.atol, "wind": f"{p.wind_x} {p.wind_z}",
+            "density": options.density, "aero": options.aero, "nfev": int(sol.nfev)}
+    series = TimeSeries(t, _columns(y, args, forces), meta)
+    if not landed:
+        return series, None
+    rho_ground = p.rho if density is None else float(density(0.0))
+    last = {name: series[name][-1] for name in ("v_PL_n1", "v_PL_n3", "theta", "theta_dot",
+                                                  "swing", "swing_rate")}
+    return series, Landing.at(
+        t[-1], (last["v_PL_n1"], last["v_PL_n3"]),
+        (last["theta"], last["theta_dot"], last["swing"], last["swing_rate"]),
+        steady_descent_rate=(trim[1] - p.wind_z) * math.sqrt(p.rho / rho_ground))
 
 
-def _density(density):
-    """The density function of ``simulate_dumbbell``'s ``density`` argument (or None)."""
-    if density is None or density == "constant":
-        return None
-    if density == "us1976":
-        from .core.atmosphere import us1976_density
+def _check_choices(model: str, options: ModelOptions) -> None:
+    """Refuse the model options the planar dumbbell ``model`` does not have."""
+    if options.capsule != "particle":
+        raise ChutedynError(f"ModelOptions.capsule = {options.capsule!r} is not allowed with "
+                            f"model {model!r}: must be 'particle' (the dumbbell's capsule is a "
+                            "particle; the rigid capsule is the multibody model's)")
+    if model == "reduced" and options.aero != "linear":
+        raise ChutedynError(f"ModelOptions.aero = {options.aero!r} is not allowed with model "
+                            "'reduced': must be 'linear' (the reduced dumbbell is linear by "
+                            "definition, Eqs. 26, 29)")
+    if model == "reduced" and options.density != "constant":
+        raise ChutedynError(f"density = {options.density!r} (ModelOptions or the scenario's "
+                            "[environment]) is not allowed with model 'reduced': must be "
+                            "'constant' (only the nonlinear dumbbell sees a varying density)")
 
-        return us1976_density
-    if callable(density):
-        return density
-    raise ChutedynError(f"density = {density!r} is not allowed: must be None, 'constant', "
-                        "'us1976' or a callable of altitude [m]")
+
+def _plane_wind(model: str, wind) -> tuple[float, float]:
+    """The wind ``(w1, w3)`` [m/s] of a constant wind ``(w1, 0, w3)`` (or calm air)."""
+    if wind is None:
+        return 0.0, 0.0
+    if np.ndim(wind) == 1 and len(wind) == 3 and float(wind[1]) == 0.0:
+        return float(wind[0]), float(wind[2])
+    raise ChutedynError(f"wind = {wind!r} (ModelOptions or the scenario's [environment]) is "
+                        f"not allowed with model {model!r}: must be a constant wind in the "
+                        "pendulum plane, (w1, 0, w3) [m/s] (a wind along n2 or against "
+                        "altitude is the multibody model's)")
 
 
 class _NonFinite(Exception):
@@ -256,17 +262,31 @@ def _backflow_event(p: DumbbellParams):
     return backflow
 
 
-def _integrate(fun, y0, t_end, args, method, rtol, atol, options):
-    """``solve_ivp`` of ``fun(t, y, *args)``; every failure becomes a :class:`ChutedynError`."""
+def _ground_event(p: DumbbellParams, density):
+    """Terminal event ``h_PL = 0``: the capsule reaches the ground (its depth ``-h_PL``
+    rises through 0), with the local mass distribution (:func:`dumbbell_rhs.local_parameters`)."""
+    def ground(t, y):
+        return -dumbbell_rhs.capsule_altitude(y, dumbbell_rhs.local_parameters(y, p, density))
+
+    ground.terminal, ground.direction = True, 1
+    return ground
+
+
+def _integrate(fun, y0, t_end, args, solver: SolverOptions, t_eval, events: dict):
+    """``solve_ivp`` of ``fun(t, y, *args)`` with the terminal ``events`` (name -> function;
+    ``"ground"`` last); every failure becomes a :class:`ChutedynError`, and so does the
+    backflow event."""
     def guarded(t, y):
         dy = fun(t, y, *args)
         if not np.all(np.isfinite(dy)):
             raise _NonFinite(t, y, dy)
         return dy
 
+    method = solver.method
+    options = {"events": list(events.values())} if events else {}
     try:
-        sol = solve_ivp(guarded, (0.0, t_end), y0, method=method, rtol=rtol, atol=atol,
-                        **options)
+        sol = solve_ivp(guarded, (0.0, t_end), y0, method=method, rtol=solver.rtol,
+                        atol=solver.atol, t_eval=t_eval, **options)
     except _NonFinite as exc:
         bad = [f"d{n}/dt = {v}" for n, v in zip(STATE_NAMES, exc.dy, strict=True)
                if not math.isfinite(v)]
@@ -277,7 +297,7 @@ def _integrate(fun, y0, t_end, args, method, rtol, atol, options):
         t_fail = sol.t[-1] if len(sol.t) else 0.0
         raise ChutedynError(f"dumbbell simulation stopped at t = {t_fail:.6g} s: solver "
                             f"{method} failed: {sol.message}")
-    if sol.status == 1:
+    if sol.status == 1 and "backflow" in events and sol.t_events[0].size:
         t_event, y_event = sol.t_events[0][0], sol.y_events[0][0]
         raise ChutedynError(f"dumbbell simulation stopped at t = {t_event:.6g} s: the angle of "
                             "attack at P_C reached +/-90 deg (theta = "
@@ -287,33 +307,22 @@ def _integrate(fun, y0, t_end, args, method, rtol, atol, options):
     return sol
 
 
-def _columns(y, p: DumbbellParams, aero):
-    """Output columns ``name -> (kind, values, description)`` of the states ``y`` (6, n)."""
-    _, _, vx, vz, theta, theta_dot = y
+def _columns(y, args, forces) -> dict:
+    """Output columns ``name -> (kind, values, description)`` of the states ``y`` (6, n)
+    (:mod:`chutedyn.outputs`); ``args`` of the right-hand side, ``forces`` its function of
+    the aerodynamics."""
+    p = args[0] if len(args) == 1 else dumbbell_rhs.local_parameters(y, *args)
     _, _, R_L, R_C = dumbbell_rhs.masses(p)
-    L_L = p.L - p.L_C
-    vB_b1, vB_b3 = kinematics.n_to_b(theta, vx, vz)
-    b1_x, b1_z = kinematics.b1_in_n(theta)
-    cols = {}
-    points = {"Bstar": (0.0, "the mass centre B*", "Eq. 13 integrated"),
-              "PL": (R_L, "the capsule P_L", "Eq. 6"),
-              "PC": (-R_C, "the parachute P_C", "Eq. 5"),
-              "Q": (pivot.pivot_offset(R_L, L_L), "the pivot point Q (L_L of Eq. 41)",
-                    "Eqs. 5-6 with r^{B*Q} = (R_L - L_L) b1")}
-    for key, (d, what, eq) in points.items():
-        v_x, v_z = kinematics.b_to_n(theta, *kinematics.point_velocity_b(vB_b1, vB_b3, d,
-                                                                         theta_dot))
-        cols[f"x_{key}"] = ("length", y[0] + d * b1_x, f"position of {what} along n1")
-        cols[f"z_{key}"] = ("length", y[1] + d * b1_z, f"position of {what} along n3 (down)")
-        cols[f"v_{key}_n1"] = ("velocity", v_x, f"velocity of {what} along n1, {eq}")
-        cols[f"v_{key}_n3"] = ("velocity", v_z, f"velocity of {what} along n3, {eq}")
-    alpha, q, A_x, A_z = aero
+    offsets = {"Bstar": 0.0, "PL": R_L, "PC": -R_C,
+               "Q": pivot.pivot_offset(R_L, p.L - p.L_C)}  # L_L of Eq. 41
+    theta, theta_dot = y[4], y[5]
+    cols = line_points(theta, theta_dot, (y[0], y[1]), (y[2], y[3]), offsets)
+    cols.update(swing_columns(theta, theta_dot, *planar_swing(theta, theta_dot)))
+    alpha, q, A_x, A_z = forces(y, *args)
     cols.update({
-        "theta": ("angle", theta, "swing angle, Table 1"),
-        "theta_dot": ("angular_rate", theta_dot, "swing rate"),
-        "alpha": ("angle", alpha, "angle of attack at P_C (nonlinear: Eq. 22 exact; "
-                                  "reduced: Eq. 24)"),
-        "q": ("pressure", q, "dynamic pressure at P_C (reduced: q_inf)"),
+        "alpha_PC": ("angle", alpha, "angle of attack at P_C (nonlinear: Eq. 22 exact; "
+                                     "reduced: Eq. 24)"),
+        "q_PC": ("pressure", q, "dynamic pressure at P_C (reduced: q_inf)"),
         "A_x": ("force", A_x, "axial force of all parachutes along -b1, Eq. 17"),
         "A_z": ("force", A_z, "normal force of all parachutes along b3, Eqs. 18-19 "
                               "(reduced: Eq. 26)"),
@@ -341,16 +350,3 @@ def _pair(name, value) -> tuple[float, float]:
         raise ChutedynError(f"{name} = {value!r} is not allowed: must be a pair of finite "
                             "numbers (n1, n3 components, SI)") from None
     return _number(f"{name}[0]", a), _number(f"{name}[1]", b)
-
-
-def _times(t_eval, t_end) -> np.ndarray:
-    """Validated output times: finite, increasing, within ``[0, t_end]``."""
-    try:
-        t = np.asarray(t_eval, dtype=float)
-    except (TypeError, ValueError):
-        t = np.array([math.nan])
-    if (t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0)
-            or t[0] < 0 or t[-1] > t_end):
-        raise ChutedynError(f"t_eval = {t_eval!r} is not allowed: must be increasing finite "
-                            f"times within [0, t_end = {t_end:g}] s")
-    return t

@@ -5,7 +5,8 @@
 are those of the linear analysis: ``A_x = W_tot`` (Eq. 17 at the equilibrium dynamic
 pressure) and ``A_z`` from Eq. 26. The acceleration of B* follows from Eq. 12, those of
 Q, P_C and P_L from Eqs. 37, 7 and 8. The trajectory of B* integrates Eq. 13 from r(0),
-v(0); the points' positions and velocities follow from Eqs. 5-6 and Table 1.
+v(0); the points' positions and velocities follow from Eqs. 5-6 and Table 1. The columns
+are the simulations' (:mod:`chutedyn.outputs`, :func:`chutedyn.outputs.line_points`).
 """
 
 from __future__ import annotations
@@ -13,20 +14,16 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import outputs
 from .analysis import analyze, swing_model
-from .core import kinematics, linear
+from .core import linear
 from .core.dynamics import acceleration_mass_centre_n
 from .errors import ChutedynError
 from .params import Scenario
 from .results import TimeSeries
 
 #: Points on the dumbbell line, in the order of the paper's figures, with descriptions.
-POINTS = {
-    "Bstar": "mass centre B*",
-    "Q": "pivot point Q",
-    "PC": "parachute particle P_C",
-    "PL": "capsule particle P_L",
-}
+POINTS = {name: outputs.POINTS[name] for name in ("Bstar", "Q", "PC", "PL")}
 
 
 def point_offsets(scenario: Scenario) -> dict[str, float]:
@@ -58,11 +55,11 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
     Returns
     -------
     TimeSeries
-        Columns ``theta``, ``theta_dot``, ``theta_ddot``, ``A_x``, ``A_z``; for each point
-        P in :data:`POINTS` the acceleration ``a_P_b1``, ``a_P_b3``, ``a_P_n1``,
-        ``a_P_n3``, ``a_P_mag``, velocity ``v_P_b1``, ``v_P_b3``, ``v_P_n1``, ``v_P_n3``,
-        ``v_P_mag`` and position ``x_P``
-        (along n1), ``z_P`` (along n3, down), all SI.
+        Columns ``theta``, ``theta_dot``, ``swing``, ``swing_rate``, ``theta_ddot``,
+        ``A_x``, ``A_z``; for each point P in :data:`POINTS` the position ``r_P_n1``,
+        ``r_P_n3`` (n3 down), velocity ``v_P_n1``, ``v_P_n3`` and acceleration ``a_P_n1``,
+        ``a_P_n3`` in N, then ``v_P_b1``, ``v_P_b3``, ``v_P_mag``, ``a_P_b1``, ``a_P_b3``,
+        ``a_P_mag`` (``h_PL`` for P_L), all SI.
     """
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
@@ -81,36 +78,14 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
     xB, zB, vxB, vzB = sol.y
 
     th, thd, thdd, A_x, A_z, aB1, aB3 = linear.swing_response(t, theta0, theta_dot0, model)
-    vB1, vB3 = kinematics.n_to_b(th, vxB, vzB)
-    b1_n1, b1_n3 = kinematics.b1_in_n(th)
-
-    cols = {
-        "theta": ("angle", th, "swing angle, Eq. 33"),
-        "theta_dot": ("angular_rate", thd, "swing rate, Eq. 44"),
+    cols = outputs.swing_columns(th, thd, *outputs.planar_swing(th, thd), equation="Eq. 33")
+    cols.update({
         "theta_ddot": ("angular_acceleration", thdd, "swing acceleration, Eq. 29"),
         "A_x": ("force", A_x, "axial force resultant, Eq. 17"),
         "A_z": ("force", A_z, "normal force resultant, Eq. 26"),
-    }
-    for name, d in point_offsets(scenario).items():
-        desc = POINTS[name]
-        a1, a3 = kinematics.point_acceleration_b(aB1, aB3, d, thd, thdd)  # Eqs. 7, 8, 37
-        an1, an3 = kinematics.b_to_n(th, a1, a3)
-        vb1, vb3 = kinematics.point_velocity_b(vB1, vB3, d, thd)  # Eqs. 5-6
-        v1, v3 = kinematics.b_to_n(th, vb1, vb3)
-        cols.update({
-            f"a_{name}_b1": ("acceleration", a1, f"acceleration of {desc} . b1"),
-            f"a_{name}_b3": ("acceleration", a3, f"acceleration of {desc} . b3"),
-            f"a_{name}_n1": ("acceleration", an1, f"acceleration of {desc} . n1"),
-            f"a_{name}_n3": ("acceleration", an3, f"acceleration of {desc} . n3"),
-            f"a_{name}_mag": ("acceleration", np.hypot(a1, a3), f"|acceleration of {desc}|"),
-            f"v_{name}_b1": ("velocity", vb1, f"velocity of {desc} . b1 (Eqs. 5-6)"),
-            f"v_{name}_b3": ("velocity", vb3, f"velocity of {desc} . b3 (Eqs. 5-6)"),
-            f"v_{name}_mag": ("velocity", np.hypot(vb1, vb3), f"|velocity of {desc}|"),
-            f"v_{name}_n1": ("velocity", v1, f"velocity of {desc} . n1 (Eqs. 5-6)"),
-            f"v_{name}_n3": ("velocity", v3, f"velocity of {desc} . n3 (Eqs. 5-6)"),
-            f"x_{name}": ("length", xB + d * b1_n1, f"position of {desc} . n1"),
-            f"z_{name}": ("length", zB + d * b1_n3, f"position of {desc} . n3 (down)"),
-        })
+    })
+    cols.update(outputs.line_points(th, thd, (xB, zB), (vxB, vzB), point_offsets(scenario),
+                                    (aB1, aB3, thdd)))
     meta = {"scenario": scenario.name, "model": "closed form (Sec. IV.A)",
             "theta0 [rad]": theta0, "theta_dot0 [rad/s]": theta_dot0}
     return TimeSeries(t, cols, meta)

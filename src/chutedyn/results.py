@@ -4,7 +4,7 @@ Every simulation and closed-form response of chutedyn returns a :class:`TimeSeri
 named columns of equal length, each with a *kind* of quantity (see
 :data:`chutedyn.units.SI_UNITS`) so that it converts to either unit system, a
 description, and metadata (scenario, model, options). Column names in pandas, CSV
-and Parquet carry their unit: ``"theta [rad]"``, ``"x_L [ft]"``.
+and Parquet carry their unit: ``"theta [rad]"``, ``"r_PL_n1 [ft]"``.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""``chutedyn simulate``: fly a scenario with the nonlinear dumbbell or the multibody model."""
+"""``chutedyn simulate``: fly a scenario with the nonlinear dumbbell or the multibody model
+(:func:`chutedyn.simulate`)."""
 
 from __future__ import annotations
 
@@ -12,28 +13,25 @@ from .common import (
     scenario_from_args,
 )
 
-#: Float64 values a sample of the dumbbell's run holds, for sizing its output before the
-#: run: the 22 columns of its time history (:func:`chutedyn.dumbbell.simulate_dumbbell`)
-#: and the solver's copy of the 6 states, with room.
-DUMBBELL_COLUMNS = 32
-
 #: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
 START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
 
 
 def register(sub):
     p = sub.add_parser(
-        "simulate", help="time history of a descent (dumbbell or multibody model)",
+        "simulate", help="time history of a descent (dumbbell, reduced or multibody model)",
         description="Simulate a descent. With --case the start is the paper's Sec. IV.B "
                     "(B* at 4500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s, v_B*(0) as "
                     "printed); with CONFIG the same altitude and swing and the trim velocity, "
                     "unless --altitude/--theta0/--theta-dot0 say otherwise.")
     add_scenario_options(p)
-    p.add_argument("--model", choices=("dumbbell", "multibody"), required=True)
+    p.add_argument("--model", choices=("dumbbell", "reduced", "multibody"), required=True,
+                   help="the nonlinear dumbbell, the paper's reduced dumbbell (Eq. 29), or "
+                        "the multibody model (chutedyn.simulate)")
     p.add_argument("--capsule", choices=("particle", "rigid"), default="particle",
                    help="multibody capsule: 3-DOF particle (default) or 6-DOF rigid body")
     p.add_argument("--until", default="ground", metavar="ground|SECONDS",
-                   help="stop at ground contact (default) or after SECONDS")
+                   help="stop where the capsule reaches the ground (default) or after SECONDS")
     p.add_argument("--out", required=True, metavar="FILE", help="FILE.csv or FILE.parquet")
     p.add_argument("--plot", metavar="FILE.png", help="also write a figure")
     p.add_argument("--aero", default="linear", metavar="MODEL",
@@ -88,7 +86,7 @@ def _wind(args):
 
 
 def _start(args):
-    from ..multibody import InitialCondition
+    from ..options import InitialCondition
     from ..units import parse_quantity
 
     given = {"altitude": args.altitude, "theta0": args.theta0, "theta_dot0": args.theta_dot0}
@@ -118,17 +116,15 @@ def run(args):
     if args.plot:
         output_file(args.plot, "--plot")
     start = _start(args)
-    if args.model == "multibody":
-        from ..multibody import MultibodyOptions, simulate_multibody
+    from ..options import ModelOptions, SolverOptions
+    from ..simulation import simulate
 
-        options = MultibodyOptions(capsule=args.capsule, aero=args.aero, density=args.density,
-                                   wind=_wind(args), rtol=args.rtol, atol=args.atol,
-                                   dt_out=args.dt_out)
-        result = simulate_multibody(scenario, options, initial=start, until=until)
-        series = result.series
-        summary = result.landing.to_dict(args.units) if result.landing else {}
-    else:
-        series, summary = _dumbbell(scenario, args, start, until)
+    result = simulate(scenario, args.model, initial=start, until=until,
+                      options=ModelOptions(capsule=args.capsule, aero=args.aero,
+                                           density=args.density, wind=_wind(args)),
+                      solver=SolverOptions(rtol=args.rtol, atol=args.atol, dt_out=args.dt_out))
+    series = result.series
+    summary = result.landing.to_dict(args.units) if result.landing else {}
     series.write(out, units=args.units)
     if args.plot:
         from ..multibody.plot import plot_run
@@ -145,30 +141,3 @@ def run(args):
                                          summary.items()]))
     return 0
 
-
-def _dumbbell(scenario, args, start, until):
-    """Run the nonlinear dumbbell (chutedyn.dumbbell) from the same start."""
-    if until == "ground":
-        raise ChutedynError("--model dumbbell needs --until SECONDS (it has no ground event)")
-    if args.capsule != "particle":
-        raise ChutedynError("--capsule rigid is a multibody option; the dumbbell capsule is a "
-                            "particle")
-    from ..multibody import MultibodyOptions
-
-    env = MultibodyOptions(density=args.density, wind=_wind(args)).resolved(scenario)
-    if env.wind is not None:
-        raise ChutedynError("--model dumbbell flies in calm air (Sec. IV.B); --wind-n1/--wind-n2 "
-                            "and CONFIG's [environment] wind are multibody options")
-
-    from ..dumbbell import simulate_dumbbell
-
-    # v0 None: the dumbbell's own steady trim (speed V_inf along gamma = -alpha_0)
-    from ..limits import sample_times
-
-    t_eval = sample_times(f"--until {until:g} s at --dt-out {args.dt_out:g} s", until,
-                          args.dt_out, DUMBBELL_COLUMNS)
-    series = simulate_dumbbell(scenario, t_end=until, theta0=start.theta,
-                               theta_dot0=start.theta_dot, r0=(0.0, -start.altitude),
-                               v0=start.velocity, rtol=args.rtol, atol=args.atol,
-                               t_eval=t_eval, aero=args.aero, density=env.density)
-    return series, {}

@@ -125,6 +125,12 @@ def canopy_altitude(y, p: DumbbellParams):
     return -(y[1] - R_C * kinematics.b1_in_n(y[4])[1])
 
 
+def capsule_altitude(y, p: DumbbellParams):
+    """Altitude of P_L above the origin, ``-(z + R_L cos(theta))`` [m] (Table 1; n3 down)."""
+    _, _, R_L, _ = masses(p)
+    return -(y[1] + R_L * kinematics.b1_in_n(y[4])[1])
+
+
 def local_parameters(y, p: DumbbellParams, density=None) -> DumbbellParams:
     """Parameters at the canopy's altitude: density and entrapped-air mass (Sec. II).
 

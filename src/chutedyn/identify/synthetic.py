@@ -27,8 +27,8 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     Parameters
     ----------
     ts : TimeSeries
-        A densely sampled simulation with columns ``x_<capsule>``, ``z_<capsule>``,
-        ``x_<canopy>``, ``z_<canopy>`` (horizontal along n1 and down, [m]), e.g.
+        A densely sampled simulation with columns ``r_<capsule>_n1``, ``r_<capsule>_n3``,
+        ``r_<canopy>_n1``, ``r_<canopy>_n3`` (horizontal along n1 and down, [m]), e.g.
         :func:`chutedyn.response.closed_form_response` (points ``"PL"``, ``"PC"``).
     capsule, canopy : str
         Point names of the capsule and of the cluster in ``ts``.
@@ -85,7 +85,7 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
                    for i, off in enumerate(offsets)})
     data = {"t [s]": t}
     for name, (point, offset) in bodies.items():
-        spline = CubicSpline(ts.t, np.column_stack([ts[f"x_{point}"], ts[f"z_{point}"]]))
+        spline = CubicSpline(ts.t, np.column_stack([ts[f"r_{point}_n1"], ts[f"r_{point}_n3"]]))
         xz = spline(t)
         pos = np.outer(xz[:, 0], n1) + np.outer(xz[:, 1], n3) + offset * n2
         pos += noise * rng.standard_normal(pos.shape)

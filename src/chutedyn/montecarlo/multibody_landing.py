@@ -1,11 +1,12 @@
 """The multibody descent to the ground as a Monte Carlo runner.
 
-Each sample flies :func:`chutedyn.multibody.simulate_multibody` -- trim, compiled
-integration, landing record -- and nothing else: the runner only turns the map inputs
-into the model's frame and its results into landing quantities.
+Each sample flies the multibody model as :func:`chutedyn.simulate` does
+(:func:`chutedyn.multibody.simulate.fly`: trim, compiled integration, landing record,
+without the derived time history) and nothing else: the runner only turns the map
+inputs into the model's frame and its results into landing quantities.
 
 - **Start**: the sample's scenario trimmed at ``altitude`` (the altitude of the system's
-  mass centre B*, :class:`~chutedyn.multibody.InitialCondition`), turned by
+  mass centre B*, :class:`~chutedyn.InitialCondition`), turned by
   ``initial_swing_angle`` about n2 and spun at ``initial_swing_rate``, at the trim
   velocity through the air.
 - **Frame** (:mod:`.landing_frame`): n1 points to ``swing_azimuth`` (n1 west is the
@@ -17,7 +18,7 @@ into the model's frame and its results into landing quantities.
   reaches the ground. ``swing_angle`` and ``swing_rate`` are the 3-D angle of the
   canopy-centroid-to-capsule line from the vertical (>= 0) and its rate;
   ``max_swing_final`` is the largest of that angle on the output rows (every ``dt_out``
-  of :class:`~chutedyn.multibody.MultibodyOptions`, 0.1 s by default, and the ground
+  of :class:`~chutedyn.SolverOptions`, 0.1 s by default, and the ground
   row) in the last ``final_window`` seconds; ``landing_east`` and ``landing_north`` are
   the capsule's displacement over the ground from its start.
 - **Tilt**: only a rigid capsule has an attitude, so ``tilt`` (body z from vertical at
@@ -35,8 +36,9 @@ from functools import partial
 
 import numpy as np
 
-from ..multibody import InitialCondition, MultibodyOptions, simulate_multibody
 from ..multibody.results import swing_angle
+from ..multibody.simulate import fly
+from ..options import InitialCondition, ModelOptions, SolverOptions
 from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from .runners import Quantity, Runner
 
@@ -60,16 +62,16 @@ OUTPUTS = {
 
 #: Integrator steps allowed per sample: a descent from 4,500 ft takes about 600 (a few
 #: thousand from 10 km); a sample whose step size keeps collapsing stops here after about
-#: 0.3 s instead of the 5 s that :func:`~chutedyn.multibody.simulate_multibody`'s default
-#: limit costs.
+#: 0.3 s instead of the 5 s that the multibody model's default limit costs
+#: (:data:`chutedyn.options.SOLVER_DEFAULTS`).
 MAX_STEPS = 100_000
 
 #: The rigid capsule's extra output.
 TILT = {"tilt": Quantity("angle", "capsule tilt (body z from vertical) at touchdown")}
 
 
-def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
-            max_steps: int) -> dict:
+def landing(scenario, inputs: dict, seed: int, *, options: ModelOptions,
+            solver: SolverOptions) -> dict:
     """Landing conditions of one multibody descent (see the module docstring).
 
     Parameters
@@ -82,10 +84,11 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
         the :class:`~.runners.Runner`).
     seed : int
         Unused: the model is deterministic.
-    options : MultibodyOptions
+    options : ModelOptions
         Modelling choices; its ``wind`` is replaced by the sample's.
-    max_steps : int
-        Limit on integrator steps (a failing sample stops there).
+    solver : SolverOptions
+        Filled in for the multibody model (:meth:`~chutedyn.SolverOptions.for_model`); its
+        ``max_steps`` limits each sample (a failing one stops there).
 
     Returns
     -------
@@ -103,9 +106,8 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
     wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
     start = InitialCondition(inputs["altitude"], inputs["initial_swing_angle"],
                              inputs["initial_swing_rate"])
-    run = simulate_multibody(scenario, options.replace(wind=(float(wind @ e1),
-                                                             float(wind @ e2), 0.0)),
-                             initial=start, until="ground", max_steps=max_steps)
+    run = fly(scenario, options.replace(wind=(float(wind @ e1), float(wind @ e2), 0.0)),
+              solver, start, "ground")
     land, Y = run.landing, run.states
     # the rows with t >= touchdown - final_window (t increases)
     final = swing_angle(run.model, Y[run.t.searchsorted(land.time - inputs["final_window"]):])
@@ -126,36 +128,38 @@ def landing(scenario, inputs: dict, seed: int, *, options: MultibodyOptions,
     return out
 
 
-def multibody_runner(name: str, options: MultibodyOptions, *,
-                     max_steps: int = MAX_STEPS) -> Runner:
+def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | None = None
+                     ) -> Runner:
     """A multibody landing runner called ``name`` with the modelling choices ``options``.
 
     For a model the built-in runners do not cover (a coefficient table, constant
     density, other tolerances), e.g. in ``mymodels.py``::
 
         CONSTANT = multibody_runner("multibody-constant-density",
-                                    MultibodyOptions(density="constant"))
-        TIGHT = multibody_runner("multibody-landing-1e-8",
-                                 OPTIONS.replace(rtol=1e-8, atol=1e-8))
+                                    ModelOptions(density="constant"))
+        TIGHT = multibody_runner("multibody-landing-1e-8", OPTIONS,
+                                 SOLVER.replace(rtol=1e-8, atol=1e-8))
 
-    and ``runner = "mymodels:CONSTANT"`` in the config. The options and ``max_steps``
+    and ``runner = "mymodels:CONSTANT"`` in the config. The options and solver settings
     are the runner's :attr:`~.runners.Runner.settings` (recorded with the results).
 
     Parameters
     ----------
     name : str
         Recorded with the results.
-    options : MultibodyOptions
-        Capsule, canopy aerodynamics, density model, tolerances, output spacing [s]
-        (its wind is the sample's).
-    max_steps : int
-        Limit on integrator steps per sample.
+    options : ModelOptions
+        Capsule, canopy aerodynamics, density model (its wind is the sample's).
+    solver : SolverOptions, optional
+        Tolerances, output spacing [s], trim solver, step limit per sample; default
+        :data:`SOLVER`, and the multibody model's defaults for what it leaves ``None``.
     """
+    solver = (SOLVER if solver is None else solver).for_model("multibody")
     outputs = {**OUTPUTS, **(TILT if options.capsule == "rigid" else {})}
-    settings = {k: getattr(options, k) for k in ("capsule", "aero", "density", "rtol", "atol",
-                                                 "dt_out", "trim")}
-    return Runner(name, partial(landing, options=options, max_steps=max_steps), INPUTS, outputs,
-                  {**settings, "max_steps": max_steps})
+    settings = {k: getattr(options, k) for k in ("capsule", "aero", "density")}
+    settings.update({k: getattr(solver, k) for k in ("rtol", "atol", "dt_out", "trim",
+                                                     "max_steps")})
+    return Runner(name, partial(landing, options=options, solver=solver), INPUTS, outputs,
+                  settings)
 
 
 #: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,
@@ -171,9 +175,12 @@ TOLERANCE = 1e-5
 #: alpha = 0, which the swings of a wide distribution reach (the ``linear`` model's normal
 #: force jumps there: with the shipped example's distributions, 1 of the first 60 samples
 #: stops from 1,000 ft and 14 of 60 from 4,500 ft, none with ``cubic``); the US Standard
-#: Atmosphere 1976; rtol = atol = :data:`TOLERANCE`.
-OPTIONS = MultibodyOptions(aero="cubic", density="us1976", trim="compiled", rtol=TOLERANCE,
-                           atol=TOLERANCE)
+#: Atmosphere 1976.
+OPTIONS = ModelOptions(aero="cubic", density="us1976")
+
+#: The built-in runners' solver settings: rtol = atol = :data:`TOLERANCE`, the compiled
+#: trim solver, at most :data:`MAX_STEPS` steps per sample.
+SOLVER = SolverOptions(rtol=TOLERANCE, atol=TOLERANCE, trim="compiled", max_steps=MAX_STEPS)
 
 #: Particle capsule (``"multibody-landing"``).
 MULTIBODY_LANDING = multibody_runner("multibody-landing", OPTIONS)

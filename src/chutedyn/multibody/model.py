@@ -1,9 +1,9 @@
-"""The validated multibody model: options, canopy calibration, and the compiled model.
+"""The validated multibody model: canopy calibration and the compiled model.
 
 :func:`build_model` turns a :class:`~chutedyn.params.Scenario` and
-:class:`MultibodyOptions` into a :class:`MultibodyModel`, which holds the compiled model
-of :mod:`.physics` (:class:`.physics.Model`, SI floats and arrays) and the derived
-quantities it came from.
+:class:`~chutedyn.options.ModelOptions` into a :class:`MultibodyModel`, which holds the
+compiled model of :mod:`.physics` (:class:`.physics.Model`, SI floats and arrays) and the
+derived quantities it came from.
 
 Canopy calibration (docs/multibody.md, "Flyout"): the scenario's [aero] section gives
 the cluster's coefficients in the pendulum plane (the paper's effective parachute); each
@@ -21,93 +21,12 @@ from functools import lru_cache
 import numpy as np
 
 from ..core import aerodynamics, pivot
-from ..core.aero_models import TABLES, AeroModel, canopy_model
+from ..core.aero_models import AeroModel, canopy_model
 from ..core.atmosphere import EnvironmentTable, make_environment
-from ..errors import ChutedynError, ConfigError
-from ..params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
+from ..errors import ConfigError
+from ..options import ModelOptions
+from ..params import Scenario, copy_with
 from . import physics as ph
-
-CAPSULES = ("particle", "rigid")
-TRIM_SOLVERS = ("interpreted", "compiled")
-
-
-@dataclass(frozen=True, eq=False)
-class MultibodyOptions:
-    """Modelling choices of a multibody run (those that are not numbers of the scenario).
-
-    Parameters
-    ----------
-    capsule : {"particle", "rigid"}
-        3-DOF particle or 6-DOF rigid body (needs the scenario's [capsule] section).
-    aero : str
-        Canopy coefficient model: ``"linear"`` or ``"cubic"`` (calibrated from [aero],
-        module docstring), a shipped table name (``"stable"``, ``"unstable"``), or the
-        path of a CSV table (:func:`chutedyn.core.aero_models.read_table`).
-    density : {"constant", "us1976"} or None
-        Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
-        US Standard Atmosphere 1976; ``None``: the scenario's [environment] density, else
-        constant.
-    wind : None, 3 floats, or (h, w) arrays
-        Air velocity in N [m/s]: constant, or tabulated against altitude [m]
-        (:func:`chutedyn.core.atmosphere.make_environment`); ``None``: the scenario's
-        [environment] wind, else calm (``(0, 0, 0)`` is calm whatever the scenario says).
-    rtol, atol : float
-        Integrator tolerances (solver settings).
-    dt_out : float
-        Output spacing [s].
-    trim : {"interpreted", "compiled"}
-        How the steady-descent solver runs (:func:`.trim.solve_trim`; a solver setting,
-        the result is the same to its tolerance): ``"interpreted"`` for single runs (no
-        compilation beyond the model's), ``"compiled"`` where many trims amortise about
-        12 s of compilation (Monte Carlo: 0.3 ms a trim instead of about 15 ms).
-    """
-
-    capsule: str = "particle"
-    aero: str = "linear"
-    density: str | None = None
-    wind: object = None
-    rtol: float = 1e-6
-    atol: float = 1e-6
-    dt_out: float = 0.1
-    trim: str = "interpreted"
-
-    def __post_init__(self):
-        if self.trim not in TRIM_SOLVERS:
-            raise ChutedynError(f"trim = {self.trim!r} is not known; use one of "
-                                f"{', '.join(TRIM_SOLVERS)}")
-        if self.capsule not in CAPSULES:
-            raise ChutedynError(f"capsule {self.capsule!r} is not known; use one of "
-                                f"{', '.join(CAPSULES)}")
-        if not isinstance(self.aero, str) or not (
-                self.aero in ("linear", "cubic") or self.aero in TABLES
-                or self.aero.lower().endswith(".csv")):
-            raise ChutedynError(f"aero = {self.aero!r} is not known; use linear, cubic, "
-                                f"{', '.join(TABLES)} or a CSV table file")
-        if self.density is not None and self.density not in DENSITY_MODELS:
-            raise ChutedynError(f"density {self.density!r} is not known; use one of "
-                                f"{', '.join(DENSITY_MODELS)}")
-        for key in ("rtol", "atol", "dt_out"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, int | float) or not (
-                    math.isfinite(v) and v > 0):
-                raise ChutedynError(f"{key} = {v!r} is not allowed: must be a finite number > 0")
-
-    def replace(self, **changes) -> MultibodyOptions:
-        """A copy with ``changes`` applied (validated again; the wind is checked where it
-        is tabulated, :func:`chutedyn.core.atmosphere.make_environment`)."""
-        new = copy_with(self, changes)
-        if changes.keys() - {"wind"}:
-            new.__post_init__()
-        return new
-
-    def resolved(self, scenario: Scenario) -> MultibodyOptions:
-        """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
-        where they are ``None`` (constant density and calm air where it has none)."""
-        if self.density is not None and self.wind is not None:
-            return self
-        env = scenario.environment or EnvironmentParameters()
-        return self.replace(density=self.density or env.density or "constant",
-                            wind=self.wind if self.wind is not None else env.wind)
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,8 +36,8 @@ class MultibodyModel:
     Attributes
     ----------
     scenario : Scenario
-    options : MultibodyOptions
-        With the scenario's environment filled in (:meth:`MultibodyOptions.resolved`).
+    options : ModelOptions
+        With the scenario's environment filled in (:meth:`ModelOptions.resolved`).
     n : int
         Number of canopies.
     rigid : bool
@@ -154,7 +73,7 @@ class MultibodyModel:
     """
 
     scenario: Scenario
-    options: MultibodyOptions
+    options: ModelOptions
     n: int
     rigid: bool
     P: np.ndarray
@@ -253,7 +172,7 @@ def cluster_geometry(n: int, flyout: float, length: float):
     return az, pos, d0
 
 
-def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
+def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
                 h_max: float = 12000.0) -> MultibodyModel:
     """Build the multibody model of ``scenario``; the risers' ``l0`` is set later by trim.
 
@@ -263,7 +182,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
         Needs [flight], [riser], [cluster], and [capsule] for the rigid capsule; its
         optional [environment] gives the density model and wind that ``options`` leaves
         as ``None``.
-    options : MultibodyOptions, optional
+    options : ModelOptions, optional
     h_max : float
         Top of the environment table [m]; must exceed the highest altitude flown.
 
@@ -272,7 +191,7 @@ def build_model(scenario: Scenario, options: MultibodyOptions | None = None, *,
     ConfigError
         If a needed section is missing or a value does not fit the model.
     """
-    options = (options or MultibodyOptions()).resolved(scenario)
+    options = (options or ModelOptions()).resolved(scenario)
     sysp = scenario.system
     flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
     riser = _need(scenario, "riser", "the multibody model")

@@ -1,4 +1,4 @@
-"""Figure of a multibody (or dumbbell) run: swing angle, capsule speeds, riser tensions."""
+"""Figure of a run of any model: swing angle, capsule speeds, riser tensions."""
 
 from __future__ import annotations
 
@@ -13,25 +13,26 @@ from ..results import TimeSeries
 def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Path:
     """Write a PNG with the swing angle, capsule speeds and (if present) riser tensions.
 
-    Columns used when present: ``theta``, ``v1_L``, ``v3_L`` and ``T_C*``.
+    Columns used when present (:mod:`chutedyn.outputs`): ``theta``, ``v_PL_n1``,
+    ``v_PL_n3`` and the riser tensions ``T_1`` ....
     """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    tension = [n for n in series.names if n.startswith("T_C")]
+    tension = [n for n in series.names if n.startswith("T_")]
     rows = 3 if tension else 2
     fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows), sharex=True)
     t = series.t
     if "theta" in series:
         ax[0].plot(t, np.degrees(series["theta"]))
         ax[0].set_ylabel("theta [deg]")
-    for name, label in (("v1_L", "-v1 (eastward)"), ("v3_L", "v3 (downward)")):
+    for name, sign, label in (("v_PL_n1", -1.0, "-v1 (eastward)"),
+                              ("v_PL_n3", 1.0, "v3 (downward)")):
         if name in series:
-            sign = -1.0 if name == "v1_L" else 1.0
             ax[1].plot(t, sign * series.value(name, units), label=label)
-    ax[1].set_ylabel(f"capsule speed [{series.unit('v1_L', units)}]" if "v1_L" in series
+    ax[1].set_ylabel(f"capsule speed [{series.unit('v_PL_n1', units)}]" if "v_PL_n1" in series
                      else "capsule speed")
     ax[1].legend(loc="best")
     for name in tension:

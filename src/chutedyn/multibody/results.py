@@ -1,30 +1,24 @@
-"""Derived outputs of a multibody run and the landing record.
+"""Derived outputs of a multibody run and its landing record.
 
-Column names (SI inside; TimeSeries writes units into file headers): ``L`` is the
-capsule's mass centre, ``C1 .. CN`` the canopies (``alpha``: total angle of attack,
-``T``: riser tension, ``l``: riser length, ``q``: dynamic pressure), ``C`` their
-centroid, ``B`` the
-system's mass centre B*; ``r1, r2, r3`` and ``v1, v2, v3`` are components in N (n3
-down), ``h`` altitude. ``theta`` is the swing angle of the line from the centroid to
-the capsule projected on the pendulum plane n1-n3 (Table 1: ``n1 . b1 = sin(theta)``,
-``n3 . b1 = cos(theta)``), ``swing`` that line's angle from the vertical in 3-D.
+The columns follow the package's naming scheme (:mod:`chutedyn.outputs`): the capsule's
+mass centre ``PL``, each canopy ``PC1`` ... ``PCN`` (with ``alpha_PCi``, the total angle
+of attack, ``q_PCi``, the dynamic pressure, and ``T_i``, ``l_i``, the tension and length
+of riser i), their centroid ``PC``, the pivot point ``Q`` on the capsule-centroid line
+at ``L_L`` (Eq. 41) from the capsule, and the system's mass centre ``Bstar``, in N
+(n3 down), 3-D. ``theta`` is the swing angle of the line from the centroid to the
+capsule projected on the pendulum plane n1-n3 (Table 1: ``n1 . b1 = sin(theta)``,
+``n3 . b1 = cos(theta)``), ``swing`` that line's angle from the vertical in 3-D. The
+rigid capsule adds its attitude quaternion ``q0`` ... ``q3`` (body -> N), body rates
+``omega_x`` ... and ``tilt``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from ..outputs import Landing, point_columns, swing_columns
 from ..results import TimeSeries
-from ..units import display_unit, from_si, pretty_unit
 from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, P_ML, P_N, canopy_mass, evaluate
-
-
-def _vec(prefix, body, r, doc):
-    return {f"{prefix}{k + 1}_{body}": ("length" if prefix == "r" else "velocity", r[:, k],
-                                        f"{doc}, n{k + 1} component")
-            for k in range(3)}
 
 
 def _from_vertical(d):
@@ -115,13 +109,25 @@ def diagnostics(Y, M) -> np.ndarray:
     return out
 
 
+def _point(point, what, r, v, altitude=False):
+    """:func:`chutedyn.outputs.point_columns` of ``(n, 3)`` positions and velocities."""
+    return point_columns(point, what, r.T, v.T, altitude=altitude)
+
+
+def pivot_point(model, r_l, v_l, r_c, v_c):
+    """Position and velocity of the pivot point Q [m, m/s]: on the line from the capsule
+    ``r_l`` to the canopies' centroid ``r_c``, at ``L_L`` (Eq. 41) from the capsule."""
+    d, dd = r_c - r_l, v_c - v_l
+    norm = np.sqrt(np.add.reduce(d * d, axis=-1))[:, None]
+    u = d / norm
+    u_dot = (dd - u * np.add.reduce(u * dd, axis=-1)[:, None]) / norm
+    return r_l + model.pivot_distance * u, v_l + model.pivot_distance * u_dot
+
+
 def build_series(model, t, Y, meta) -> TimeSeries:
     """The :class:`TimeSeries` of a run: states and derived outputs (module docstring)."""
     diag = diagnostics(Y, model.compiled)
-    cols = {}
-    cols.update(_vec("r", "L", Y[:, 0:3], "capsule mass centre position"))
-    cols.update(_vec("v", "L", Y[:, 3:6], "capsule mass centre velocity"))
-    cols["h_L"] = ("length", -Y[:, 2], "capsule altitude")
+    cols = _point("PL", "the capsule P_L", Y[:, 0:3], Y[:, 3:6], altitude=True)
     if model.rigid:
         for k in range(4):
             cols[f"q{k}"] = ("dimensionless", Y[:, 6 + k], f"attitude quaternion q{k} (body->N)")
@@ -134,97 +140,57 @@ def build_series(model, t, Y, meta) -> TimeSeries:
     for i in range(model.n):
         b = model.base(i)
         r, v = Y[:, b:b + 3], Y[:, b + 3:b + 6]
-        name = f"C{i + 1}"
-        cols.update(_vec("r", name, r, f"canopy {i + 1} position"))
-        cols.update(_vec("v", name, v, f"canopy {i + 1} velocity"))
-        cols[f"alpha_{name}"] = ("angle", diag[:, i, D_ALPHA],
-                                 f"canopy {i + 1} total angle of attack")
-        cols[f"T_{name}"] = ("force", diag[:, i, D_TENSION], f"riser {i + 1} tension")
-        cols[f"l_{name}"] = ("length", diag[:, i, D_LENGTH], f"riser {i + 1} length")
-        cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {i + 1} dynamic pressure")
+        name, k = f"PC{i + 1}", i + 1
+        cols.update(_point(name, f"canopy {k}", r, v))
+        cols[f"alpha_{name}"] = ("angle", diag[:, i, D_ALPHA], f"canopy {k} total angle of attack")
+        cols[f"T_{k}"] = ("force", diag[:, i, D_TENSION], f"riser {k} tension")
+        cols[f"l_{k}"] = ("length", diag[:, i, D_LENGTH], f"riser {k} length")
+        cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {k} dynamic pressure")
         # interpreted on the array: compiling an array overload would cost 0.4 s cold
         m = canopy_mass.py_func(model.environment.density(-r[:, 2]), model.P)
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v
     rc, vc = centroid(model, Y)
-    cols.update(_vec("r", "C", rc, "canopy centroid position"))
-    cols.update(_vec("v", "C", vc, "canopy centroid velocity"))
-    cols.update(_vec("r", "B", mr / mass[:, None], "system mass centre B* position"))
-    cols.update(_vec("v", "B", mv / mass[:, None], "system mass centre B* velocity"))
-    theta, theta_dot, swing, swing_rate = swing_angles(model, Y)
-    cols["theta"] = ("angle", theta, "swing angle in the pendulum plane (Table 1)")
-    cols["theta_dot"] = ("angular_rate", theta_dot, "swing rate in the pendulum plane")
-    cols["swing"] = ("angle", swing, "angle of the centroid-capsule line from vertical")
-    cols["swing_rate"] = ("angular_rate", swing_rate, "rate of that angle")
+    cols.update(_point("PC", "the canopy centroid P_C", rc, vc))
+    cols.update(_point("Q", "the pivot point Q (Eq. 41)",
+                       *pivot_point(model, Y[:, 0:3], Y[:, 3:6], rc, vc)))
+    cols.update(_point("Bstar", "the system mass centre B*", mr / mass[:, None],
+                       mv / mass[:, None]))
+    cols.update(swing_columns(*swing_angles(model, Y)))
     return TimeSeries(t, cols, meta)
 
 
-#: Landing record fields: name -> (kind, description).
-LANDING_FIELDS = {
-    "time": ("time", "time of ground contact"),
-    "horizontal_speed": ("velocity", "capsule horizontal speed"),
-    "vertical_speed": ("velocity", "capsule vertical (downward) speed"),
-    "swing_angle": ("angle", "centroid-capsule line from vertical (3-D)"),
-    "swing_rate": ("angular_rate", "rate of that angle"),
-    "theta": ("angle", "swing angle in the pendulum plane"),
-    "theta_dot": ("angular_rate", "its rate"),
-    "tilt": ("angle", "capsule tilt from vertical (rigid capsule; NaN for a particle)"),
-    "peak_tension": ("force", "largest riser tension of the run"),
-    "steady_descent_rate": ("velocity", "steady descent rate at ground-level density"),
-}
+#: :func:`series_width` by number of canopies and capsule kind.
+_WIDTHS: dict = {}
 
 
-@dataclass(frozen=True)
-class Landing:
-    """Conditions at ground contact (SI); see :data:`LANDING_FIELDS`."""
+def series_width(model) -> int:
+    """Number of columns of :func:`build_series` for ``model`` (and ``t``), for sizing a
+    run's output before it is flown: counted on an empty series, once per number of
+    canopies and capsule kind."""
+    key = (model.n, model.rigid)
+    if key not in _WIDTHS:
+        empty = np.empty((0, model.state_size))
+        _WIDTHS[key] = 1 + len(build_series(model, np.empty(0), empty, {}).columns)
+    return _WIDTHS[key]
 
-    time: float
-    horizontal_speed: float
-    vertical_speed: float
-    swing_angle: float
-    swing_rate: float
-    theta: float
-    theta_dot: float
-    tilt: float
-    peak_tension: float
-    steady_descent_rate: float
 
-    @classmethod
-    def from_states(cls, model, t, Y, peak_tension: float, steady_rate: float) -> Landing:
-        """The landing record from the last row of a run that ended on the ground.
+def landing_record(model, t, Y, peak_tension: float, steady_rate: float) -> Landing:
+    """The landing record from the last row of a run that ended on the ground.
 
-        Parameters
-        ----------
-        model : MultibodyModel
-        t, Y : ndarray
-            Output times [s] and states (SI) of the run.
-        peak_tension : float
-            Largest riser tension [N].
-        steady_rate : float
-            Steady descent rate at ground-level density [m/s].
-        """
-        last = Y[-1:]
-        theta, theta_dot, swing, swing_rate = swing_angles(model, last)
-        tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
-        return cls(time=float(t[-1]), horizontal_speed=float(np.hypot(last[0, 3], last[0, 4])),
-                   vertical_speed=float(last[0, 5]), swing_angle=float(swing[0]),
-                   swing_rate=float(swing_rate[0]), theta=float(theta[0]),
-                   theta_dot=float(theta_dot[0]), tilt=tilt,
-                   peak_tension=float(peak_tension), steady_descent_rate=float(steady_rate))
-
-    def to_dict(self, units: str = "us") -> dict:
-        """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg).
-
-        An undefined value (the tilt of a particle capsule) is ``None``.
-        """
-        out = {}
-        for name, (kind, _doc) in LANDING_FIELDS.items():
-            v = getattr(self, name)
-            if kind in ("angle", "angular_rate"):
-                value, unit = float(np.degrees(v)), "deg" if kind == "angle" else "deg/s"
-            else:
-                value = float(from_si(v, kind, units))
-                unit = pretty_unit(display_unit(kind, units))
-            out[name] = {"value": value if np.isfinite(value) else None, "unit": unit}
-        return out
+    Parameters
+    ----------
+    model : MultibodyModel
+    t, Y : ndarray
+        Output times [s] and states (SI) of the run.
+    peak_tension : float
+        Largest riser tension [N].
+    steady_rate : float
+        Steady descent rate at ground-level density [m/s].
+    """
+    last = Y[-1:]
+    angles = [a[0] for a in swing_angles(model, last)]
+    tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
+    return Landing.at(t[-1], last[0, 3:6], angles, tilt=tilt, peak_tension=peak_tension,
+                      steady_descent_rate=steady_rate)

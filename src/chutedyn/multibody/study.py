@@ -27,9 +27,9 @@ import numpy as np
 
 from ..core import aerodynamics, pivot
 from ..files import written
+from ..options import InitialCondition, ModelOptions
 from ..presets import preset
-from .model import MultibodyOptions
-from .simulate import InitialCondition, simulate_multibody
+from ..simulation import simulate
 
 #: The unstable table's trim angle [rad] and slope there [1/rad] (data/unstable.csv).
 TABLE_TRIM, TABLE_SLOPE = math.radians(20.0), 0.5
@@ -62,14 +62,13 @@ def cluster_scenario(n: int, flyout: float, damping: str):
 
 def run_case(n: int, flyout: float, damping: str, t_end: float = 100.0):
     """One run; returns ``(series, row)`` with the row's swing maxima in degrees."""
-    res = simulate_multibody(cluster_scenario(n, flyout, damping),
-                             MultibodyOptions(aero="unstable"),
-                             initial=InitialCondition(altitude=1371.6, theta_dot=0.02),
-                             until=t_end)
+    res = simulate(cluster_scenario(n, flyout, damping), "multibody",
+                   initial=InitialCondition(altitude=1371.6, theta_dot=0.02), until=t_end,
+                   options=ModelOptions(aero="unstable"))
     s = res.series
     swing = np.degrees(s["swing"])
     row = {"canopies": n, "flyout_deg": math.degrees(flyout), "damping": damping,
-           "trim_glide_deg": math.degrees(res.trim.glide_angle),
+           "trim_glide_deg": res.meta["trim_glide_deg"],
            "swing_0_20_deg": float(swing[s.t <= 20].max()),
            "swing_80_100_deg": float(swing[s.t >= t_end - 20].max())}
     return s, row

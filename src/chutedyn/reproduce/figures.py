@@ -101,7 +101,7 @@ def fig10(responses, path, marker_every_s: float = 2.0):
         step = max(1, int(round(marker_every_s / (r.t[1] - r.t[0]))))
         for point in ("PL", "Q", "PC"):
             colour, marker = POINT_STYLE[point]
-            x, h = r.value(f"x_{point}", "us"), -r.value(f"z_{point}", "us")
+            x, h = r.value(f"r_{point}_n1", "us"), -r.value(f"r_{point}_n3", "us")
             ax.plot(x, h, color=colour, lw=0.8)
             ax.plot(x[::step], h[::step], ls="none", marker=marker, ms=3.5, color=colour,
                     label=POINT_LABEL[point])

@@ -26,7 +26,7 @@ def _grid(runs, cases, quantities, num, path):
             for model, (colour, ls, label) in STYLE.items():
                 ax.plot(run.dumbbell.t, run.speed(q, model), color=colour, ls=ls, lw=1.1,
                         label=label)
-            ax.set_title(f"case {case}: {SPEEDS[q][3]}", fontsize=9)
+            ax.set_title(f"case {case}: {SPEEDS[q][2]}", fontsize=9)
             ax.set_ylabel("ft/s")
             ax.grid(alpha=0.3)
     for ax in axes[-len(quantities):]:

@@ -64,8 +64,8 @@ def _swing(r, point):
     n = int(round(np.mean(np.diff(r.t[i])) / (r.t[1] - r.t[0])))
     kernel = np.full(n, 1.0 / n)
     res = []
-    for axis in ("x", "z"):
-        y = r.value(f"{axis}_{point}", "us")
+    for axis in ("n1", "n3"):
+        y = r.value(f"r_{point}_{axis}", "us")
         res.append(y[n // 2: n // 2 + len(y) - n + 1] - np.convolve(y, kernel, mode="valid"))
     return float(np.max(np.hypot(*res)))
 
@@ -155,7 +155,8 @@ def findings(responses, L_L, L) -> list[Finding]:
              and np.all(np.diff([mag_pl[c] for c in undamped]) > 0))))
 
     swing = {c: {p: _swing(r[c], p) for p in ("Q", "PL")} for c in r}
-    line = {c: _line_deviation(r[c].value("x_Q", "us"), r[c].value("z_Q", "us")) for c in r}
+    line = {c: _line_deviation(r[c].value("r_Q_n1", "us"), r[c].value("r_Q_n3", "us"))
+            for c in r}
     out.append(Finding(
         10, "The trajectory of the pivot point Q is nearly a straight line in each case.",
         "swing of the path about its running mean over one period, Q vs P_L: "
