@@ -65,6 +65,8 @@ class Simulation:
     series : TimeSeries
         The time history (module docstring), built on first access (for the multibody
         model it costs more than the run).
+    build : callable
+        What ``series`` calls, once, to build the time history.
     """
 
     model: str

@@ -306,18 +306,10 @@ def integrate(y0, M, t_end, dt_out, rtol, atol, stop_at_ground, h0, max_steps):
         Initial state (module docstring).
     M : Model
         The compiled model.
-    t_end : float
-        End time [s] (an upper bound when ``stop_at_ground``).
-    dt_out : float
-        Output spacing [s].
-    rtol, atol : float
-        Relative and absolute error tolerances.
     stop_at_ground : bool
-        Stop when the capsule reaches the ground (status 1).
-    h0 : float
-        First trial step [s].
-    max_steps : int
-        Maximum number of step attempts.
+        Stop when the capsule reaches the ground (:func:`ground`; status 1).
+    t_end, dt_out, rtol, atol, h0, max_steps
+        As :func:`.integrator.dopri5`.
 
     Returns
     -------

@@ -18,7 +18,12 @@ import numpy as np
 
 from ..outputs import Landing, point_columns, swing_columns
 from ..results import TimeSeries
+from .interpreted import python_version
 from .physics import D_ALPHA, D_LENGTH, D_Q, D_TENSION, ND, P_ML, P_N, canopy_mass, evaluate
+
+#: :func:`.physics.canopy_mass` interpreted, for arrays of densities: NumPy's arithmetic,
+#: where the compiled function would need an array overload (0.4 s to compile cold).
+_canopy_masses = python_version(canopy_mass)
 
 
 def _from_vertical(d):
@@ -146,8 +151,7 @@ def build_series(model, t, Y, meta) -> TimeSeries:
         cols[f"T_{k}"] = ("force", diag[:, i, D_TENSION], f"riser {k} tension")
         cols[f"l_{k}"] = ("length", diag[:, i, D_LENGTH], f"riser {k} length")
         cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {k} dynamic pressure")
-        # interpreted on the array: compiling an array overload would cost 0.4 s cold
-        m = canopy_mass.py_func(model.environment.density(-r[:, 2]), model.P)
+        m = _canopy_masses(model.environment.density(-r[:, 2]), model.P)
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v
