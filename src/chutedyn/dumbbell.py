@@ -37,7 +37,7 @@ from .params import Scenario
 from .results import TimeSeries
 
 #: The models of :func:`fly`: name -> (right-hand side, forces function).
-VARIANTS = {
+RIGHT_HAND_SIDES = {
     "dumbbell": (dumbbell_rhs.rhs, dumbbell_rhs.aerodynamics_state),
     "reduced": (dumbbell_rhs.rhs_reduced, dumbbell_rhs.reduced_aerodynamics_state),
 }
@@ -172,7 +172,7 @@ def fly(scenario: Scenario, model: str, options: ModelOptions, solver: SolverOpt
     _check_choices(model, options)
     p = dumbbell_parameters(scenario, _plane_wind(model, options.wind), options.aero)
     density = us1976_density if options.density == "us1976" else None
-    fun, forces = VARIANTS[model]
+    fun, forces = RIGHT_HAND_SIDES[model]
     args = (p,) if model == "reduced" else (p, density)
     trim = dumbbell_rhs.trim_velocity(p)
     velocity = trim if initial.velocity is None else (initial.velocity[0] + p.wind_x,

@@ -47,10 +47,9 @@ class MultibodyRun:
     trim : Trim
         The steady descent the run started from.
     model : MultibodyModel
-    counts : dict
-        Accepted and rejected steps, right-hand side evaluations.
     meta : dict
-        The series' metadata (model, options, solver status).
+        The series' metadata (model, options, solver status, accepted and rejected steps,
+        right-hand side evaluations ``nfev``).
     """
 
     t: np.ndarray
@@ -58,7 +57,6 @@ class MultibodyRun:
     landing: Landing | None
     trim: Trim
     model: MultibodyModel
-    counts: dict
     meta: dict
 
     @cached_property
@@ -125,11 +123,12 @@ def fly(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
             "rtol": solver.rtol, "atol": solver.atol, "status": STATUS[status],
             "flyout_deg": math.degrees(model.flyout), "kappa": model.kappa,
             "unsteady_derivative_s_per_rad": model.unsteady,
-            "trim_glide_deg": math.degrees(trim.glide_angle)}
+            "trim_glide_deg": math.degrees(trim.glide_angle),
+            **dict(zip(("accepted_steps", "rejected_steps", "nfev"), counts.tolist(),
+                       strict=True))}
     landing = None
     if status == 1:
         rho_ground = float(model.environment.density(0.0))
         landing = landing_record(model, t, Y, float(np.maximum.reduce(peak)),
                                  trim.descent_rate_at(rho_ground))
-    stats = dict(zip(("accepted", "rejected", "evaluations"), counts.tolist(), strict=True))
-    return MultibodyRun(t, Y, landing, trim, model, stats, meta)
+    return MultibodyRun(t, Y, landing, trim, model, meta)
