@@ -110,6 +110,9 @@ nav:
           - chutedyn.config: api/config.md
           - chutedyn.presets: api/presets.md
           - chutedyn.analysis: api/analysis.md
+          - chutedyn.simulation: api/simulation.md
+          - chutedyn.options: api/options.md
+          - chutedyn.outputs: api/outputs.md
           - chutedyn.response: api/response.md
           - chutedyn.modes: api/modes.md
           - chutedyn.dumbbell: api/dumbbell.md
