@@ -36,6 +36,7 @@ def test_builtin_runners_and_their_outputs():
     assert list(MULTIBODY_LANDING_RIGID.outputs) == [*MULTIBODY_LANDING.outputs, "tilt"]
 
 
+@pytest.mark.slow
 def test_outputs_are_those_of_simulate_called_directly():
     s = preset("a")
     got = MULTIBODY_LANDING(s, INPUTS, 0)
@@ -90,6 +91,7 @@ def test_calm_descent_glides_against_n1_and_wind_carries_it():
                                                       rel=1e-3)
 
 
+@pytest.mark.slow
 def test_rigid_capsule_reports_its_tilt():
     got = MULTIBODY_LANDING_RIGID(preset("a"), INPUTS, 0)
     run = simulate(preset("a"), "multibody", initial=InitialCondition(250.0, 0.05, 0.03),
@@ -134,6 +136,7 @@ def test_bad_inputs_exit_2_naming_the_key(tmp_path, cli, edit, message):
     assert not (tmp_path / "r.parquet").exists()  # refused before any sample
 
 
+@pytest.mark.slow
 def test_local_cluster_gives_the_serial_results(tmp_path):
     study = load_study(EXAMPLE)
     n = 8

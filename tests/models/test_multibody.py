@@ -42,6 +42,7 @@ def test_trim_reproduces_the_paper_start_and_riser_length():
         assert trim.residual < 1e-10
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [1, 2, 3])
 def test_steady_descent_rate_at_local_density(n):
     """Validation 4: airspeed sqrt(2 W_tot / (rho N S C_A)) at the local density, 0.5 %.

@@ -15,7 +15,7 @@ from chutedyn.errors import ChutedynError
 from chutedyn.identify.reading import read_trajectory
 from chutedyn.params import Scenario
 
-DATA = Path(__file__).resolve().parents[1] / "src" / "chutedyn" / "data"
+DATA = Path(__file__).resolve().parents[2] / "src" / "chutedyn" / "data"
 BASE = tomllib.loads((DATA / "drop_test.toml").read_text())
 DROP = (DATA / "drop_test.csv").read_bytes()
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[1] / "src" / "chutedyn"
+PACKAGE = Path(__file__).resolve().parents[2] / "src" / "chutedyn"
 
 #: Modules every layer may use: errors, the compiled-function decorator, file and size
 #: guards (no physics, no chutedyn imports of their own beyond errors).

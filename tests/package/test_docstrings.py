@@ -69,5 +69,5 @@ def test_model_doc_lists_every_config_key():
 
     from chutedyn.config import describe_keys
 
-    doc = (Path(__file__).parents[1] / "docs" / "model.md").read_text(encoding="utf-8")
+    doc = (Path(__file__).parents[2] / "docs" / "model.md").read_text(encoding="utf-8")
     assert describe_keys() in doc, "regenerate the table with chutedyn.config.describe_keys()"

@@ -26,7 +26,7 @@ import pytest
 
 from chutedyn.cli import build_parser
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 #: Modules that are not part of the Python API: the command line (documented on the site's
 #: command-line page), the compilation decorator, the plotting helpers.

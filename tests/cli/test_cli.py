@@ -38,6 +38,7 @@ def test_analyze_statically_divergent_json_is_valid(cli, tmp_path):
     assert d["regime"] == "statically divergent" and d["period"]["value"] is None
 
 
+@pytest.mark.slow
 def test_reproduce_writes_everything(cli, tmp_path):
     out = tmp_path / "rep"
     code, stdout, err = cli("reproduce", "--out", out)

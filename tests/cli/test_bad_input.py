@@ -17,7 +17,7 @@ from chutedyn.cli import main
 from chutedyn.montecarlo import load_study, run_montecarlo
 from mc_helpers import config_text
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "src" / "chutedyn" / "data"
 DROP = DATA / "drop_test.csv"
 

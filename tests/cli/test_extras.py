@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 def without(blocked, tmp_path) -> dict:
     """Environment of a Python that has every installed package but ``blocked``: the

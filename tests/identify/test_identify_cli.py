@@ -42,7 +42,7 @@ def test_shipped_drop_test_is_what_its_script_writes():
     import importlib.util
     from pathlib import Path
 
-    script = Path(__file__).resolve().parent.parent / "benchmarks" / "make_drop_test.py"
+    script = Path(__file__).resolve().parents[2] / "benchmarks" / "make_drop_test.py"
     spec = importlib.util.spec_from_file_location("make_drop_test", script)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
