@@ -12,12 +12,23 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import difflib
 import importlib
 import os
 import sys
 import threading
 
 from ..errors import ChutedynError
+
+#: What ``chutedyn --help`` says the tool is.
+ABOUT = ("chutedyn: the pendulum motion of a capsule under a cluster of parachutes, after the "
+         "NASA paper \"Linear Analysis of a Two-Parachute System Undergoing Pendulum Motion\". "
+         "It computes the paper's linear analysis (pivot point, frequency, damping) and the "
+         "coupled modes of a scenario, simulates descents with the dumbbell and multibody "
+         "models, reproduces the paper's Table 3 and figures, maps designs, runs Monte Carlo "
+         "landing dispersions and identifies period, damping and pivot point from flight-test "
+         "data. Numbers are printed in US units (ft, lbf, slug) unless --units si; angles in "
+         "degrees. Run 'chutedyn COMMAND --help' for a command's options.")
 
 #: Subcommand modules of this package, in help order.
 COMMANDS = ("analyze", "config", "derive", "modes", "simulate", "reproduce", "study",
@@ -37,20 +48,74 @@ class _Version(argparse.Action):
         parser.exit()
 
 
+def suggest(word: str, choices) -> str:
+    """``"; did you mean 'X'?"`` for the choice nearest ``word``, or ``""``.
+
+    Parameters
+    ----------
+    word : str
+        What was typed.
+    choices : iterable of str
+        The accepted spellings.
+
+    Returns
+    -------
+    str
+        The suffix to append to an error message.
+    """
+    close = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
 class _Parser(argparse.ArgumentParser):
-    """An argument parser whose usage errors exit with code 2 and one line."""
+    """An argument parser whose usage errors exit with code 2 and one line, and which
+    suggests the nearest subcommand, choice or flag to a mistyped one."""
 
     def error(self, message):
         self.print_usage(sys.stderr)
         print(f"{self.prog}: error: {message}", file=sys.stderr)
         raise SystemExit(2)
 
+    def _check_value(self, action, value):
+        if action.choices is not None and value not in action.choices:
+            listed = ", ".join(map(repr, action.choices))
+            raise argparse.ArgumentError(
+                action, f"invalid choice: {value!r} (choose from {listed})"
+                        f"{suggest(value, action.choices)}")
+
+    def parse_args(self, args=None, namespace=None):
+        ns, extras = self.parse_known_args(args, namespace)
+        if extras:
+            parser = _chosen(self, ns)
+            flags = [o for a in parser._actions for o in a.option_strings]
+            hint = ""
+            for word in extras:
+                if word.startswith("-"):
+                    hint = suggest(word.split("=", 1)[0], flags).replace("'", "")
+                    if hint:
+                        break
+            parser.error(f"unrecognized arguments: {' '.join(extras)}{hint}")
+        return ns
+
+
+def _chosen(parser, ns):
+    """The deepest subcommand parser that ``ns`` went through."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            name = getattr(ns, action.dest, None)
+            if name in action.choices:
+                return _chosen(action.choices[name], ns)
+    return parser
+
 
 def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with every subcommand registered."""
-    parser = _Parser(prog="chutedyn", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="chutedyn", description=ABOUT)
     parser.add_argument("--version", action=_Version, help="show the version and exit")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                title="commands", metavar="COMMAND",
+                                help="one of the commands below; 'chutedyn COMMAND --help' "
+                                     "lists its options")
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)
     return parser
