@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from typing import TYPE_CHECKING
 
 from ..errors import ChutedynError
@@ -21,10 +22,58 @@ def add_scenario_options(parser, *, units=True, fmt=True):
     parser.add_argument("--case", choices=CASES, help="a preset case of Table 3 instead of CONFIG")
     if units:
         parser.add_argument("--units", choices=("us", "si"), default="us",
-                            help="unit system of the output (default: us, as in the paper)")
+                            help="unit system of every number printed or written: us (ft, lbf, slug) "
+                                 "or si (m, N, kg); angles in deg either way "
+                                 "(default: us, as in the paper)")
     if fmt:
         parser.add_argument("--format", choices=("table", "json"), default="table",
-                            help="output format (default: table)")
+                            help="output format: an aligned table or JSON with a unit next to "
+                                 "each value (default: table)")
+
+
+def add_quiet_option(parser):
+    """Add ``--quiet``: no progress on standard error."""
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="no progress messages on standard error (they are also left out "
+                             "when standard error is not a terminal)")
+
+
+def progress_shown(args) -> bool:
+    """Whether to show progress: not ``--quiet`` and standard error is a terminal."""
+    if getattr(args, "quiet", False):
+        return False
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def progress_printer(args):
+    """A ``say(message)`` that prints a progress line on standard error, or does nothing.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``--quiet``).
+
+    Returns
+    -------
+    callable
+        ``say(message: str) -> None``; never writes to standard output.
+    """
+    if not progress_shown(args):
+        return lambda message: None
+
+    def say(message: str) -> None:
+        print(f"  {message}", file=sys.stderr, flush=True)
+
+    return say
+
+
+def print_written(paths) -> None:
+    """One ``wrote PATH`` line on standard output per file written."""
+    for p in paths:
+        print(f"wrote {p}")
 
 
 def scenario_from_args(args) -> Scenario:

@@ -10,7 +10,7 @@ def register(sub):
                                    "Eq. 13 (n1, n3), Eq. 16, Eq. 29 and its b and omega_n^2 "
                                    "(Eqs. 31-32).")
     p.add_argument("--format", choices=("text", "latex"), default="text",
-                   help="plain text, one line per equation, or LaTeX (default: text)")
+                   help="text: plain text, one line per equation; latex: LaTeX (default: text)")
     p.set_defaults(func=run)
 
 

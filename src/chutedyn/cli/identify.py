@@ -16,24 +16,28 @@ def register(sub):
                     "See docs/identify.md.")
     p.add_argument("data", metavar="DATA", help="trajectory file (.csv or .parquet)")
     p.add_argument("--config", metavar="CONFIG",
-                   help="scenario TOML of the test article (masses, L, C_A, nominal aero)")
+                   help="scenario TOML of the test article (masses, L, C_A, nominal aero) "
+                        "(default: none, the measured quantities only)")
     p.add_argument("--columns", metavar="MAP",
                    help="column-map TOML (default: detect capsule_n/_e/_d, canopy*_n/..., "
                         "or _lat/_lon/_alt)")
-    p.add_argument("--time", metavar="COL", help="time column (instead of a map)")
-    p.add_argument("--capsule", metavar="N,E,D", help="capsule position columns")
+    p.add_argument("--time", metavar="COL", help="time column [s] (instead of a map; default: detect 'time')")
+    p.add_argument("--capsule", metavar="N,E,D", help="capsule position columns, e.g. cap_n,cap_e,cap_d (with --time)")
     p.add_argument("--canopy", metavar="N,E,D", action="append",
-                   help="canopy position columns (repeat for each canopy)")
+                   help="canopy position columns (with --time; repeat for each canopy)")
     p.add_argument("--geodetic", action="store_true",
                    help="--capsule/--canopy columns are latitude,longitude,altitude")
     p.add_argument("--length-unit", metavar="UNIT",
-                   help="unit of the --capsule/--canopy columns without a [unit] in the header "
-                        "(default m)")
+                   help="length unit of the --capsule/--canopy columns without a [unit] in "
+                        "the header, e.g. ft (default m)")
     p.add_argument("--format", choices=("table", "json"), default="table",
-                   help="output format (default: table)")
+                   help="output format: an aligned table or JSON with a unit next to "
+                        "each value (default: table)")
     p.add_argument("--units", choices=("us", "si"), default="us",
-                   help="unit system of the output (default: us, as in the paper)")
-    p.add_argument("--plot", metavar="DIR", help="write swing.png, pivot.png, plane.png here")
+                   help="unit system of every number printed or plotted: us (ft, lbf, slug) "
+                        "or si (m, N, kg); angles in deg either way (default: us)")
+    p.add_argument("--plot", metavar="DIR", help="write swing.png, pivot.png, plane.png into DIR (default: no "
+                        "figures)")
     p.set_defaults(func=run)
 
 

@@ -32,32 +32,42 @@ def register(sub):
     p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
     run = p.add_argument_group("run options")
     run.add_argument("--samples", type=whole_number(1), metavar="N",
-                     help="number of samples (required)")
-    run.add_argument("--seed", type=whole_number(0), metavar="S", help="root seed (required)")
-    run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet")
+                     help="number of samples (required to run)")
+    run.add_argument("--seed", type=whole_number(0), metavar="S", help="root seed (required to run)")
+    run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet (required to run)")
     run.add_argument("--distributions", metavar="FILE",
-                     help="TOML file with the [montecarlo] section (instead of CONFIG's)")
+                     help="TOML file with the [montecarlo] section (default: CONFIG's)")
     run.add_argument("--scheduler", default="local", metavar="ADDRESS",
-                     help="'local' (a LocalCluster of processes, the default), 'serial' "
-                          "(this process) or a Dask scheduler address tcp://HOST:PORT")
+                     help="'local' (a LocalCluster of processes), 'serial' (this process) or a "
+                          "Dask scheduler address tcp://HOST:PORT (default: local)")
     run.add_argument("--workers", type=whole_number(1), metavar="W",
                      help=f"worker processes of the local cluster (default {os.cpu_count()})")
     run.add_argument("--chunk-size", type=whole_number(1), default=200, metavar="K",
                      help="samples per task and part file (default 200)")
-    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("-q", "--quiet", "--no-progress", dest="no_progress",
+                     action="store_true",
+                     help="no progress bar on standard error")
     run.add_argument("--dashboard", action="store_true",
                      help="open the local cluster's Dask dashboard on 127.0.0.1 (its address "
                           "is printed on standard error)")
     summ = p.add_argument_group("summarize options")
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
-                      help="exceedance limit, e.g. horizontal_speed>10ft/s (repeatable)")
-    summ.add_argument("--confidence", type=_confidence, default=0.95, help="default 0.95")
+                      help="exceedance limit, e.g. horizontal_speed>10ft/s; a value without a unit "
+                           "is in SI; repeatable (default: none)")
+    summ.add_argument("--confidence", type=_confidence, default=0.95, help="confidence level of the intervals, in (0, 1) "
+                                                               "(default 0.95)")
     summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
-                      default="clopper-pearson", help="confidence interval (default exact)")
+                      default="clopper-pearson",
+                      help="confidence interval of the exceedance probabilities: exact "
+                           "(clopper-pearson) or wilson (default: clopper-pearson)")
     summ.add_argument("--plots", metavar="DIR",
-                      help="folder for the figures and tables (default RESULTS_summary)")
-    summ.add_argument("--units", choices=("us", "si"), default="us", help="default us")
-    summ.add_argument("--format", choices=("table", "json"), default="table")
+                      help="folder for the figures and tables (default: RESULTS_summary)")
+    summ.add_argument("--units", choices=("us", "si"), default="us",
+                      help="unit system of the table, figures and JSON: us (ft, lbf, slug) or "
+                           "si (m, N, kg); angles in deg either way (default: us)")
+    summ.add_argument("--format", choices=("table", "json"), default="table",
+                      help="output format: a table or JSON with the unit in each name "
+                           "(default: table)")
     p.set_defaults(func=run_command)
 
 

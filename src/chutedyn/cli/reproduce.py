@@ -10,9 +10,10 @@ def register(sub):
                        description="Write table3.csv/.md, the figures of Sec. IV (PNG) and "
                                    "report.md/report.html into DIR.")
     p.add_argument("--out", default="report", metavar="DIR",
-                   help="output folder (default: report)")
+                   help="output folder, created if needed (default: report)")
     p.add_argument("--t-end", type=float, default=60.0, metavar="SECONDS",
-                   help="time span of Figs. 4-10 (default: 60; Figs. 11-12 run to the ground)")
+                   help="time span of Figs. 4-10 [s] (default 60; Figs. 11-12 run to the "
+                        "ground)")
     p.set_defaults(func=run)
 
 

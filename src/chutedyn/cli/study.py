@@ -15,20 +15,26 @@ def register(sub):
                        description="Studies on the linear analysis (Eqs. 31-34, 41). Without "
                                    f"CONFIG or --case, the preset case {DEFAULT_CASE} "
                                    "(Table 2, Table 3 row a) is used.")
-    studies = p.add_subparsers(dest="study", required=True, parser_class=type(p))
+    studies = p.add_subparsers(dest="study", required=True, parser_class=type(p),
+                               title="studies", metavar="STUDY",
+                               help="one of the studies below; 'chutedyn study STUDY --help' "
+                                    "lists its options")
 
     pv = studies.add_parser("pivot", help="the paper's four conclusions on L_L as figures",
                             description="L_L and the period against C_N_alpha, C_A (with the "
                                         "descent rate), payload weight and altitude; "
                                         "the Table 2 point and the edges of validity marked.")
     add_scenario_options(pv, fmt=False)
-    pv.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    pv.add_argument("--out", required=True, metavar="DIR",
+                    help="output folder for the figures and tables (required)")
     pv.add_argument("--range", action="append", default=[], metavar="VAR=START:STOP:COUNT",
-                    help="range of a study variable (aero.normal_force_slope, "
-                         "aero.axial_force_coefficient, system.capsule_weight, altitude)")
+                    help="range of a study variable (aero.normal_force_slope [1/rad], "
+                         "aero.axial_force_coefficient [-], system.capsule_weight, altitude; "
+                         "values in SI or with a unit); repeatable (default: none, each "
+                         "variable's own range)")
     pv.add_argument("--altitude", metavar="H",
                     help="altitude of the Table 2 point, e.g. '5000 ft' (standard "
-                         "atmosphere); default: rho = 2 q_inf/V_inf^2 from [flight]")
+                         "atmosphere) (default: rho = 2 q_inf/V_inf^2 from [flight])")
     pv.set_defaults(func=run_pivot)
 
     mp = studies.add_parser("map", help="contour maps of L_L, period, damping; b = 0 boundary",
@@ -36,11 +42,13 @@ def register(sub):
                                         "keys, and b (Eq. 31) over C_N_alpha_dot x C_N_alpha "
                                         "with the b = 0 boundary, on one figure.")
     add_scenario_options(mp, fmt=False)
-    mp.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis "
-                    "(default aero.normal_force_slope=0:1.2:49)")
-    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis "
-                    "(default aero.axial_force_coefficient=0.3:1.2:46)")
+    mp.add_argument("--out", required=True, metavar="DIR",
+                    help="output folder for the figure and tables (required)")
+    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis, "
+                    "values in the key's SI unit or with a unit "
+                    "(default aero.normal_force_slope=0:1.2:49, in 1/rad)")
+    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis, "
+                    "as --x (default aero.axial_force_coefficient=0.3:1.2:46)")
     mp.add_argument("--unsteady", metavar="START:STOP:COUNT",
                     help="C_N_alpha_dot of the stability panel [s/rad] (default -8:8:41)")
     mp.add_argument("--slope", metavar="START:STOP:COUNT",
@@ -57,9 +65,10 @@ def register(sub):
                                         "vectorised; a table with units in the column names.")
     add_scenario_options(sw, fmt=False)
     sw.add_argument("--sweep", action="append", required=True, metavar="KEY=START:STOP:COUNT",
-                    help="e.g. aero.normal_force_slope=0:1.2:25 or "
-                         "system.capsule_weight=15000lbf:25000lbf:11 (repeatable)")
-    sw.add_argument("--out", required=True, metavar="TABLE", help="output .csv or .parquet")
+                    help="config key and range, values in the key's SI unit or with a unit, "
+                         "e.g. aero.normal_force_slope=0:1.2:25 [1/rad] or "
+                         "system.capsule_weight=15000lbf:25000lbf:11 (required, repeatable)")
+    sw.add_argument("--out", required=True, metavar="TABLE", help="output .csv or .parquet, units in the column names (required)")
     sw.set_defaults(func=run_sweep)
 
 
