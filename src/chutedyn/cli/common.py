@@ -22,8 +22,8 @@ def add_scenario_options(parser, *, units=True, fmt=True):
     parser.add_argument("--case", choices=CASES, help="a preset case of Table 3 instead of CONFIG")
     if units:
         parser.add_argument("--units", choices=("us", "si"), default="us",
-                            help="unit system of every number printed or written: us (ft, lbf, slug) "
-                                 "or si (m, N, kg); angles in deg either way "
+                            help="unit system of every number printed or written: us (ft, lbf, "
+                                 "slug) or si (m, N, kg); angles in deg either way "
                                  "(default: us, as in the paper)")
     if fmt:
         parser.add_argument("--format", choices=("table", "json"), default="table",

@@ -13,7 +13,8 @@ def register(sub):
         description="Without NAME, list the example files shipped with chutedyn (a Monte "
                     "Carlo study, a drop test and its scenario, coefficient tables). With "
                     "NAME, write that file to standard output, or to --out FILE.")
-    p.add_argument("name", nargs="?", metavar="NAME", help="the example to write (default: list the examples)")
+    p.add_argument("name", nargs="?", metavar="NAME",
+                   help="the example to write (default: list the examples)")
     p.add_argument("--out", metavar="FILE", help="write the example to FILE (default: "
                                                  "standard output)")
     p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")

@@ -21,8 +21,10 @@ def register(sub):
     p.add_argument("--columns", metavar="MAP",
                    help="column-map TOML (default: detect capsule_n/_e/_d, canopy*_n/..., "
                         "or _lat/_lon/_alt)")
-    p.add_argument("--time", metavar="COL", help="time column [s] (instead of a map; default: detect 'time')")
-    p.add_argument("--capsule", metavar="N,E,D", help="capsule position columns, e.g. cap_n,cap_e,cap_d (with --time)")
+    p.add_argument("--time", metavar="COL",
+                   help="time column [s] (instead of a map; default: detect 'time')")
+    p.add_argument("--capsule", metavar="N,E,D",
+                   help="capsule position columns, e.g. cap_n,cap_e,cap_d (with --time)")
     p.add_argument("--canopy", metavar="N,E,D", action="append",
                    help="canopy position columns (with --time; repeat for each canopy)")
     p.add_argument("--geodetic", action="store_true",
@@ -36,7 +38,8 @@ def register(sub):
     p.add_argument("--units", choices=("us", "si"), default="us",
                    help="unit system of every number printed or plotted: us (ft, lbf, slug) "
                         "or si (m, N, kg); angles in deg either way (default: us)")
-    p.add_argument("--plot", metavar="DIR", help="write swing.png, pivot.png, plane.png into DIR (default: no "
+    p.add_argument("--plot", metavar="DIR",
+                   help="write swing.png, pivot.png, plane.png into DIR (default: no "
                         "figures)")
     p.set_defaults(func=run)
 

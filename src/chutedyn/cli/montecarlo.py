@@ -33,8 +33,10 @@ def register(sub):
     run = p.add_argument_group("run options")
     run.add_argument("--samples", type=whole_number(1), metavar="N",
                      help="number of samples (required to run)")
-    run.add_argument("--seed", type=whole_number(0), metavar="S", help="root seed (required to run)")
-    run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet (required to run)")
+    run.add_argument("--seed", type=whole_number(0), metavar="S",
+                     help="root seed (required to run)")
+    run.add_argument("--out", metavar="RESULTS",
+                     help="results folder, e.g. results.parquet (required to run)")
     run.add_argument("--distributions", metavar="FILE",
                      help="TOML file with the [montecarlo] section (default: CONFIG's)")
     run.add_argument("--scheduler", default="local", metavar="ADDRESS",
@@ -54,7 +56,8 @@ def register(sub):
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
                       help="exceedance limit, e.g. horizontal_speed>10ft/s; a value without a unit "
                            "is in SI; repeatable (default: none)")
-    summ.add_argument("--confidence", type=_confidence, default=0.95, help="confidence level of the intervals, in (0, 1) "
+    summ.add_argument("--confidence", type=_confidence, default=0.95,
+                      help="confidence level of the intervals, in (0, 1) "
                                                                "(default 0.95)")
     summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
                       default="clopper-pearson",

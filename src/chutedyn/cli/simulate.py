@@ -33,9 +33,11 @@ def register(sub):
     p.add_argument("--until", default="ground", metavar="ground|SECONDS",
                    help="stop where the capsule reaches the ground, or after SECONDS [s] "
                         "(default: ground)")
-    p.add_argument("--out", required=True, metavar="FILE", help="time history to write: FILE.csv or FILE.parquet, columns in "
+    p.add_argument("--out", required=True, metavar="FILE",
+                   help="time history to write: FILE.csv or FILE.parquet, columns in "
                         "--units with the unit in each name (required)")
-    p.add_argument("--plot", metavar="FILE.png", help="also write a figure of the run (default: none)")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="also write a figure of the run (default: none)")
     p.add_argument("--aero", default="linear", metavar="MODEL",
                    help="canopy C_N, C_A model: linear, cubic, stable, unstable, or a CSV "
                         "table (default: linear)")
@@ -45,14 +47,16 @@ def register(sub):
     p.add_argument("--altitude",
                    help=f"B* altitude at t = 0, a length with its unit, e.g. '4500 ft' "
                         f"(default {START_DEFAULTS['altitude']})")
-    p.add_argument("--theta0", help="swing angle at t = 0, with its unit, e.g. '5 deg' (default 0 deg)")
+    p.add_argument("--theta0",
+                   help="swing angle at t = 0, with its unit, e.g. '5 deg' (default 0 deg)")
     p.add_argument("--theta-dot0", help="swing rate at t = 0, with its unit, e.g. '1 deg/s' "
                         "(default 0.02 rad/s)")
     p.add_argument("--wind-n1", metavar="SPEED",
                    help="constant wind along n1 (the paper's west), e.g. '10 ft/s'; with "
                         "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
                         "wind, else calm)")
-    p.add_argument("--wind-n2", metavar="SPEED", help="constant wind along n2 (north), e.g. '5 ft/s' (default: as --wind-n1)")
+    p.add_argument("--wind-n2", metavar="SPEED",
+                   help="constant wind along n2 (north), e.g. '5 ft/s' (default: as --wind-n1)")
     p.add_argument("--rtol", type=positive_float, default=1e-6,
                    help="relative tolerance of the integrator [-] (default 1e-6)")
     p.add_argument("--atol", type=positive_float, default=1e-6,

@@ -68,7 +68,8 @@ def register(sub):
                     help="config key and range, values in the key's SI unit or with a unit, "
                          "e.g. aero.normal_force_slope=0:1.2:25 [1/rad] or "
                          "system.capsule_weight=15000lbf:25000lbf:11 (required, repeatable)")
-    sw.add_argument("--out", required=True, metavar="TABLE", help="output .csv or .parquet, units in the column names (required)")
+    sw.add_argument("--out", required=True, metavar="TABLE",
+                    help="output .csv or .parquet, units in the column names (required)")
     sw.set_defaults(func=run_sweep)
 
 
