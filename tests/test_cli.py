@@ -1,6 +1,7 @@
 """The command line: analyze, config, reproduce."""
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -38,6 +39,7 @@ def test_analyze_statically_divergent_json_is_valid(cli, tmp_path):
     assert d["regime"] == "statically divergent" and d["period"]["value"] is None
 
 
+@pytest.mark.slow
 def test_reproduce_writes_everything(cli, tmp_path):
     out = tmp_path / "rep"
     code, stdout, err = cli("reproduce", "--out", out)
@@ -50,12 +52,18 @@ def test_reproduce_writes_everything(cli, tmp_path):
     for n in range(4, 13):
         assert f"fig{n:02d}.png" in md
     assert "<img" in (out / "report.html").read_text()
-    verdicts = [line for line in stdout.splitlines() if line.startswith("Fig.")]
+    lines = stdout.splitlines()
+    verdicts = [line for line in lines if line.startswith("Fig.")]
     assert len(verdicts) == 10
     # every claim of Sec. IV.A and of Fig. 12 holds; of Fig. 11's two claims, the
     # amplitude trend holds and the dumbbell-multibody agreement fails in case b (report)
-    assert all("shows" in v for v in verdicts if not v.startswith("Fig. 11"))
-    assert sum("DOES NOT" in v for v in verdicts) == 1
+    assert all(" - shown; see " in v for v in verdicts if not v.startswith("Fig. 11"))
+    assert sum("NOT SHOWN" in v for v in verdicts) == 1
+    assert all(f'id="fig-{v.split()[1][:-1]}"' in md for v in verdicts)
+    assert "10 claims of the paper: 9 shown, 1 not shown" in stdout
+    wrote = [line.removeprefix("wrote ") for line in lines if line.startswith("wrote ")]
+    assert len(wrote) == 2 + 9 + 2 and all(Path(w).is_file() for w in wrote)
+    assert err == ""  # progress only on a terminal
 
 
 def test_reproduce_rejects_bad_span(cli, tmp_path):

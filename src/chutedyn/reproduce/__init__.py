@@ -63,7 +63,7 @@ NOTES = [
 ]
 
 
-def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
+def reproduce(out_dir, *, t_end: float = 60.0, progress=None) -> dict:
     """Write Table 3, Figs. 4-10 and the report into ``out_dir``; return the paths.
 
     Parameters
@@ -72,6 +72,9 @@ def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
         Output folder (created if needed).
     t_end : float
         Time span of Figs. 4-10 [s].
+    progress : callable, optional
+        ``progress(message)`` is called before each stage and each figure
+        (``"fig 7/9: Fig. 10"``); the command line prints it on standard error.
 
     Returns
     -------
@@ -79,8 +82,17 @@ def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
         ``{"table3_csv", "table3_md", "figures": {num: path}, "report_md", "report_html",
         "findings"}``.
     """
+    say = progress or (lambda message: None)
+    total = len(FIGURES) + len(FIGURES_SEC4B)
+    count = iter(range(1, total + 1))
+
+    def draw_one(num, draw, data):
+        say(f"fig {next(count)}/{total}: Fig. {num}")
+        return draw(data, out / f"fig{num:02d}.png")
+
     start = time.perf_counter()
     out = output_folder(out_dir)
+    say("Table 3 and the closed-form responses of cases a-e (Sec. IV.A)")
     responses = sec4a_responses(t_end)
     df = table3_frame()
     csv_path = out / "table3.csv"
@@ -89,14 +101,15 @@ def reproduce(out_dir, *, t_end: float = 60.0) -> dict:
     table_md = table3_markdown(df)
     md_path = write_text(out / "table3.md", table_md + "\n")
 
-    figures = {num: draw(responses, out / f"fig{num:02d}.png") for num, draw in FIGURES.items()}
+    figures = {num: draw_one(num, draw, responses) for num, draw in FIGURES.items()}
     L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
     L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
     found = findings(responses, L_L, L_ft)
+    say("simulations of Sec. IV.B (dumbbell, nonlinear dumbbell, multibody)")
     runs = sec4b_runs()
-    figures.update({num: draw(runs, out / f"fig{num:02d}.png")
-                    for num, draw in FIGURES_SEC4B.items()})
+    figures.update({num: draw_one(num, draw, runs) for num, draw in FIGURES_SEC4B.items()})
     found += sec4b_findings(runs)
+    say("report")
     report_md, report_html = write_report(
         out, table_md=table_md, figures=figures, captions={**CAPTIONS, **CAPTIONS_SEC4B},
         findings=found, notes=NOTES, elapsed_s=time.perf_counter() - start)

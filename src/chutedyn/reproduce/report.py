@@ -6,6 +6,21 @@ from pathlib import Path
 
 import markdown
 
+def figure_anchor(num: int) -> str:
+    """The anchor of figure ``num``'s section ("### Figure N.") of the report (``"fig-11"``).
+
+    Parameters
+    ----------
+    num : int
+        The paper's figure number.
+
+    Returns
+    -------
+    str
+        The ``id`` of that section's heading in ``report.html``.
+    """
+    return f"fig-{num}"
+
 from ..files import write_text
 
 
@@ -50,7 +65,8 @@ def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findi
         "",
     ]
     for num, path in figures.items():
-        lines += [f"### Figure {num}. {captions[num].replace(chr(10), ' ')}", "",
+        lines += [f'<a id="{figure_anchor(num)}"></a>', "",
+                  f"### Figure {num}. {captions[num].replace(chr(10), ' ')}", "",
                   f"![Figure {num}]({Path(path).name})",
                   ""]
         for f in by_fig.get(num, []):
