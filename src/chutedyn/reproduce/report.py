@@ -6,6 +6,9 @@ from pathlib import Path
 
 import markdown
 
+from ..files import write_text
+
+
 def figure_anchor(num: int) -> str:
     """The anchor of figure ``num``'s section ("### Figure N.") of the report (``"fig-11"``).
 
@@ -17,11 +20,10 @@ def figure_anchor(num: int) -> str:
     Returns
     -------
     str
-        The ``id`` of that section's heading in ``report.html``.
+        The ``id`` of the anchor before that section's heading in ``report.md`` and
+        ``report.html``.
     """
     return f"fig-{num}"
-
-from ..files import write_text
 
 
 def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findings,
