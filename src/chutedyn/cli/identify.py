@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..errors import ChutedynError
-from .common import dumps_json, format_quantity_table
+from .common import add_quiet_option, dumps_json, format_quantity_table, progress_printer
 
 
 def register(sub):
@@ -41,6 +41,7 @@ def register(sub):
     p.add_argument("--plot", metavar="DIR",
                    help="write swing.png, pivot.png, plane.png into DIR (default: no "
                         "figures)")
+    add_quiet_option(p)
     p.set_defaults(func=run)
 
 
@@ -72,15 +73,24 @@ def column_map(args):
 def run(args):
     from ..config import load_scenario
     from ..files import output_folder
-    from ..identify import identify_file
+    from ..identify import identify
     from ..identify.plots import write_plots
+    from ..identify.reading import read_trajectory
     from ..identify.result import COUPLED_QUANTITIES, MODEL_QUANTITIES, QUANTITIES
 
+    say = progress_printer(args)
     scenario = load_scenario(args.config) if args.config else None
     if args.plot:
         output_folder(args.plot, "--plot")
-    result = identify_file(args.data, column_map(args), scenario)
+    stages = 3 if args.plot else 2
+    say(f"stage 1/{stages}: reading {args.data}")
+    trajectory = read_trajectory(args.data, column_map(args))
+    say(f"stage 2/{stages}: swing fit, pivot search"
+        + (", model inversion" if scenario is not None else ""))
+    result = identify(trajectory, scenario)
     d = result.to_dict(args.units)
+    if args.plot:
+        say(f"stage 3/{stages}: figures")
     paths = write_plots(result, args.plot, args.units) if args.plot else []
     if args.format == "json":
         if paths:

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ..errors import ChutedynError
-from .common import dumps_json, whole_number
+from .common import dumps_json, print_written, whole_number
 
 SUMMARIZE = "summarize"
 
@@ -145,7 +145,9 @@ def _summarize(args):
               "seed": s.manifest["seed"],
               "runner": s.manifest["runner"], "package": s.manifest["package"],
               "percentiles": table.reset_index(names="output").to_dict(orient="records"),
-              "exceedance": s.exceedance, "figures": [str(f) for f in figures]}
+              "exceedance": s.exceedance, "figures": [str(f) for f in figures],
+              "written": [str(out / "percentiles.csv"), str(out / "summary.json"),
+                          *(str(f) for f in figures)]}
     write_text(out / "summary.json", dumps_json(result))
     if args.format == "json":
         print(dumps_json(result))
@@ -159,5 +161,5 @@ def _summarize(args):
         print(f"P({e['limit']}) = {e['p']:.4g}  ({e['k']}/{e['n']}; "
               f"{100 * e['confidence']:g}% {e['interval']} interval "
               f"[{e['low']:.4g}, {e['high']:.4g}])")
-    print(f"wrote percentiles.csv, summary.json and {len(figures)} figures to {out}")
+    print_written([out / "percentiles.csv", out / "summary.json", *figures])
     return 0

@@ -10,6 +10,7 @@ from .common import (
     dumps_json,
     format_quantity_table,
     positive_float,
+    print_written,
     scenario_from_args,
 )
 
@@ -140,13 +141,14 @@ def run(args):
 
         plot_run(series, args.plot, args.units, title=f"{scenario.name} ({args.model})")
     if args.format == "json":
-        print(dumps_json({"out": str(out), "landing": summary}))
+        written = [str(out)] + ([str(args.plot)] if args.plot else [])
+        print(dumps_json({"out": str(out), "landing": summary, "written": written}))
     else:
-        print(f"scenario: {scenario.name or '-'}  model: {args.model}  rows: {len(series)}  "
-              f"written: {out}")
+        print(f"scenario: {scenario.name or '-'}  model: {args.model}  rows: {len(series)}")
         if summary:
             print("landing:")
             print(format_quantity_table([(k, v["value"], v["unit"], "") for k, v in
                                          summary.items()]))
+        print_written([out] + ([args.plot] if args.plot else []))
     return 0
 

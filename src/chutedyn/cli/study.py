@@ -5,7 +5,14 @@ from __future__ import annotations
 import sys
 
 from ..files import output_file, output_folder, write_text
-from .common import add_scenario_options, dumps_json, scenario_from_args
+from .common import (
+    add_quiet_option,
+    add_scenario_options,
+    dumps_json,
+    print_written,
+    progress_shown,
+    scenario_from_args,
+)
 
 DEFAULT_CASE = "a"
 
@@ -57,7 +64,9 @@ def register(sub):
                     help="damping held on the design grid: (C_N_alpha_dot)_tot or the "
                          "canopy's C_N_alpha_dot (Eq. 25) (default: unsteady)")
     mp.add_argument("--no-coupled", action="store_true",
-                    help="leave out the coupled modes (chutedyn.modes): the paper's formulas only")
+                    help="leave out the coupled modes (chutedyn.modes): the paper's formulas only "
+                         "(faster)")
+    add_quiet_option(mp)
     mp.set_defaults(func=run_map)
 
     sw = studies.add_parser("sweep", help="sweep config keys; write a table",
@@ -104,12 +113,13 @@ def run_pivot(args):
             raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
     study = pivot_study(scenario, ranges=ranges, reference_density=rho)
     figures = plot_pivot_study(study, out, args.units)
+    tables = []
     summary = {"scenario": study.scenario,
                "reference_density [kg/m^3]": study.reference_density,
                "reference_altitude [m]": study.reference_altitude, "conclusions": []}
     for c in study.conclusions:
-        write_table(c.to_pandas(args.units), out / f"{FILE_NAMES[c.number]}.csv", scenario,
-                    "pivot")
+        tables.append(out / f"{FILE_NAMES[c.number]}.csv")
+        write_table(c.to_pandas(args.units), tables[-1], scenario, "pivot")
         summary["conclusions"].append({
             "number": c.number, "statement": c.statement, "holds_for": c.holds_for,
             "holds_at_scenario": c.holds,
@@ -119,7 +129,7 @@ def run_pivot(args):
         print(f"{c.number}) {c.statement}: {'holds' if c.holds else 'DOES NOT hold'} "
               f"here [{trends}]; holds for {c.holds_for}")
     write_text(out / "pivot_summary.json", dumps_json(summary))
-    print(f"wrote {len(figures)} figures, tables and pivot_summary.json to {out}")
+    print_written([*figures, *tables, out / "pivot_summary.json"])
     return 0
 
 
@@ -138,14 +148,36 @@ def run_map(args):
         if args.unsteady else None
     slope = parse_range("C_N_alpha", args.slope, "per_angle") if args.slope else None
     coupled = None if args.no_coupled else coupled_model()
-    m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
-                   coupled=coupled)
+    bar = None
+    if coupled is not None:
+        coupled, bar = _counted(coupled, progress_shown(args))
+    try:
+        m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
+                       coupled=coupled)
+    finally:
+        if bar is not None:
+            bar.close()
     fig = plot_design_map(m, out / "design_map.png", args.units)
     write_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
     write_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
     print(f"coupled modes: {'included' if coupled else 'not available (paper formulas only)'}")
-    print(f"wrote {fig}, design_map.csv and stability_map.csv to {out}")
+    print_written([fig, out / "design_map.csv", out / "stability_map.csv"])
     return 0
+
+
+def _counted(model, shown: bool):
+    """``model`` wrapped to advance a tqdm bar on standard error at each grid point."""
+    from tqdm import tqdm
+
+    bar = tqdm(desc="coupled modes", unit="point", disable=not shown, file=sys.stderr,
+               dynamic_ncols=True)
+
+    def counted(scenario):
+        value = model(scenario)
+        bar.update()
+        return value
+
+    return counted, bar
 
 
 def run_sweep(args):
@@ -158,5 +190,6 @@ def run_sweep(args):
     result = sweep(scenario, [parse_sweep(s) for s in args.sweep])
     df = result.to_pandas(args.units)
     write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
-    print(f"wrote {len(df)} rows x {len(df.columns)} columns to {path}")
+    print(f"{len(df)} rows x {len(df.columns)} columns")
+    print_written([path])
     return 0
