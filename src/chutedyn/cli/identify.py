@@ -3,7 +3,13 @@
 from __future__ import annotations
 
 from ..errors import ChutedynError
-from .common import add_quiet_option, dumps_json, format_quantity_table, progress_printer
+from .common import (
+    add_quiet_option,
+    angles_in_degrees,
+    dumps_json,
+    format_quantity_table,
+    progress_printer,
+)
 
 
 def register(sub):
@@ -88,7 +94,7 @@ def run(args):
     say(f"stage 2/{stages}: swing fit, pivot search"
         + (", model inversion" if scenario is not None else ""))
     result = identify(trajectory, scenario)
-    d = result.to_dict(args.units)
+    d = angles_in_degrees(result.to_dict(args.units))
     if args.plot:
         say(f"stage 3/{stages}: figures")
     paths = write_plots(result, args.plot, args.units) if args.plot else []
