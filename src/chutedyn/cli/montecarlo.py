@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ..errors import ChutedynError
-from .common import dumps_json, whole_number
+from .common import dumps_json, print_written, whole_number
 
 SUMMARIZE = "summarize"
 
@@ -32,32 +32,45 @@ def register(sub):
     p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
     run = p.add_argument_group("run options")
     run.add_argument("--samples", type=whole_number(1), metavar="N",
-                     help="number of samples (required)")
-    run.add_argument("--seed", type=whole_number(0), metavar="S", help="root seed (required)")
-    run.add_argument("--out", metavar="RESULTS", help="results folder, e.g. results.parquet")
+                     help="number of samples (required to run)")
+    run.add_argument("--seed", type=whole_number(0), metavar="S",
+                     help="root seed (required to run)")
+    run.add_argument("--out", metavar="RESULTS",
+                     help="results folder, e.g. results.parquet (required to run)")
     run.add_argument("--distributions", metavar="FILE",
-                     help="TOML file with the [montecarlo] section (instead of CONFIG's)")
+                     help="TOML file with the [montecarlo] section (default: CONFIG's)")
     run.add_argument("--scheduler", default="local", metavar="ADDRESS",
-                     help="'local' (a LocalCluster of processes, the default), 'serial' "
-                          "(this process) or a Dask scheduler address tcp://HOST:PORT")
+                     help="'local' (a LocalCluster of processes), 'serial' (this process) or a "
+                          "Dask scheduler address tcp://HOST:PORT (default: local)")
     run.add_argument("--workers", type=whole_number(1), metavar="W",
                      help=f"worker processes of the local cluster (default {os.cpu_count()})")
     run.add_argument("--chunk-size", type=whole_number(1), default=200, metavar="K",
                      help="samples per task and part file (default 200)")
-    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("-q", "--quiet", "--no-progress", dest="no_progress",
+                     action="store_true",
+                     help="no progress bar on standard error")
     run.add_argument("--dashboard", action="store_true",
                      help="open the local cluster's Dask dashboard on 127.0.0.1 (its address "
                           "is printed on standard error)")
     summ = p.add_argument_group("summarize options")
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
-                      help="exceedance limit, e.g. horizontal_speed>10ft/s (repeatable)")
-    summ.add_argument("--confidence", type=_confidence, default=0.95, help="default 0.95")
+                      help="exceedance limit, e.g. horizontal_speed>10ft/s; a value without a unit "
+                           "is in SI; repeatable (default: none)")
+    summ.add_argument("--confidence", type=_confidence, default=0.95,
+                      help="confidence level of the intervals, in (0, 1) "
+                                                               "(default 0.95)")
     summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
-                      default="clopper-pearson", help="confidence interval (default exact)")
+                      default="clopper-pearson",
+                      help="confidence interval of the exceedance probabilities: exact "
+                           "(clopper-pearson) or wilson (default: clopper-pearson)")
     summ.add_argument("--plots", metavar="DIR",
-                      help="folder for the figures and tables (default RESULTS_summary)")
-    summ.add_argument("--units", choices=("us", "si"), default="us", help="default us")
-    summ.add_argument("--format", choices=("table", "json"), default="table")
+                      help="folder for the figures and tables (default: RESULTS_summary)")
+    summ.add_argument("--units", choices=("us", "si"), default="us",
+                      help="unit system of the table, figures and JSON: us (ft, lbf, slug) or "
+                           "si (m, N, kg); angles in deg either way (default: us)")
+    summ.add_argument("--format", choices=("table", "json"), default="table",
+                      help="output format: a table or JSON with the unit in each name "
+                           "(default: table)")
     p.set_defaults(func=run_command)
 
 
@@ -132,7 +145,9 @@ def _summarize(args):
               "seed": s.manifest["seed"],
               "runner": s.manifest["runner"], "package": s.manifest["package"],
               "percentiles": table.reset_index(names="output").to_dict(orient="records"),
-              "exceedance": s.exceedance, "figures": [str(f) for f in figures]}
+              "exceedance": s.exceedance, "figures": [str(f) for f in figures],
+              "written": [str(out / "percentiles.csv"), str(out / "summary.json"),
+                          *(str(f) for f in figures)]}
     write_text(out / "summary.json", dumps_json(result))
     if args.format == "json":
         print(dumps_json(result))
@@ -146,5 +161,5 @@ def _summarize(args):
         print(f"P({e['limit']}) = {e['p']:.4g}  ({e['k']}/{e['n']}; "
               f"{100 * e['confidence']:g}% {e['interval']} interval "
               f"[{e['low']:.4g}, {e['high']:.4g}])")
-    print(f"wrote percentiles.csv, summary.json and {len(figures)} figures to {out}")
+    print_written([out / "percentiles.csv", out / "summary.json", *figures])
     return 0

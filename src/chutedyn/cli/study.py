@@ -5,7 +5,14 @@ from __future__ import annotations
 import sys
 
 from ..files import output_file, output_folder, write_text
-from .common import add_scenario_options, dumps_json, scenario_from_args
+from .common import (
+    add_quiet_option,
+    add_scenario_options,
+    dumps_json,
+    print_written,
+    progress_shown,
+    scenario_from_args,
+)
 
 DEFAULT_CASE = "a"
 
@@ -15,20 +22,26 @@ def register(sub):
                        description="Studies on the linear analysis (Eqs. 31-34, 41). Without "
                                    f"CONFIG or --case, the preset case {DEFAULT_CASE} "
                                    "(Table 2, Table 3 row a) is used.")
-    studies = p.add_subparsers(dest="study", required=True, parser_class=type(p))
+    studies = p.add_subparsers(dest="study", required=True, parser_class=type(p),
+                               title="studies", metavar="STUDY",
+                               help="one of the studies below; 'chutedyn study STUDY --help' "
+                                    "lists its options")
 
     pv = studies.add_parser("pivot", help="the paper's four conclusions on L_L as figures",
                             description="L_L and the period against C_N_alpha, C_A (with the "
                                         "descent rate), payload weight and altitude; "
                                         "the Table 2 point and the edges of validity marked.")
     add_scenario_options(pv, fmt=False)
-    pv.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    pv.add_argument("--out", required=True, metavar="DIR",
+                    help="output folder for the figures and tables (required)")
     pv.add_argument("--range", action="append", default=[], metavar="VAR=START:STOP:COUNT",
-                    help="range of a study variable (aero.normal_force_slope, "
-                         "aero.axial_force_coefficient, system.capsule_weight, altitude)")
+                    help="range of a study variable (aero.normal_force_slope [1/rad], "
+                         "aero.axial_force_coefficient [-], system.capsule_weight, altitude; "
+                         "values in SI or with a unit); repeatable (default: none, each "
+                         "variable's own range)")
     pv.add_argument("--altitude", metavar="H",
                     help="altitude of the Table 2 point, e.g. '5000 ft' (standard "
-                         "atmosphere); default: rho = 2 q_inf/V_inf^2 from [flight]")
+                         "atmosphere) (default: rho = 2 q_inf/V_inf^2 from [flight])")
     pv.set_defaults(func=run_pivot)
 
     mp = studies.add_parser("map", help="contour maps of L_L, period, damping; b = 0 boundary",
@@ -36,11 +49,13 @@ def register(sub):
                                         "keys, and b (Eq. 31) over C_N_alpha_dot x C_N_alpha "
                                         "with the b = 0 boundary, on one figure.")
     add_scenario_options(mp, fmt=False)
-    mp.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis "
-                    "(default aero.normal_force_slope=0:1.2:49)")
-    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis "
-                    "(default aero.axial_force_coefficient=0.3:1.2:46)")
+    mp.add_argument("--out", required=True, metavar="DIR",
+                    help="output folder for the figure and tables (required)")
+    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis, "
+                    "values in the key's SI unit or with a unit "
+                    "(default aero.normal_force_slope=0:1.2:49, in 1/rad)")
+    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis, "
+                    "as --x (default aero.axial_force_coefficient=0.3:1.2:46)")
     mp.add_argument("--unsteady", metavar="START:STOP:COUNT",
                     help="C_N_alpha_dot of the stability panel [s/rad] (default -8:8:41)")
     mp.add_argument("--slope", metavar="START:STOP:COUNT",
@@ -49,7 +64,9 @@ def register(sub):
                     help="damping held on the design grid: (C_N_alpha_dot)_tot or the "
                          "canopy's C_N_alpha_dot (Eq. 25) (default: unsteady)")
     mp.add_argument("--no-coupled", action="store_true",
-                    help="leave out the coupled modes (chutedyn.modes): the paper's formulas only")
+                    help="leave out the coupled modes (chutedyn.modes): the paper's formulas only "
+                         "(faster)")
+    add_quiet_option(mp)
     mp.set_defaults(func=run_map)
 
     sw = studies.add_parser("sweep", help="sweep config keys; write a table",
@@ -57,9 +74,11 @@ def register(sub):
                                         "vectorised; a table with units in the column names.")
     add_scenario_options(sw, fmt=False)
     sw.add_argument("--sweep", action="append", required=True, metavar="KEY=START:STOP:COUNT",
-                    help="e.g. aero.normal_force_slope=0:1.2:25 or "
-                         "system.capsule_weight=15000lbf:25000lbf:11 (repeatable)")
-    sw.add_argument("--out", required=True, metavar="TABLE", help="output .csv or .parquet")
+                    help="config key and range, values in the key's SI unit or with a unit, "
+                         "e.g. aero.normal_force_slope=0:1.2:25 [1/rad] or "
+                         "system.capsule_weight=15000lbf:25000lbf:11 (required, repeatable)")
+    sw.add_argument("--out", required=True, metavar="TABLE",
+                    help="output .csv or .parquet, units in the column names (required)")
     sw.set_defaults(func=run_sweep)
 
 
@@ -94,12 +113,13 @@ def run_pivot(args):
             raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
     study = pivot_study(scenario, ranges=ranges, reference_density=rho)
     figures = plot_pivot_study(study, out, args.units)
+    tables = []
     summary = {"scenario": study.scenario,
                "reference_density [kg/m^3]": study.reference_density,
                "reference_altitude [m]": study.reference_altitude, "conclusions": []}
     for c in study.conclusions:
-        write_table(c.to_pandas(args.units), out / f"{FILE_NAMES[c.number]}.csv", scenario,
-                    "pivot")
+        tables.append(out / f"{FILE_NAMES[c.number]}.csv")
+        write_table(c.to_pandas(args.units), tables[-1], scenario, "pivot")
         summary["conclusions"].append({
             "number": c.number, "statement": c.statement, "holds_for": c.holds_for,
             "holds_at_scenario": c.holds,
@@ -109,7 +129,7 @@ def run_pivot(args):
         print(f"{c.number}) {c.statement}: {'holds' if c.holds else 'DOES NOT hold'} "
               f"here [{trends}]; holds for {c.holds_for}")
     write_text(out / "pivot_summary.json", dumps_json(summary))
-    print(f"wrote {len(figures)} figures, tables and pivot_summary.json to {out}")
+    print_written([*figures, *tables, out / "pivot_summary.json"])
     return 0
 
 
@@ -128,14 +148,36 @@ def run_map(args):
         if args.unsteady else None
     slope = parse_range("C_N_alpha", args.slope, "per_angle") if args.slope else None
     coupled = None if args.no_coupled else coupled_model()
-    m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
-                   coupled=coupled)
+    bar = None
+    if coupled is not None:
+        coupled, bar = _counted(coupled, progress_shown(args))
+    try:
+        m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
+                       coupled=coupled)
+    finally:
+        if bar is not None:
+            bar.close()
     fig = plot_design_map(m, out / "design_map.png", args.units)
     write_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
     write_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
     print(f"coupled modes: {'included' if coupled else 'not available (paper formulas only)'}")
-    print(f"wrote {fig}, design_map.csv and stability_map.csv to {out}")
+    print_written([fig, out / "design_map.csv", out / "stability_map.csv"])
     return 0
+
+
+def _counted(model, shown: bool):
+    """``model`` wrapped to advance a tqdm bar on standard error at each grid point."""
+    from tqdm import tqdm
+
+    bar = tqdm(desc="coupled modes", unit="point", disable=not shown, file=sys.stderr,
+               dynamic_ncols=True)
+
+    def counted(scenario):
+        value = model(scenario)
+        bar.update()
+        return value
+
+    return counted, bar
 
 
 def run_sweep(args):
@@ -148,5 +190,6 @@ def run_sweep(args):
     result = sweep(scenario, [parse_sweep(s) for s in args.sweep])
     df = result.to_pandas(args.units)
     write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
-    print(f"wrote {len(df)} rows x {len(df.columns)} columns to {path}")
+    print(f"{len(df)} rows x {len(df.columns)} columns")
+    print_written([path])
     return 0

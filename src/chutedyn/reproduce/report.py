@@ -9,6 +9,23 @@ import markdown
 from ..files import write_text
 
 
+def figure_anchor(num: int) -> str:
+    """The anchor of figure ``num``'s section ("### Figure N.") of the report (``"fig-11"``).
+
+    Parameters
+    ----------
+    num : int
+        The paper's figure number.
+
+    Returns
+    -------
+    str
+        The ``id`` of the anchor before that section's heading in ``report.md`` and
+        ``report.html``.
+    """
+    return f"fig-{num}"
+
+
 def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findings,
                  notes: list[str], elapsed_s: float) -> tuple[Path, Path]:
     """Write ``report.md`` and ``report.html`` in ``out_dir``.
@@ -50,7 +67,8 @@ def write_report(out_dir, *, table_md: str, figures: dict, captions: dict, findi
         "",
     ]
     for num, path in figures.items():
-        lines += [f"### Figure {num}. {captions[num].replace(chr(10), ' ')}", "",
+        lines += [f'<a id="{figure_anchor(num)}"></a>', "",
+                  f"### Figure {num}. {captions[num].replace(chr(10), ' ')}", "",
                   f"![Figure {num}]({Path(path).name})",
                   ""]
         for f in by_fig.get(num, []):
