@@ -58,7 +58,7 @@ def test_reproduce_writes_everything(cli, tmp_path):
     # every claim of Sec. IV.A and of Fig. 12 holds; of Fig. 11's two claims, the
     # amplitude trend holds and the dumbbell-multibody agreement fails in case b (report)
     assert all(" - shown; see " in v for v in verdicts if not v.startswith("Fig. 11"))
-    assert sum("NOT SHOWN" in v for v in verdicts) == 1
+    assert sum("not shown: " in v for v in verdicts) == 1
     assert all(f'id="fig-{v.split()[1][:-1]}"' in md for v in verdicts)
     assert "10 claims of the paper: 9 shown, 1 not shown" in stdout
     wrote = [line.removeprefix("wrote ") for line in lines if line.startswith("wrote ")]

@@ -41,7 +41,8 @@ def finding_line(finding, report) -> str:
     """
     from ..reproduce.report import figure_anchor
 
-    verdict = "shown" if finding.holds else "NOT SHOWN (numbers in the report)"
+    verdict = "shown" if finding.holds else \
+        f"not shown: {finding.gist or 'numbers in the report'}"
     return (f'Fig. {finding.figure}: "{finding.claim}" - {verdict}; see '
             f'{report}#{figure_anchor(finding.figure)} (section "Figure {finding.figure}")')
 

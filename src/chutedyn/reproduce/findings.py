@@ -28,12 +28,16 @@ class Finding:
         Whether our figure shows what the paper says. "Small" is judged as less than a
         fifth (a quarter for accelerations along b1, 15 % for the damped b3 comparison) of
         the quantity it is compared with; the ratios are in ``measured``.
+    gist : str
+        Where a claim is not shown, the numbers that decide it, in a few words (empty when
+        ``measured`` is short enough to read as it is).
     """
 
     figure: int
     claim: str
     measured: str
     holds: bool
+    gist: str = ""
 
 
 def _amp(r, col):

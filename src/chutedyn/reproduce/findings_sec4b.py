@@ -41,7 +41,7 @@ def sec4b_findings(runs) -> list[Finding]:
         + ", ".join(f"{a:.3g}" for a in par["multibody"]) + " ft/s",
         bool(all(np.all(np.diff(cap[m]) > 0) and np.all(np.diff(par[m]) < 0) for m in cap))))
 
-    rows = []
+    rows, apart = [], []
     close = True
     for c in "abc":
         for q in ("capsule_east", "parachute_east"):
@@ -51,8 +51,12 @@ def sec4b_findings(runs) -> list[Finding]:
                         f"{_rms(runs[c], q, 'dumbbell', 'multibody'):.2f} ft/s "
                         f"(multibody vs nonlinear dumbbell "
                         f"{_rms(runs[c], q, 'nonlinear', 'multibody'):.2f} ft/s)")
-            close &= (abs(pm / pd - 1) < 0.02
-                      and _rms(runs[c], q, "dumbbell", "multibody") < 0.15 * ad)
+            agree = (abs(pm / pd - 1) < 0.02
+                     and _rms(runs[c], q, "dumbbell", "multibody") < 0.15 * ad)
+            close &= agree
+            if not agree:
+                apart.append(f"case {c} {q.split('_')[0]}: amplitude {am / ad - 1:+.0%}, mean "
+                             f"{om - od:+.2f} ft/s in the multibody model")
     out.append(Finding(
         11, "The dumbbell's results are in very good agreement with the multibody "
             "simulations (CAPDYN and FAST; here chutedyn's multibody).",
@@ -62,7 +66,7 @@ def sec4b_findings(runs) -> list[Finding]:
         "eastward speed drifts from the trim glide because its normal force does not see "
         "B*'s change of velocity; the nonlinear dumbbell, which does, follows the "
         "multibody model closely",
-        bool(close)))
+        bool(close), "; ".join(apart)))
 
     f12 = {c: {m: _fit(runs[c], "capsule_east", m) for m in ("dumbbell", "multibody")}
            for c in "bf"}
