@@ -8,7 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..plotting import CASE_COLOURS, POINT_LABEL, POINT_STYLE, finish, new_figure
+from ..plotting import (
+    CASE_COLOURS,
+    POINT_LABEL,
+    POINT_STYLE,
+    coincide,
+    finish,
+    legend_outside,
+    new_figure,
+)
 from ..response import POINTS
 
 #: Figure number -> caption, as printed in the paper.
@@ -29,6 +37,14 @@ def _title(num: int) -> str:
     return f"Figure {num}. {CAPTIONS[num]}"
 
 
+#: Line style of each point in Figs. 7-9: a wide pale Q under the others, B* dashed on top,
+#: so that curves that coincide (B* and Q in cases a, d, e) both stay visible.
+LINE_STYLE = {"Q": dict(lw=3.2, alpha=0.55, zorder=2),
+              "PC": dict(lw=1.3, zorder=3),
+              "PL": dict(lw=1.3, zorder=3),
+              "Bstar": dict(lw=1.2, ls=(0, (4, 2)), zorder=4)}
+
+
 def fig4(responses, path):
     """θ(t) of every case in one axes (Eq. 33)."""
     fig, (ax,) = new_figure(height_per_row=4.0)
@@ -37,7 +53,7 @@ def fig4(responses, path):
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("swing angle θ [deg]")
     ax.grid(alpha=0.3)
-    ax.legend(ncol=5, loc="upper left")
+    legend_outside(fig, [ax], ncol=len(responses))
     return finish(fig, path, _title(4))
 
 
@@ -49,8 +65,8 @@ def _two_components(responses, point, num, path):
                     label=f"case {case}")
         ax.set_ylabel(f"$^N a^{{{POINT_LABEL[point].strip('$')}}} \\cdot b_{comp[1]}$ [{ACC}]")
         ax.grid(alpha=0.3)
-        ax.legend(ncol=5, loc="upper left", fontsize=8)
     axes[-1].set_xlabel("time t [s]")
+    legend_outside(fig, axes[:1], ncol=len(responses))
     return finish(fig, path, _title(num))
 
 
@@ -67,14 +83,23 @@ def fig6(responses, path):
 def _points_per_case(responses, column, ylabel, num, path):
     fig, axes = new_figure(len(responses), 1, height_per_row=2.2)
     for ax, (case, r) in zip(axes, responses.items(), strict=True):
+        values = {p: r.value(column.format(p), "us") for p in POINTS}
         for point in POINTS:
             colour, _ = POINT_STYLE[point]
-            ax.plot(r.t, r.value(column.format(point), "us"), color=colour,
-                    label=POINT_LABEL[point], lw=1.2 if point != "Q" else 1.8)
+            ax.plot(r.t, values[point], color=colour, label=POINT_LABEL[point],
+                    **LINE_STYLE[point])
+        names = list(POINTS)
+        same = [f"{POINT_LABEL[p]} = {POINT_LABEL[q]}" for i, p in enumerate(names)
+                for q in names[i + 1:] if coincide(values[p], values[q])]
+        if same:
+            ax.text(0.995, 0.97, "coincide: " + ", ".join(same), transform=ax.transAxes,
+                    ha="right", va="top", fontsize=8,
+                    bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
         ax.set_ylabel(f"case {case}\n{ylabel} [{ACC}]", fontsize=9)
         ax.grid(alpha=0.3)
-        ax.legend(ncol=4, loc="upper left", fontsize=8)
     axes[-1].set_xlabel("time t [s]")
+    legend_outside(fig, axes[:1], ncol=len(POINTS),
+                   title="B* dashed over Q (wide, pale) where they coincide", title_fontsize=8)
     return finish(fig, path, _title(num))
 
 
@@ -94,9 +119,10 @@ def fig9(responses, path):
 
 
 def fig10(responses, path, marker_every_s: float = 2.0):
-    """Trajectories in N of P_L, Q, P_C (altitude against eastward-positive n1)."""
+    """Trajectories in N of P_L, Q, P_C (altitude against eastward-positive n1); all cases
+    on the same axes limits and scale."""
     n = len(responses)
-    fig, axes = new_figure(1, n, width=3.2 * n, height_per_row=6.0, sharex=False)
+    fig, axes = new_figure(1, n, width=3.0 * n, height_per_row=3.3, sharex=True, sharey=True)
     for ax, (case, r) in zip(axes, responses.items(), strict=True):
         step = max(1, int(round(marker_every_s / (r.t[1] - r.t[0]))))
         for point in ("PL", "Q", "PC"):
@@ -104,13 +130,13 @@ def fig10(responses, path, marker_every_s: float = 2.0):
             x, h = r.value(f"r_{point}_n1", "us"), -r.value(f"r_{point}_n3", "us")
             ax.plot(x, h, color=colour, lw=0.8)
             ax.plot(x[::step], h[::step], ls="none", marker=marker, ms=3.5, color=colour,
-                    label=POINT_LABEL[point])
+                    label=f"{POINT_LABEL[point]} (marker every {marker_every_s:g} s)")
         ax.set_title(f"case {case}", fontsize=10)
         ax.set_xlabel("$r \\cdot n_1$ [ft]")
-        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_aspect("equal", adjustable="box")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("altitude $-r \\cdot n_3$ [ft]")
-    axes[0].legend(loc="lower left", fontsize=8)
+    legend_outside(fig, axes[:1], ncol=3)
     return finish(fig, path, _title(10))
 
 

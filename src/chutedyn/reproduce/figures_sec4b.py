@@ -1,20 +1,25 @@
-"""Figures 11 and 12 of the paper's Sec. IV.B: dumbbell (black) and our multibody (blue)."""
+"""Figures 11 and 12 of the paper's Sec. IV.B: the reduced dumbbell (black), the nonlinear
+dumbbell (grey) and our multibody model (blue), each case's panels on one scale."""
 
 from __future__ import annotations
 
-from ..plotting import finish, new_figure
+from ..plotting import finish, legend_outside, new_figure, note_zoom, same_scale
 from .sec4b import CASES_FIG11, CASES_FIG12, SPEEDS
 
+_MODELS = ("Dumbbell model, Eqs. 13 and 29 (black solid); nonlinear dumbbell, Eqs. 13, 16 "
+           "and 22 (grey dotted);\nchutedyn multibody in place of CAPDYN/FAST (blue dashed)")
+
 CAPTIONS = {
-    11: "Capsule and Parachute Speeds, Eastward. Capsule (left), Parachute (right).\n"
-        "Dumbbell model (black), chutedyn multibody (blue, in place of CAPDYN/FAST)",
-    12: "Capsule Speeds, Eastward and Downward. Eastward (left), Downward (right).\n"
-        "Dumbbell model (black), chutedyn multibody (blue, in place of CAPDYN/FAST)",
+    11: "Capsule and Parachute Speeds, Eastward. Capsule (left), Parachute (right).\n" + _MODELS,
+    12: "Capsule Speeds, Eastward and Downward. Eastward (left), Downward (right).\n" + _MODELS,
 }
 
 STYLE = {"dumbbell": ("black", "-", "dumbbell (Eqs. 13, 29)"),
          "nonlinear": ("tab:gray", ":", "nonlinear dumbbell (Eqs. 13, 16, 22)"),
-         "multibody": ("tab:blue", "--", "chutedyn multibody")}
+         "multibody": ("tab:blue", "--", "chutedyn multibody (in place of CAPDYN/FAST)")}
+
+#: Smallest vertical span of a speed panel [ft/s].
+MIN_SPAN = 0.5
 
 
 def _grid(runs, cases, quantities, num, path):
@@ -29,9 +34,14 @@ def _grid(runs, cases, quantities, num, path):
             ax.set_title(f"case {case}: {SPEEDS[q][2]}", fontsize=9)
             ax.set_ylabel("ft/s")
             ax.grid(alpha=0.3)
+    for j in range(len(quantities)):  # the cases of one quantity share one scale
+        column = axes[j::len(quantities)]
+        same_scale(column, min_span=MIN_SPAN)
+        for ax in column:
+            note_zoom(ax, "ft/s")
     for ax in axes[-len(quantities):]:
         ax.set_xlabel("time t [s]")
-    axes[0].legend(fontsize=8, loc="upper right")
+    legend_outside(fig, axes[:1], ncol=3)
     return finish(fig, path, f"Figure {num}. {CAPTIONS[num]}")
 
 
