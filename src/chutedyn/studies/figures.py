@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..plotting import finish, new_figure
+from ..plotting import coincide, finish, legend_outside, new_figure
 from ..units import display_unit, from_si, pretty_unit
 from .pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
 
@@ -28,6 +28,10 @@ def _unit(kind, units):
     return pretty_unit(display_unit(kind, units))
 
 
+#: Dash patterns of the curves other than the scenario's, so that coinciding curves show.
+DASHES = ((0, (6, 3)), (0, (2, 2)), (0, (8, 3, 2, 3)), (0, (1, 3)))
+
+
 def plot_conclusion(c: Conclusion, path, units: str = "us") -> Path:
     """L_L, period (and descent rate) along the conclusion's variable; Table 2 point marked."""
     panels = PANELS[c.number]
@@ -36,24 +40,32 @@ def plot_conclusion(c: Conclusion, path, units: str = "us") -> Path:
     bx = float(from_si(c.base_x, c.kind, units))
     for ax, name in zip(axes, panels, strict=True):
         kind = CURVE_QUANTITIES[name][0]
-        for cu in c.curves:
-            style = dict(lw=2.0, color="black") if cu.base else dict(lw=1.2, ls="--")
-            ax.plot(x, from_si(cu.values[name], kind, units),
-                    label=f"{cu.label}: {cu.trend}", **style)
+        ys = [from_si(cu.values[name], kind, units) for cu in c.curves]
+        others = iter(DASHES)
+        for cu, y in zip(c.curves, ys, strict=True):
+            style = (dict(lw=3.0, color="black", alpha=0.6, zorder=2) if cu.base
+                     else dict(lw=1.4, ls=next(others, "--"), zorder=3))
+            ax.plot(x, y, label=f"{cu.label}: {cu.trend}", **style)
         by = float(from_si(c.base_values[name], kind, units))
         ax.plot([bx], [by], "r*", ms=12, label="Table 2 point", zorder=5)
-        top = max(np.nanmax(from_si(cu.values[name], kind, units)) for cu in c.curves)
+        unit = _unit(kind, units)
+        ax.set_ylabel(f"{name} [{unit}]")
+        top = max(np.nanmax(y) for y in ys)
         if top > CAP * by:  # near static divergence L_L and the period grow without bound
             ax.set_ylim(0.0, CAP * by)
+            ax.set_ylabel(f"{name} [{unit}]\naxis cut at {CAP:g}x Table 2 value", fontsize=9)
+        if len(ys) > 1 and all(coincide(ys[0], y) for y in ys[1:]):
+            ax.text(0.99, 0.95, f"all {len(ys)} curves coincide", transform=ax.transAxes,
+                    ha="right", va="top", fontsize=8,
+                    bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
         for e in c.edges:
             ex = float(from_si(e.value, c.kind, units))
             ax.axvline(ex, color="tab:red", lw=1.0, ls=":")
             ax.axvspan(min(x.min(), ex), ex, color="tab:red", alpha=0.08, label=e.label)
-        ax.set_ylabel(f"{name} [{_unit(kind, units)}]")
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7, loc="best")
     axes[-1].set_xlabel(c.x_label(units))
     axes[0].set_title(f"holds for {c.holds_for}", fontsize=8)
+    legend_outside(fig, axes, ncol=2)
     return finish(fig, path, textwrap.fill(f"Conclusion {c.number}: {c.statement}", 90))
 
 
@@ -64,9 +76,12 @@ def plot_pivot_study(study: PivotStudy, out_dir, units: str = "us") -> list[Path
             for c in study.conclusions]
 
 
-def _levels(values, n=12, symmetric=False):
-    """Contour levels spanning the 2nd-98th percentile of the finite values (symmetric:
-    +/- the 80th percentile of their magnitude, so that a divergence does not wash out 0)."""
+def _levels(values, n=10, symmetric=False):
+    """Round contour levels (:class:`matplotlib.ticker.MaxNLocator`) over the 2nd-98th
+    percentile of the finite values (symmetric: +/- the 80th percentile of their magnitude,
+    so that a divergence does not wash out 0)."""
+    from matplotlib.ticker import MaxNLocator
+
     v = np.asarray(values)[np.isfinite(values)]
     if v.size == 0:
         return None
@@ -76,7 +91,29 @@ def _levels(values, n=12, symmetric=False):
         lo, hi = -m, m
     if hi <= lo:
         return None
-    return np.linspace(lo, hi, n)
+    levels = MaxNLocator(nbins=n, symmetric=symmetric).tick_values(lo, hi)
+    return levels[(levels >= lo - 1e-12 * abs(hi - lo)) | (levels == levels.min())]
+
+
+#: Hatching and text of the places where a map's quantity is undefined.
+UNDEFINED = {"static": ("xx", "statically divergent ($\\omega_n^2 \\leq 0$): no pendulum"),
+             "no_oscillation": ("//", "no oscillation ($\\omega_d = 0$, $|\\zeta| \\geq 1$): "
+                                      "period undefined")}
+
+
+def _hatch(ax, x, y, mask, kind):
+    """Hatch the cells of ``mask`` (``[ix, iy]``) and label them for the legend."""
+    if not np.any(mask):
+        return
+    ax.contourf(x, y, mask.T.astype(float), levels=[0.5, 1.5], colors="none",
+                hatches=[UNDEFINED[kind][0]])
+    _legend_patch(ax, kind)
+
+
+def _legend_patch(ax, kind):
+    """An empty hatched patch carrying the legend entry of ``kind`` (:data:`UNDEFINED`)."""
+    hatch, label = UNDEFINED[kind]
+    ax.fill([], [], facecolor="white", edgecolor="0.3", hatch=hatch, label=label)
 
 
 def _contour(ax, x, y, z, label, base, *, symmetric=False, cmap="viridis", overlay=None):
@@ -88,25 +125,29 @@ def _contour(ax, x, y, z, label, base, *, symmetric=False, cmap="viridis", overl
         ax.set_ylim(np.min(y), np.max(y))
     else:
         cs = ax.contourf(x, y, z.T, levels=levels, cmap=cmap, extend="both")
-        ax.figure.colorbar(cs, ax=ax, label=label)
+        ax.figure.colorbar(cs, ax=ax, label=label, ticks=levels[::2])
         lines = ax.contour(x, y, z.T, levels=levels[::2], colors="k", linewidths=0.5)
-        ax.clabel(lines, fontsize=6, fmt="%.3g")
+        ax.clabel(lines, fontsize=6, fmt="%g")
         if overlay is not None:
             ax.contour(x, y, overlay.T, levels=levels[::2], colors="white", linewidths=0.9,
                        linestyles="--")
-    ax.plot(*base, "r*", ms=12)
+            ax.plot([], [], color="0.6", ls="--", lw=0.9,
+                    label="coupled model (white dashed contours)")
+    ax.plot(*base, "r*", ms=12, label="the scenario")
 
 
 def plot_design_map(m, path, units: str = "us") -> Path:
     """Four panels: L_L, period, damping ratio over x x y; b over C_N_alpha_dot x C_N_alpha.
 
-    Coupled-model values, when present, are dashed white contours over the paper's.
+    Coupled-model values, when present, are dashed white contours over the paper's. Where a
+    quantity is undefined the panel is hatched and the legend says why.
     """
     fig, axes = new_figure(2, 2, width=12.0, height_per_row=4.4, sharex=False)
     x, y = m.x.display(units), m.y.display(units)
     base = (float(from_si(m.base[0], m.x.parameter.kind, units)),
             float(from_si(m.base[1], m.y.parameter.kind, units)))
     has_coupled = any(f.source == "coupled" for f in m.fields)
+    static = ~np.isfinite(m.field("L_L").values)
     for ax, name, cmap, sym in zip(axes[:3], ("L_L", "period", "zeta"),
                                    ("viridis", "cividis", "RdBu"), (False, False, True),
                                    strict=True):
@@ -115,6 +156,8 @@ def plot_design_map(m, path, units: str = "us") -> Path:
         label = f"{name} [{_unit(f.kind, units)}]"
         _contour(ax, x, y, from_si(f.values, f.kind, units), label, base, symmetric=sym,
                  cmap=cmap, overlay=None if overlay is None else from_si(overlay, f.kind, units))
+        _hatch(ax, x, y, static, "static")
+        _hatch(ax, x, y, ~np.isfinite(f.values) & ~static, "no_oscillation")
         ax.set_xlabel(m.x.label(units))
         ax.set_ylabel(m.y.label(units))
         ax.set_title(f"{name} (paper{' solid, coupled dashed' if overlay is not None else ''}"
@@ -128,12 +171,13 @@ def plot_design_map(m, path, units: str = "us") -> Path:
                    linewidths=2.0, linestyles="--")
         ax.plot([], [], color="magenta", ls="--", label="b = 0 (coupled modes)")
     if m.slope.min() <= m.static_edge <= m.slope.max():
-        ax.axhspan(m.slope.min(), m.static_edge, color="grey", alpha=0.4,
-                   label="statically divergent (omega_n^2 <= 0)")
+        ax.axhspan(m.slope.min(), m.static_edge, facecolor="white", edgecolor="0.3",
+                   hatch=UNDEFINED["static"][0], lw=0.0)
+        _legend_patch(ax, "static")
     ax.set_xlim(m.unsteady.min(), m.unsteady.max())
     ax.set_xlabel("C_N_alpha_dot [s/rad]")
     ax.set_ylabel("C_N_alpha [1/rad]")
     ax.set_title("stability: b > 0 right of the boundary (damped), b < 0 left (growing)",
                  fontsize=9)
-    ax.legend(fontsize=7, loc="lower right")
+    legend_outside(fig, axes, ncol=3)
     return finish(fig, path, "Design map (red star: the scenario)")
