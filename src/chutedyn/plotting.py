@@ -139,7 +139,7 @@ def note_zoom(ax, unit: str) -> bool:
     lo, hi = ax.get_ylim()
     if lo <= 0.0 <= hi or (hi - lo) >= ZOOM_FRACTION * max(abs(lo), abs(hi)):
         return False
-    ax.set_ylabel(f"{ax.get_ylabel()}\naxis zoomed: range {hi - lo:.2g} {unit}")
+    ax.set_ylabel(f"{ax.get_ylabel()}\naxis zoomed: range {float(f'{hi - lo:.2g}'):g} {unit}")
     return True
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ..files import output_folder
-from ..plotting import finish, new_figure
+from ..plotting import finish, legend_outside, new_figure
 from ..units import display_unit, from_si, pretty_unit
 from .result import IdentifyResult
 
@@ -27,12 +27,12 @@ def plot_swing(result: IdentifyResult, path) -> Path:
     ax.plot(result.t, np.degrees(result.theta_fit), color="tab:red",
             label=f"fit (Eq. 33): T = {result.fit.period:.4g} s, b = {result.fit.b:.3g} 1/s")
     ax.set_ylabel("θ in the pendulum plane [deg]")
-    ax.legend(loc="upper right", fontsize=8)
     ax2.plot(result.t, np.degrees(result.phi), ".", ms=2, color="tab:blue")
     ax2.set_ylabel("φ across the plane [deg]")
     ax2.set_xlabel("time t [s]")
     for a in (ax, ax2):
         a.grid(alpha=0.3)
+    legend_outside(fig, [ax], ncol=2)
     name = Path(result.source).name
     return finish(fig, path, f"Swing angle of the capsule-cluster line ({name})")
 
@@ -50,7 +50,7 @@ def plot_pivot(result: IdentifyResult, path, units: str = "us") -> Path:
                 label=f"{what}, as measured")
     p = result.pivot
     L_L, sig = (float(from_si(v, "length", units)) for v in (p.L_L, p.L_L_sigma))
-    ax.axvspan(L_L - 2 * sig, L_L + 2 * sig, color="tab:red", alpha=0.15)
+    ax.axvspan(L_L - 2 * sig, L_L + 2 * sig, color="tab:red", alpha=0.15, label="$L_L$ ± 2σ")
     ax.axvline(L_L, color="tab:red", lw=1, label=f"measured $L_L$ = {L_L:.4g} ± {sig:.2g} {lu}")
     if result.model is not None:
         eq41 = float(from_si(result.model.L_L_eq41, "length", units))
@@ -63,7 +63,7 @@ def plot_pivot(result: IdentifyResult, path, units: str = "us") -> Path:
     ax.set_ylabel(f"RMS acceleration about the mean [{au}]")
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    legend_outside(fig, [ax], ncol=3)
     return finish(fig, path,
                   "Acceleration along the capsule-cluster line (pivot point, Sec. III.G)")
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from ..files import output_folder
-from ..plotting import finish, new_figure
+from ..plotting import finish, legend_outside, new_figure
 from ..units import display_unit, pretty_unit
 from .summary import Summary
 
@@ -71,7 +71,7 @@ def plot_footprint(s: Summary, path, units: str = "us") -> Path | None:
     ax.set_ylabel(_label(s, FOOTPRINT[1], units))
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
-    ax.legend()
+    legend_outside(fig, [ax], ncol=1)
     return finish(fig, path, "Landing footprint")
 
 

@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..files import written
 from ..results import TimeSeries
 
 
@@ -21,9 +20,12 @@ def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Pa
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from ..plotting import coincide, note_zoom, save
+
     tension = [n for n in series.names if n.startswith("T_")]
     rows = 3 if tension else 2
-    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows), sharex=True)
+    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows + 0.6), sharex=True,
+                           layout="constrained")
     t = series.t
     if "theta" in series:
         ax[0].plot(t, np.degrees(series["theta"]))
@@ -34,22 +36,22 @@ def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Pa
             ax[1].plot(t, sign * series.value(name, units), label=label)
     ax[1].set_ylabel(f"capsule speed [{series.unit('v_PL_n1', units)}]" if "v_PL_n1" in series
                      else "capsule speed")
-    ax[1].legend(loc="best")
-    for name in tension:
-        ax[2].plot(t, series.value(name, units), label=name)
+    ax[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    drawn = []
+    for i, name in enumerate(tension):  # later risers dashed, narrower: coinciding ones show
+        y = series.value(name, units)
+        same = [n for n, v in drawn if coincide(v, y)]
+        ax[2].plot(t, y, lw=max(3.0 - 1.2 * i, 1.0), ls="-" if i == 0 else (0, (4, 2 + i)),
+                   label=name + (f" (coincides with {same[0]})" if same else ""))
+        drawn.append((name, y))
     if tension:
-        ax[2].set_ylabel(f"riser tension [{series.unit(tension[0], units)}]")
-        ax[2].legend(loc="best")
+        unit = series.unit(tension[0], units)
+        ax[2].set_ylabel(f"riser tension [{unit}]")
+        note_zoom(ax[2], unit)
+        ax[2].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax[-1].set_xlabel("t [s]")
     for a in ax:
         a.grid(True, alpha=0.3)
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
-    path = Path(path)
-    try:
-        with written(path) as tmp:
-            fig.savefig(tmp, dpi=110)
-    finally:
-        plt.close(fig)
-    return path
+    return save(fig, path)

@@ -26,7 +26,6 @@ import sys
 import numpy as np
 
 from ..core import aerodynamics, pivot
-from ..files import written
 from ..options import InitialCondition, ModelOptions
 from ..presets import preset
 from ..simulation import simulate
@@ -94,8 +93,11 @@ def figure(series, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from ..plotting import legend_outside, save
+
     dampings = sorted({d for _, d in series}, reverse=True)
-    fig, axes = plt.subplots(1, len(dampings), figsize=(11, 3.8), sharey=True)
+    fig, axes = plt.subplots(1, len(dampings), figsize=(11, 4.0), sharey=True, sharex=True,
+                             layout="constrained")
     for ax, damping in zip(np.atleast_1d(axes), dampings, strict=True):
         for n in (2, 3):
             s = series[(n, damping)]
@@ -103,14 +105,9 @@ def figure(series, path):
         ax.set_title(f"unstable C_N curve, psi = 10 deg, {damping}")
         ax.set_xlabel("t [s]")
         ax.grid(True, alpha=0.3)
-        ax.legend()
     np.atleast_1d(axes)[0].set_ylabel("swing angle from vertical [deg]")
-    fig.tight_layout()
-    try:
-        with written(path) as tmp:
-            fig.savefig(tmp, dpi=110)
-    finally:
-        plt.close(fig)
+    legend_outside(fig, np.atleast_1d(axes)[:1], ncol=2)
+    save(fig, path)
 
 
 def main(argv=None):
