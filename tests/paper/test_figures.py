@@ -4,12 +4,14 @@ Each figure of :mod:`chutedyn.reproduce.figures` (Figs. 4-10) and
 :mod:`chutedyn.reproduce.figures_sec4b` (Figs. 11-12) is drawn at :data:`DPI` under a fixed
 style (matplotlib's ``default`` style, the Agg backend, DejaVu Sans, no antialiasing,
 which keeps the PNGs small) and compared with
-``tests/baseline/figNN.png`` by :func:`matplotlib.testing.compare.compare_images` with an
-RMS tolerance of :data:`TOL`.
+``tests/paper/baseline/figNN.png`` by :func:`matplotlib.testing.compare.compare_images` with an
+RMS tolerance of :data:`TOL`. The same figure renders to the same pixels (RMS 0); one
+curve of Fig. 4 scaled by 1.3, or drawn at 60 % of its time axis, differs by RMS 11-12,
+so the tolerance leaves room only for rendering differences of other library versions.
 
 Regenerate the baselines after an intended change of a figure with::
 
-    CHUTEDYN_UPDATE_BASELINES=1 pytest tests/test_figures.py
+    CHUTEDYN_UPDATE_BASELINES=1 pytest tests/paper/test_figures.py
 
 and look at the new PNGs before committing them.
 """
@@ -34,7 +36,7 @@ from chutedyn.reproduce.sec4b import sec4b_runs  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
 DPI = 45
-TOL = 12.0
+TOL = 2.0
 UPDATE = bool(os.environ.get("CHUTEDYN_UPDATE_BASELINES"))
 
 pytestmark = pytest.mark.slow
