@@ -60,6 +60,12 @@ validation:
 
 plugins:
   - search
+  # the tutorials: jupytext Markdown notebooks, shown as notebooks (tests/test_tutorials.py
+  # executes them; executing them here would add half a minute to every build)
+  - mkdocs-jupyter:
+      include: ["tutorials/*.md"]
+      execute: false
+      include_source: true
   - autorefs
   - mkdocstrings:
       default_handler: python
@@ -96,6 +102,11 @@ nav:
       - Studies: studies.md
       - Monte Carlo: montecarlo.md
       - Flight-test identification: identify.md
+  - Tutorials:
+      - tutorials/index.md
+      - Reproduce the paper: tutorials/reproduce-the-paper.md
+      - Your own cluster: tutorials/your-own-cluster.md
+      - Reconstruct a drop test: tutorials/reconstruct-a-drop-test.md
   - Theory:
       - Model and equation map: model.md
       - Nonlinear dumbbell: dumbbell.md
