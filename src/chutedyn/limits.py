@@ -102,7 +102,7 @@ def check_output_grid(what: str, t_end: float, dt_out: float, columns: int) -> i
 
 
 def sample_times(what: str, t_end: float, dt_out: float, columns: int) -> np.ndarray:
-    """The output times ``k dt_out`` [s] up to ``t_end``, after :func:`check_duration` and
+    """The output times ``k dt_out <= t_end`` [s], after :func:`check_duration` and
     :func:`check_output_grid`.
 
     Raises
@@ -112,4 +112,8 @@ def sample_times(what: str, t_end: float, dt_out: float, columns: int) -> np.nda
     """
     t_end = check_duration(what, t_end)
     check_output_grid(what, t_end, dt_out, columns)
-    return np.arange(0.0, t_end + dt_out / 2, dt_out)
+    t = np.arange(0.0, t_end + dt_out / 2, dt_out)
+    # the grid's points up to t_end (its last k dt_out may round a hair past it)
+    t = t[t <= t_end * (1.0 + 1e-12)]
+    t[-1] = min(t[-1], t_end)
+    return t

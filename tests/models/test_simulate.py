@@ -150,3 +150,9 @@ def test_public_api():
         assert name in chutedyn.__all__ and getattr(chutedyn, name)
     for gone in ("simulate_dumbbell", "simulate_multibody", "MultibodyOptions"):
         assert not hasattr(chutedyn, gone) and not hasattr(chutedyn.multibody, gone)
+
+
+@pytest.mark.parametrize("model", ["dumbbell", "reduced"])
+def test_an_end_time_off_the_output_grid(model):
+    run = chutedyn.simulate(chutedyn.preset("b"), model, until=130.19)
+    assert run.series.t[-1] <= 130.19 and run.series.t[-1] == pytest.approx(130.1)

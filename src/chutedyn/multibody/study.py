@@ -86,30 +86,6 @@ def study(flyouts_deg=(5.0, 10.0, 15.0), dampings=("zero-total", "quasi-steady")
     return rows, series
 
 
-def figure(series, path):
-    """Swing angle against time for two and three canopies, both conventions."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..plotting import legend_outside, save
-
-    dampings = sorted({d for _, d in series}, reverse=True)
-    fig, axes = plt.subplots(1, len(dampings), figsize=(11, 4.0), sharey=True, sharex=True,
-                             layout="constrained")
-    for ax, damping in zip(np.atleast_1d(axes), dampings, strict=True):
-        for n in (2, 3):
-            s = series[(n, damping)]
-            ax.plot(s.t, np.degrees(s["swing"]), label=f"{n} canopies")
-        ax.set_title(f"unstable C_N curve, psi = 10 deg, {damping}")
-        ax.set_xlabel("t [s]")
-        ax.grid(True, alpha=0.3)
-    np.atleast_1d(axes)[0].set_ylabel("swing angle from vertical [deg]")
-    legend_outside(fig, np.atleast_1d(axes)[:1], ncol=2)
-    save(fig, path)
-
-
 def main(argv=None):
     """Run the two- vs three-canopy study; print its table and write its figure."""
     argv = sys.argv[1:] if argv is None else argv
@@ -122,7 +98,9 @@ def main(argv=None):
               f"{r['trim_glide_deg']:.2f} | {r['swing_0_20_deg']:.2f} | "
               f"{r['swing_80_100_deg']:.2f} |")
     if argv:
-        figure(series, argv[0])
+        from .plot import plot_cluster_study
+
+        plot_cluster_study(series, argv[0])
 
 
 if __name__ == "__main__":
