@@ -41,7 +41,7 @@ def sec4b_findings(runs) -> list[Finding]:
         + ", ".join(f"{a:.3g}" for a in par["multibody"]) + " ft/s",
         bool(all(np.all(np.diff(cap[m]) > 0) and np.all(np.diff(par[m]) < 0) for m in cap))))
 
-    rows, apart = [], []
+    rows, apart, held = [], [], []
     close = True
     for c in "abc":
         for q in ("capsule_east", "parachute_east"):
@@ -51,17 +51,21 @@ def sec4b_findings(runs) -> list[Finding]:
                         f"{_rms(runs[c], q, 'dumbbell', 'multibody'):.2f} ft/s "
                         f"(multibody vs nonlinear dumbbell "
                         f"{_rms(runs[c], q, 'nonlinear', 'multibody'):.2f} ft/s)")
-            agree = (abs(pm / pd - 1) < 0.02
-                     and _rms(runs[c], q, "dumbbell", "multibody") < 0.15 * ad)
+            rms = _rms(runs[c], q, "dumbbell", "multibody")
+            agree = abs(pm / pd - 1) < 0.02 and rms < 0.15 * ad
             close &= agree
-            if not agree:
-                apart.append(f"case {c} {q.split('_')[0]}: amplitude {am / ad - 1:+.0%}, mean "
-                             f"{om - od:+.2f} ft/s in the multibody model")
+            if agree:
+                held.append(f"{c} {q.split('_')[0]}")
+            else:
+                apart.append(f"case {c} {q.split('_')[0]}: RMS difference {rms:.2f} ft/s "
+                             f"= {rms / ad:.0%} of the amplitude (amplitude {am / ad - 1:+.0%},"
+                             f" mean {om - od:+.2f} ft/s in the multibody model)")
     out.append(Finding(
         11, "The dumbbell's results are in very good agreement with the multibody "
             "simulations (CAPDYN and FAST; here chutedyn's multibody).",
         "multibody against the reduced dumbbell: " + "; ".join(rows) + ". Agreement (periods "
-        "within 2 %, RMS difference below 15 % of the amplitude) holds in cases a and c. "
+        "within 2 %, RMS difference below 15 % of the amplitude) holds for "
+        + (", ".join(held) or "none") + ". "
         "Where C_Nα is neither 0 nor C_A (case b) the reduced dumbbell's mean "
         "eastward speed drifts from the trim glide because its normal force does not see "
         "B*'s change of velocity; the nonlinear dumbbell, which does, follows the "
