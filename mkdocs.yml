@@ -64,7 +64,7 @@ plugins:
   # executes them; executing them here would add half a minute to every build)
   - mkdocs-jupyter:
       include: ["tutorials/*.md"]
-      execute: false
+      execute: true
       include_source: true
   - autorefs
   - mkdocstrings:
