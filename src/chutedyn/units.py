@@ -63,11 +63,17 @@ SI_UNITS: dict[str, str] = {
     "dimensionless": "",
 }
 
+#: What a user reads of angles, in either unit system: degrees (the numeric core and
+#: Python objects stay in radians). Angular frequencies (``frequency``) and slopes per
+#: angle stay per radian, as in the paper.
+_DEGREES = {"angle": "deg", "angular_rate": "deg/s", "angular_acceleration": "deg/s**2"}
+
 #: Display unit of each kind of quantity in each output unit system.
 DISPLAY_UNITS: dict[str, dict[str, str]] = {
-    "si": dict(SI_UNITS),
+    "si": {**SI_UNITS, **_DEGREES},
     "us": {
         **SI_UNITS,
+        **_DEGREES,
         "length": "ft",
         "area": "ft**2",
         "mass": "slug",
@@ -93,6 +99,7 @@ _PRETTY = {
     "lbf/ft**2": "lbf/ft^2",
     "kg*m**2": "kg*m^2",
     "slug*ft**2": "slug*ft^2",
+    "deg/s**2": "deg/s^2",
     "": "-",
 }
 

@@ -94,4 +94,4 @@ def test_cli_dumbbell_with_table_and_atmosphere(cli, tmp_path):
     import pandas as pd
 
     df = pd.read_csv(out)
-    assert len(df) == 201 and "theta [rad]" in df.columns
+    assert len(df) == 201 and "theta [deg]" in df.columns

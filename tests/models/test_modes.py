@@ -161,7 +161,8 @@ def test_to_dict_units():
     assert us["trim"]["vx"] == {"value": pytest.approx(-5.937, abs=1e-3), "unit": "ft/s"}
     assert si["trim"]["vx"]["value"] == pytest.approx(-5.937 * 0.3048, abs=1e-3)
     pend_us, pend_si = us["modes"][0]["eigenvector"], si["modes"][0]["eigenvector"]
-    assert pend_us["vx"]["unit"] == "(ft/s)/rad" and pend_si["x"]["unit"] == "m/rad"
+    # per degree of swing, as every angle a user reads
+    assert pend_us["vx"]["unit"] == "(ft/s)/deg" and pend_si["x"]["unit"] == "m/deg"
     assert pend_us["vx"]["imag"] == pytest.approx(pend_si["vx"]["imag"] / 0.3048)
     assert us["coupled"]["b"] == si["coupled"]["b"]
     assert us["difference"]["omega_d_percent"] == pytest.approx(

@@ -76,4 +76,4 @@ def test_cli_simulate_dumbbell_writes_its_series(tmp_path):
     out = tmp_path / "d.csv"
     assert main(["simulate", "--case", "b", "--model", "dumbbell", "--until", "20",
                  "--out", str(out)]) == 0
-    assert "theta [rad]" in out.read_text().splitlines()[0]
+    assert "theta [deg]" in out.read_text().splitlines()[0]

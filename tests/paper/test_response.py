@@ -1,5 +1,7 @@
 """Kinematics of Sec. IV.A: the pivot point's acceleration and consistency of the results."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -63,7 +65,8 @@ def test_initial_conditions_of_sec4a(responses):
     assert r.value("r_Bstar_n1", "us")[0] == pytest.approx(-10.0)
     assert r.value("r_Bstar_n3", "us")[0] == pytest.approx(-4270.0)
     assert r.value("v_Bstar_n1", "us")[0] == pytest.approx(-20.0)
-    assert r.value("theta_dot", "si")[0] == pytest.approx(0.0873)
+    assert r["theta_dot"][0] == pytest.approx(0.0873)  # SI inside, deg/s shown
+    assert r.value("theta_dot", "si")[0] == pytest.approx(math.degrees(0.0873))
 
 
 def test_bad_time_grid_is_rejected():
@@ -76,7 +79,7 @@ def test_bad_time_grid_is_rejected():
 def test_result_converts_to_tables(responses, tmp_path):
     r = responses["a"]
     df = r.to_pandas("us")
-    assert "a_Q_b3 [ft/s^2]" in df.columns and "theta [rad]" in df.columns
+    assert "a_Q_b3 [ft/s^2]" in df.columns and "theta [deg]" in df.columns
     ds = r.to_xarray("si")
     assert ds["r_PL_n1"].attrs["units"] == "m"
     path = r.write(tmp_path / "a.parquet")

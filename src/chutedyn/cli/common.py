@@ -116,30 +116,6 @@ def whole_number(minimum: int):
     return parse
 
 
-def angles_in_degrees(obj):
-    """``obj`` with every ``{"value", "unit": "rad", ...}`` entry converted to degrees.
-
-    Parameters
-    ----------
-    obj : dict, list or scalar
-        A ``to_dict`` result: quantities as ``{"value": v, "unit": u}`` (with an optional
-        ``"sigma"`` in the same unit). Rates (rad/s) and slopes (1/rad) are left as they are.
-
-    Returns
-    -------
-    dict, list or scalar
-        A copy, angles in deg, unit ``"deg"``.
-    """
-    if isinstance(obj, dict):
-        if obj.get("unit") == "rad" and "value" in obj:
-            return {k: (math.degrees(v) if k in ("value", "sigma") and isinstance(v, float | int)
-                        else v) for k, v in obj.items()} | {"unit": "deg"}
-        return {k: angles_in_degrees(v) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [angles_in_degrees(v) for v in obj]
-    return obj
-
-
 def dumps_json(obj) -> str:
     """JSON text with non-finite floats written as null (JSON has no inf or NaN)."""
     return json.dumps(_clean(obj), indent=2)

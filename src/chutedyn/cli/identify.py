@@ -5,7 +5,6 @@ from __future__ import annotations
 from ..errors import ChutedynError
 from .common import (
     add_quiet_option,
-    angles_in_degrees,
     dumps_json,
     format_quantity_table,
     progress_printer,
@@ -94,7 +93,7 @@ def run(args):
     say(f"stage 2/{stages}: swing fit, pivot search"
         + (", model inversion" if scenario is not None else ""))
     result = identify(trajectory, scenario)
-    d = angles_in_degrees(result.to_dict(args.units))
+    d = result.to_dict(args.units)
     if args.plot:
         say(f"stage 3/{stages}: figures")
     paths = write_plots(result, args.plot, args.units) if args.plot else []

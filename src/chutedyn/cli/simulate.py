@@ -7,7 +7,6 @@ from ..errors import ChutedynError
 from ..files import output_file
 from .common import (
     add_scenario_options,
-    angles_in_degrees,
     dumps_json,
     format_quantity_table,
     positive_float,
@@ -135,7 +134,7 @@ def run(args):
                                            density=args.density, wind=_wind(args)),
                       solver=SolverOptions(rtol=args.rtol, atol=args.atol, dt_out=args.dt_out))
     series = result.series
-    summary = angles_in_degrees(result.landing.to_dict(args.units)) if result.landing else {}
+    summary = result.landing.to_dict(args.units) if result.landing else {}
     series.write(out, units=args.units)
     if args.plot:
         from ..multibody.plot import plot_run
