@@ -69,6 +69,13 @@ class LinearAnalysis:
     omega_n2: np.ndarray
     regime_code: np.ndarray
 
+    def __repr__(self) -> str:
+        if self.shape:
+            return f"LinearAnalysis({np.prod(self.shape)} parameter sets, shape {self.shape}, SI)"
+        return (f"LinearAnalysis(SI: L_L = {float(self.L_L):.6g} m, period = "
+                f"{float(self.period):.6g} s, b = {float(self.b):.6g} 1/s, omega_n = "
+                f"{float(self.omega_n):.6g} rad/s, regime {self.regime})")
+
     @property
     def regime(self):
         """Regime name (str) or array of names, from :data:`~chutedyn.core.linear.REGIMES`."""

@@ -18,7 +18,7 @@ import numpy as np
 
 from .errors import ChutedynError
 from .files import written
-from .units import display_unit, from_si, pretty_unit
+from .units import SI_UNITS, display_unit, from_si, pretty_unit
 
 
 def readonly(a, dtype=float) -> np.ndarray:
@@ -71,6 +71,13 @@ class TimeSeries:
 
     def __len__(self) -> int:
         return len(self.t)
+
+    def __repr__(self) -> str:
+        span = f"t = {self.t[0]:g} .. {self.t[-1]:g} s" if len(self.t) else "no samples"
+        names = ", ".join(f"{n} [{SI_UNITS[k] or '-'}]" for n, (k, _, _) in
+                          list(self.columns.items())[:6])
+        more = f", ... ({len(self.columns)} columns)" if len(self.columns) > 6 else ""
+        return f"TimeSeries({len(self.t)} samples, {span}, SI: {names}{more})"
 
     @property
     def names(self) -> list[str]:

@@ -156,3 +156,10 @@ def test_public_api():
 def test_an_end_time_off_the_output_grid(model):
     run = chutedyn.simulate(chutedyn.preset("b"), model, until=130.19)
     assert run.series.t[-1] <= 130.19 and run.series.t[-1] == pytest.approx(130.1)
+
+
+def test_python_objects_say_they_hold_si():
+    series = chutedyn.simulate(chutedyn.preset("a"), "dumbbell", until=2.0).series
+    assert "SI: r_Bstar_n1 [m]" in repr(series) and "t = 0 .. 2 s" in repr(series)
+    la = chutedyn.analyze(chutedyn.preset("a"))
+    assert repr(la).startswith("LinearAnalysis(SI: L_L = 34.8767 m")
