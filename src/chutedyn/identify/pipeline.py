@@ -31,7 +31,7 @@ from .inversion import invert_linear_model
 from .pivot_search import pivot_search
 from .reading import Trajectory, read_trajectory
 from .result import IdentifyResult
-from .smoothing import reject_outliers, segments, smoothed_derivative
+from .smoothing import GAP_FACTOR, reject_outliers, segments, smoothed_derivative
 from .swing import swing_angle
 
 #: Fewest samples accepted.
@@ -39,7 +39,7 @@ MIN_SAMPLES = 30
 
 
 def identify(trajectory: Trajectory, scenario: Scenario | None = None, *,
-             cutoff_factor: float = 2.5, gap_factor: float = 5.0,
+             cutoff_factor: float = 2.5, gap_factor: float = GAP_FACTOR,
              outlier_threshold: float = 5.0, seed: int = 0) -> IdentifyResult:
     """Reconstruct the pendulum motion of a measured trajectory (module docstring).
 

@@ -14,6 +14,7 @@ from ..files import output_folder
 from ..plotting import finish, legend_outside, new_figure
 from ..units import display_unit, from_si, pretty_unit
 from .result import IdentifyResult
+from .smoothing import segments
 
 
 def _u(kind, units):
@@ -24,8 +25,10 @@ def plot_swing(result: IdentifyResult, path) -> Path:
     """Measured swing angle and the fitted damped sinusoid; swing across the plane."""
     fig, (ax, ax2) = new_figure(2, 1)
     ax.plot(result.t, np.degrees(result.theta), ".", ms=2, color="0.4", label="measured θ")
-    ax.plot(result.t, np.degrees(result.theta_fit), color="tab:red",
-            label=f"fit (Eq. 33): T = {result.fit.period:.4g} s, b = {result.fit.b:.3g} 1/s")
+    for k, run in enumerate(segments(result.t)):  # no line across a data gap
+        ax.plot(result.t[run], np.degrees(result.theta_fit[run]), color="tab:red",
+                label=None if k else
+                f"fit (Eq. 33): T = {result.fit.period:.4g} s, b = {result.fit.b:.3g} 1/s")
     ax.set_ylabel("θ in the pendulum plane [deg]")
     ax2.plot(result.t, np.degrees(result.phi), ".", ms=2, color="tab:blue")
     ax2.set_ylabel("φ across the plane [deg]")

@@ -37,7 +37,11 @@ NOISE_CUTOFF = 4.0
 MIN_SEGMENT = 8
 
 
-def segments(t, gap_factor: float) -> list[slice]:
+#: Default gap factor: a step of more than this many median steps splits the record.
+GAP_FACTOR = 5.0
+
+
+def segments(t, gap_factor: float = GAP_FACTOR) -> list[slice]:
     """Gap-free runs of samples: split where a step exceeds ``gap_factor`` x the median step."""
     steps = np.diff(t)
     cuts = np.flatnonzero(steps > gap_factor * np.median(steps)) + 1
