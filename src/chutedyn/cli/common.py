@@ -21,14 +21,23 @@ def add_scenario_options(parser, *, units=True, fmt=True):
                         help="scenario TOML file (see `chutedyn config --case a`)")
     parser.add_argument("--case", choices=CASES, help="a preset case of Table 3 instead of CONFIG")
     if units:
-        parser.add_argument("--units", choices=("us", "si"), default="us",
-                            help="unit system of every number printed or written: us (ft, lbf, "
-                                 "slug) or si (m, N, kg); angles in deg either way "
-                                 "(default: us, as in the paper)")
+        add_units_option(parser)
     if fmt:
-        parser.add_argument("--format", choices=("table", "json"), default="table",
-                            help="output format: an aligned table or JSON with a unit next to "
-                                 "each value (default: table)")
+        add_format_option(parser)
+
+
+def add_units_option(parser, what: str = "every number printed or written"):
+    """Add ``--units us|si``; ``what`` says what it applies to (in the help)."""
+    parser.add_argument("--units", choices=("us", "si"), default="us",
+                        help=f"unit system of {what}: us (ft, lbf, slug) or si (m, N, kg); "
+                             "angles in deg either way (default: us, as in the paper)")
+
+
+def add_format_option(parser):
+    """Add ``--format table|json``."""
+    parser.add_argument("--format", choices=("table", "json"), default="table",
+                        help="output format: an aligned table or JSON with a unit next to "
+                             "each value (default: table)")
 
 
 def add_quiet_option(parser):

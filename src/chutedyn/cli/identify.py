@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from ..errors import ChutedynError
 from .common import (
+    add_format_option,
     add_quiet_option,
+    add_units_option,
     dumps_json,
     format_quantity_table,
     progress_printer,
@@ -37,12 +39,8 @@ def register(sub):
     p.add_argument("--length-unit", metavar="UNIT",
                    help="length unit of the --capsule/--canopy columns without a [unit] in "
                         "the header, e.g. ft (default m)")
-    p.add_argument("--format", choices=("table", "json"), default="table",
-                   help="output format: an aligned table or JSON with a unit next to "
-                        "each value (default: table)")
-    p.add_argument("--units", choices=("us", "si"), default="us",
-                   help="unit system of every number printed or plotted: us (ft, lbf, slug) "
-                        "or si (m, N, kg); angles in deg either way (default: us)")
+    add_format_option(p)
+    add_units_option(p, "every number printed or plotted")
     p.add_argument("--plot", metavar="DIR",
                    help="write swing.png, pivot.png, plane.png into DIR (default: no "
                         "figures)")

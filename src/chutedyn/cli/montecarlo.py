@@ -14,7 +14,13 @@ import sys
 from pathlib import Path
 
 from ..errors import ChutedynError
-from .common import dumps_json, print_written, whole_number
+from .common import (
+    add_format_option,
+    add_units_option,
+    dumps_json,
+    print_written,
+    whole_number,
+)
 
 SUMMARIZE = "summarize"
 
@@ -65,12 +71,8 @@ def register(sub):
                            "(clopper-pearson) or wilson (default: clopper-pearson)")
     summ.add_argument("--plots", metavar="DIR",
                       help="folder for the figures and tables (default: RESULTS_summary)")
-    summ.add_argument("--units", choices=("us", "si"), default="us",
-                      help="unit system of the table, figures and JSON: us (ft, lbf, slug) or "
-                           "si (m, N, kg); angles in deg either way (default: us)")
-    summ.add_argument("--format", choices=("table", "json"), default="table",
-                      help="output format: a table or JSON with the unit in each name "
-                           "(default: table)")
+    add_units_option(summ, "the table, figures and JSON")
+    add_format_option(summ)
     p.set_defaults(func=run_command)
 
 
