@@ -44,11 +44,13 @@ def plot_pivot(result: IdentifyResult, path, units: str = "us") -> Path:
     """RMS acceleration about the mean against position along the line, with L_L marked."""
     lu, au = _u("length", units), _u("acceleration", units)
     fig, (ax,) = new_figure(height_per_row=4.2)
-    for search, colour, what in ((result.pivot, "tab:red", "across the line"),
-                                 (result.pivot_total, "tab:blue", "total")):
+    # the two curves run together away from the minimum: the first wide and pale beneath
+    for search, colour, what, width in ((result.pivot, "tab:red", "across the line", 4.0),
+                                        (result.pivot_total, "tab:blue", "total", 1.3)):
         s = from_si(search.s, "length", units)
-        ax.plot(s, from_si(search.rms, "acceleration", units), color=colour,
-                label=f"{what}, noise removed")
+        ax.plot(s, from_si(search.rms, "acceleration", units), color=colour, lw=width,
+                alpha=0.5 if width > 2 else 1.0,
+                label=f"{what}, noise removed{' (wide, beneath)' if width > 2 else ''}")
         ax.plot(s, from_si(search.rms_raw, "acceleration", units), ":", color=colour,
                 label=f"{what}, as measured")
     p = result.pivot
