@@ -92,9 +92,9 @@ def _points_per_case(responses, column, ylabel, num, path):
         same = [f"{POINT_LABEL[p]} = {POINT_LABEL[q]}" for i, p in enumerate(names)
                 for q in names[i + 1:] if coincide(values[p], values[q])]
         if same:
-            ax.text(0.995, 0.97, "coincide: " + ", ".join(same), transform=ax.transAxes,
-                    ha="right", va="top", fontsize=8,
-                    bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
+            # above the panel, off the data
+            ax.set_title("curves coincide: " + ", ".join(same), loc="right", fontsize=8,
+                         color="0.3", pad=2)
         ax.set_ylabel(f"case {case}\n{ylabel} [{ACC}]", fontsize=9)
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time t [s]")
