@@ -225,3 +225,39 @@ def test_random_montecarlo_values_load_or_raise_chutedyn_error(folder, section):
     except ChutedynError:
         return
     assert set(study.spec.inputs) >= set(study.spec.runner.inputs)
+
+
+SCENARIO_DRAWS = ('"aero.normal_force_slope" = { distribution = "normal", mean = "0.85 1/rad", '
+                  'std = "0.1 1/rad" }\naero.damping_total = { distribution = "uniform", low = '
+                  '"-0.05 s/rad", high = "0.3 s/rad" }\nsystem.capsule_weight = { distribution '
+                  '= "normal", mean = "20814 lbf", std = "500 lbf" }\n')
+
+
+@pytest.mark.parametrize(("text", "replace", "words"), [
+    ("linear", ('normal_force_slope = "0.85 1/rad"', 'normal_force_slope = "-5 1/rad"'),
+     ["no sample of this study can run", "statically divergent", "linear-landing"]),
+    ("multibody", ('proximity_stiffness = "10000 lbf/ft"', 'proximity_stiffness = "0 lbf/ft"'),
+     ["no sample of this study can run", "proximity_stiffness", "multibody-landing"]),
+])
+def test_a_study_no_sample_of_which_can_run_is_refused(tmp_path, cli, text, replace, words):
+    """With every scenario key fixed, the runner's check refuses the study at load."""
+    from pathlib import Path
+
+    from mc_helpers import config_text
+
+    base = config_text() if text == "linear" else (
+        Path(__file__).resolve().parents[2] / "src" / "chutedyn" / "data"
+        / "montecarlo_multibody.toml").read_text()
+    study = tmp_path / "study.toml"
+    study.write_text(base.replace(SCENARIO_DRAWS, "").replace(*replace))
+    code, _, err = cli("montecarlo", study, "--samples", "2", "--seed", "1", "--out",
+                       tmp_path / "r.parquet", "--scheduler", "serial", "--no-progress")
+    assert code == 2 and "Traceback" not in err
+    for w in words:
+        assert w in err, err
+    assert not (tmp_path / "r.parquet").exists()
+    # with a scenario key drawn, a sample may still run: the study is not refused at load
+    study.write_text(base.replace(*replace))
+    code, _, err = cli("montecarlo", study, "--samples", "2", "--seed", "1", "--out",
+                       tmp_path / "drawn.parquet", "--scheduler", "serial", "--no-progress")
+    assert code == 0, err

@@ -69,6 +69,21 @@ def _first_crossing(f):
     return int(after[0]) if after.size and after[0] > 0 else None
 
 
+def pivoting(scenario):
+    """The linear analysis of ``scenario`` if it swings about a pivot point.
+
+    Raises
+    ------
+    ChutedynError
+        If the case is statically divergent (omega_n^2 <= 0, Eq. 32): Eq. 41 has no pivot
+        point and the swing of Eq. 29 is not a pendulum's.
+    """
+    la = analyze(scenario)
+    if not float(la.omega_n2) > 0:
+        raise ChutedynError("statically divergent (omega_n^2 <= 0): no pivot point, Eq. 41")
+    return la
+
+
 def landing(scenario, inputs: dict, seed: int) -> dict:
     """Landing conditions of one descent (see the module docstring).
 
@@ -93,9 +108,7 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
         If the case is statically divergent (Eq. 41 has no pivot point) or the capsule
         does not descend.
     """
-    la = analyze(scenario)
-    if not float(la.omega_n2) > 0:
-        raise ChutedynError("statically divergent (omega_n^2 <= 0): no pivot point, Eq. 41")
+    la = pivoting(scenario)
     sysp, aero = scenario.system, scenario.aero
     model = swing_model(scenario, la)
     b, w2 = model.b, model.omega_n2
@@ -153,4 +166,4 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
 
 
 #: The built-in runner.
-LINEAR_LANDING = Runner("linear-landing", landing, INPUTS, OUTPUTS)
+LINEAR_LANDING = Runner("linear-landing", landing, INPUTS, OUTPUTS, check=pivoting)

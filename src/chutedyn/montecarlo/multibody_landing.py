@@ -36,6 +36,7 @@ from functools import partial
 
 import numpy as np
 
+from ..multibody.model import build_model
 from ..multibody.results import swing_angle
 from ..multibody.simulate import fly
 from ..options import InitialCondition, ModelOptions, SolverOptions
@@ -166,7 +167,8 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
     settings.update({k: getattr(solver, k) for k in ("rtol", "atol", "dt_out", "trim",
                                                      "max_steps")})
     return Runner(name, partial(landing, options=options, solver=solver), INPUTS, outputs,
-                  settings, SECTIONS + (("capsule",) if rigid else ()))
+                  settings, SECTIONS + (("capsule",) if rigid else ()),
+                  partial(build_model, options=options))
 
 
 #: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,

@@ -75,6 +75,12 @@ class Runner:
         The optional scenario sections the function needs (:data:`SCENARIO_SECTIONS`,
         e.g. ``("flight", "riser", "cluster")``): a study whose scenario lacks one is
         refused when it is loaded, instead of every sample failing.
+    check : callable, optional
+        ``check(scenario)`` raises :class:`~chutedyn.errors.ChutedynError` where no sample
+        of the scenario can run (a model that cannot be built, a statically divergent
+        case). It is called when the study is loaded, on the scenario with the fixed
+        inputs applied, if no scenario key is drawn from a distribution (a drawn value
+        may make a sample runnable).
     """
 
     name: str
@@ -83,6 +89,7 @@ class Runner:
     outputs: Mapping[str, Quantity]
     settings: Mapping[str, object] = field(default_factory=dict, compare=False)
     sections: tuple[str, ...] = ()
+    check: Callable | None = field(default=None, compare=False)
 
     def __post_init__(self):
         unknown = [s for s in self.sections if s not in SCENARIO_SECTIONS]

@@ -28,7 +28,7 @@ from ..config import scenario_from_dict
 from ..errors import ChutedynError, ConfigError
 from ..files import read_toml
 from ..params import ParameterError, Scenario, check_value
-from ..studies.keys import KEYS, get_value
+from ..studies.keys import KEYS, apply_values, get_value
 from .distributions import Fixed, parse_distribution
 from .registry import resolve_runner
 from .runners import INPUTS_TABLE, Runner
@@ -159,7 +159,21 @@ def parse_spec(section, scenario: Scenario, source: str,
         raise ConfigError(f"{source}: missing input {SECTION}.inputs.{missing[0]} "
                           f"({q.doc}); runner {runner.name} needs "
                           f"{', '.join(runner.inputs)}")
+    _check_runnable(runner, scenario, out, source)
     return MonteCarloSpec(runner, out)
+
+
+def _check_runnable(runner: Runner, scenario: Scenario, inputs: dict, source: str) -> None:
+    """Refuse a study no sample of which can run (:attr:`Runner.check`): checked on the
+    scenario with its fixed keys applied, when no scenario key is drawn."""
+    keys = {k: d for k, d in inputs.items() if k in KEYS}
+    if runner.check is None or not all(isinstance(d, Fixed) for d in keys.values()):
+        return
+    try:
+        runner.check(apply_values(scenario, {k: d.value for k, d in keys.items()}))
+    except ChutedynError as exc:
+        raise ConfigError(f"{source}: no sample of this study can run: {exc} (runner "
+                          f"{runner.name}, with every scenario key fixed)") from None
 
 
 @dataclass(frozen=True, eq=False)
