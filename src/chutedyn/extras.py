@@ -1,15 +1,17 @@
 """Optional parts of the package and the extras that install them.
 
 The linear analysis, the dumbbell and the multibody model need only the core
-dependencies. Two parts need more, installed with an extra:
+dependencies. Three parts need more, installed with an extra:
 
 - ``chutedyn[montecarlo]``: Dask (``dask``, ``distributed``) for Monte Carlo studies on a
   cluster of processes or machines (:mod:`chutedyn.montecarlo`; ``--scheduler serial``
   runs without it);
 - ``chutedyn[symbolic]``: sympy for the symbolic derivation by Kane's method
-  (:mod:`chutedyn.symbolic`, ``chutedyn derive``).
+  (:mod:`chutedyn.symbolic`, ``chutedyn derive``);
+- ``chutedyn[explore]``: Panel and Bokeh for the page in the browser
+  (:mod:`chutedyn.explorer`, ``chutedyn explore``).
 
-``pip install "chutedyn[dev]"`` (the README's commands) installs both.
+``pip install "chutedyn[dev]"`` (the README's commands) installs all three.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from .errors import ChutedynError
 EXTRAS = {
     "montecarlo": ("dask", "distributed"),
     "symbolic": ("sympy",),
+    "explore": ("panel", "bokeh"),
 }
 
 

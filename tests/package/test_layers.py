@@ -16,7 +16,8 @@ PACKAGE = Path(__file__).resolve().parents[2] / "src" / "chutedyn"
 BASE = {"chutedyn.errors", "chutedyn.compiled", "chutedyn.files", "chutedyn.limits"}
 
 #: The I/O layers: nothing below them imports them.
-TOP = ("chutedyn.cli", "chutedyn.__main__", "chutedyn.reproduce", "chutedyn.plotting")
+TOP = ("chutedyn.cli", "chutedyn.__main__", "chutedyn.reproduce", "chutedyn.plotting",
+       "chutedyn.explorer")
 
 
 def _name(path: Path) -> str:
