@@ -65,6 +65,20 @@ def _split(raw):
     return number, unit.strip()
 
 
+def _batched(method):
+    """Run a callback with the page's document unlocked and its changes sent together (the
+    plots' Bokeh data sources are changed from Panel callbacks)."""
+    import functools
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        from panel.io.document import unlocked
+
+        with unlocked():
+            return method(self, *args, **kwargs)
+    return wrapper
+
+
 def _fmt(value) -> str:
     """A number to five significant digits, or a dash where there is none."""
     try:
@@ -129,6 +143,10 @@ class Explorer:
     def _load(self, scenario, case):
         """Show ``scenario`` in the fields and redraw everything."""
         self.scenario, self.case = scenario, case
+        if case:
+            self._preset_case, self._preset_toml = case, scenario_to_toml(preset(case), "si")
+        elif not hasattr(self, "_preset_case"):
+            self._preset_case, self._preset_toml = None, ""
         self.doc = self._document(scenario)
         self._quiet = True
         widgets = []
@@ -155,7 +173,7 @@ class Explorer:
         pn = self.pn
         self.widgets = []
         rows = []
-        for sec, key, label in FIELDS:
+        for _sec, key, label in FIELDS:
             inp = pn.widgets.TextInput(name=label, width=170,
                                        css_classes=["field", f"field-{key}"])
             err = pn.pane.HTML("", css_classes=["field-error", f"error-{key}"],
@@ -170,6 +188,7 @@ class Explorer:
         self.cna_slider.param.watch(self._on_slider, "value")
         self.units_switch = pn.widgets.RadioButtonGroup(
             options={"US (ft, lbf, slug)": "us", "SI (m, N, kg)": "si"}, value=self.units,
+            button_type="primary", button_style="outline",
             css_classes=["units"])
         self.units_switch.param.watch(self._on_units, "value")
         self.preset_select = pn.widgets.Select(
@@ -177,9 +196,10 @@ class Explorer:
             width=170, css_classes=["preset"])
         self.preset_select.param.watch(self._on_preset, "value")
         self.reset_button = pn.widgets.Button(name="Reset", css_classes=["reset"], width=80)
-        self.reset_button.on_click(lambda _e: self._load(self.start, self.start_case))
-        self.status = pn.pane.HTML("", css_classes=["status"])
-        self.analysis = pn.pane.HTML("", css_classes=["analysis"], width=520)
+        self.reset_button.on_click(self._on_reset)
+        # fixed sizes: new text in them does not lay the page out again
+        self.status = pn.pane.HTML("", css_classes=["status"], width=520, height=40)
+        self.analysis = pn.pane.HTML("", css_classes=["analysis"], width=520, height=250)
 
         from bokeh.models import ColumnDataSource, Range1d
         from bokeh.plotting import figure
@@ -212,13 +232,15 @@ class Explorer:
         self.fig_sketch.line("x", "z", source=self.src_sketch, line_width=2, color="#555")
         self.fig_sketch.scatter("x", "z", source=self.src_points, size="size", color="color",
                                 legend_field="name")
+        self.fig_sketch.legend.location = "bottom_left"
+        self.fig_sketch.legend.label_text_font_size = "9px"
         self.fig_sketch.y_range = Range1d(1, -1)  # start > end: z down
         self.fig_sketch.x_range = Range1d(-1, 1)
         self.player = pn.widgets.Player(name="time", start=0, end=1, value=0, step=1,
                                         interval=60, loop_policy="loop", width=300,
                                         css_classes=["player"])
         self.player.param.watch(self._on_time, "value")
-        self.time_text = pn.pane.HTML("", css_classes=["time"])
+        self.time_text = pn.pane.HTML("", css_classes=["time"], width=200, height=24)
 
         # multibody on demand
         self.mb_until = pn.widgets.TextInput(name="until [s] or ground", value="30",
@@ -230,8 +252,10 @@ class Explorer:
         self.mb_button.on_click(self._on_run)
         self.mb_busy = pn.indicators.LoadingSpinner(value=False, width=28, height=28,
                                                     css_classes=["busy"])
-        self.mb_status = pn.pane.HTML("not run yet", css_classes=["mb-status"])
-        self.src_mb = {name: ColumnDataSource({"t": [], "y": []}) for name in
+        self.mb_status = pn.pane.HTML("not run yet", css_classes=["mb-status"], width=420,
+                                      height=50)
+        self.src_mb = {name: ColumnDataSource({"t": [], "y": []}, name=f"src-{name}")
+                       for name in
                        ("swing_mb", "swing_db", "v1_mb", "v3_mb", "v1_db", "v3_db")}
         self.fig_swing = fig("Swing angle: multibody and dumbbell", "t [s]", "swing [deg]")
         self.fig_swing.line("t", "y", source=self.src_mb["swing_mb"], legend_label="multibody")
@@ -245,9 +269,10 @@ class Explorer:
                 " multibody" if "mb" in name else " dumbbell")
             self.fig_speed.line("t", "y", source=self.src_mb[name], color=color,
                                 line_dash=dash, legend_label=label)
-        self.src_tension = ColumnDataSource({"t": []})
+        self.src_tension = ColumnDataSource({"t": [], "T_1": []}, name="src-tension")
         self.fig_tension = fig("Riser tensions (multibody)", "t [s]", "tension")
-        self._tension_lines = set()
+        self.fig_tension.line("t", "T_1", source=self.src_tension, legend_label="T_1")
+        self._tension_lines = {"T_1"}
         for f in (self.fig_swing, self.fig_speed):
             f.legend.label_text_font_size = "9px"
 
@@ -282,15 +307,15 @@ class Explorer:
         self.page = pn.Row(controls, results, css_classes=["explorer"])
 
     # --- callbacks -----------------------------------------------------------------------
+    @_batched
     def _on_field(self, _event):
         if self._quiet:
             return
         scenario = self._read_fields()
         if scenario is None:
             return
-        if self.case and scenario_to_toml(scenario, "si") != scenario_to_toml(
-                preset(self.case), "si"):
-            self.case = None
+        same = scenario_to_toml(scenario, "si") == self._preset_toml
+        self.case = self._preset_case if same else None
         self.scenario = scenario
         self.doc = self._document(scenario)
         self._quiet = True
@@ -299,21 +324,29 @@ class Explorer:
         self._quiet = False
         self._redraw()
 
+    @_batched
     def _on_slider(self, event):
         if self._quiet:
             return
         inp = self.widgets[[k for _, k, _ in FIELDS].index("normal_force_slope")][0]
         inp.value = f"{event.new:g}"
 
+    @_batched
     def _on_units(self, event):
         self.units = event.new
         self._load(self.scenario, self.case)
 
+    @_batched
+    def _on_reset(self, _event):
+        self._load(self.start, self.start_case)
+
+    @_batched
     def _on_preset(self, event):
         if self._quiet or event.new == "custom":
             return
         self._load(preset(event.new), event.new)
 
+    @_batched
     def _on_time(self, event):
         self._draw_sketch(event.new)
 
@@ -374,9 +407,10 @@ class Explorer:
             "name": ["capsule P_L", "pivot Q", *(["canopy"] * n)],
             "size": [22, 12, *([30] * n)],
             "color": ["#444", "#d62728", *(["#ff7f0e"] * n)]}
-        reach = 1.3 * max(abs(pl[1]), abs(pc[1]), math.hypot(*pl), math.hypot(*pc), 1e-6)
-        self.fig_sketch.x_range.update(start=-reach, end=reach)
-        self.fig_sketch.y_range.update(start=reach, end=-reach)
+        reach = 1.3 * max(math.hypot(*pl), math.hypot(*pc), 1e-6)
+        if not 0.8 < reach / self.fig_sketch.x_range.end < 1.25:  # a new scenario's size
+            self.fig_sketch.x_range.update(start=-reach, end=reach)
+            self.fig_sketch.y_range.update(start=reach, end=-reach)
         self.time_text.object = f"t = {r.t[i]:.2f} s"
 
     def _table(self, la, mode) -> str:
@@ -442,6 +476,10 @@ class Explorer:
             self.mb_button.disabled = False
             self.mb_busy.value = False
         self.multibody = mb
+        self._show_runs(mb, db, units, tic)
+
+    @_batched
+    def _show_runs(self, mb, db, units, tic):
         for key, series in (("mb", mb), ("db", db)):
             self.src_mb[f"swing_{key}"].data = {"t": series.t,
                                                 "y": series.value("swing", units)}
