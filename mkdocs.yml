@@ -102,6 +102,7 @@ nav:
       - Studies: studies.md
       - Monte Carlo: montecarlo.md
       - Flight-test identification: identify.md
+      - The explorer in the browser: explore.md
   - Tutorials:
       - tutorials/index.md
       - Reproduce the paper: tutorials/reproduce-the-paper.md
@@ -137,6 +138,7 @@ nav:
           - chutedyn.results: api/results.md
           - chutedyn.examples: api/examples.md
           - chutedyn.reproduce: api/reproduce.md
+          - chutedyn.explorer: api/explorer.md
       - Numeric core:
           - chutedyn.core: api/core/index.md
           - chutedyn.core.kinematics: api/core/kinematics.md

@@ -52,6 +52,13 @@ def test_derive_names_the_symbolic_extra(tmp_path):
     assert "sympy" in r.stderr and "Traceback" not in r.stderr
 
 
+def test_explore_names_the_explore_extra(tmp_path):
+    r = run_without({"panel", "bokeh"}, ["explore", "--case", "b", "--no-browser"], tmp_path)
+    assert r.returncode == 2
+    assert 'pip install "chutedyn[explore]"' in r.stderr
+    assert "panel" in r.stderr and "Traceback" not in r.stderr
+
+
 @pytest.mark.slow
 def test_montecarlo_on_dask_names_its_extra_and_serial_runs_without(tmp_path):
     sys.path.insert(0, str(ROOT / "tests"))
