@@ -559,8 +559,14 @@ def serve(scenario, case=None, *, units="us", port=5006, host="127.0.0.1", show=
     allow_websocket_origin : sequence of str
         Further ``host[:port]`` origins allowed to connect (behind a proxy).
     """
+    import socket
+
     import panel as pn
 
+    if port == 0:  # a free port, named in the allowed origins
+        with socket.socket() as sock:
+            sock.bind((host, 0))
+            port = sock.getsockname()[1]
     origins = [f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}",
                *allow_websocket_origin]
     pn.serve(lambda: app(scenario, case, units), port=port, address=host, show=show,

@@ -19,7 +19,7 @@ def register(sub):
                    help="address to bind (default: 127.0.0.1, this machine only; 0.0.0.0: "
                         "every interface, for a team)")
     p.add_argument("--no-browser", action="store_true", help="do not open the browser")
-    p.add_argument("--allow-websocket-origin", action="append", default=[], metavar="HOST[:PORT]",
+    p.add_argument("--allow-websocket-origin", action="append", metavar="HOST[:PORT]",
                    help="a further origin allowed to connect, as Panel's option of that name "
                         "(the public name behind a reverse proxy); repeatable")
     p.set_defaults(func=run)
@@ -36,7 +36,8 @@ def run(args):
 
     try:
         serve(scenario, args.case, units=args.units, port=args.port, host=args.host,
-              show=not args.no_browser, allow_websocket_origin=args.allow_websocket_origin)
+              show=not args.no_browser,
+              allow_websocket_origin=args.allow_websocket_origin or ())
     except KeyboardInterrupt:
         raise KeyboardInterrupt("stopped") from None
     return 0
