@@ -199,7 +199,7 @@ class Explorer:
         self.reset_button.on_click(self._on_reset)
         # fixed sizes: new text in them does not lay the page out again
         self.status = pn.pane.HTML("", css_classes=["status"], width=520, height=40)
-        self.analysis = pn.pane.HTML("", css_classes=["analysis"], width=520, height=250)
+        self.analysis = pn.pane.HTML("", css_classes=["analysis"], width=520, height=275)
 
         from bokeh.models import ColumnDataSource, Range1d
         from bokeh.plotting import figure
@@ -436,7 +436,8 @@ class Explorer:
                         f"{_fmt(paper[name]) if name in paper else ''}</td></tr>")
         body.append(f"<tr class='row-regime'><td>regime</td>"
                     f"<td class='value value-regime' colspan='4'>{la['regime']}</td></tr>")
-        return ("<table class='analysis-table' style='border-collapse:collapse'>"
+        return ("<style>.analysis-table td, .analysis-table th {padding: 1px 10px 1px 0; "
+                "text-align: left}</style><table class='analysis-table'>"
                 + head + "".join(body) + "</table>")
 
     # --- the multibody run ---------------------------------------------------------------
