@@ -362,7 +362,7 @@ class Explorer:
         self.analysis.object = self._table(la, mode)
         period = la["period"]["value"]
         span = 60.0 if not (period and math.isfinite(period)) else max(60.0, 4 * period)
-        t = np.linspace(0.0, span, 601)
+        t = np.linspace(0.0, span, 301)
         self.response = r = closed_form_response(self.scenario, t)
         self.src_theta.data = {"t": t, "theta": r.value("theta", units)}
         self.fig_theta.yaxis.axis_label = f"theta [{r.unit('theta', units)}]"
