@@ -89,7 +89,7 @@ def _fmt(value) -> str:
 
 
 class Explorer:
-    """One browser session of ``chutedyn explore``.
+    """One open page (a browser tab) of ``chutedyn explore``.
 
     Parameters
     ----------
@@ -516,7 +516,7 @@ class Explorer:
 
 
 def app(scenario, case=None, units="us"):
-    """The page of one browser session: a Panel layout.
+    """The page of one browser tab: a Panel layout.
 
     Parameters
     ----------
@@ -546,7 +546,7 @@ def serve(scenario, case=None, *, units="us", port=5006, host="127.0.0.1", show=
     Parameters
     ----------
     scenario : Scenario
-        The starting scenario of every session.
+        The starting scenario of every page.
     case : str, optional
         The preset ``scenario`` is.
     units : {"us", "si"}
