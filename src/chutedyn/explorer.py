@@ -232,7 +232,6 @@ class Explorer:
         self.fig_sketch.line("x", "z", source=self.src_sketch, line_width=2, color="#555")
         self.fig_sketch.scatter("x", "z", source=self.src_points, size="size", color="color",
                                 legend_field="name")
-        self.fig_sketch.legend.location = "bottom_left"
         self.fig_sketch.legend.label_text_font_size = "9px"
         self.fig_sketch.y_range = Range1d(1, -1)  # start > end: z down
         self.fig_sketch.x_range = Range1d(-1, 1)
@@ -275,6 +274,12 @@ class Explorer:
         self._tension_lines = {"T_1"}
         for f in (self.fig_swing, self.fig_speed):
             f.legend.label_text_font_size = "9px"
+        # legends beside the plots (below the sketch), never over the data
+        for f in (self.fig_acc, self.fig_traj, self.fig_swing, self.fig_speed,
+                  self.fig_tension):
+            f.add_layout(f.legend[0], "right")
+        self.fig_sketch.legend.orientation = "horizontal"
+        self.fig_sketch.add_layout(self.fig_sketch.legend[0], "below")
 
         self.download_toml = pn.widgets.FileDownload(
             callback=self._toml_file, filename="scenario.toml", label="Scenario (TOML)",
