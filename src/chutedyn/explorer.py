@@ -23,6 +23,7 @@ import numpy as np
 from .analysis import analyze
 from .config import scenario_from_dict, scenario_to_toml
 from .errors import ChutedynError
+from .limits import check_duration
 from .modes import modal_analysis
 from .options import InitialCondition
 from .presets import CASES, TABLE3, preset
@@ -450,12 +451,14 @@ class Explorer:
         scenario, units = self.scenario, self.units
         until_text = self.mb_until.value.strip()
         try:
-            until = "ground" if until_text == "ground" else float(until_text)
-            if until != "ground" and not (math.isfinite(until) and until > 0):
-                raise ValueError
+            until = "ground" if until_text == "ground" else \
+                check_duration("until", float(until_text))
         except ValueError:
             self.mb_status.object = (f"until = {until_text!r} is not allowed: must be a "
                                      f"number of seconds > 0 or 'ground'")
+            return
+        except ChutedynError as exc:
+            self.mb_status.object = str(exc)
             return
         try:
             altitude = parse_quantity(self.mb_altitude.value, "length")

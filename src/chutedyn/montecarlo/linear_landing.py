@@ -55,6 +55,10 @@ OUTPUTS = {
 #: Samples per period (or per e-folding time) of the swing on the evaluation grid.
 POINTS_PER_PERIOD = 100
 
+#: Float64 arrays the evaluation grid holds (time, swing and its rates, forces, B*'s
+#: acceleration, tension), for sizing it before it is built.
+GRID_ARRAYS = 8
+
 #: Samples of the final window.
 WINDOW_POINTS = 101
 
@@ -124,7 +128,7 @@ def landing(scenario, inputs: dict, seed: int) -> dict:
     t_max = (h + 2.0 * L_L) / vQ3  # cos(theta) - cos(theta_0) >= -2
     t_char = 2.0 * math.pi / math.sqrt(w2 + b * b)
     n = max(2 * POINTS_PER_PERIOD, math.ceil(POINTS_PER_PERIOD * t_max / t_char))
-    check_size(f"a descent of {t_max:.4g} s from height {h:.6g} m", n, 8 * 8)
+    check_size(f"a descent of {t_max:.4g} s from height {h:.6g} m", n, 8 * GRID_ARRAYS)
     t = np.linspace(0.0, t_max, n + 1)
     th = linear.closed_form(t, th0, thd0, w2, b)[0]
     k = _first_crossing(descended(t, th))
