@@ -56,15 +56,27 @@ def test_the_cycles_at_the_scenario(found):
 
 
 def test_each_cycle_repeats_itself(found, family):
-    """Over one period for both cycles, over 20 for the stable one, to the shooting's
-    tolerance (1e-8 a period, integrated at rtol 1e-10; the unstable one's errors grow with
-    its multiplier, so it is checked over one period)."""
+    """Each cycle closes on itself: one period from its start, the start is met again within
+    1e-7 (scaled), the shooting's residual of 1e-8 plus the error of its own integration at
+    rtol 1e-10. The stable one is followed for 20 periods and split into its two parts: its
+    distance from the orbit across the flow stays within 1e-7 (its multipliers are below 1),
+    and along the flow it drifts by at most 1e-8 of a period each period. The drift along the
+    flow is neutral (multiplier 1) and adds up period after period, so the total error after
+    20 periods is no measure of the cycle (at rtol 1e-10 it is 1.4e-6, 96 % of it phase).
+    The check integrates at rtol 1e-12, so that it measures the cycle, not itself."""
     for c, periods in zip(found.cycles, (1, 20), strict=True):
-        t = c.period * np.arange(1, periods + 1)
-        out = periodic.flow(family.rhs, np.array(c.start)[:, None], t[-1], family.value,
-                            t_eval=t)
-        scale = np.maximum(1.0, np.abs(np.array(c.start)))[:, None]
-        assert np.max(np.abs(out.y - np.array(c.start)[:, None]) / scale) < 5e-7
+        y0 = np.array(c.start)
+        k = np.arange(1, periods + 1)
+        out = periodic.flow(family.rhs, y0[:, None], c.period * periods, family.value,
+                            t_eval=c.period * k, rtol=1e-12, atol=1e-12)
+        scale = np.maximum(1.0, np.abs(y0))[:, None]
+        error = out.y - y0[:, None]
+        assert np.max(np.abs(error[:, 0]) / scale[:, 0]) < 1e-7
+        f0 = family.rhs(y0[:, None], family.value)[:, 0]
+        drift = f0 @ error / (f0 @ f0)  # [s] along the flow
+        across = error - np.outer(f0, drift)
+        assert np.max(np.abs(across) / scale) < 1e-7
+        assert np.all(np.abs(drift) <= 1e-8 * c.period * k)
 
 
 @pytest.mark.parametrize("factor", [0.75, 1.35])

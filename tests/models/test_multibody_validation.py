@@ -15,13 +15,21 @@ import numpy as np
 import pytest
 
 from chutedyn import InitialCondition, SolverOptions, preset, simulate
+from chutedyn.sinusoid import fit_damped_sinusoid
 
 
 def period_and_amplitude(t, theta):
-    """Mean interval between upward zero crossings [s] and the largest |theta| [rad]."""
-    i = np.nonzero((theta[:-1] < 0) & (theta[1:] >= 0))[0]
-    crossings = t[i] - theta[i] * (t[i + 1] - t[i]) / (theta[i + 1] - theta[i])
-    return float(np.mean(np.diff(crossings))), float(np.max(np.abs(theta)))
+    """Period of the damped sinusoid fitted to the whole record (Eq. 33,
+    :func:`chutedyn.sinusoid.fit_damped_sinusoid`) [s] and the largest |theta| [rad].
+
+    The fit uses every sample. Zero crossings would not do: a record of 2.7 periods has
+    two or three of them, and a start at theta = 0 counts as an upward crossing when
+    round-off leaves it just below zero (the multibody model's start: -1.3e-29 rad in case
+    b), which moved a two-interval mean by 1 % (case b with apparent mass: 14.78 s for the
+    multibody model against 14.96 s for the dumbbell; the fits give 14.98 and 14.96 s).
+    """
+    fit = fit_damped_sinusoid(np.asarray(t), np.asarray(theta))
+    return fit.period, float(np.max(np.abs(theta)))
 
 
 def planar_scenario(case):
