@@ -60,7 +60,7 @@ validation:
 
 plugins:
   - search
-  # the tutorials: jupytext Markdown notebooks, shown as notebooks (tests/test_tutorials.py
+  # the tutorials: jupytext Markdown notebooks, shown as notebooks (tests/package/test_tutorials.py
   # executes them; executing them here would add half a minute to every build)
   - mkdocs-jupyter:
       include: ["tutorials/*.md"]

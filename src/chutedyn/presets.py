@@ -10,7 +10,7 @@ Table 2 does not state g. Table 3's printed L_L (Eq. 41) and Table 2's R_L = 114
 32.16999 ft/s^2 <= g <= 32.17243 ft/s^2; the standard 32.174 ft/s^2 gives 174.03 ft and
 135.53 ft for cases b and f instead of the printed 174.02 ft and 135.52 ft. The presets
 therefore use g = 32.17 ft/s^2, the value the paper evidently used
-(``tests/test_table3.py`` checks both statements).
+(``tests/paper/test_table3.py`` checks both statements).
 """
 
 from __future__ import annotations

@@ -43,7 +43,8 @@ def register(sub):
                    help="write the bifurcation diagram to this PNG (default: "
                         "limitcycles.png)")
     p.add_argument("--no-diagram", action="store_true",
-                   help="only the cycles at the scenario (seconds instead of minutes)")
+                   help="only the cycles at the scenario: skip the bifurcation diagram (its "
+                        "continuations in each of --parameters and their simulation points)")
     p.add_argument("--parameters", default=",".join(DIAGRAM_PARAMETERS), metavar="P[,P]",
                    help="panels of the diagram, comma-separated (default: "
                         f"{','.join(DIAGRAM_PARAMETERS)})")
