@@ -11,7 +11,8 @@ def register(sub):
     p = sub.add_parser(
         "examples", help="list the shipped example files, or write one by name",
         description="Without NAME, list the example files shipped with chutedyn (a Monte "
-                    "Carlo study, a drop test and its scenario, coefficient tables). With "
+                    "Carlo study, a drop test and its scenario, coefficient tables, a "
+                    "limit-cycle scenario, flight-test observations). With "
                     "NAME, write that file to standard output, or to --out FILE.")
     p.add_argument("name", nargs="?", metavar="NAME",
                    help="the example to write (default: list the examples)")
