@@ -128,6 +128,7 @@ nav:
           - chutedyn.analysis: api/analysis.md
           - chutedyn.simulation: api/simulation.md
           - chutedyn.options: api/options.md
+          - chutedyn.aero_tables: api/aero_tables.md
           - chutedyn.outputs: api/outputs.md
           - chutedyn.response: api/response.md
           - chutedyn.modes: api/modes.md

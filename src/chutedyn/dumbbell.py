@@ -24,9 +24,9 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from .aero_tables import canopy_model
 from .analysis import analyze
 from .core import aerodynamics, dumbbell_rhs, pivot
-from .core.aero_models import canopy_model
 from .core.atmosphere import us1976_density
 from .core.dumbbell_rhs import DumbbellParams
 from .errors import ChutedynError
@@ -57,7 +57,7 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear
     aero : str
         Coefficient model: ``"linear"`` (Eq. 19), ``"cubic"`` (calibrated from [aero]:
         the same trim and slope), a shipped table (``"stable"``, ``"unstable"``) or a CSV
-        file (:func:`chutedyn.core.aero_models.read_table`). A table sets its own trim:
+        file (:func:`chutedyn.aero_tables.read_table`). A table sets its own trim:
         its first stable trim angle, and C_A and the slope C_N_alpha there, replace the
         scenario's ``alpha_0``, ``C_A`` and ``C_N_alpha``; the equilibrium density, L_L
         (Eq. 41) and the unsteady derivative (Eq. 25) follow from them.

@@ -79,7 +79,7 @@ class ModelOptions:
     aero : str
         Canopy coefficient model: ``"linear"`` (Eq. 19) or ``"cubic"`` (calibrated from
         [aero]), a shipped table name (``"stable"``, ``"unstable"``), or the path of a
-        CSV table (:func:`chutedyn.core.aero_models.read_table`). The reduced dumbbell is
+        CSV table (:func:`chutedyn.aero_tables.read_table`). The reduced dumbbell is
         linear by definition (Eqs. 26, 29).
     density : {"constant", "us1976"} or None
         Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
@@ -104,7 +104,7 @@ class ModelOptions:
     apparent_mass: bool = False
 
     def __post_init__(self):
-        from .core.aero_models import TABLES  # the compiled core: imported when first used
+        from .aero_tables import TABLES
         from .core.atmosphere import wind_on_grid
 
         owner = "ModelOptions"

@@ -1,10 +1,23 @@
-"""Coefficient models: linear about trim, the cubic, and CSV tables (Fig. 1 shapes)."""
+"""Coefficient models: linear about trim, the cubic, and CSV tables (Fig. 1 shapes).
+
+The core parses a table's text; the shipped tables' text is read here with
+``importlib.resources`` (reading files by name is chutedyn.aero_tables', tested in
+tests/models/test_aero_tables.py).
+"""
+
+from importlib import resources
 
 import numpy as np
 import pytest
 
-from chutedyn.core.aero_models import AeroModel, read_table
+from chutedyn.core.aero_models import AeroModel, canopy_model, parse_table
 from chutedyn.errors import ChutedynError
+
+
+def shipped(name):
+    """The shipped table ``name`` (``chutedyn/data/NAME.csv``), parsed by the core."""
+    text = resources.files("chutedyn").joinpath("data", f"{name}.csv").read_text("utf-8")
+    return parse_table(text, f"{name}.csv")
 
 A0 = np.deg2rad(10.0)
 
@@ -33,7 +46,7 @@ def test_linear_is_eq19_without_unsteady_term():
 
 
 def test_shipped_unstable_table_is_shaped_like_fig1_solid_curve():
-    m = read_table("unstable")
+    m = shipped("unstable")
     a = np.deg2rad(np.array([5.0, 15.0, 25.0, 40.0]))
     cn, ca = m(a)
     assert cn[0] < 0 and cn[1] < 0 and cn[2] > 0 and cn[3] > 0  # zeros at 0 and 20 deg
@@ -44,14 +57,14 @@ def test_shipped_unstable_table_is_shaped_like_fig1_solid_curve():
 
 
 def test_shipped_stable_table_is_flat_near_zero_then_restoring():
-    m = read_table("stable")
+    m = shipped("stable")
     cn, _ = m(np.deg2rad(np.array([0.0, 5.0, 8.0, 20.0, 40.0])))
     assert cn[:3] == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)
     assert 0 < cn[3] < cn[4]
 
 
 def test_table_beyond_its_end_holds_the_last_row():
-    m = read_table("unstable")
+    m = shipped("unstable")
     assert m(np.deg2rad(80.0))[0] == pytest.approx(m(np.deg2rad(60.0))[0])
 
 
@@ -64,16 +77,23 @@ def test_table_beyond_its_end_holds_the_last_row():
     ("alpha [deg],C_N,C_A\n0,0,1\n10,x,1\n", "could not convert"),
     ("alpha [deg],C_N,C_A\n0,0,1\n10,nan,1\n", "finite"),
 ])
-def test_bad_tables_are_rejected(tmp_path, text, words):
-    path = tmp_path / "bad.csv"
-    path.write_text(text)
+def test_bad_tables_are_rejected(text, words):
     with pytest.raises(ChutedynError, match=words):
-        read_table(path)
+        parse_table(text, "bad.csv")
 
 
-def test_missing_table_file_is_reported(tmp_path):
-    with pytest.raises(ChutedynError, match="cannot read"):
-        read_table(tmp_path / "none.csv")
+def test_a_table_is_named_after_its_source_and_comments_are_skipped():
+    m = parse_table("# a comment\nalpha [deg],C_N,C_A\n0,0,1\n10,0.2,0.9\n", "/x/mine.csv",
+                    name="mine.csv")
+    assert m.kind == "table" and m.name == "mine.csv"
+    assert m.table[:, 0] == pytest.approx(np.deg2rad([0.0, 10.0]))
+
+
+def test_the_canopy_model_takes_a_model_as_it_is_and_refuses_a_name_it_cannot_read():
+    table = shipped("unstable")
+    assert canopy_model(table, 0.1, 0.5, 0.85, 0.2) == (table, 1.0)
+    with pytest.raises(ChutedynError, match="aero_tables"):
+        canopy_model("unstable", 0.1, 0.5, 0.85, 0.0)
 
 
 @pytest.mark.parametrize("kwargs", [{"kind": "quartic"},

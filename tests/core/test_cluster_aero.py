@@ -1,11 +1,12 @@
 """The effective curve of a cluster (chutedyn.core.cluster_aero) against closed forms."""
 
 import math
+from importlib import resources
 
 import numpy as np
 import pytest
 
-from chutedyn.core.aero_models import AeroModel, canopy_model, read_table
+from chutedyn.core.aero_models import AeroModel, canopy_model, parse_table
 from chutedyn.core.cluster_aero import (
     canopy_angles,
     cluster_coefficients,
@@ -23,7 +24,8 @@ PSI = math.radians(12.0)
 
 @pytest.fixture(scope="module")
 def unstable():
-    return read_table("unstable")
+    text = resources.files("chutedyn").joinpath("data", "unstable.csv").read_text("utf-8")
+    return parse_table(text, "unstable.csv")
 
 
 def test_one_canopy_on_the_axis_is_the_table(unstable):

@@ -12,5 +12,10 @@ and beside them :mod:`.aero_models` (C_N and C_A curves, Fig. 1), :mod:`.cluster
 effective curve of a cluster of flown-out canopies in its swing plane), :mod:`.atmosphere`
 and :mod:`.dumbbell_rhs`.
 
-Nothing here knows about units, files or plots; every function broadcasts.
+Nothing here knows about units, files or plots; every function broadcasts. The core
+imports only its own modules, numerics (NumPy, SciPy, numba, ambiance) and two leaf modules
+of the package, by design: :mod:`chutedyn.errors` (the exceptions it raises) and
+``chutedyn.compiled`` (numba's options); neither imports any other chutedyn module.
+Reading files -- a coefficient table's CSV, for instance (:mod:`chutedyn.aero_tables`) --
+belongs to the layers above (tests/package/test_layers.py checks the rule).
 """

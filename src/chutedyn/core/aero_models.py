@@ -9,10 +9,11 @@ Three models, each a function of the angle of attack ``alpha`` [rad]:
   trims at ``+/- alpha_0`` with slope ``C_N_alpha`` -- the solid curve of Fig. 1 near
   its zeros;
 - ``"table"``: ``C_N`` and ``C_A`` interpolated linearly in a table over
-  ``0 <= alpha <= alpha_max`` read from CSV (:func:`read_table`); ``C_N`` is extended
-  as an odd and ``C_A`` as an even function to negative angles, and the end values hold
-  beyond ``alpha_max``. ``chutedyn/data/stable.csv`` and ``unstable.csv`` are curves
-  shaped like the dashed and solid curves of Fig. 1 (see :data:`TABLES`).
+  ``0 <= alpha <= alpha_max`` parsed from CSV text (:func:`parse_table`); ``C_N`` is
+  extended as an odd and ``C_A`` as an even function to negative angles, and the end
+  values hold beyond ``alpha_max``. ``chutedyn/data/stable.csv`` and ``unstable.csv`` are
+  curves shaped like the dashed and solid curves of Fig. 1; reading them, or a table file,
+  is :mod:`chutedyn.aero_tables`'s (the numeric core reads no files).
 
 The sign convention is the paper's: a positive ``C_N`` gives a normal force along
 ``-b3`` (Eq. 18), so a positive slope at a zero of ``C_N`` is a stable trim.
@@ -25,24 +26,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
-from pathlib import Path
 
 import numpy as np
 
 from ..compiled import kernel
 from ..errors import ChutedynError
-from ..files import read_text
 
 #: Model names, indexed by the integer code the compiled core uses.
 MODELS = ("linear", "cubic", "table")
-
-#: Shipped tables: name -> (file in chutedyn/data, description).
-TABLES = {
-    "stable": ("stable.csv", "stable canopy: C_N ~ 0 for |alpha| < 10 deg (Fig. 1, dashed)"),
-    "unstable": ("unstable.csv", "unstable canopy: C_N = 0 at 0 and +/-20 deg (Fig. 1, solid)"),
-}
-
 
 @kernel(inline="always")
 def coefficients(alpha, model, alpha_0, slope, c_a, table):
@@ -120,7 +111,7 @@ class AeroModel:
     c_a : float
         Axial force coefficient (> 0) of the linear and cubic models.
     table : ndarray, shape (m, 3), optional
-        Rows ``(alpha [rad], C_N, C_A)`` of the table model (see :func:`read_table`).
+        Rows ``(alpha [rad], C_N, C_A)`` of the table model (see :func:`parse_table`).
     name : str
         A label (the table's file name).
     """
@@ -203,37 +194,45 @@ def check_table(table, name: str) -> np.ndarray:
     return t
 
 
-def read_table(path) -> AeroModel:
-    """Read a coefficient table (Fig. 1) from CSV: columns ``alpha [deg]``, ``C_N``, ``C_A``.
+def parse_table(text: str, source: str = "table", name: str | None = None) -> AeroModel:
+    """The table model of a coefficient table's CSV text (Fig. 1): columns ``alpha [deg]``,
+    ``C_N``, ``C_A``.
 
-    Lines starting with ``#`` are comments; the first other line is the header.
-    ``path`` may also be the name of a shipped table (:data:`TABLES`).
+    Lines starting with ``#`` are comments; the first other line is the header. Reading
+    the file (a path, or a shipped table by name) is
+    :func:`chutedyn.aero_tables.read_table`'s; this function only parses text.
+
+    Parameters
+    ----------
+    text : str
+        The CSV text.
+    source : str
+        Where the text came from (a file's path), for messages.
+    name : str, optional
+        The model's label (default: ``source``).
 
     Raises
     ------
     ChutedynError
-        If the file cannot be read or its content is not a valid table.
+        If the text is not a valid table.
     """
-    if str(path) in TABLES:
-        path = resources.files("chutedyn") / "data" / TABLES[str(path)][0]
-    name = Path(str(path)).name
-    text = read_text(Path(str(path)))
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     header = [h.strip() for h in lines[0].split(",")] if lines else []
     if header != ["alpha [deg]", "C_N", "C_A"]:
-        raise ChutedynError(f"{path}: the header must be 'alpha [deg],C_N,C_A', not "
+        raise ChutedynError(f"{source}: the header must be 'alpha [deg],C_N,C_A', not "
                             f"{','.join(header)!r}")
     try:
         rows = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
     except ValueError as exc:
-        raise ChutedynError(f"{path}: {exc}") from None
+        raise ChutedynError(f"{source}: {exc}") from None
     if rows.ndim != 2 or rows.shape[1:] != (3,):
-        raise ChutedynError(f"{path}: every row needs three numbers")
+        raise ChutedynError(f"{source}: every row needs three numbers")
     rows[:, 0] = np.deg2rad(rows[:, 0])
+    name = source if name is None else name
     return AeroModel("table", table=check_table(rows, name), name=name)
 
 
-def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
+def canopy_model(spec, trim_angle: float, normal_force_slope: float,
                  axial_force_coefficient: float, flyout: float) -> tuple[AeroModel, float]:
     """One canopy's coefficient model in a cluster flown out by ``flyout`` [rad], and its
     ``kappa``.
@@ -249,9 +248,10 @@ def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
 
     Parameters
     ----------
-    spec : str
-        ``"linear"`` or ``"cubic"`` (calibrated as above), a shipped table name
-        (:data:`TABLES`) or the path of a CSV table (:func:`read_table`), used as it is.
+    spec : str or AeroModel
+        ``"linear"`` or ``"cubic"`` (calibrated as above), or a model used as it is (a
+        table: :func:`parse_table`; a shipped table or a CSV file by name:
+        :func:`chutedyn.aero_tables.canopy_model`).
     trim_angle, normal_force_slope, axial_force_coefficient : float
         The scenario's [aero] values, SI.
     flyout : float
@@ -260,16 +260,19 @@ def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
     Returns
     -------
     (AeroModel, float)
-        The model and ``kappa`` (1 for a table).
+        The model and ``kappa`` (1 for a model used as it is).
 
     Raises
     ------
     ChutedynError
-        If the trim angle is not > 0 with a flyout (the calibration needs alpha_0 > 0), or
-        the table cannot be read.
+        If ``spec`` is none of these, or the trim angle is not > 0 with a flyout (the
+        calibration needs alpha_0 > 0).
     """
+    if isinstance(spec, AeroModel):
+        return spec, 1.0
     if spec not in ("linear", "cubic"):
-        return read_table(spec), 1.0
+        raise ChutedynError(f"canopy model {spec!r}: use 'linear', 'cubic' or an AeroModel "
+                            "(a table by name or file: chutedyn.aero_tables.canopy_model)")
     a0, psi = trim_angle, flyout
     if psi > 0 and a0 <= 0:
         raise ChutedynError("aero.trim_angle must be > 0 for the linear and cubic canopy "

@@ -7,7 +7,7 @@ derived quantities it came from.
 
 Canopy calibration (docs/multibody.md, "Flyout"): the scenario's [aero] section gives
 the cluster's coefficients in the pendulum plane (the paper's effective parachute); each
-canopy's model is :func:`chutedyn.core.aero_models.canopy_model` at the cluster's flyout,
+canopy's model is :func:`chutedyn.aero_tables.canopy_model` at the cluster's flyout,
 and its unsteady derivative is Eq. 25 solved, ``C_N_alpha_dot = (C_N_alpha_dot)_tot -
 C_N_alpha L_C / V_inf``, scaled by the same ``kappa``.
 """
@@ -20,8 +20,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..aero_tables import canopy_model
 from ..core import aerodynamics, pivot
-from ..core.aero_models import AeroModel, canopy_model
+from ..core.aero_models import AeroModel
 from ..core.atmosphere import EnvironmentTable, make_environment
 from ..errors import ConfigError
 from ..options import ModelOptions

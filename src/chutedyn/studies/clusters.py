@@ -45,8 +45,8 @@ from types import MappingProxyType
 
 import numpy as np
 
+from ..aero_tables import TABLES, read_table
 from ..core import aerodynamics, dynamics, pivot
-from ..core.aero_models import TABLES, read_table
 from ..core.cluster_aero import cluster_trims
 from ..errors import ChutedynError
 from ..limits import check_duration

@@ -1,0 +1,83 @@
+"""Canopy coefficient tables from files: the shipped curves of Fig. 1 and CSV tables.
+
+The numeric core (:mod:`chutedyn.core.aero_models`) reads no files: it parses a table's
+text (:func:`~chutedyn.core.aero_models.parse_table`) and calibrates the analytic models
+(:func:`~chutedyn.core.aero_models.canopy_model`). This module is the model layer's side:
+it resolves a model name -- ``"linear"``, ``"cubic"``, a shipped table (:data:`TABLES`) or
+the path of a CSV file -- reads the file and hands its text to the core.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from .files import read_text
+
+#: Shipped tables: name -> (file in chutedyn/data, description).
+TABLES = {
+    "stable": ("stable.csv", "stable canopy: C_N ~ 0 for |alpha| < 10 deg (Fig. 1, dashed)"),
+    "unstable": ("unstable.csv", "unstable canopy: C_N = 0 at 0 and +/-20 deg (Fig. 1, solid)"),
+}
+
+
+def read_table(path):
+    """Read a coefficient table (Fig. 1) from CSV: columns ``alpha [deg]``, ``C_N``, ``C_A``.
+
+    Lines starting with ``#`` are comments; the first other line is the header.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A CSV file, or the name of a shipped table (:data:`TABLES`).
+
+    Returns
+    -------
+    chutedyn.core.aero_models.AeroModel
+        The table model, named after the file.
+
+    Raises
+    ------
+    ChutedynError
+        If the file cannot be read or its content is not a valid table
+        (:func:`chutedyn.core.aero_models.parse_table`).
+    """
+    from .core.aero_models import parse_table  # the compiled core: imported when first used
+
+    if str(path) in TABLES:
+        path = resources.files("chutedyn") / "data" / TABLES[str(path)][0]
+    path = Path(str(path))
+    return parse_table(read_text(path), source=str(path), name=path.name)
+
+
+def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
+                 axial_force_coefficient: float, flyout: float):
+    """One canopy's coefficient model in a cluster flown out by ``flyout`` [rad], and its
+    ``kappa``: :func:`chutedyn.core.aero_models.canopy_model`, with a table read by name.
+
+    Parameters
+    ----------
+    spec : str
+        ``"linear"`` or ``"cubic"`` (calibrated from the [aero] values at the flyout), a
+        shipped table name (:data:`TABLES`) or the path of a CSV table
+        (:func:`read_table`), used as it is.
+    trim_angle, normal_force_slope, axial_force_coefficient : float
+        The scenario's [aero] values, SI.
+    flyout : float
+        The canopy's flyout angle psi [rad]; 0 for the planar dumbbell.
+
+    Returns
+    -------
+    (AeroModel, float)
+        The model and ``kappa`` (1 for a table).
+
+    Raises
+    ------
+    ChutedynError
+        If the table cannot be read, or the trim angle is not > 0 with a flyout.
+    """
+    from .core import aero_models
+
+    model = spec if spec in ("linear", "cubic") else read_table(spec)
+    return aero_models.canopy_model(model, trim_angle, normal_force_slope,
+                                    axial_force_coefficient, flyout)
