@@ -88,7 +88,8 @@ class LinearAnalysis:
         return np.shape(self.L_L)
 
     def value(self, name: str, units: str = "si"):
-        """Quantity ``name`` in unit system ``units`` (``"si"`` or ``"us"``)."""
+        """Quantity ``name`` in unit system ``units`` (``"si"`` or ``"us"``; display units:
+        docs/model.md, "Units", angles in degrees in both)."""
         return from_si(getattr(self, name), QUANTITIES[name][0], units)
 
     def to_dict(self, units: str = "us") -> dict:
@@ -108,7 +109,8 @@ class LinearAnalysis:
         return out
 
     def to_pandas(self, units: str = "us"):
-        """A :class:`pandas.DataFrame`, one row per parameter set, columns ``"name [unit]"``."""
+        """A :class:`pandas.DataFrame`, one row per parameter set, columns ``"name [unit]"``
+        (display units: docs/model.md, "Units")."""
         import pandas as pd
 
         n = int(np.prod(self.shape)) if self.shape else 1

@@ -99,7 +99,8 @@ class ApparentMassEffect:
         return self.values[name]
 
     def to_pandas(self, units: str = "us"):
-        """One row per scenario, columns ``"name [unit]"`` in unit system ``units``."""
+        """One row per scenario, columns ``"name [unit]"`` in unit system ``units`` (display
+        units: docs/model.md, "Units")."""
         import pandas as pd
 
         data = {"scenario": list(self.scenarios)}

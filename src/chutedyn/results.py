@@ -93,7 +93,9 @@ class TimeSeries:
         return pretty_unit(display_unit(self.kind(name), units))
 
     def value(self, name: str, units: str = "si") -> np.ndarray:
-        """Column ``name`` converted to unit system ``units``."""
+        """Column ``name`` converted to unit system ``units`` (display units:
+        docs/model.md, "Units"; angles in degrees in both systems, while ``self[name]``
+        is SI, radians)."""
         return from_si(self[name], self.kind(name), units)
 
     def label(self, name: str, units: str = "si") -> str:
@@ -111,7 +113,8 @@ class TimeSeries:
         return data
 
     def to_pandas(self, units: str = "us"):
-        """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns."""
+        """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns
+        (display units: docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd
 
         df = pd.DataFrame(self.labelled(units))

@@ -6,7 +6,9 @@
 - the listing of ``chutedyn examples`` on the command-line page is what the command prints,
   and every shipped example is named there;
 - the command table of the command-line page has one row per subcommand of the parser, and
-  each subcommand has its own section.
+  each subcommand has its own section;
+- the table of units in docs/model.md (the one place that says what each unit system
+  gives) is :data:`chutedyn.units.DISPLAY_UNITS`, and what it says of angles holds.
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ from __future__ import annotations
 import argparse
 import re
 from pathlib import Path
+
+import pytest
 
 from chutedyn.cli import build_parser
 from chutedyn.examples import EXAMPLES
@@ -90,3 +94,39 @@ def test_the_cli_page_has_a_table_row_and_a_section_for_every_subcommand():
         assert not lacking and not extra, (
             f"docs/cli.md's {name}: lacks {lacking}, has unknown {extra}")
         assert len(listed) == len(set(listed)), f"docs/cli.md's {name} repeats a command"
+
+
+def _unit(text: str) -> str:
+    return text.replace("**", "^")
+
+
+def test_the_units_table_of_the_model_page_is_the_package_s():
+    from chutedyn.units import DISPLAY_UNITS, SI_UNITS, pretty_unit
+
+    text = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
+    section = text.split("\n## Units\n", 1)[1].split("\n## ", 1)[0]
+    rows = {}
+    for line in section.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and cells[0] in SI_UNITS:
+            rows[cells[0]] = tuple(cells[1:])
+    expected = {kind: tuple(_unit(pretty_unit(u)) for u in
+                            (SI_UNITS[kind], DISPLAY_UNITS["si"][kind], DISPLAY_UNITS["us"][kind]))
+                for kind in SI_UNITS}
+    assert rows == expected
+
+
+def test_si_output_gives_angles_in_degrees_and_objects_hold_radians():
+    """docs/model.md#units: ``value(name, "si")`` of an angle is degrees; the column itself
+    (and a summary's SI data) radians."""
+    import numpy as np
+
+    import chutedyn
+    from chutedyn.units import from_si
+
+    series = chutedyn.simulate(chutedyn.preset("a"), "dumbbell", until=2.0).series
+    assert series.kind("swing") == "angle"
+    np.testing.assert_allclose(series.value("swing", "si"), np.degrees(series["swing"]))
+    np.testing.assert_allclose(series.value("swing", "us"), np.degrees(series["swing"]))
+    assert from_si(1.0, "frequency", "si") == 1.0  # rad/s stays rad/s
+    assert from_si(1.0, "angular_rate", "si") == pytest.approx(np.degrees(1.0))

@@ -119,7 +119,8 @@ class SwingStatistics:
         return out
 
     def to_pandas(self, units: str = "us"):
-        """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` columns."""
+        """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` columns (display units:
+        docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd
 
         return pd.DataFrame({f"{k} [{v['unit']}]": [v["value"]]

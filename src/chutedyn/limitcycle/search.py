@@ -203,7 +203,8 @@ class LimitCycles:
                          for r in rows)
 
     def to_pandas(self, units: str = "us"):
-        """A :class:`pandas.DataFrame`, one row per cycle, unit-labelled columns."""
+        """A :class:`pandas.DataFrame`, one row per cycle, unit-labelled columns (display
+        units: docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd
 
         from ..units import display_unit, from_si, pretty_unit

@@ -133,7 +133,11 @@ class Summary:
         return self.manifest["outputs"]
 
     def percentiles_in(self, units: str = "us"):
-        """:attr:`percentiles` converted to ``units``, with a ``unit`` column."""
+        """:attr:`percentiles` converted to ``units``, with a ``unit`` column.
+
+        The display unit of each kind of quantity in each unit system is the table of
+        docs/model.md, "Units": angles in degrees in ``"si"`` as in ``"us"``.
+        """
         df = self.percentiles.copy()
         units_col = []
         for name in df.index:
@@ -145,7 +149,12 @@ class Summary:
         return df
 
     def values(self, name: str, units: str = "us") -> np.ndarray:
-        """Output ``name`` of the successful samples in ``units``."""
+        """Output ``name`` of the successful samples in unit system ``units``.
+
+        ``"si"`` and ``"us"`` give the display units of docs/model.md, "Units": angles in
+        degrees in both (``max_swing_final`` in deg, not rad); :attr:`data` holds the SI
+        values, radians included.
+        """
         kind = self.outputs[name]["kind"]
         return from_si(self.data[column(name, kind)].to_numpy(), kind, units)
 

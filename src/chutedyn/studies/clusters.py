@@ -745,7 +745,8 @@ class ClusterStudy:
 
     def to_pandas(self, units: str = "us"):
         """The table: one row per case, columns ``"name [unit]"`` in unit system ``units``
-        (angles in degrees), text columns without a unit."""
+        (display units: docs/model.md, "Units"; angles in degrees), text columns without
+        a unit."""
         import pandas as pd
 
         cols = {}

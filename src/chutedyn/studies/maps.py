@@ -127,7 +127,8 @@ class DesignMap:
         raise KeyError(f"no field {name!r} from {source!r}")
 
     def to_pandas(self, units: str = "us"):
-        """The design grid: one row per point, ``"key [unit]"`` and ``"name (source) [unit]"``."""
+        """The design grid: one row per point, ``"key [unit]"`` and ``"name (source) [unit]"``
+        (display units: docs/model.md, "Units")."""
         import pandas as pd
 
         X, Y = np.meshgrid(self.x.display(units), self.y.display(units), indexing="ij")

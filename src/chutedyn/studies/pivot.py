@@ -148,7 +148,8 @@ class Conclusion:
         return f"{self.variable} [{pretty_unit(display_unit(self.kind, units))}]"
 
     def to_pandas(self, units: str = "us"):
-        """Long table: the variable, the curve's C_N_alpha, and each quantity ``"name [unit]"``."""
+        """Long table: the variable, the curve's C_N_alpha, and each quantity ``"name [unit]"``
+        (display units: docs/model.md, "Units")."""
         import pandas as pd
 
         frames = []

@@ -125,7 +125,8 @@ class Sweep:
     analysis: LinearAnalysis
 
     def to_pandas(self, units: str = "us"):
-        """One row per grid point: the swept values, then every quantity, ``"name [unit]"``."""
+        """One row per grid point: the swept values, then every quantity, ``"name [unit]"``
+        (display units: docs/model.md, "Units")."""
         import pandas as pd
 
         grids = np.meshgrid(*(a.display(units) for a in self.axes), indexing="ij")
