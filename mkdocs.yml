@@ -60,7 +60,7 @@ validation:
 
 plugins:
   - search
-  # the tutorials: jupytext Markdown notebooks, shown as notebooks (tests/test_tutorials.py
+  # the tutorials: jupytext Markdown notebooks, shown as notebooks (tests/package/test_tutorials.py
   # executes them; executing them here would add half a minute to every build)
   - mkdocs-jupyter:
       include: ["tutorials/*.md"]
@@ -128,6 +128,7 @@ nav:
           - chutedyn.analysis: api/analysis.md
           - chutedyn.simulation: api/simulation.md
           - chutedyn.options: api/options.md
+          - chutedyn.aero_tables: api/aero_tables.md
           - chutedyn.outputs: api/outputs.md
           - chutedyn.response: api/response.md
           - chutedyn.modes: api/modes.md

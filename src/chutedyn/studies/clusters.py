@@ -45,8 +45,8 @@ from types import MappingProxyType
 
 import numpy as np
 
+from ..aero_tables import TABLES, read_table
 from ..core import aerodynamics, dynamics, pivot
-from ..core.aero_models import TABLES, read_table
 from ..core.cluster_aero import cluster_trims
 from ..errors import ChutedynError
 from ..limits import check_duration
@@ -745,7 +745,8 @@ class ClusterStudy:
 
     def to_pandas(self, units: str = "us"):
         """The table: one row per case, columns ``"name [unit]"`` in unit system ``units``
-        (angles in degrees), text columns without a unit."""
+        (display units: docs/model.md, "Units"; angles in degrees), text columns without
+        a unit."""
         import pandas as pd
 
         cols = {}
