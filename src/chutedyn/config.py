@@ -31,7 +31,7 @@ from .params import (
     ParameterError,
     Scenario,
 )
-from .units import SI_UNITS, QuantityError, format_si, parse_quantity, pretty_unit
+from .units import SI_UNITS, QuantityError, format_si, parse_quantity, parse_unit, pretty_unit
 
 #: Sections a scenario file may hold for other layers; the scenario reader skips them
 #: (``[montecarlo]``: input distributions, read by :mod:`chutedyn.montecarlo.spec`).
@@ -209,7 +209,7 @@ def _profile_csv(source, key, path: Path):
                               "altitude [unit], speed [unit], from [unit], e.g. "
                               "'altitude [ft],speed [kn],from [deg]'")
         try:
-            factors[name] = (col, parse_quantity(f"1 {m.group(2)}", PROFILE_COLUMNS[name]))
+            factors[name] = (col, parse_unit(m.group(2), PROFILE_COLUMNS[name]))
         except QuantityError as exc:
             raise ConfigError(f"{where}: column {cell!r}: {exc}") from None
     missing = [c for c in PROFILE_COLUMNS if c not in factors]

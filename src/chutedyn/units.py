@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import re
 import tokenize
 
 import numpy as np
@@ -140,38 +141,150 @@ class QuantityError(ValueError):
     """Raised by :func:`parse_quantity` with a message that says what is allowed."""
 
 
+#: The one number at the start of a quantity's text: a decimal number with an optional
+#: exponent, or nan/inf, with an optional sign.
+_NUMBER = re.compile(r"\s*(?P<number>[+-]?\s*(?:(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+                     r"|(?:nan|inf(?:inity)?)(?![\w.])))", re.IGNORECASE)
+
+_ONE_NUMBER = "write one number, then at most one unit, e.g. '235 ft' or '0.85 1/rad'"
+
+
 def quantity(text: str):
-    """``ureg.Quantity(text)``, refusing text pint cannot read or could not evaluate in time.
+    """Read the text of one value: ONE number and at most one unit expression.
+
+    The number comes first (``"235"``, ``"-5"``, ``"1e-3"``, ``".5"``, ``"nan"``), then,
+    with or without a space, one unit expression (``"ft"``, ``"1/rad"``, ``"kg/m^3"``,
+    ``"m/s**2"``). Text pint would read as something else than written is refused rather
+    than guessed: a unit with no number (``"m"`` is not 1 m), several numbers (``"0.5.5"``
+    is not 0.5 * .5; ``"2 * 3 m"``, ``"1/2 ft"``, ``"3 ft 2 in"``), a comma (``"1,5 m"`` is
+    neither 1.5 m nor 15 m). The only numbers a unit expression may hold are exponents and
+    the ``1`` of ``1/...``.
 
     pint evaluates integer arithmetic exactly, so a power such as ``"9**9**9 ft"`` would
     compute a number of 370 million digits. Text with a power is therefore first evaluated
-    with every number as a float, where such a power overflows at once; only text whose
-    value is a finite float is then read as written.
+    with every number as a float, where such a power overflows at once.
 
     Parameters
     ----------
     text : str
-        A number with a unit (``"235 ft"``), a unit (``"ft/s"``) or a plain number.
+        A number with a unit (``"235 ft"``, ``"10deg"``) or a plain number (``"0.85"``).
 
     Returns
     -------
-    pint.Quantity or number
+    pint.Quantity
+        The value in the unit as written (dimensionless for a plain number).
 
     Raises
     ------
     QuantityError
-        If pint cannot read the text, or a power in it is too large (the value of the
-        expression, or one of its parts, beyond about 1e308).
+        If the text is not one number and at most one unit expression, pint cannot read
+        the unit, or a power in it is too large (beyond about 1e308).
     """
+    if "**" in text or "^" in text:
+        _check_powers(text)
+    _check_comma(text)
+    m = _NUMBER.match(text)
+    if m is None:
+        if text.strip() and _is_unit(text):
+            raise QuantityError(f"it has a unit but no number; {_ONE_NUMBER}")
+        raise QuantityError(f"it does not start with a number; {_ONE_NUMBER}")
+    number = float(m.group("number").replace(" ", ""))
+    rest = text[m.end():].strip()
+    if not rest:
+        return ureg.Quantity(number, "")
+    if rest.startswith("*"):          # "2*m", "2 * m": the number times the unit
+        rest = rest[1:].lstrip()
+    elif rest.startswith("/"):        # "2/s": 2 per second
+        rest = "1" + rest
+    return number * unit(rest, _what="value")
+
+
+def unit(text: str, _what: str = "unit"):
+    """Read the text of a unit alone (``"ft"``, ``"1/rad"``, ``"kg/m^3"``, ``"ft/s"``).
+
+    The path for text that is legitimately a bare unit (a column header's ``[unit]``, a
+    command-line option naming a unit); never used for values, whose text needs a number
+    (:func:`quantity`). A unit expression holds names, ``*``, ``/``, powers (``**``,
+    ``^``) and parentheses; its only numbers are exponents and the ``1`` of ``1/...``.
+
+    Parameters
+    ----------
+    text : str
+        The unit expression.
+
+    Returns
+    -------
+    pint.Quantity
+        One of the unit (magnitude 1 for a plain unit).
+
+    Raises
+    ------
+    QuantityError
+        If the text is empty, holds a number other than an exponent or the ``1`` of
+        ``1/...``, pint cannot read it, or a power in it is too large.
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise QuantityError("it has no unit")
+    if "**" in text or "^" in text:
+        _check_powers(text)
+    _check_comma(text)
+    _check_unit_numbers(text, _what)
     try:
-        if "**" in text or "^" in text:
-            _check_powers(text)
-        return ureg.Quantity(text)
-    except QuantityError:
-        raise
+        q = ureg.Quantity(text)
     except Exception as exc:  # pint raises several kinds of errors on bad text
         raise QuantityError(
-            f"cannot read it as a number with a unit ({exc.__class__.__name__})") from None
+            f"cannot read {text.strip()!r} as a unit ({exc.__class__.__name__})") from None
+    if not isinstance(q, pint.Quantity):
+        q = ureg.Quantity(q, "")
+    return q
+
+
+def _check_comma(text: str) -> None:
+    if "," in text:  # pint drops commas: "1,5 m" would be 15 m
+        raise QuantityError("a comma is neither a decimal point nor a thousands separator "
+                            "here; write e.g. '1.5 m' or '10563 ft^2'")
+
+
+def _unit_tokens(text: str):
+    from pint.pint_eval import tokenizer
+    from pint.util import string_preprocessor
+
+    return [t for t in tokenizer(string_preprocessor(text))
+            if t.type not in (tokenize.NEWLINE, tokenize.ENDMARKER, tokenize.NL)]
+
+
+def _check_unit_numbers(text: str, what: str) -> None:
+    """Refuse a number in a unit expression other than an exponent or a leading ``1/``."""
+    try:
+        tokens = _unit_tokens(text)
+    except Exception as exc:  # tokenize.TokenError on unbalanced parentheses
+        raise QuantityError(
+            f"cannot read {text.strip()!r} as a unit ({exc.__class__.__name__})") from None
+    for i, tok in enumerate(tokens):
+        if tok.type != tokenize.NUMBER:
+            continue
+        before = [t.string for t in tokens[max(i - 3, 0):i]]
+        while before and before[-1] in ("-", "+", "("):
+            before.pop()
+        exponent = bool(before) and before[-1] == "**"
+        after = tokens[i + 1].string if i + 1 < len(tokens) else ""
+        prev = tokens[i - 1].string if i else ""
+        numerator = tok.string == "1" and after == "/" and prev in ("", "(")
+        if not (exponent or numerator):
+            if what == "value":
+                raise QuantityError(f"it holds more than one number; {_ONE_NUMBER} "
+                                    "(arithmetic is not read)")
+            raise QuantityError(f"a unit holds no number other than an exponent or the 1 of "
+                                f"1/..., not {tok.string!r}; e.g. 'ft', '1/rad', 'kg/m^3'")
+
+
+def _is_unit(text: str) -> bool:
+    """Whether ``text`` reads as a unit expression (for the message on a missing number)."""
+    try:
+        unit(text)
+    except QuantityError:
+        return False
+    return True
 
 
 def _check_powers(text: str) -> None:
@@ -180,14 +293,21 @@ def _check_powers(text: str) -> None:
     from pint.util import string_preprocessor
 
     tokens = []
-    for tok in tokenizer(string_preprocessor(text)):
-        number = tok.type == tokenize.NUMBER
-        tokens.append((tok.type, repr(_float_literal(tok.string)) if number else tok.string))
     try:
+        for tok in tokenizer(string_preprocessor(text)):
+            if tok.type == tokenize.NUMBER:
+                tokens.append((tok.type, repr(_float_literal(tok.string))))
+            elif tok.type == tokenize.NAME and tok.string.lower() in ("nan", "inf", "infinity"):
+                tokens.append((tokenize.NUMBER, "1.0"))  # not a power: checked as a value
+            else:
+                tokens.append((tok.type, tok.string))
         q = ureg.Quantity(tokenize.untokenize(tokens))
         finite = math.isfinite(float(getattr(q, "magnitude", q)))
     except (OverflowError, ZeroDivisionError):
         finite = False
+    except Exception as exc:  # pint raises several kinds of errors on bad text
+        raise QuantityError(f"cannot read it as a number with a unit "
+                            f"({exc.__class__.__name__})") from None
     if not finite:
         raise QuantityError("a power in it is too large to evaluate (the value, or a part "
                             "of it, is beyond 1e308)")
@@ -233,9 +353,38 @@ def parse_quantity(raw, kind: str) -> float:
         example = "a number" if kind == "dimensionless" else \
             f"a string such as '1.0 {pretty_unit(si_unit)}'"
         raise QuantityError(f"expected {example}")
-    q = quantity(raw)
-    if not isinstance(q, pint.Quantity):  # a plain number in a string
-        q = ureg.Quantity(float(q), "")
+    return _in_si(quantity(raw), kind)
+
+
+def parse_unit(text: str, kind: str) -> float:
+    """The SI value of one unit of kind ``kind``: the factor that converts numbers in it.
+
+    For text that is legitimately a unit alone (a column header's ``[unit]``, a
+    command-line option naming a unit); values go through :func:`parse_quantity`.
+
+    Parameters
+    ----------
+    text : str
+        A unit expression (``"ft"``, ``"kn"``, ``"1/rad"``, ``"kg/m^3"``).
+    kind : str
+        A key of :data:`SI_UNITS`.
+
+    Returns
+    -------
+    float
+        One ``text`` in the SI unit of ``kind`` (``0.3048`` for ``"ft"``, kind length).
+
+    Raises
+    ------
+    QuantityError
+        If the text is not a unit expression (:func:`unit`) or not a unit of ``kind``.
+    """
+    return _in_si(unit(text), kind)
+
+
+def _in_si(q, kind: str) -> float:
+    """The magnitude of pint quantity ``q`` in the SI unit of ``kind``, its unit checked."""
+    si_unit = SI_UNITS[kind]
     if kind == "dimensionless":
         if not q.dimensionless or "radian" in str(q.units) or "degree" in str(q.units):
             raise QuantityError("expected a plain number")

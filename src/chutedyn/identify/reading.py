@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import ChutedynError
 from ..files import read_text
-from ..units import QuantityError, quantity
+from ..units import QuantityError, unit
 from .columns import BodyColumns, ColumnMap, split_header
 from .geodetic import geodetic_to_ned
 
@@ -135,14 +135,14 @@ def read_trajectory(path, columns: ColumnMap | None = None) -> Trajectory:
 _MAP_UNITS = {"time_unit": "s", "length_unit": "m", "velocity_unit": "m/s", "angle_unit": "deg"}
 
 
-def _to_si(values, unit: str, si_unit: str):
-    """``values`` in ``unit`` converted to ``si_unit``, or ChutedynError naming the unit."""
+def _to_si(values, name: str, si_unit: str):
+    """``values`` in unit ``name`` converted to ``si_unit``, or ChutedynError naming it."""
     try:
-        return (quantity(unit) * values).to(si_unit).magnitude
+        return (unit(name) * values).to(si_unit).magnitude
     except QuantityError as exc:
-        raise ChutedynError(f"unit {unit!r}: {exc}") from None
-    except Exception as exc:  # pint: undefined unit, bad syntax or wrong dimension
-        raise ChutedynError(f"unit {unit!r} is not a unit of {si_unit} "
+        raise ChutedynError(f"unit {name!r}: {exc}") from None
+    except Exception as exc:  # pint: wrong dimension
+        raise ChutedynError(f"unit {name!r} is not a unit of {si_unit} "
                             f"({exc.__class__.__name__})") from None
 
 
