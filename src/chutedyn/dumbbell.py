@@ -260,12 +260,23 @@ def _check_choices(model: str, options: ModelOptions) -> None:
                             "'constant' (only the nonlinear dumbbell sees a varying density)")
 
 
+#: Out-of-plane wind component, relative to the wind speed, that is round-off of a wind in
+#: the plane (``wind_from = "270 deg"`` gives ``w2 = 5 cos(3 pi / 2) ~ 1e-15 w``).
+PLANE_WIND_ROUNDOFF = 1e-12
+
+
 def _plane_wind(model: str, wind) -> tuple[float, float]:
-    """The wind ``(w1, w3)`` [m/s] of a constant wind ``(w1, 0, w3)`` (or calm air)."""
+    """The wind ``(w1, w3)`` [m/s] of a constant wind ``(w1, 0, w3)`` (or calm air).
+
+    A ``w2`` below :data:`PLANE_WIND_ROUNDOFF` times the wind speed is round-off (a wind
+    from due east or west, computed with cos and sin) and is taken as 0.
+    """
     if wind is None:
         return 0.0, 0.0
-    if np.ndim(wind) == 1 and len(wind) == 3 and float(wind[1]) == 0.0:
-        return float(wind[0]), float(wind[2])
+    if np.ndim(wind) == 1 and len(wind) == 3:
+        w1, w2, w3 = (float(w) for w in wind)
+        if abs(w2) <= PLANE_WIND_ROUNDOFF * math.hypot(w1, w2, w3):
+            return w1, w3
     raise ChutedynError(f"wind = {wind!r} (ModelOptions or the scenario's [environment]) is "
                         f"not allowed with model {model!r}: must be a constant wind in the "
                         "pendulum plane, (w1, 0, w3) [m/s] (a wind along n2 or against "
