@@ -14,7 +14,7 @@ under I/O, plots and the command line (:mod:`chutedyn.cli`).
 _EXPORTS = {
     "LinearAnalysis": "analysis", "analyze": "analysis", "linear_analysis": "analysis",
     "load_scenario": "config", "scenario_from_dict": "config", "scenario_to_toml": "config",
-    "ChutedynError": "errors", "ConfigError": "errors",
+    "ChutedynError": "errors", "ChutedynWarning": "errors", "ConfigError": "errors",
     "ModalAnalysis": "modes", "modal_analysis": "modes",
     "InitialCondition": "options", "ModelOptions": "options", "SolverOptions": "options",
     "Landing": "outputs",

@@ -30,6 +30,7 @@ from .params import (
     EnvironmentParameters,
     ParameterError,
     Scenario,
+    check_plausibility,
 )
 from .units import SI_UNITS, QuantityError, format_si, parse_quantity, parse_unit, pretty_unit
 
@@ -80,6 +81,12 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
     ------
     ConfigError
         On any invalid content, naming ``source``, the key, the value and what is allowed.
+
+    Warns
+    -----
+    ChutedynWarning
+        For each value that is allowed but probably not meant
+        (:func:`chutedyn.params.check_plausibility`).
     """
     unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS - {EnvironmentParameters.SECTION})
     if unknown:
@@ -126,7 +133,9 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
         sections["environment"] = environment_from_dict(
             data[EnvironmentParameters.SECTION], source,
             Path.cwd() if base_dir is None else Path(base_dir))
-    return Scenario(name=name, **sections)
+    scenario = Scenario(name=name, **sections)
+    check_plausibility(scenario, written=data)
+    return scenario
 
 
 def environment_from_dict(table, source: str, base_dir: Path) -> EnvironmentParameters:

@@ -14,12 +14,13 @@ Values are SI: m, kg, N, s, rad.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field, fields, replace
 from functools import cache
 
 import numpy as np
 
-from .errors import ChutedynError
+from .errors import ChutedynError, ChutedynWarning
 
 #: Checks a field can carry, with the words that say what they allow.
 CHECKS = {
@@ -483,3 +484,98 @@ class EnvironmentParameters:
     def replace(self, **changes):
         """Return a copy with ``changes`` applied (validated again)."""
         return replace(self, **changes)
+
+
+#: Bounds of the plausibility warnings (:func:`check_plausibility`), SI.
+PLAUSIBLE = {
+    "normal_force_slope": 5.0,           # |C_N_alpha| [1/rad]: above, a 1/deg value?
+    "trim_angle": math.radians(30.0),    # alpha_0 [rad]
+    "density_margin": 1e-3,              # rho_ref may exceed sea level by this fraction
+}
+
+
+def check_plausibility(scenario: Scenario, written: dict | None = None,
+                       warn: bool = True) -> list[str]:
+    """Warn of values that are allowed but probably not meant (:class:`ChutedynWarning`).
+
+    The checks, each on one key of a validated scenario:
+
+    - ``flight.airspeed``: the reference density it implies, ``rho = 2 q_inf / V_inf^2``
+      with ``W_tot = n_p q_inf S_ref C_A``, denser than the sea-level standard
+      1.225 kg/m^3 (by more than 0.1 %): an airspeed too low for the weight?
+    - ``aero.normal_force_slope``: ``|C_N_alpha|`` above 5 1/rad: a slope per degree
+      written per radian?
+    - ``system.riser_length``: shorter than the canopy's nominal diameter
+      ``D_0 = sqrt(4 S_ref / pi)``;
+    - ``aero.trim_angle``: above 30 deg.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        A validated scenario (one parameter set; array fields of a sweep are not checked).
+    written : dict, optional
+        The scenario's document as read (``{"system": {"riser_length": "50 ft"}, ...}``),
+        so that each message quotes the value as written; else the SI value is quoted.
+    warn : bool
+        Issue each message as a :class:`~chutedyn.errors.ChutedynWarning` (Python's
+        :mod:`warnings`), besides returning it.
+
+    Returns
+    -------
+    list of str
+        One message per suspicious value, naming the key, its value and why.
+    """
+    from .core.aerodynamics import equilibrium_dynamic_pressure, flight_density, nominal_diameter
+    from .core.atmosphere import SEA_LEVEL_DENSITY
+    from .units import format_si
+
+    written = written if isinstance(written, dict) else {}
+
+    def scalar(x):
+        return x is not None and np.ndim(x) == 0
+
+    def value(section, key, si, kind):
+        table = written.get(section)
+        raw = table.get(key) if isinstance(table, dict) else None
+        text = format_si(si, kind, "si", digits=4)
+        if raw is None:
+            return f"{section}.{key} = {text}"
+        return f"{section}.{key} = {raw!r}" + ("" if str(raw) == text else f" ({text})")
+
+    sysp, aero, flight = scenario.system, scenario.aero, scenario.flight
+    out = []
+    if flight is not None and all(scalar(x) for x in (
+            flight.airspeed, sysp.capsule_weight, sysp.parachute_dry_weight,
+            sysp.reference_area, aero.axial_force_coefficient, sysp.parachute_count)):
+        q_inf = equilibrium_dynamic_pressure(sysp.capsule_weight + sysp.parachute_dry_weight,
+                                             sysp.reference_area, aero.axial_force_coefficient,
+                                             sysp.parachute_count)
+        rho = float(flight_density(q_inf, flight.airspeed))
+        if rho > SEA_LEVEL_DENSITY * (1 + PLAUSIBLE["density_margin"]):
+            out.append(f"{value('flight', 'airspeed', flight.airspeed, 'velocity')} implies an "
+                       f"air density of {rho:.4g} kg/m^3 (rho = 2 q_inf / V_inf^2, W_tot = n_p "
+                       f"q_inf S_ref C_A), denser than sea level ({SEA_LEVEL_DENSITY} kg/m^3): "
+                       "is the airspeed too low for the weights, reference_area and "
+                       "axial_force_coefficient?")
+    slope = aero.normal_force_slope
+    if scalar(slope) and abs(slope) > PLAUSIBLE["normal_force_slope"]:
+        out.append(f"{value('aero', 'normal_force_slope', slope, 'per_angle')} is above "
+                   f"{PLAUSIBLE['normal_force_slope']:g} 1/rad in size: a slope per degree "
+                   "written per radian? (0.1 1/deg is 5.7 1/rad)")
+    if scalar(sysp.riser_length) and scalar(sysp.reference_area):
+        d0 = float(nominal_diameter(sysp.reference_area))
+        if sysp.riser_length < d0:
+            out.append(f"{value('system', 'riser_length', sysp.riser_length, 'length')} is "
+                       f"shorter than the canopy's nominal diameter D0 = sqrt(4 S_ref / pi) = "
+                       f"{format_si(d0, 'length', 'si', digits=4)} (from "
+                       f"{value('system', 'reference_area', sysp.reference_area, 'area')}): "
+                       "risers are normally longer than the canopy is wide")
+    trim = aero.trim_angle
+    if scalar(trim) and trim > PLAUSIBLE["trim_angle"]:
+        out.append(f"{value('aero', 'trim_angle', trim, 'angle')} is above 30 deg: "
+                   "parachutes trim at much smaller angles of attack (the paper's: 10 deg); "
+                   "is it the angle of attack at trim, in the right unit?")
+    if warn:
+        for message in out:
+            warnings.warn(message, ChutedynWarning, stacklevel=2)
+    return out

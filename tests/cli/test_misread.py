@@ -125,3 +125,33 @@ def test_identify_length_unit_is_a_unit_alone(unit, words):
     refused(["identify", DATA / "drop_test.csv", "--time", "t [s]", "--capsule",
              "capsule_n,capsule_e,capsule_d", "--canopy", "canopy1_n,canopy1_e,canopy1_d",
              "--length-unit", unit], repr(unit), words)
+
+
+# ---- plausibility warnings: printed once per run, one line each, the run goes on -----------
+
+def test_plausibility_warnings_print_once_one_line_each(tmp_path):
+    path = scenario_file(tmp_path, '"0.3 1/rad"', '"0.1 1/deg"')
+    path.write_text(path.read_text().replace('"235 ft"', '"50 ft"'))
+    for _ in range(2):  # each run prints them again, once
+        code, out, err = run_cli(["analyze", path])
+        assert code == 0, err
+        assert "L_L" in out
+        lines = err.strip().splitlines()
+        assert len(lines) == 2, err
+        assert lines[0].startswith("chutedyn analyze: warning: aero.normal_force_slope = "
+                                   "'0.1 1/deg'")
+        assert lines[1].startswith("chutedyn analyze: warning: system.riser_length = '50 ft'")
+
+
+def test_a_warning_of_a_scenario_read_twice_prints_once(tmp_path):
+    # study sweep reads the scenario, and the sweep rebuilds it per row: one line
+    path = scenario_file(tmp_path, '"10 deg"', '"40 deg"')
+    code, _, err = run_cli(["study", "sweep", path, "--sweep",
+                            "aero.normal_force_slope=0.1:0.5:3", "--out", tmp_path / "s.csv"])
+    assert code == 0, err
+    assert err.count("warning:") == 1 and "aero.trim_angle = '40 deg'" in err
+
+
+def test_a_plausible_scenario_prints_no_warning(tmp_path):
+    code, _, err = run_cli(["analyze", DATA / "drop_test.toml"])
+    assert code == 0 and err == ""

@@ -4,8 +4,10 @@ Each subcommand lives in its own module of this package, which defines
 ``register(subparsers)``; the module list is :data:`COMMANDS`. No physics lives here:
 the commands parse arguments, call the library and print or write its results.
 Errors caused by input (:class:`~chutedyn.errors.ChutedynError`) print one message
-on standard error and exit with code 2, without a traceback; Ctrl-C prints one line (the
-command's own, if its :class:`KeyboardInterrupt` carries one) and exits with code 130.
+on standard error and exit with code 2, without a traceback; plausibility warnings
+(:class:`~chutedyn.errors.ChutedynWarning`) print once each, one line on standard error;
+Ctrl-C prints one line (the command's own, if its :class:`KeyboardInterrupt` carries one)
+and exits with code 130.
 """
 
 from __future__ import annotations
@@ -17,8 +19,9 @@ import importlib
 import os
 import sys
 import threading
+import warnings
 
-from ..errors import ChutedynError
+from ..errors import ChutedynError, ChutedynWarning
 
 #: What ``chutedyn --help`` says the tool is.
 ABOUT = ("chutedyn: the pendulum motion of a capsule under a cluster of parachutes, after the "
@@ -122,6 +125,24 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _print_warnings_once(command: str) -> None:
+    """Inside :func:`warnings.catch_warnings`: print each :class:`ChutedynWarning` of this
+    run once, one line on standard error (``chutedyn COMMAND: warning: ...``)."""
+    seen = set()
+    show = warnings.showwarning
+
+    def once(message, category, filename, lineno, file=None, line=None):
+        if not issubclass(category, ChutedynWarning):
+            return show(message, category, filename, lineno, file, line)
+        text = " ".join(str(message).split())
+        if text not in seen:
+            seen.add(text)
+            print(f"chutedyn {command}: warning: {text}", file=sys.stderr)
+
+    warnings.simplefilter("always", ChutedynWarning)
+    warnings.showwarning = once
+
+
 def main(argv=None) -> int:
     """Entry point of the ``chutedyn`` console script; returns the exit code."""
     parser = build_parser()
@@ -129,7 +150,9 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     args.argv = argv
     try:
-        return args.func(args) or 0
+        with warnings.catch_warnings():
+            _print_warnings_once(args.command)
+            return args.func(args) or 0
     except ChutedynError as exc:
         print(f"chutedyn {args.command}: error: {exc}", file=sys.stderr)
         return 2

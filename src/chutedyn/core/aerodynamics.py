@@ -9,6 +9,13 @@ from __future__ import annotations
 import numpy as np
 
 
+def nominal_diameter(S_ref):
+    """Nominal diameter ``D_0 = sqrt(4 S_ref / pi)`` [m] of a canopy of reference area
+    ``S_ref`` [m^2] (Table 2's S_ref taken as the nominal area ``S_0 = pi D_0^2 / 4``, as
+    in T. W. Knacke, Parachute Recovery Systems Design Manual)."""
+    return np.sqrt(4.0 * S_ref / np.pi)
+
+
 def axial_force(q, S_ref, C_A, n_p=2):
     """Resultant axial force magnitude ``A_x = n_p q S_ref C_A`` (Eq. 17) [N]."""
     return n_p * q * S_ref * C_A

@@ -23,6 +23,9 @@ import numpy as np
 from ..compiled import kernel
 from ..errors import ChutedynError
 
+#: Density of the US Standard Atmosphere 1976 at sea level (h = 0) [kg/m^3].
+SEA_LEVEL_DENSITY = 1.225
+
 #: Altitude range of the US Standard Atmosphere 1976 in ``ambiance`` [m].
 US1976_RANGE = (-5004.0, 81020.0)
 
