@@ -13,23 +13,25 @@ shown beside it. Needs the ``explore`` extra (Panel).
 from __future__ import annotations
 
 import asyncio
+import html
 import io
 import math
 import time
 import tomllib
+import warnings
 
 import numpy as np
 
 from .analysis import analyze
 from .config import scenario_from_dict, scenario_to_toml
-from .errors import ChutedynError
+from .errors import ChutedynError, ChutedynWarning
 from .limits import check_duration
 from .modes import modal_analysis
 from .options import InitialCondition
 from .presets import CASES, TABLE3, preset
 from .response import closed_form_response
 from .simulation import simulate
-from .units import from_si, parse_quantity
+from .units import format_si, from_si, parse_quantity
 
 #: The fields of the page: ``(section, key, label)``; the unit is the scenario file's.
 FIELDS = (
@@ -56,7 +58,36 @@ ACCELERATIONS = ("a_Q_b1", "a_Q_b3", "a_PL_b1", "a_PL_b3", "a_PC_b1", "a_PC_b3")
 #: Points whose trajectories Fig. 10 draws.
 POINTS = ("PL", "Q", "PC")
 
-COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b")
+#: Line colours: Okabe and Ito's colour-blind-safe set (blue, vermillion, bluish green,
+#: orange, reddish purple, black), no two alike.
+COLORS = ("#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#000000")
+
+#: The multibody run's status once the inputs have changed since the run.
+EARLIER = ("<span class='mb-earlier'>the plots are of a run of earlier inputs: run again for "
+           "these</span>")
+
+#: Start altitude of the multibody run [m] (4500 ft, the shipped Monte Carlo example's).
+START_ALTITUDE = 1371.6
+
+
+def _widget(cls, label=None, color=None, variant=None, **params):
+    """``cls(**params)``, a Panel widget, with its label and button colour and style in the
+    spelling of the installed Panel: ``label``, ``color`` and ``variant`` where it has them
+    (Panel 1.9, where ``name``, ``button_type`` and ``button_style`` are deprecated), else
+    ``name``, ``button_type`` and ``button_style``."""
+    has = cls.param
+    if label is not None:
+        params["label" if "label" in has else "name"] = label
+    if color is not None:
+        params["color" if "color" in has else "button_type"] = color
+    if variant is not None:
+        params["variant" if "variant" in has else "button_style"] = variant
+    return cls(**params)
+
+
+def _set_label(widget, label: str) -> None:
+    """Set a widget's label (``label``, or ``name`` in a Panel without it)."""
+    setattr(widget, "label" if "label" in widget.param else "name", label)
 
 
 def _split(raw):
@@ -111,6 +142,7 @@ class Explorer:
         self.scenario, self.case = scenario, case
         self.doc = self._document(scenario)
         self.multibody = None
+        self.valid = True
         self._build()
         self._load(scenario, case)
 
@@ -119,27 +151,66 @@ class Explorer:
         return tomllib.loads(scenario_to_toml(scenario, self.units))
 
     def _read_fields(self):
-        """The scenario of the fields (validated), or ``None`` with the message shown."""
+        """The scenario of the fields (validated), or ``None`` with the message shown beside
+        the field and the results cleared (:meth:`_show_invalid`). Plausibility warnings
+        (:class:`~chutedyn.errors.ChutedynWarning`) are shown beside their fields."""
         doc = {sec: dict(table) for sec, table in self.doc.items()}
+        empty = None
         for (sec, key, _), (inp, unit, _) in zip(FIELDS, self.widgets, strict=True):
             if sec in doc:
                 text = inp.value.strip()
                 doc[sec][key] = f"{text} {unit}" if unit else text
+                if not text and empty is None:
+                    empty = (f"explore: {sec}.{key} = {text!r} ({self._label(sec, key, unit)}) "
+                             f"is empty: enter a number" + (f" in {unit}" if unit else ""))
         for _, _, err in self.widgets:
             err.object = ""
-        try:
-            scenario = scenario_from_dict(doc, source="explore", name=self.scenario.name)
-        except ChutedynError as exc:
-            message = str(exc)
-            shown = False
-            for (sec, key, _), (_, _, err) in zip(FIELDS, self.widgets, strict=True):
-                if f"{sec}.{key} " in message:
-                    err.object = message
-                    shown = True
-            if not shown:
-                self.status.object = message
-            return None
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", ChutedynWarning)
+            try:
+                if empty:
+                    raise ChutedynError(empty)
+                scenario = scenario_from_dict(doc, source="explore", name=self.scenario.name)
+            except ChutedynError as exc:
+                message = str(exc)
+                shown = html.escape(message, quote=False)
+                if not self._beside_field(message, shown):
+                    self.status.object = shown
+                self._show_invalid(message)
+                return None
+        for w in caught:
+            if issubclass(w.category, ChutedynWarning):
+                text = str(w.message)
+                self._beside_field(text, f"<span class='field-warning' style='color: #8a5a00'>"
+                                         f"warning: {html.escape(text, quote=False)}</span>")
         return scenario
+
+    def _beside_field(self, message: str, shown: str) -> bool:
+        """Show ``shown`` beside the field(s) that ``message`` names; whether one did."""
+        found = False
+        for (sec, key, _), (_, _, err) in zip(FIELDS, self.widgets, strict=True):
+            if message.startswith(f"{sec}.{key} ") or f": {sec}.{key} " in message:
+                err.object = shown if not err.object else f"{err.object}<br>{shown}"
+                found = True
+        return found
+
+    def _show_invalid(self, message: str):
+        """Clear every result: none is for the fields as they stand (``message`` says why),
+        until a valid value is entered (:meth:`_redraw` draws them again)."""
+        self.valid = False
+        self.analysis.object = (
+            "<div class='invalid' style='color: #b00020'><b>No results</b> for these inputs: "
+            f"{html.escape(message, quote=False)}.<br>Correct the field to see the results "
+            "again.</div>")
+        self.src_theta.data = {"t": [], "theta": []}
+        self.src_acc.data = {"t": [], **{c: [] for c in ACCELERATIONS}}
+        self.src_traj.data = {k: [] for k in self.src_traj.data}
+        self.src_sketch.data = {"x": [], "z": []}
+        self.src_points.data = {k: [] for k in self.src_points.data}
+        self.time_text.object = ""
+        for w in (self.download_toml, self.download_csv, self.mb_button):
+            w.disabled = True
+        self.mb_status.object = "<span class='mb-invalid'>an input is invalid: not run</span>"
 
     def _load(self, scenario, case):
         """Show ``scenario`` in the fields and redraw everything."""
@@ -156,7 +227,7 @@ class Explorer:
             number, unit = _split(self.doc[sec][key]) if present else ("", "")
             inp.value = number
             inp.disabled = not present
-            inp.name = self._label(sec, key, unit)
+            _set_label(inp, self._label(sec, key, unit))
             err.object = ""
             widgets.append((inp, unit, err))
         self.widgets = widgets
@@ -175,28 +246,29 @@ class Explorer:
         self.widgets = []
         rows = []
         for _sec, key, label in FIELDS:
-            inp = pn.widgets.TextInput(name=label, width=170,
-                                       css_classes=["field", f"field-{key}"])
+            inp = _widget(pn.widgets.TextInput, label=label, width=170,
+                          css_classes=["field", f"field-{key}"])
             err = pn.pane.HTML("", css_classes=["field-error", f"error-{key}"],
                                styles={"color": "#b00020", "font-size": "12px"},
                                sizing_mode="stretch_width")
             inp.param.watch(self._on_field, "value")
             self.widgets.append((inp, "", err))
             rows.append(pn.Row(inp, err, sizing_mode="stretch_width"))
-        self.cna_slider = pn.widgets.FloatSlider(
-            name="C_N_alpha [1/rad]", start=0.0, end=2.0, step=0.01, value=0.3, width=330,
-            css_classes=["cna-slider"])
+        self.cna_slider = _widget(
+            pn.widgets.FloatSlider, label="C_N_alpha [1/rad]", start=0.0, end=2.0, step=0.01,
+            value=0.3, width=330, css_classes=["cna-slider"])
         self.cna_slider.param.watch(self._on_slider, "value")
-        self.units_switch = pn.widgets.RadioButtonGroup(
+        self.units_switch = _widget(
+            pn.widgets.RadioButtonGroup,
             options={"US (ft, lbf, slug)": "us", "SI (m, N, kg)": "si"}, value=self.units,
-            button_type="primary", button_style="outline",
-            css_classes=["units"])
+            color="primary", variant="outline", css_classes=["units"])
         self.units_switch.param.watch(self._on_units, "value")
-        self.preset_select = pn.widgets.Select(
-            name="Preset (Table 3 case)", options=["custom", *CASES], value="custom",
-            width=170, css_classes=["preset"])
+        self.preset_select = _widget(
+            pn.widgets.Select, label="Preset (Table 3 case)", options=["custom", *CASES],
+            value="custom", width=170, css_classes=["preset"])
         self.preset_select.param.watch(self._on_preset, "value")
-        self.reset_button = pn.widgets.Button(name="Reset", css_classes=["reset"], width=80)
+        self.reset_button = _widget(pn.widgets.Button, label="Reset", css_classes=["reset"],
+                                    width=80)
         self.reset_button.on_click(self._on_reset)
         # fixed sizes: new text in them does not lay the page out again
         self.status = pn.pane.HTML("", css_classes=["status"], width=520, height=40)
@@ -215,8 +287,9 @@ class Explorer:
         self.fig_theta.line("t", "theta", source=self.src_theta, line_width=2)
         self.src_acc = ColumnDataSource({"t": [], **{c: [] for c in ACCELERATIONS}})
         self.fig_acc = fig("Point accelerations (Figs. 4-9)", "t [s]", "acceleration")
-        for c, color in zip(ACCELERATIONS, COLORS, strict=False):
-            self.fig_acc.line("t", c, source=self.src_acc, color=color, legend_label=c)
+        for c, color in zip(ACCELERATIONS, COLORS, strict=False):  # b3 also dashed
+            self.fig_acc.line("t", c, source=self.src_acc, color=color, legend_label=c,
+                              line_dash="dashed" if c.endswith("b3") else "solid")
         self.fig_acc.legend.label_text_font_size = "9px"
         self.fig_acc.legend.click_policy = "hide"
         self.src_traj = ColumnDataSource({f"{p}_{a}": [] for p in POINTS for a in "xz"})
@@ -236,19 +309,20 @@ class Explorer:
         self.fig_sketch.legend.label_text_font_size = "9px"
         self.fig_sketch.y_range = Range1d(1, -1)  # start > end: z down
         self.fig_sketch.x_range = Range1d(-1, 1)
-        self.player = pn.widgets.Player(name="time", start=0, end=1, value=0, step=1,
+        self.player = _widget(pn.widgets.Player, label="time", start=0, end=1, value=0, step=1,
                                         interval=60, loop_policy="loop", width=300,
                                         css_classes=["player"])
         self.player.param.watch(self._on_time, "value")
         self.time_text = pn.pane.HTML("", css_classes=["time"], width=200, height=24)
 
         # multibody on demand
-        self.mb_until = pn.widgets.TextInput(name="until [s] or ground", value="30",
-                                             width=140, css_classes=["mb-until"])
-        self.mb_altitude = pn.widgets.TextInput(name="start altitude", value="4500 ft",
-                                                width=140, css_classes=["mb-altitude"])
-        self.mb_button = pn.widgets.Button(name="Run multibody", button_type="primary",
-                                           css_classes=["run-multibody"])
+        self.mb_until = _widget(pn.widgets.TextInput, label="until [s] or ground", value="30",
+                                width=140, css_classes=["mb-until"])
+        self.mb_altitude = _widget(pn.widgets.TextInput, label="start altitude",
+                                   value=format_si(START_ALTITUDE, "length", self.units),
+                                   width=140, css_classes=["mb-altitude"])
+        self.mb_button = _widget(pn.widgets.Button, label="Run multibody", color="primary",
+                                 css_classes=["run-multibody"])
         self.mb_button.on_click(self._on_run)
         self.mb_busy = pn.indicators.LoadingSpinner(value=False, width=28, height=28,
                                                     css_classes=["busy"])
@@ -259,7 +333,7 @@ class Explorer:
                        ("swing_mb", "swing_db", "v1_mb", "v3_mb", "v1_db", "v3_db")}
         self.fig_swing = fig("Swing angle: multibody and dumbbell", "t [s]", "swing [deg]")
         self.fig_swing.line("t", "y", source=self.src_mb["swing_mb"], legend_label="multibody")
-        self.fig_swing.line("t", "y", source=self.src_mb["swing_db"], color="#d62728",
+        self.fig_swing.line("t", "y", source=self.src_mb["swing_db"], color=COLORS[1],
                             line_dash="dashed", legend_label="dumbbell")
         self.fig_speed = fig("Capsule velocity P_L in N", "t [s]", "velocity")
         for name, color, dash in (("v1_mb", COLORS[0], "solid"), ("v3_mb", COLORS[2], "solid"),
@@ -282,15 +356,17 @@ class Explorer:
         self.fig_sketch.legend.orientation = "horizontal"
         self.fig_sketch.add_layout(self.fig_sketch.legend[0], "below")
 
-        self.download_toml = pn.widgets.FileDownload(
-            callback=self._toml_file, filename="scenario.toml", label="Scenario (TOML)",
-            css_classes=["download-toml"], button_type="light")
-        self.download_csv = pn.widgets.FileDownload(
-            callback=self._csv_file, filename="response.csv", label="Plotted data (CSV)",
-            css_classes=["download-csv"], button_type="light")
-        self.download_mb = pn.widgets.FileDownload(
-            callback=self._mb_csv_file, filename="multibody.csv", label="Multibody run (CSV)",
-            css_classes=["download-multibody"], button_type="light", disabled=True)
+        download = pn.widgets.FileDownload
+        self.download_toml = _widget(
+            download, callback=self._toml_file, filename="scenario.toml",
+            label="Scenario (TOML)", css_classes=["download-toml"], color="light")
+        self.download_csv = _widget(
+            download, callback=self._csv_file, filename="response.csv",
+            label="Plotted data (CSV)", css_classes=["download-csv"], color="light")
+        self.download_mb = _widget(
+            download, callback=self._mb_csv_file, filename="multibody.csv",
+            label="Multibody run (CSV)", css_classes=["download-multibody"], color="light",
+            disabled=True)
 
         controls = pn.Column(
             pn.pane.Markdown("### Scenario"),
@@ -320,6 +396,8 @@ class Explorer:
         scenario = self._read_fields()
         if scenario is None:
             return
+        if self.multibody is not None and not self.mb_busy.value:
+            self.mb_status.object = EARLIER
         same = scenario_to_toml(scenario, "si") == self._preset_toml
         self.case = self._preset_case if same else None
         self.scenario = scenario
@@ -340,6 +418,11 @@ class Explorer:
     @_batched
     def _on_units(self, event):
         self.units = event.new
+        try:  # the start altitude in the new units
+            altitude = parse_quantity(self.mb_altitude.value, "length")
+            self.mb_altitude.value = format_si(altitude, "length", self.units)
+        except (ChutedynError, ValueError):
+            pass  # left as typed: the run says what is wrong with it
         self._load(self.scenario, self.case)
 
     @_batched
@@ -354,7 +437,8 @@ class Explorer:
 
     @_batched
     def _on_time(self, event):
-        self._draw_sketch(event.new)
+        if self.valid:
+            self._draw_sketch(event.new)
 
     # --- drawing -------------------------------------------------------------------------
     def _redraw(self):
@@ -384,6 +468,13 @@ class Explorer:
         self.player.end = len(t) - 1
         self.player.value = min(self.player.value, len(t) - 1)
         self._draw_sketch(self.player.value)
+        self.valid = True
+        for w in (self.download_toml, self.download_csv):
+            w.disabled = False
+        if not self.mb_busy.value:
+            self.mb_button.disabled = False
+            if "mb-invalid" in self.mb_status.object:
+                self.mb_status.object = "not run yet" if self.multibody is None else EARLIER
         self.status.object = (f"<span class='redraw'>updated in "
                               f"{1e3 * (time.perf_counter() - tic):.0f} ms</span>")
 
@@ -460,11 +551,15 @@ class Explorer:
         except ChutedynError as exc:
             self.mb_status.object = str(exc)
             return
+        if not self.valid:
+            self.mb_status.object = "<span class='mb-invalid'>an input is invalid: not run</span>"
+            return
+        text = self.mb_altitude.value
         try:
-            altitude = parse_quantity(self.mb_altitude.value, "length")
+            altitude = parse_quantity(text, "length")
             initial = InitialCondition(altitude=altitude)
-        except ChutedynError as exc:
-            self.mb_status.object = f"start altitude: {exc}"
+        except (ChutedynError, ValueError) as exc:
+            self.mb_status.object = html.escape(f"start altitude = {text!r}: {exc}", quote=False)
             return
         self.mb_button.disabled = True
         self.mb_busy.value = True
@@ -482,7 +577,7 @@ class Explorer:
             self.mb_status.object = f"multibody run failed: {exc}"
             return
         finally:
-            self.mb_button.disabled = False
+            self.mb_button.disabled = not self.valid
             self.mb_busy.value = False
         self.multibody = mb
         self._show_runs(mb, db, units, tic)

@@ -229,11 +229,14 @@ def test_the_page_in_a_browser(server, browser, tmp_path):
     assert redraw < REDRAW_LIMIT
     assert text(driver, ".value-L_L") == "174.02"
 
-    # an invalid value: the CLI's message beside the field, the last good numbers stay
+    # an invalid value: the CLI's message beside the field, the results cleared (none is
+    # for the fields as they stand) until a valid value is entered
     type_into(driver, "riser_length", "-5")
     message = wait_for(lambda: text(driver, ".error-riser_length"), timeout=10)
     assert message.startswith("explore: system.riser_length = '-5 ft' is not allowed: must be")
-    assert text(driver, ".value-L_L") == "174.02"
+    assert wait_for(lambda: "No results" in text(driver, ".invalid"), timeout=10)
+    assert text(driver, ".value-L_L") == ""
+    assert "invalid" in text(driver, ".mb-status")
     page = driver.execute_script(DEEP + """
         const all = (root) => { let t = root.textContent || '';
           for (const el of root.querySelectorAll('*')) if (el.shadowRoot) t += all(el.shadowRoot);
@@ -242,6 +245,7 @@ def test_the_page_in_a_browser(server, browser, tmp_path):
     assert "Traceback" not in page and "NaN" not in page
     type_into(driver, "riser_length", "235")
     wait_for(lambda: not text(driver, ".error-riser_length"), timeout=10)
+    assert wait_for(lambda: text(driver, ".value-L_L") == "174.02", timeout=10)
 
     # a multibody run: busy, then its plot
     element(driver, ".run-multibody >>> button").click()

@@ -30,7 +30,8 @@ def test_units_presets_reset_and_downloads():
     assert page.case == "d" and page.scenario.name == "d"
     field(page, "normal_force_slope")[0].value = "abc"
     message = field(page, "normal_force_slope")[2].object
-    assert message.startswith("explore: aero.normal_force_slope = 'abc 1/rad': cannot read it")
+    assert message.startswith("explore: aero.normal_force_slope = 'abc 1/rad': it does not "
+                              "start with a number")
     page.reset_button.clicks += 1
     assert page.case == "b" and "value-L_L'>53.041<" in page.analysis.object
     assert field(page, "normal_force_slope")[2].object == ""
