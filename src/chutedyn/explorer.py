@@ -174,8 +174,10 @@ class Explorer:
             except ChutedynError as exc:
                 message = str(exc)
                 shown = html.escape(message, quote=False)
-                if not self._beside_field(message, shown):
-                    self.status.object = shown
+                self.status.object = (
+                    "<span class='invalid-status' style='color: #b00020'>an input is invalid"
+                    " (its message is beside it)</span>" if self._beside_field(message, shown)
+                    else shown)
                 self._show_invalid(message)
                 return None
         for w in caught:
