@@ -30,8 +30,9 @@ from .params import (
     EnvironmentParameters,
     ParameterError,
     Scenario,
+    check_plausibility,
 )
-from .units import SI_UNITS, QuantityError, format_si, parse_quantity, pretty_unit
+from .units import SI_UNITS, QuantityError, format_si, parse_quantity, parse_unit, pretty_unit
 
 #: Sections a scenario file may hold for other layers; the scenario reader skips them
 #: (``[montecarlo]``: input distributions, read by :mod:`chutedyn.montecarlo.spec`).
@@ -80,6 +81,12 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
     ------
     ConfigError
         On any invalid content, naming ``source``, the key, the value and what is allowed.
+
+    Warns
+    -----
+    ChutedynWarning
+        For each value that is allowed but probably not meant
+        (:func:`chutedyn.params.check_plausibility`).
     """
     unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS - {EnvironmentParameters.SECTION})
     if unknown:
@@ -126,7 +133,9 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
         sections["environment"] = environment_from_dict(
             data[EnvironmentParameters.SECTION], source,
             Path.cwd() if base_dir is None else Path(base_dir))
-    return Scenario(name=name, **sections)
+    scenario = Scenario(name=name, **sections)
+    check_plausibility(scenario, written=data)
+    return scenario
 
 
 def environment_from_dict(table, source: str, base_dir: Path) -> EnvironmentParameters:
@@ -209,7 +218,7 @@ def _profile_csv(source, key, path: Path):
                               "altitude [unit], speed [unit], from [unit], e.g. "
                               "'altitude [ft],speed [kn],from [deg]'")
         try:
-            factors[name] = (col, parse_quantity(f"1 {m.group(2)}", PROFILE_COLUMNS[name]))
+            factors[name] = (col, parse_unit(m.group(2), PROFILE_COLUMNS[name]))
         except QuantityError as exc:
             raise ConfigError(f"{where}: column {cell!r}: {exc}") from None
     missing = [c for c in PROFILE_COLUMNS if c not in factors]
