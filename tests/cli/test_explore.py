@@ -2,171 +2,57 @@
 
 The page is served by a ``chutedyn explore --case b --no-browser --port P`` subprocess on
 127.0.0.1; the test reads the linear analysis, moves the C_N_alpha slider and compares the
-pivot point with ``chutedyn analyze``, types an invalid value, runs the multibody model,
-measures how long a field change takes to show and saves ``docs/images/explore.png``.
+pivot point with ``chutedyn analyze``, changes a field, types an invalid value and runs the
+multibody model. How fast the page redraws is measured by ``benchmarks/bench_explore.py``,
+which also draws ``docs/images/explore.png``; tests check behaviour, not timings.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import socket
-import statistics
 import subprocess
 import sys
 import time
-import urllib.request
 from pathlib import Path
 
 import pytest
 
-#: Slowest redraw after a field change the test accepts [s] (the target is 0.3 s).
-REDRAW_LIMIT = 1.0
+from explore_browser import (
+    DEEP,
+    element,
+    explore_server,
+    field,
+    have_browser,
+    headless_chromium,
+    redraw_times,
+    text,
+    type_into,
+    wait_for,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
-CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 
 pytestmark = [
     pytest.mark.slow,
-    pytest.mark.skipif(not (Path(CHROMIUM).exists() and Path(CHROMEDRIVER).exists()),
+    pytest.mark.skipif(not have_browser(),
                        reason="needs Debian's chromium and chromium-driver "
                               "(/usr/bin/chromium, /usr/bin/chromedriver)"),
 ]
-
-#: Finds the first element matching a CSS selector, looking inside Bokeh's shadow roots.
-DEEP = """
-const find = (root, sel) => {
-  const hit = root.querySelector(sel);
-  if (hit) return hit;
-  for (const el of root.querySelectorAll('*')) {
-    if (el.shadowRoot) { const h = find(el.shadowRoot, sel); if (h) return h; }
-  }
-  return null;
-};
-const pick = (sel) => {
-  // "HOST >>> INNER": INNER inside the element HOST (its shadow root included)
-  let root = document;
-  for (const part of sel.split(' >>> ')) {
-    const hit = find(root, part);
-    if (!hit) return null;
-    root = hit.shadowRoot || hit;
-  }
-  return root.host || root;
-};
-"""
-
-
-#: Types ``arguments[0]`` into the C_N_alpha field and calls back with the milliseconds
-#: until the displayed L_L has changed and the next frame has been painted.
-MEASURE = """
-const done = arguments[arguments.length - 1];
-const input = pick('.field-normal_force_slope >>> input');
-const shown = () => { const e = pick('.value-L_L'); return e ? e.textContent : ''; };
-const before = shown();
-const t0 = performance.now();
-input.value = arguments[0];
-input.dispatchEvent(new Event('change', {bubbles: true}));
-const poll = () => {
-  if (shown() !== before) {
-    requestAnimationFrame(() => requestAnimationFrame(() => done(performance.now() - t0)));
-  } else { setTimeout(poll, 2); }
-};
-poll();
-"""
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")
 def server():
     pytest.importorskip("panel")
-    port = free_port()
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    proc = subprocess.Popen([sys.executable, "-m", "chutedyn", "explore", "--case", "b",
-                             "--no-browser", "--port", str(port)], env=env, cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    url = f"http://127.0.0.1:{port}/"
-    deadline = time.time() + 90
-    while True:
-        try:
-            urllib.request.urlopen(url, timeout=5).read()
-            break
-        except OSError:
-            if proc.poll() is not None or time.time() > deadline:
-                proc.kill()
-                pytest.fail(f"chutedyn explore did not start: {proc.stdout.read()}")
-            time.sleep(0.3)
-    yield url
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    with explore_server("--case", "b") as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
-    webdriver = pytest.importorskip("selenium.webdriver")
-    from selenium.webdriver.chrome.service import Service
-
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--window-size=1500,2150",
-                 f"--user-data-dir={tmp_path_factory.mktemp('chromium')}"):
-        options.add_argument(flag)
-    driver = webdriver.Chrome(options=options, service=Service(CHROMEDRIVER))
-    yield driver
-    driver.quit()
-
-
-def element(driver, selector, timeout=60.0):
-    """The element matching ``selector`` (inside shadow roots), waiting for it."""
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        el = driver.execute_script(DEEP + "return pick(arguments[0]);", selector)
-        if el is not None:
-            return el
-        time.sleep(0.1)
-    raise AssertionError(f"no element {selector!r} on the page")
-
-
-def text(driver, selector) -> str:
-    """The text of the element matching ``selector`` (``""`` while there is none), read in
-    one step: the page replaces an HTML pane's elements when it redraws."""
-    found = driver.execute_script(DEEP + "const e = pick(arguments[0]); if (!e) return '';"
-                                  "return Array.from((e.shadowRoot || e).childNodes)"
-                                  ".filter(n => !['STYLE', 'LINK'].includes(n.nodeName))"
-                                  ".map(n => n.textContent).join('');", selector)
-    return found.strip()
-
-
-def wait_for(predicate, timeout=60.0, step=0.005):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(step)
-    raise AssertionError("timed out waiting for the page")
-
-
-def field(driver, key):
-    """The ``<input>`` of the field of scenario key ``key``."""
-    return element(driver, f".field-{key} >>> input")
-
-
-def type_into(driver, key, value):
-    from selenium.webdriver.common.keys import Keys
-
-    inp = field(driver, key)
-    driver.execute_script("arguments[0].value = '';", inp)
-    inp.send_keys(value + Keys.ENTER)
+    pytest.importorskip("selenium.webdriver")
+    with headless_chromium(tmp_path_factory.mktemp("chromium")) as driver:
+        yield driver
 
 
 def analyze_L_L(tmp_path, C_N_alpha: str) -> float:
@@ -206,27 +92,9 @@ def test_the_page_in_a_browser(server, browser, tmp_path):
     assert expected != "174.02"
     assert wait_for(lambda: text(driver, ".value-L_L") == expected, timeout=10)
 
-    # how long a field change takes to show: from the field's change event to the new L_L
-    # on the page and the next painted frame, timed in the page
-    # (the first two changes warm the page up and are not counted; a second round of eight
-    # is measured if the first one's median is not under 0.3 s, as when the shared CPUs are
-    # busy with something else, and the better round counts)
-    values = ("0.41", "0.55", "0.72", "0.35", "0.93", "0.47", "0.62", "0.81", "0.38", "0.3")
-    rounds = []
-    for first in (True, False):
-        times = [driver.execute_async_script(DEEP + MEASURE, v) / 1e3
-                 for v in (values if first else values[2:])]
-        rounds.append(times[2:] if first else times)
-        if statistics.median(rounds[-1]) < 0.3:
-            break
-    times = min(rounds, key=statistics.median)
-    redraw = statistics.median(times)
-    print(f"\nredraw after a field change: median {redraw * 1e3:.0f} ms, "
-          f"max {max(times) * 1e3:.0f} ms ({len(rounds)} round(s) of eight)")
-    # the page's target is 0.3 s, met on this 2-core machine (docs/explore.md gives the
-    # measured figure); the assertion fails on a gross regression only, so that a machine
-    # busy with other work does not fail it
-    assert redraw < REDRAW_LIMIT
+    # a field change redraws the analysis (how fast: benchmarks/bench_explore.py)
+    times = redraw_times(driver, ("0.41", "0.3"))
+    assert all(0 < s < 60 for s in times)
     assert text(driver, ".value-L_L") == "174.02"
 
     # an invalid value: the CLI's message beside the field, the results cleared (none is
@@ -259,4 +127,6 @@ def test_the_page_in_a_browser(server, browser, tmp_path):
         "return Bokeh.documents[0].get_model_by_name('src-tension').data.T_2.length")
     assert tensions == points
     time.sleep(1.0)
-    driver.save_screenshot(str(ROOT / "docs" / "images" / "explore.png"))
+    shot = tmp_path / "explore.png"
+    driver.save_screenshot(str(shot))
+    assert shot.stat().st_size > 10_000
