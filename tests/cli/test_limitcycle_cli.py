@@ -30,7 +30,7 @@ def test_the_cycles_as_json_and_a_table(cli, tmp_path):
     config = tmp_path / "lc.toml"
     assert cli("examples", "limitcycle", "--out", config)[0] == 0
     code, out, err = cli("limitcycle", config, "--aero", "unstable", "--starts", "25",
-                         "--no-diagram", "--multibody", tmp_path / "mb.png",
+                         "--no-follow", "--no-diagram", "--multibody", tmp_path / "mb.png",
                          "--out", tmp_path / "cycles.csv", "--format", "json", "-q")
     assert code == 0, err
     doc = json.loads(out)

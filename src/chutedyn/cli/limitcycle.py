@@ -39,6 +39,11 @@ def register(sub):
     p.add_argument("--starts", metavar="DEG[,DEG]",
                    help="swing angles in deg from which long simulations look for stable "
                         "cycles (default: chutedyn.limitcycle.search.STARTS, 3,10,25,45)")
+    p.add_argument("--no-follow", action="store_true",
+                   help="keep to the family born at the trim and the cycles the long "
+                        "simulations settle on: do not follow each settled cycle's own "
+                        "family (its unstable partner and folds away from the trim); most "
+                        "of the time of a run without the diagram")
     p.add_argument("--diagram", default="limitcycles.png", metavar="FILE",
                    help="write the bifurcation diagram to this PNG (default: "
                         "limitcycles.png)")
@@ -120,7 +125,8 @@ def run(args):
     from ..limitcycle.search import STARTS
 
     result = limit_cycles(scenario, args.aero, apparent_mass=args.apparent_mass,
-                          starts=starts or STARTS, progress=say)
+                          starts=starts or STARTS, follow=not args.no_follow,
+                          progress=say)
     paths = []
     if args.out:
         from ..files import written
