@@ -70,26 +70,6 @@ EARLIER = ("<span class='mb-earlier'>the plots are of a run of earlier inputs: r
 START_ALTITUDE = 1371.6
 
 
-def _widget(cls, label=None, color=None, variant=None, **params):
-    """``cls(**params)``, a Panel widget, with its label and button colour and style in the
-    spelling of the installed Panel: ``label``, ``color`` and ``variant`` where it has them
-    (Panel 1.9, where ``name``, ``button_type`` and ``button_style`` are deprecated), else
-    ``name``, ``button_type`` and ``button_style``."""
-    has = cls.param
-    if label is not None:
-        params["label" if "label" in has else "name"] = label
-    if color is not None:
-        params["color" if "color" in has else "button_type"] = color
-    if variant is not None:
-        params["variant" if "variant" in has else "button_style"] = variant
-    return cls(**params)
-
-
-def _set_label(widget, label: str) -> None:
-    """Set a widget's label (``label``, or ``name`` in a Panel without it)."""
-    setattr(widget, "label" if "label" in widget.param else "name", label)
-
-
 def _split(raw):
     """``"235 ft"`` -> ``("235", "ft")``; a bare number -> ``(str(number), "")``."""
     text = str(raw).strip()
@@ -229,7 +209,7 @@ class Explorer:
             number, unit = _split(self.doc[sec][key]) if present else ("", "")
             inp.value = number
             inp.disabled = not present
-            _set_label(inp, self._label(sec, key, unit))
+            inp.label = self._label(sec, key, unit)
             err.object = ""
             widgets.append((inp, unit, err))
         self.widgets = widgets
@@ -248,29 +228,27 @@ class Explorer:
         self.widgets = []
         rows = []
         for _sec, key, label in FIELDS:
-            inp = _widget(pn.widgets.TextInput, label=label, width=170,
-                          css_classes=["field", f"field-{key}"])
+            inp = pn.widgets.TextInput(label=label, width=170,
+                                       css_classes=["field", f"field-{key}"])
             err = pn.pane.HTML("", css_classes=["field-error", f"error-{key}"],
                                styles={"color": "#b00020", "font-size": "12px"},
                                sizing_mode="stretch_width")
             inp.param.watch(self._on_field, "value")
             self.widgets.append((inp, "", err))
             rows.append(pn.Row(inp, err, sizing_mode="stretch_width"))
-        self.cna_slider = _widget(
-            pn.widgets.FloatSlider, label="C_N_alpha [1/rad]", start=0.0, end=2.0, step=0.01,
-            value=0.3, width=330, css_classes=["cna-slider"])
+        self.cna_slider = pn.widgets.FloatSlider(
+            label="C_N_alpha [1/rad]", start=0.0, end=2.0, step=0.01, value=0.3, width=330,
+            css_classes=["cna-slider"])
         self.cna_slider.param.watch(self._on_slider, "value")
-        self.units_switch = _widget(
-            pn.widgets.RadioButtonGroup,
+        self.units_switch = pn.widgets.RadioButtonGroup(
             options={"US (ft, lbf, slug)": "us", "SI (m, N, kg)": "si"}, value=self.units,
             color="primary", variant="outline", css_classes=["units"])
         self.units_switch.param.watch(self._on_units, "value")
-        self.preset_select = _widget(
-            pn.widgets.Select, label="Preset (Table 3 case)", options=["custom", *CASES],
-            value="custom", width=170, css_classes=["preset"])
+        self.preset_select = pn.widgets.Select(
+            label="Preset (Table 3 case)", options=["custom", *CASES], value="custom",
+            width=170, css_classes=["preset"])
         self.preset_select.param.watch(self._on_preset, "value")
-        self.reset_button = _widget(pn.widgets.Button, label="Reset", css_classes=["reset"],
-                                    width=80)
+        self.reset_button = pn.widgets.Button(label="Reset", css_classes=["reset"], width=80)
         self.reset_button.on_click(self._on_reset)
         # fixed sizes: new text in them does not lay the page out again
         self.status = pn.pane.HTML("", css_classes=["status"], width=520, height=40)
@@ -311,20 +289,20 @@ class Explorer:
         self.fig_sketch.legend.label_text_font_size = "9px"
         self.fig_sketch.y_range = Range1d(1, -1)  # start > end: z down
         self.fig_sketch.x_range = Range1d(-1, 1)
-        self.player = _widget(pn.widgets.Player, label="time", start=0, end=1, value=0, step=1,
+        self.player = pn.widgets.Player(label="time", start=0, end=1, value=0, step=1,
                                         interval=60, loop_policy="loop", width=300,
                                         css_classes=["player"])
         self.player.param.watch(self._on_time, "value")
         self.time_text = pn.pane.HTML("", css_classes=["time"], width=200, height=24)
 
         # multibody on demand
-        self.mb_until = _widget(pn.widgets.TextInput, label="until [s] or ground", value="30",
-                                width=140, css_classes=["mb-until"])
-        self.mb_altitude = _widget(pn.widgets.TextInput, label="start altitude",
-                                   value=format_si(START_ALTITUDE, "length", self.units),
-                                   width=140, css_classes=["mb-altitude"])
-        self.mb_button = _widget(pn.widgets.Button, label="Run multibody", color="primary",
-                                 css_classes=["run-multibody"])
+        self.mb_until = pn.widgets.TextInput(label="until [s] or ground", value="30",
+                                             width=140, css_classes=["mb-until"])
+        self.mb_altitude = pn.widgets.TextInput(
+            label="start altitude", value=format_si(START_ALTITUDE, "length", self.units),
+            width=140, css_classes=["mb-altitude"])
+        self.mb_button = pn.widgets.Button(label="Run multibody", color="primary",
+                                           css_classes=["run-multibody"])
         self.mb_button.on_click(self._on_run)
         self.mb_busy = pn.indicators.LoadingSpinner(value=False, width=28, height=28,
                                                     css_classes=["busy"])
@@ -359,14 +337,14 @@ class Explorer:
         self.fig_sketch.add_layout(self.fig_sketch.legend[0], "below")
 
         download = pn.widgets.FileDownload
-        self.download_toml = _widget(
-            download, callback=self._toml_file, filename="scenario.toml",
+        self.download_toml = download(
+            callback=self._toml_file, filename="scenario.toml",
             label="Scenario (TOML)", css_classes=["download-toml"], color="light")
-        self.download_csv = _widget(
-            download, callback=self._csv_file, filename="response.csv",
+        self.download_csv = download(
+            callback=self._csv_file, filename="response.csv",
             label="Plotted data (CSV)", css_classes=["download-csv"], color="light")
-        self.download_mb = _widget(
-            download, callback=self._mb_csv_file, filename="multibody.csv",
+        self.download_mb = download(
+            callback=self._mb_csv_file, filename="multibody.csv",
             label="Multibody run (CSV)", css_classes=["download-multibody"], color="light",
             disabled=True)
 
