@@ -15,7 +15,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from chutedyn import linear_analysis, preset
@@ -45,9 +45,14 @@ W_C_s = st.floats(100.0, 2e4)
 C_A_s = st.floats(0.2, 1.5)
 C_Na_s = st.floats(-0.5, 2.0)
 REL = 1e-3  # relative step of the finite comparisons
+#: The tests keep the stable draws (omega_n^2 > 0), a region no strategy can draw directly:
+#: about 5 % of uniform draws fall outside it, more of the boundary values hypothesis
+#: prefers, which some hypothesis versions report as filtering too much.
+STABLE_ONLY = settings(max_examples=150, deadline=None,
+                       suppress_health_check=[HealthCheck.filter_too_much])
 
 
-@settings(max_examples=150, deadline=None)
+@STABLE_ONLY
 @given(C_Na=C_Na_s, C_A=C_A_s, W_L=W_L_s, m_air=m_air_s, W_C=W_C_s)
 def test_conclusion_1_CNalpha_moves_pivot_to_payload(C_Na, C_A, W_L, m_air, W_C):
     m_C = m_air + W_C / G
@@ -57,7 +62,7 @@ def test_conclusion_1_CNalpha_moves_pivot_to_payload(C_Na, C_A, W_L, m_air, W_C)
     assert l1 < l0
 
 
-@settings(max_examples=150, deadline=None)
+@STABLE_ONLY
 @given(C_Na=C_Na_s, C_A=C_A_s, W_L=W_L_s, m_air=m_air_s, W_C=W_C_s)
 def test_conclusion_2_lower_drag_moves_pivot_to_payload_iff_CNalpha_positive(
         C_Na, C_A, W_L, m_air, W_C):
@@ -85,7 +90,7 @@ def test_conclusion_2_costs_descent_rate():
     assert v[1] == pytest.approx(v[0] * np.sqrt(2), rel=1e-12)
 
 
-@settings(max_examples=150, deadline=None)
+@STABLE_ONLY
 @given(C_Na=C_Na_s, C_A=C_A_s, W_L=W_L_s, m_air=m_air_s, W_C=W_C_s)
 def test_conclusion_3_lighter_payload_moves_pivot_to_parachutes_iff_CNalpha_positive(
         C_Na, C_A, W_L, m_air, W_C):
@@ -97,7 +102,7 @@ def test_conclusion_3_lighter_payload_moves_pivot_to_parachutes_iff_CNalpha_posi
     assert (l1 > l0) == (C_Na > 0)
 
 
-@settings(max_examples=150, deadline=None)
+@STABLE_ONLY
 @given(C_Na=C_Na_s, C_A=C_A_s, W_L=W_L_s, m_air=m_air_s, W_C=W_C_s)
 def test_conclusion_4_more_air_moves_pivot_to_parachutes_iff_above_threshold(
         C_Na, C_A, W_L, m_air, W_C):
