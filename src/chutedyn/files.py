@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tomllib
 from pathlib import Path
 
@@ -25,7 +26,10 @@ def _where(path, flag: str | None) -> str:
 
 
 def read_text(path, flag: str | None = None) -> str:
-    """The text of the UTF-8 file ``path``.
+    """The text of the UTF-8 file ``path``, of at most :data:`~chutedyn.limits.MAX_TEXT_BYTES`.
+
+    A pipe or a device (``/dev/stdin``, a FIFO, ``<(command)``) is read until its end, up to
+    the same size; an endless one (``/dev/zero``) is refused once it passes the limit.
 
     Parameters
     ----------
@@ -41,15 +45,11 @@ def read_text(path, flag: str | None = None) -> str:
     Raises
     ------
     ConfigError
-        If the file cannot be read, or is not UTF-8 text (naming the first offending byte
-        and its line).
+        If the file cannot be read, is larger than the limit, or is not UTF-8 text (naming
+        the first offending byte and its line).
     """
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise ConfigError(f"{_where(path, flag)}: cannot read the file "
-                            f"({exc.strerror or exc})") from None
+    data = _read_bounded(path, flag)
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -57,6 +57,40 @@ def read_text(path, flag: str | None = None) -> str:
         raise ConfigError(
             f"{_where(path, flag)}: not UTF-8 text: byte 0x{data[exc.start]:02x} on line "
             f"{line} (offset {exc.start}); save the file as UTF-8") from None
+
+
+#: Bytes read at a time from a file whose size is not known in advance (a pipe, a device).
+_BLOCK = 2**20
+
+
+def _read_bounded(path: Path, flag: str | None) -> bytes:
+    """The bytes of ``path``, refused beyond :data:`~chutedyn.limits.MAX_TEXT_BYTES`."""
+    from .limits import MAX_TEXT_BYTES, size_text
+
+    def too_large(what: str):
+        return ConfigError(f"{_where(path, flag)}: {what} more than {size_text(MAX_TEXT_BYTES)}, "
+                           "the most chutedyn reads from a text file (chutedyn.limits."
+                           "MAX_TEXT_BYTES); name a smaller file")
+
+    try:
+        with open(path, "rb") as f:
+            info = os.fstat(f.fileno())
+            if stat.S_ISREG(info.st_mode):
+                if info.st_size > MAX_TEXT_BYTES:
+                    raise too_large(f"it holds {size_text(info.st_size)},")
+                data = f.read(MAX_TEXT_BYTES + 1)
+            else:  # a pipe or a device: its size is known only at its end
+                blocks, size = [], 0
+                while size <= MAX_TEXT_BYTES and (block := f.read(_BLOCK)):
+                    blocks.append(block)
+                    size += len(block)
+                data = b"".join(blocks)
+    except OSError as exc:
+        raise ConfigError(f"{_where(path, flag)}: cannot read the file "
+                          f"({exc.strerror or exc})") from None
+    if len(data) > MAX_TEXT_BYTES:  # it grew while read, or it has no end
+        raise too_large("it holds")
+    return data
 
 
 def read_toml(path, flag: str | None = None) -> tuple[dict, str]:

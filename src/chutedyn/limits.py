@@ -4,16 +4,20 @@ A time history, a sweep grid or a design map holds every value it computes in me
 A request that would need more than :data:`MAX_BYTES` is refused with a message that says
 what it would store and what is allowed, instead of failing later with ``MemoryError``
 (or swapping the machine to a halt). :data:`MAX_DURATION` bounds the simulated time,
-which sets the integrator's work whatever the output spacing.
+which sets the integrator's work whatever the output spacing. :data:`MAX_TEXT_BYTES` bounds
+every text file read (:func:`chutedyn.files.read_text`), so that an endless file such as
+``/dev/zero`` is refused instead of filling the memory.
 """
 
 from __future__ import annotations
 
 import math
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from .errors import ChutedynError
+
+if TYPE_CHECKING:
+    import numpy as np
 
 #: Largest output a single request may hold in memory [bytes] (4 GiB).
 MAX_BYTES = 4 * 2**30
@@ -21,6 +25,11 @@ MAX_BYTES = 4 * 2**30
 #: Longest simulated time span [s]: a day of flight, far beyond any descent under canopies
 #: (the paper's 4,500 ft descent lasts about 130 s).
 MAX_DURATION = 86_400.0
+
+#: Largest text file chutedyn reads [bytes] (64 MiB): a scenario, wind profile, coefficient
+#: table, distributions file, column map or CSV trajectory (a 64 MiB trajectory holds about
+#: a million rows). A pipe or a device is read up to this size too.
+MAX_TEXT_BYTES = 64 * 2**20
 
 #: Memory of one point of a sweep or design map [bytes]: every quantity of the linear
 #: analysis (:class:`chutedyn.analysis.LinearAnalysis`) and its table, as float64, with room.
@@ -110,6 +119,8 @@ def sample_times(what: str, t_end: float, dt_out: float, columns: int) -> np.nda
     ChutedynError
         As :func:`check_duration` and :func:`check_output_grid`.
     """
+    import numpy as np
+
     t_end = check_duration(what, t_end)
     check_output_grid(what, t_end, dt_out, columns)
     t = np.arange(0.0, t_end + dt_out / 2, dt_out)

@@ -19,9 +19,9 @@ import tomllib
 from collections.abc import Iterator
 from dataclasses import dataclass
 from importlib import resources
-from pathlib import Path
 
 from ..errors import ChutedynError
+from ..files import read_toml
 from ..units import QuantityError, display_unit, from_si, parse_quantity, pretty_unit, quantity
 
 #: Quantities an observation may give: name -> (kind of quantity, description).
@@ -226,21 +226,10 @@ def load_observations(path=None) -> ObservationTable:
     """
     if path is None:
         resource = resources.files("chutedyn").joinpath("data", SHIPPED)
-        raw, where = resource.read_bytes(), f"the shipped {SHIPPED}"
+        doc, where = tomllib.loads(resource.read_text(encoding="utf-8")), f"the shipped {SHIPPED}"
     else:
+        doc, _ = read_toml(path)
         where = str(path)
-        try:
-            raw = Path(path).read_bytes()
-        except OSError as exc:
-            raise ChutedynError(f"{where}: cannot read it ({exc.strerror or exc})") from None
-    try:
-        doc = tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError as exc:
-        line = raw[:exc.start].count(b"\n") + 1
-        raise ChutedynError(f"{where}: not UTF-8 text (byte 0x{raw[exc.start]:02x} on line "
-                            f"{line})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ChutedynError(f"{where}: not valid TOML ({exc})") from None
     extra = sorted(set(doc) - {"observation"})
     if extra:
         raise ChutedynError(f"{where}: unknown key {extra[0]!r}; the file holds only "
