@@ -1,8 +1,13 @@
 """Exceptions of chutedyn.
 
 Every error that a user can cause is a :class:`ChutedynError`; the command-line
-interface prints its message and exits with code 2, without a traceback.
+interface prints its message and exits with code 2, without a traceback. A refusal names
+the argument at fault as the caller spelled it (:func:`spelled`): the flag on the command
+line, the argument's name from Python.
 """
+
+import contextlib
+import contextvars
 
 
 class ChutedynError(Exception):
@@ -14,3 +19,34 @@ class ConfigError(ChutedynError):
 
     The message names the file, the key, the value and what is allowed.
     """
+
+
+#: How the caller spells the arguments that a refusal names: ``{"dt_out": "--dt-out"}``
+#: while a command runs (:func:`spelled`), nothing from Python (the argument's own name).
+_SPELLING: contextvars.ContextVar[dict | None] = contextvars.ContextVar("chutedyn_spelling",
+                                                                        default=None)
+
+
+@contextlib.contextmanager
+def spelled(**flags: str):
+    """Within the block, :func:`named` and :func:`setting` give each argument as ``flags``
+    spell it: the command line maps the library's arguments to the flags that set them
+    (``spelled(dt_out="--dt-out")``), so that a refusal names what the user typed."""
+    token = _SPELLING.set({**(_SPELLING.get() or {}), **flags})
+    try:
+        yield
+    finally:
+        _SPELLING.reset(token)
+
+
+def named(name: str) -> str:
+    """The argument ``name`` as the caller spells it: its flag within :func:`spelled`, else
+    ``name`` itself."""
+    return (_SPELLING.get() or {}).get(name, name)
+
+
+def setting(name: str, value) -> str:
+    """The argument ``name`` set to ``value`` as the caller wrote it: ``"--dt-out 1e-09 s"``
+    on the command line (within :func:`spelled`), ``"dt_out = 1e-09 s"`` from Python."""
+    flag = (_SPELLING.get() or {}).get(name)
+    return f"{flag} {value}" if flag else f"{name} = {value}"

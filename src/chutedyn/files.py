@@ -109,8 +109,19 @@ def read_toml(path, flag: str | None = None) -> tuple[dict, str]:
         raise ConfigError(f"{_where(path, flag)}: not valid TOML: {exc}") from None
 
 
-def output_folder(path, flag: str | None = None) -> Path:
+def output_folder(path, flag: str | None = None, *, create: bool = True) -> Path:
     """Create the output folder ``path`` (and its parents) if needed; return it.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The folder.
+    flag : str, optional
+        The option that named it, for messages (``"--out"``).
+    create : bool
+        Create it now; with ``False`` only check that it could be created and written, so
+        that a command refused later leaves no empty folder behind (its files are written
+        through :func:`written`, which creates the folder).
 
     Raises
     ------
@@ -121,6 +132,9 @@ def output_folder(path, flag: str | None = None) -> Path:
     if path.exists() and not path.is_dir():
         raise ChutedynError(f"{_where(path, flag)}: exists and is not a folder; name a "
                             "folder (it is created if missing)")
+    if not create:
+        _check_creatable(path, flag)
+        return path
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -131,8 +145,26 @@ def output_folder(path, flag: str | None = None) -> Path:
     return path
 
 
-def output_file(path, flag: str | None = None) -> Path:
-    """Check that the file ``path`` can be written (its folder is created if missing).
+def _check_creatable(path: Path, flag: str | None) -> None:
+    """Refuse ``path`` unless it is a writable folder or could be created as one."""
+    parent = path.absolute()
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if parent == path.absolute():
+        if not os.access(path, os.W_OK | os.X_OK):
+            raise ChutedynError(f"{_where(path, flag)}: the folder is not writable")
+        return
+    if not parent.is_dir():
+        raise ChutedynError(f"{_where(path, flag)}: cannot create the folder ({parent} is not "
+                            "a folder)")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise ChutedynError(f"{_where(path, flag)}: cannot create the folder ({parent} is not "
+                            "writable)")
+
+
+def output_file(path, flag: str | None = None, *, create: bool = True) -> Path:
+    """Check that the file ``path`` can be written; its folder is created if missing (with
+    ``create=False`` only checked, as :func:`output_folder`).
 
     Raises
     ------
@@ -142,7 +174,7 @@ def output_file(path, flag: str | None = None) -> Path:
     path = Path(path)
     if path.is_dir():
         raise ChutedynError(f"{_where(path, flag)}: is a folder; name a file")
-    output_folder(path.parent, flag and f"{flag} folder")
+    output_folder(path.parent, flag and f"{flag} folder", create=create)
     return path
 
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ChutedynError
+from .errors import ChutedynError, named, setting
 from .limits import check_duration
 from .params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
 
@@ -271,11 +271,11 @@ def end_time(until, altitude: float, descent_rate: float) -> tuple[float, bool]:
     """
     if isinstance(until, str) and until == "ground":
         return 3.0 * altitude / max(descent_rate, 1e-3) + 120.0, True
-    return check_duration("until", until), False
+    return check_duration(named("until"), until), False
 
 
 def request_text(ground: bool, t_end: float, dt_out: float) -> str:
     """A run's output request as a size error quotes it (:mod:`chutedyn.limits`)."""
-    span = f"a descent of up to {t_end:.4g} s" if ground else f"until = {t_end:g} s"
-    return f"{span} at dt_out = {dt_out:g} s"
+    span = f"a descent of up to {t_end:.4g} s" if ground else setting("until", f"{t_end:g} s")
+    return f"{span} at {setting('dt_out', f'{dt_out:g} s')}"
 

@@ -134,7 +134,7 @@ def test_samples_with_forbidden_values_are_recorded_not_dropped(tmp_path, key, c
 
 
 @pytest.mark.parametrize("args, match", [
-    ({"samples": 0}, "samples"), ({"seed": -1}, "seed"), ({"chunk_size": 0}, "chunk size"),
+    ({"samples": 0}, "samples"), ({"seed": -1}, "seed"), ({"chunk_size": 0}, "chunk_size = 0"),
     ({"workers": 0}, "workers")])
 def test_bad_run_arguments(tmp_path, study, args, match):
     kw = {"samples": 10, "seed": 1, "chunk_size": 5, **args}

@@ -30,7 +30,7 @@ def test_spec_values_in_si_or_with_units():
     ("aero.normal_force_slope=0:1:1", "count 1 must be >= 2"),
     ("aero.normal_force_slope=0:1:0", "count 0 must be >= 2"),
     ("system.capsule_weight=1ft:2ft:3", "not a unit of force"),
-    ("system.capsule_weight=x:2:3", "sweep system.capsule_weight start"),
+    ("system.capsule_weight=x:2:3", "sweep system.capsule_weight=x:2:3 start"),
 ])
 def test_bad_specs(spec, match):
     with pytest.raises(ChutedynError, match=match):

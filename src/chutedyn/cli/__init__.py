@@ -18,7 +18,7 @@ import os
 import sys
 import threading
 
-from ..errors import ChutedynError
+from ..errors import ChutedynError, spelled
 
 #: What ``chutedyn --help`` says the tool is.
 ABOUT = ("chutedyn: the pendulum motion of a capsule under a cluster of parachutes, after the "
@@ -109,6 +109,17 @@ def _chosen(parser, ns):
     return parser
 
 
+def _flags(parser) -> dict[str, str]:
+    """``{dest: "--flag"}`` of ``parser``'s options: a refusal from the library names the
+    argument ``dest`` as the flag that set it (:func:`chutedyn.errors.spelled`)."""
+    flags = {}
+    for action in parser._actions:
+        long = [o for o in action.option_strings if o.startswith("--")]
+        if long and action.dest != "help":
+            flags[action.dest] = long[0]
+    return flags
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with every subcommand registered."""
     parser = _Parser(prog="chutedyn", description=ABOUT)
@@ -129,7 +140,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     args.argv = argv
     try:
-        return args.func(args) or 0
+        with spelled(**_flags(_chosen(parser, args))):
+            return args.func(args) or 0
     except ChutedynError as exc:
         print(f"chutedyn {args.command}: error: {exc}", file=sys.stderr)
         return 2

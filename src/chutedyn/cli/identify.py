@@ -84,7 +84,7 @@ def run(args):
     say = progress_printer(args)
     scenario = load_scenario(args.config) if args.config else None
     if args.plot:
-        output_folder(args.plot, "--plot")
+        output_folder(args.plot, "--plot", create=False)
     stages = 3 if args.plot else 2
     say(f"stage 1/{stages}: reading {args.data}")
     trajectory = read_trajectory(args.data, column_map(args))

@@ -104,13 +104,13 @@ def run(args):
     if not args.no_diagram:
         if Path(args.diagram).suffix.lower() != ".png":
             raise ChutedynError(f"--diagram {args.diagram}: the diagram is a .png file")
-        output_folder(Path(args.diagram).parent or ".", "--diagram")
+        output_folder(Path(args.diagram).parent or ".", "--diagram", create=False)
     if args.out:
-        output_folder(Path(args.out).parent or ".", "--out")
+        output_folder(Path(args.out).parent or ".", "--out", create=False)
     if args.multibody:
         if Path(args.multibody).suffix.lower() != ".png":
             raise ChutedynError(f"--multibody {args.multibody}: the figure is a .png file")
-        output_folder(Path(args.multibody).parent or ".", "--multibody")
+        output_folder(Path(args.multibody).parent or ".", "--multibody", create=False)
     scenario = scenario_from_args(args)
     say = progress_printer(args)
 

@@ -133,7 +133,7 @@ def _summarize(args):
     if args.results is None:
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
     out = output_folder(args.plots or f"{Path(args.results).with_suffix('')}_summary",
-                        "--plots")
+                        "--plots", create=False)
     s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
     for d in s.damaged:
         print(f"damaged part {d}; its samples are counted as missing", file=sys.stderr)

@@ -78,7 +78,7 @@ def run(args):
                                 f"angle in (0, 90) deg")
         amplitude = math.radians(args.amplitude)
     if args.figures:
-        output_folder(args.figures, "--figures")
+        output_folder(args.figures, "--figures", create=False)
     table = load_observations(args.observations)
     if args.list:
         if args.format == "json":

@@ -53,7 +53,7 @@ def run(args):
     from ..reproduce import reproduce
 
     check_duration("--t-end", args.t_end)
-    output_folder(args.out, "--out")
+    output_folder(args.out, "--out", create=False)
     start = time.perf_counter()
     paths = reproduce(args.out, t_end=args.t_end, progress=progress_printer(args))
     found = paths["findings"]

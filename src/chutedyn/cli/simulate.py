@@ -126,9 +126,9 @@ def run(args):
     out = args.out
     if not str(out).lower().endswith((".csv", ".parquet", ".pq")):
         raise ChutedynError(f"--out {out}: use a .csv or .parquet file")
-    output_file(out, "--out")
+    output_file(out, "--out", create=False)
     if args.plot:
-        output_file(args.plot, "--plot")
+        output_file(args.plot, "--plot", create=False)
     start = _start(args)
     from ..options import ModelOptions, SolverOptions
     from ..simulation import simulate

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import sys
 
+from ..errors import spelled
 from ..files import output_file, output_folder, write_text
 from .common import (
     add_quiet_option,
@@ -160,7 +161,7 @@ def run_pivot(args):
     from ..units import QuantityError, parse_quantity
 
     scenario = _scenario(args)
-    out = output_folder(args.out, "--out")
+    out = output_folder(args.out, "--out", create=False)
     ranges = {}
     for spec in args.range:
         var, _, rng = spec.partition("=")
@@ -171,7 +172,8 @@ def run_pivot(args):
             rho = standard_density(parse_quantity(args.altitude, "length"))
         except QuantityError as exc:
             raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
-    study = pivot_study(scenario, ranges=ranges, reference_density=rho)
+    with spelled(ranges="--range"):
+        study = pivot_study(scenario, ranges=ranges, reference_density=rho)
     figures = plot_pivot_study(study, out, args.units)
     tables = []
     summary = {"scenario": study.scenario,
@@ -201,12 +203,13 @@ def run_map(args):
     from ..studies.sweep import parse_range, parse_sweep
 
     scenario = _scenario(args)
-    out = output_folder(args.out, "--out")
-    x = parse_sweep(args.x) if args.x else None
-    y = parse_sweep(args.y) if args.y else None
-    unsteady = parse_range("C_N_alpha_dot", args.unsteady, "time_per_angle") \
-        if args.unsteady else None
-    slope = parse_range("C_N_alpha", args.slope, "per_angle") if args.slope else None
+    out = output_folder(args.out, "--out", create=False)
+    x = parse_sweep(args.x, "--x") if args.x else None
+    y = parse_sweep(args.y, "--y") if args.y else None
+    unsteady = parse_range("C_N_alpha_dot", args.unsteady, "time_per_angle",
+                           f"--unsteady {args.unsteady}") if args.unsteady else None
+    slope = parse_range("C_N_alpha", args.slope, "per_angle",
+                        f"--slope {args.slope}") if args.slope else None
     coupled = None if args.no_coupled else coupled_model()
     bar = None
     if coupled is not None:
@@ -246,8 +249,8 @@ def run_sweep(args):
     from ..studies.sweep import parse_sweep, sweep
 
     scenario = _scenario(args)
-    path = output_file(check_table_path(args.out), "--out")
-    result = sweep(scenario, [parse_sweep(s) for s in args.sweep])
+    path = output_file(check_table_path(args.out), "--out", create=False)
+    result = sweep(scenario, [parse_sweep(s, "--sweep") for s in args.sweep])
     df = result.to_pandas(args.units)
     write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
     print(f"{len(df)} rows x {len(df.columns)} columns")
@@ -316,8 +319,8 @@ def run_clusters(args):
 
     scenario = _scenario(args)
     grid = _clusters_grid(args, scenario)
-    path = output_file(check_table_path(args.out), "--out") if args.out else None
-    folder = output_folder(args.figures, "--figures") if args.figures else None
+    path = output_file(check_table_path(args.out), "--out", create=False) if args.out else None
+    folder = output_folder(args.figures, "--figures", create=False) if args.figures else None
     total = len(grid.cases())
     bar = tqdm(total=total, desc="cluster runs", unit="run", file=sys.stderr,
                disable=not progress_shown(args), dynamic_ncols=True)
@@ -389,7 +392,7 @@ def run_apparent_mass(args):
 
     scenarios = ([scenario_from_args(args)] if args.config or args.case
                  else [preset(c) for c in CASES])
-    out = output_folder(args.out, "--out")
+    out = output_folder(args.out, "--out", create=False)
     bar = tqdm(total=len(scenarios), desc="apparent mass", unit="scenario",
                disable=not progress_shown(args), file=sys.stderr, dynamic_ncols=True)
     try:

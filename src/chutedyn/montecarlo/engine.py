@@ -26,7 +26,7 @@ import time
 from dataclasses import dataclass
 
 from .. import __version__
-from ..errors import ChutedynError
+from ..errors import ChutedynError, named, setting
 from ..extras import require
 from ..limits import check_size
 from .sampling import columns, evaluate_chunk
@@ -95,13 +95,15 @@ def manifest_for(study: Study, seed: int, samples: int) -> dict:
 
 def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
     if not (isinstance(samples, int) and samples >= 1):
-        raise ChutedynError(f"samples = {samples!r}: must be a whole number >= 1")
+        raise ChutedynError(f"{setting('samples', repr(samples))}: must be a whole number >= 1")
     if not (isinstance(seed, int) and 0 <= seed < 2**128):
-        raise ChutedynError(f"seed = {seed!r}: must be a whole number >= 0 and < 2**128")
+        raise ChutedynError(f"{setting('seed', repr(seed))}: must be a whole number >= 0 and "
+                            "< 2**128")
     if not (isinstance(chunk_size, int) and chunk_size >= 1):
-        raise ChutedynError(f"chunk size = {chunk_size!r}: must be a whole number >= 1")
+        raise ChutedynError(f"{setting('chunk_size', repr(chunk_size))}: must be a whole "
+                            "number >= 1")
     if workers is not None and not (isinstance(workers, int) and workers >= 1):
-        raise ChutedynError(f"workers = {workers!r}: must be a whole number >= 1")
+        raise ChutedynError(f"{setting('workers', repr(workers))}: must be a whole number >= 1")
     if scheduler != "serial":
         require("montecarlo", "a Monte Carlo run on Dask (--scheduler serial runs without it)")
     if dashboard and scheduler != "local":
@@ -163,9 +165,9 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
     """
     _check(samples, seed, chunk_size, workers, scheduler, dashboard)
     # summarize holds every sample's row in memory
-    check_size(f"samples = {samples}", samples, 8 * (len(columns(study)) + 1))
+    check_size(setting("samples", samples), samples, 8 * (len(columns(study)) + 1))
     t0 = time.perf_counter()
-    store = ResultStore.open(out, manifest_for(study, seed, samples))
+    store = ResultStore.open(out, manifest_for(study, seed, samples), named("out"))
     found = store.scan()
     for d in found.damaged:
         moved = store.set_aside(d.path)

@@ -24,6 +24,7 @@ and computes its samples again; a summary counts them as missing.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -33,7 +34,7 @@ from typing import NamedTuple
 
 from .. import __version__
 from ..errors import ChutedynError
-from ..files import read_text
+from ..files import output_folder, read_text
 
 MANIFEST = "_chutedyn.json"
 FORMAT = "chutedyn-montecarlo/1"
@@ -166,24 +167,34 @@ class ResultStore:
         return manifest
 
     @classmethod
-    def open(cls, path, manifest: dict) -> ResultStore:
+    def open(cls, path, manifest: dict, flag: str | None = None) -> ResultStore:
         """Create a store, or reopen one written with the same identity (:data:`IDENTITY`).
 
         Stale temporary files of an interrupted write are removed; a reopened store records
         the ``samples`` of ``manifest`` (the number the run asks for).
 
+        Parameters
+        ----------
+        path : str or Path
+            The folder.
+        manifest : dict
+            The run's manifest (:func:`chutedyn.montecarlo.engine.manifest_for`).
+        flag : str, optional
+            The option or argument that named the folder, for messages (``"--out"``).
+
         Raises
         ------
         ChutedynError
             If ``path`` is a file, a non-empty folder that is not a store, a store whose
-            manifest is damaged, or a store of a different config, seed, runner or package
-            version.
+            manifest is damaged, a store of a different config, seed, runner or package
+            version, or a place where no folder can be created or written.
         """
         store = cls(path)
         manifest = {"format": FORMAT, "version": __version__, **manifest}
         p = store.path
+        where = f"{flag} {str(p)!r}" if flag else str(p)
         if p.exists() and not p.is_dir():
-            raise ChutedynError(f"{p}: exists and is not a results folder")
+            raise ChutedynError(f"{where}: exists and is not a results folder")
         if store.manifest_path.exists():
             old = store.manifest()
             for k in IDENTITY:
@@ -197,9 +208,17 @@ class ResultStore:
                 store._write_manifest({**old, "samples": manifest.get("samples")})
             return store
         if p.exists() and any(p.iterdir()):
-            raise ChutedynError(f"{p}: folder is not empty and is not a results folder")
-        p.mkdir(parents=True, exist_ok=True)
-        store._write_manifest(manifest)
+            raise ChutedynError(f"{where}: folder is not empty and is not a results folder")
+        created = not p.exists()
+        output_folder(p, flag)
+        try:
+            store._write_manifest(manifest)
+        except OSError as exc:
+            if created:
+                with contextlib.suppress(OSError):
+                    p.rmdir()
+            raise ChutedynError(f"{where}: cannot write the results folder "
+                                f"({exc.strerror or exc})") from None
         return store
 
     def _write_manifest(self, manifest: dict):
@@ -207,13 +226,18 @@ class ResultStore:
 
     def _write_atomic(self, target: Path, data: bytes | None = None, table=None):
         tmp = target.with_name(f".{target.stem}.{os.getpid()}.tmp")
-        if table is not None:
-            import pyarrow.parquet as pq
+        try:
+            if table is not None:
+                import pyarrow.parquet as pq
 
-            pq.write_table(table, tmp, write_page_checksum=True)
-        else:
-            tmp.write_bytes(data)
-        os.replace(tmp, target)
+                pq.write_table(table, tmp, write_page_checksum=True)
+            else:
+                tmp.write_bytes(data)
+            os.replace(tmp, target)
+        except OSError:
+            with contextlib.suppress(OSError):
+                tmp.unlink()
+            raise
 
     def scan(self, keep: bool = False) -> Scan:
         """Check every part (see the module docstring); nothing is changed on disk.
@@ -277,7 +301,11 @@ class ResultStore:
         meta = dict(table.schema.metadata or {})
         meta[b"chutedyn"] = self.manifest_path.read_bytes()
         target = self.path / part_name(start, stop)
-        self._write_atomic(target, table=table.replace_schema_metadata(meta))
+        try:
+            self._write_atomic(target, table=table.replace_schema_metadata(meta))
+        except OSError as exc:
+            raise ChutedynError(f"{target}: cannot write the part ({exc.strerror or exc})"
+                                ) from None
         return target
 
     def read(self, columns=None):

@@ -35,7 +35,7 @@ import numpy as np
 from ..analysis import linear_analysis
 from ..core.aerodynamics import equilibrium_airspeed
 from ..core.dynamics import mass_at_density
-from ..errors import ChutedynError
+from ..errors import ChutedynError, named
 from ..params import Scenario
 from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
@@ -223,7 +223,7 @@ def _axis(variable, ranges, scenario):
     if spec is None:  # capsule weight: relative to the scenario's
         w = scenario.system.capsule_weight
         return np.linspace(0.25 * w, 2.0 * w, 201)
-    return parse_range(variable, spec, kind)
+    return parse_range(variable, spec, kind, f"{named('ranges')} {variable}={spec}")
 
 
 def _slopes(base: float, *others: float) -> list[float]:

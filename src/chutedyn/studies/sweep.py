@@ -68,40 +68,49 @@ def parse_bound(text: str, kind: str, what: str) -> float:
         raise ChutedynError(f"{what}: {text!r}: {exc} (or a bare number in {unit})") from None
 
 
-def parse_range(key: str, spec: str, kind: str) -> np.ndarray:
-    """Parse ``START:STOP:COUNT`` for ``key`` into ``COUNT`` SI values (``numpy.linspace``)."""
+def parse_range(key: str, spec: str, kind: str, what: str | None = None) -> np.ndarray:
+    """Parse ``START:STOP:COUNT`` for ``key`` into ``COUNT`` SI values (``numpy.linspace``).
+
+    ``what`` names the range in a refusal as the caller wrote it (default
+    ``"sweep KEY=SPEC"``; the command line passes its flag, ``"--x aero.x=0:1:1e9"``).
+    """
+    what = what or f"sweep {key}={spec}"
     parts = spec.split(":")
     if len(parts) != 3:
-        raise ChutedynError(f"sweep {key}={spec!r}: expected START:STOP:COUNT, "
+        raise ChutedynError(f"{what}: expected START:STOP:COUNT, "
                             "e.g. aero.normal_force_slope=0:1.2:25")
-    start = parse_bound(parts[0], kind, f"sweep {key} start")
-    stop = parse_bound(parts[1], kind, f"sweep {key} stop")
+    start = parse_bound(parts[0], kind, f"{what} start")
+    stop = parse_bound(parts[1], kind, f"{what} stop")
     try:
         count = int(parts[2])
     except ValueError:
-        raise ChutedynError(f"sweep {key}: count {parts[2]!r} must be a whole number >= 1"
+        raise ChutedynError(f"{what}: the point count {parts[2]!r} must be a whole number >= 1"
                             ) from None
     if count < 1 or (count == 1 and start != stop):
-        raise ChutedynError(f"sweep {key}: count {count} must be >= 2 (or 1 with START = STOP)")
-    check_size(f"sweep {key}={spec}", count, GRID_POINT_BYTES, "grid points")
+        raise ChutedynError(f"{what}: the point count {count} must be >= 2 (or 1 with START = "
+                            "STOP)")
+    check_size(what, count, GRID_POINT_BYTES, "grid points")
     return np.linspace(start, stop, count)
 
 
-def parse_sweep(spec: str) -> SweepAxis:
+def parse_sweep(spec: str, flag: str | None = None) -> SweepAxis:
     """Parse a sweep spec ``KEY=START:STOP:COUNT`` (see the module docstring).
+
+    ``flag`` is the option that gave it, for messages (``"--sweep"``; default ``"sweep"``).
 
     Raises
     ------
     ChutedynError
         On an unknown key (named, with the allowed keys), a bad range, a wrong unit, or a
-        count that is not a whole number >= 1.
+        count that is not a whole number >= 1; the message quotes the spec.
     """
+    flag = flag or "sweep"
     if "=" not in spec:
-        raise ChutedynError(f"sweep {spec!r}: expected KEY=START:STOP:COUNT, "
+        raise ChutedynError(f"{flag} {spec!r}: expected KEY=START:STOP:COUNT, "
                             "e.g. aero.normal_force_slope=0:1.2:25")
     key, _, rng = spec.partition("=")
     p = parameter_key(key.strip(), "sweep key")
-    values = parse_range(p.key, rng, p.kind)
+    values = parse_range(p.key, rng, p.kind, f"{flag} {spec}")
     values.setflags(write=False)
     return SweepAxis(p, values)
 
