@@ -48,8 +48,9 @@ def add_quiet_option(parser):
 
 
 def progress_shown(args) -> bool:
-    """Whether to show progress: not ``--quiet`` and standard error is a terminal."""
-    if getattr(args, "quiet", False):
+    """Whether to show progress: not ``--quiet`` (``--no-progress``) and standard error is a
+    terminal."""
+    if getattr(args, "quiet", False) or getattr(args, "no_progress", False):
         return False
     try:
         return sys.stderr.isatty()

@@ -19,6 +19,7 @@ from .common import (
     add_units_option,
     dumps_json,
     print_written,
+    progress_shown,
     whole_number,
 )
 
@@ -54,7 +55,8 @@ def register(sub):
                      help="samples per task and part file (default 200)")
     run.add_argument("-q", "--quiet", "--no-progress", dest="no_progress",
                      action="store_true",
-                     help="no progress bar on standard error")
+                     help="no progress bar on standard error (it is also left out when "
+                          "standard error is not a terminal)")
     run.add_argument("--dashboard", action="store_true",
                      help="open the local cluster's Dask dashboard on 127.0.0.1 (its address "
                           "is printed on standard error)")
@@ -112,7 +114,7 @@ def _run(args):
         report = run_montecarlo(study, args.out, args.samples, args.seed,
                                 chunk_size=args.chunk_size, scheduler=args.scheduler,
                                 workers=args.workers, dashboard=args.dashboard,
-                                progress=not args.no_progress)
+                                progress=progress_shown(args))
     except KeyboardInterrupt as exc:
         saved = f", {exc}" if str(exc) else ""
         again = shlex.join(["chutedyn", *args.argv])
