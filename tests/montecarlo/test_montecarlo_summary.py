@@ -95,3 +95,49 @@ def test_summarize_errors(results, tmp_path, cli):
     assert code == 2 and "unknown output 'bogus'" in err
     code, _, err = cli("montecarlo", "summarize", tmp_path)
     assert code == 2 and "not a chutedyn Monte Carlo result" in err
+
+
+#: A study without swing: no initial swing, no swing rate, a wind of fixed direction.
+NO_SWING = {"swing_azimuth": '"0 deg"', "initial_swing_angle": '"0 deg"',
+            "initial_swing_rate": '"0 deg/s"', "wind_direction": '"0 deg"'}
+
+
+def test_constant_value_is_one_value_within_rounding():
+    from chutedyn.montecarlo.plots import constant_value
+
+    assert constant_value([0.0, -0.0, 0.0]) == 0.0 and math.copysign(1, constant_value([-0.0])) == 1
+    assert constant_value([29.63, 29.63 * (1 + 1e-15), np.nan]) == pytest.approx(29.63)
+    assert constant_value([0.0, 1e-12]) is None and constant_value([np.nan]) is None
+
+
+def test_a_constant_output_is_written_as_its_value_not_drawn(tmp_path, monkeypatch):
+    """Every swing 0: its histogram panel says 'all samples: 0 deg' (no degenerate bin
+    over a range that reaches below 0), and the swing axis of the scatter starts at 0."""
+    from chutedyn.montecarlo import plots
+
+    text = write_config(tmp_path).read_text()
+    for key, value in NO_SWING.items():
+        text = "\n".join(f"{key} = {value}" if line.startswith(f"{key} =") else line
+                         for line in text.splitlines())
+    (tmp_path / "calm.toml").write_text(text)
+    out = tmp_path / "calm.parquet"
+    run_montecarlo(load_study(tmp_path / "calm.toml"), out, 20, 1, chunk_size=20,
+                   scheduler="serial", progress=False)
+    said = []
+    real = plots._say_constant
+
+    def record(ax, value, unit, prefix=""):
+        said.append(f"{prefix}{value:.6g} {unit}")
+        ylim = ax.get_ylim()
+        real(ax, value, unit, prefix)
+        texts.append((ax.texts[-1].get_text(), ylim))
+
+    texts = []
+    monkeypatch.setattr(plots, "_say_constant", record)
+    paths = plots.plot_summary(summarize(out), tmp_path / "figures", "us")
+    assert {p.name for p in paths} >= {"histograms.png", "swing_vs_horizontal_speed.png"}
+    assert "0 deg" in said and "|max_swing_final| = 0 deg" in said, said
+    assert ("all samples: 0 deg", (0.0, 1.0)) in texts  # a panel without a histogram
+    assert any(t == "all samples: |max_swing_final| = 0 deg" and lim[0] >= 0
+               for t, lim in texts)
+    assert not any("horizontal_speed" in s for s in said)  # the wind varies it

@@ -26,18 +26,54 @@ def _first(s: Summary, names):
     return next((n for n in names if n in s.outputs), None)
 
 
+#: Samples whose spread is below this fraction of their size are one value (a constant
+#: output computed along slightly different paths differs in its last digits).
+CONSTANT_RTOL = 1e-9
+
+
+def constant_value(v) -> float | None:
+    """The value of every finite sample of ``v`` if they are all one (within
+    :data:`CONSTANT_RTOL`), else None; None without samples."""
+    v = np.asarray(v, dtype=float)
+    v = v[np.isfinite(v)]
+    if not v.size:
+        return None
+    lo, hi = float(v.min()), float(v.max())
+    if hi - lo > CONSTANT_RTOL * max(abs(lo), abs(hi)):
+        return None
+    return float(np.median(v)) + 0.0  # -0.0 is written 0
+
+
+def _unit(s: Summary, name: str, units: str) -> str:
+    return pretty_unit(display_unit(s.outputs[name]["kind"], units))
+
+
+def _say_constant(ax, value: float, unit: str, prefix: str = "") -> None:
+    """Write ``all samples: VALUE UNIT`` in the middle of ``ax`` instead of a degenerate
+    plot (a histogram of one bin over a made-up range around the value)."""
+    ax.text(0.5, 0.5, f"all samples: {prefix}{value:.6g} {unit}".rstrip(), ha="center",
+            va="center", transform=ax.transAxes, fontsize=10)
+
+
 def plot_histograms(s: Summary, path, units: str = "us", bins: int = 50) -> Path:
-    """One histogram per output, the median and the 1st/99th percentiles marked."""
+    """One histogram per output, the median and the 1st/99th percentiles marked; an output
+    of one value throughout says so (``all samples: 0 deg``) instead."""
     names = list(s.outputs)
     ncols = 3
     fig, axes = new_figure(math.ceil(len(names) / ncols), ncols, width=12.0, height_per_row=2.6,
                            sharex=False)
     for ax, name in zip(axes, names, strict=False):
         v = s.values(name, units)
-        ax.hist(v, bins=bins, color="tab:blue", alpha=0.8)
-        if v.size:
-            for p, ls in ((50, "-"), (1, ":"), (99, ":")):
-                ax.axvline(np.percentile(v, p), color="black", ls=ls, lw=1.0)
+        value = constant_value(v)
+        if value is not None:
+            _say_constant(ax, value, _unit(s, name, units))
+            ax.set_xticks([])
+            ax.set_yticks([])
+        else:
+            ax.hist(v[np.isfinite(v)], bins=bins, color="tab:blue", alpha=0.8)
+            if v.size:
+                for p, ls in ((50, "-"), (1, ":"), (99, ":")):
+                    ax.axvline(np.nanpercentile(v, p), color="black", ls=ls, lw=1.0)
         ax.set_xlabel(_label(s, name, units), fontsize=8)
         ax.tick_params(labelsize=7)
     for ax in axes[len(names):]:
@@ -52,9 +88,16 @@ def plot_scatter(s: Summary, path, units: str = "us") -> Path | None:
     if x is None or y is None:
         return None
     fig, axes = new_figure(1, 1, width=7.0, height_per_row=5.0)
-    axes[0].scatter(s.values(x, units), np.abs(s.values(y, units)), s=3, alpha=0.4)
+    swing = np.abs(s.values(y, units))
+    axes[0].scatter(s.values(x, units), swing, s=3, alpha=0.4, clip_on=False)
     axes[0].set_xlabel(_label(s, x, units))
     axes[0].set_ylabel(f"|{_label(s, y, units)}|")
+    value = constant_value(swing)
+    if value is not None:  # no range of its own: from 0 to above the value
+        axes[0].set_ylim(0.0, 2.0 * value if value > 0 else 1.0)
+        _say_constant(axes[0], value, _unit(s, y, units), f"|{y}| = ")
+    else:
+        axes[0].set_ylim(bottom=0.0)  # an absolute value
     axes[0].grid(alpha=0.3)
     return finish(fig, path, "Swing against horizontal speed at touchdown")
 
