@@ -132,6 +132,37 @@ def test_the_first_worker_lost_after_another_joined(tmp_path, serial, signed_in,
     _assert_quiet(capfd.readouterr().err)
 
 
+@pytest.mark.parametrize("pause", [0.0, 0.05], ids=["at once", "50 ms later"])
+def test_a_worker_lost_as_the_local_cluster_starts(tmp_path, serial, capfd, monkeypatch,
+                                                    pause):
+    """A worker of the local cluster is killed right after it registers, while the engine
+    is still starting the cluster (its client just connected): the nanny's replacement does
+    its work, or the other worker does it all; the run completes, identical and quiet."""
+    import distributed
+
+    from chutedyn.montecarlo import cluster
+
+    killed = []
+
+    class KillingClient(distributed.Client):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.wait_for_workers(2, timeout=60)
+            pid = next(iter(self.run(os.getpid).values()))
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+            time.sleep(pause)
+
+    monkeypatch.setattr(cluster, "Client", KillingClient)
+    study = load_study(write_config(tmp_path, runner="mc_helpers:SLOW"))
+    report = run_montecarlo(study, tmp_path / "lost.parquet", N, SEED, chunk_size=CHUNK,
+                            scheduler="local", workers=2, progress=False)
+    assert len(killed) == 1
+    assert report.computed == N
+    _assert_complete_and_equal(ResultStore(tmp_path / "lost.parquet").read(), serial)
+    _assert_quiet(capfd.readouterr().err)
+
+
 def _command(config, out, scheduler="serial"):
     return [sys.executable, "-m", "chutedyn", "montecarlo", str(config), "--samples", str(N),
             "--seed", str(SEED), "--chunk-size", str(CHUNK), "--scheduler", scheduler,

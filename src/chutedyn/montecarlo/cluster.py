@@ -6,7 +6,11 @@ The local cluster (:func:`connect` with ``"local"``) is the engine's own machine
   in every worker whatever ``dashboard_address`` says (dask/distributed#7207); here it
   serves no routes, listens on 127.0.0.1 only, on a port of the system's choosing, and is
   closed as soon as its process is up (the scheduler's at once, a worker's by a worker
-  plugin, so a worker that the nanny restarts closes its own too). With a dashboard, the
+  plugin that each worker is made with, before it joins the scheduler, so a worker that the
+  nanny restarts closes its own too).
+- **A worker lost while the cluster starts** is replaced by its nanny, or done without,
+  like one lost later: nothing at start-up is sent to the workers, so nothing waits on one
+  that died. With a dashboard, the
   scheduler's serves Dask's pages on 127.0.0.1 (port 8787, or a free one).
 - **Ctrl-C reaches this process only.** The cluster's threads are started with SIGINT
   blocked, and so are the worker processes they start (the signal mask is inherited):
@@ -95,12 +99,15 @@ def _local(workers, dashboard):
         with (dask.config.set({**LOCAL_WORKERS, **({} if dashboard else NO_HTTP_ROUTES)}),
               warnings.catch_warnings(), _sigint_blocked()):
             warnings.filterwarnings("ignore", "Port .* is already in use")
+            # the plugin is given to each worker as it is made (a nanny's replacement
+            # too), not sent to the running workers: a worker lost while the cluster
+            # starts is replaced, or done without, like one lost later
             cluster = LocalCluster(
                 n_workers=workers, threads_per_worker=1, processes=True,
                 dashboard_address=DASHBOARD if dashboard else "127.0.0.1:0",
-                scheduler_kwargs={"dashboard": dashboard}, silence_logs=logging.CRITICAL)
+                scheduler_kwargs={"dashboard": dashboard}, silence_logs=logging.CRITICAL,
+                plugins=(_CloseHTTP(),))
             client = Client(cluster)
-        client.register_plugin(_CloseHTTP(), name="chutedyn-close-http")
         if dashboard:
             _announce(client.dashboard_link)
         else:
@@ -140,8 +147,9 @@ def _close_scheduler_http(dask_scheduler):
 
 
 class _CloseHTTP(WorkerPlugin):
-    """Closes a worker's HTTP server as the worker starts (or joins the plugin)."""
+    """Closes a worker's HTTP server as the worker starts (before it joins the scheduler)."""
 
+    name = "chutedyn-close-http"
     idempotent = True
 
     def setup(self, worker):
