@@ -50,7 +50,8 @@ SEC4B_ALTITUDE, SEC4B_THETA_DOT = 4500 * 0.3048, 0.02
 
 
 def _refuse(owner: str, name: str, value, allowed: str):
-    raise ChutedynError(f"{owner}.{name} = {value!r} is not allowed: must be {allowed}")
+    raise ChutedynError(f"{setting(f'{owner}.{name}', repr(value))} is not allowed: must be "
+                        f"{allowed}")
 
 
 def _number(owner: str, name: str, value, positive: bool = False) -> None:

@@ -8,6 +8,7 @@ never a traceback, a hang, or an output file under the requested name.
 from __future__ import annotations
 
 import faulthandler
+import importlib.util
 import signal
 from pathlib import Path
 
@@ -15,7 +16,7 @@ import pytest
 
 from chutedyn.cli import main
 from chutedyn.montecarlo import load_study, run_montecarlo
-from mc_helpers import config_text
+from mc_helpers import FIXED, config_text
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "src" / "chutedyn" / "data"
@@ -52,6 +53,12 @@ def files(tmp_path_factory):
         "data_latin1.csv": LATIN1 + DROP.read_bytes(),
         "data_bomb.csv": DROP.read_bytes().replace(b"capsule_alt [m]", b"capsule_alt [m**9**9**9]"),
         "a_file": b"not a folder\n",
+        "bad.toml": b"[system\nriser_length = 1\n",
+        "dist.toml": f'[montecarlo]\nrunner = "linear-landing"\n{FIXED}'.encode(),
+        "unknown.toml": scenario.replace("[system]\n", "[system]\nbogus_key = 1\n", 1).encode(),
+        "dimension.toml": scenario.replace('"235 ft"', '"235 kg"').encode(),
+        "nonfinite.toml": scenario.replace('"235 ft"', '"nan ft"').encode(),
+        "endless.toml": (scenario + '\n[environment]\nwind_profile = "/dev/zero"\n').encode(),
     }
     for name, data in made.items():
         (d / name).write_bytes(data)
@@ -236,6 +243,182 @@ CASES = [
                                   "--out", "{a_file}", "--scheduler", "serial"],
      ["a_file", "not a results folder"], None),
 ]
+
+
+# Every command that reads a scenario file, with the options it needs to get that far.
+SCENARIO_COMMANDS = {
+    "analyze": ["analyze", "{cfg}"],
+    "config": ["config", "{cfg}"],
+    "modes": ["modes", "{cfg}"],
+    "simulate": ["simulate", "{cfg}", "--model", "dumbbell", "--until", "1", "--out",
+                 "{out}.csv"],
+    "study-pivot": ["study", "pivot", "{cfg}", "--out", "{out}"],
+    "study-map": ["study", "map", "{cfg}", "--out", "{out}"],
+    "study-sweep": ["study", "sweep", "{cfg}", "--sweep", "aero.normal_force_slope=0:1:3",
+                    "--out", "{out}.csv"],
+    "study-clusters": ["study", "clusters", "{cfg}", "--out", "{out}.csv"],
+    "study-apparent-mass": ["study", "apparent-mass", "{cfg}", "--out", "{out}"],
+    "limitcycle": ["limitcycle", "{cfg}", "--no-diagram", "--out", "{out}.csv"],
+    "observations": ["observations", "{cfg}", "--figures", "{out}"],
+    "explore": ["explore", "{cfg}", "--no-browser"],
+    "montecarlo": ["montecarlo", "{cfg}", "--distributions", "{dist.toml}", "--samples", "2",
+                   "--seed", "1", "--scheduler", "serial", "--out", "{out}.parquet"],
+    "identify-config": ["identify", DROP, "--config", "{cfg}", "--plot", "{out}"],
+    "observations-limit-cycle": ["observations", "--limit-cycle", "{cfg}"],
+}
+
+#: What is wrong with the scenario file, and the words its refusal must hold.
+SCENARIO_FILES = {
+    "missing": ("{dir}/missing.toml", ["missing.toml", "cannot read"]),
+    "not-utf8": ("{latin1.toml}", ["latin1.toml", "not UTF-8"]),
+    "bad-toml": ("{bad.toml}", ["bad.toml", "not valid TOML"]),
+    "unknown-key": ("{unknown.toml}", ["unknown.toml", "bogus_key"]),
+    "wrong-dimension": ("{dimension.toml}", ["system.riser_length", "235 kg"]),
+    "non-finite": ("{nonfinite.toml}", ["system.riser_length", "nan"]),
+    "endless-wind-profile": ("{endless.toml}", ["/dev/zero", "64 MiB"]),
+}
+
+
+def _output(argv):
+    """The output path among ``argv`` that must not exist after a refusal, if any."""
+    return next((a for a in argv if isinstance(a, str) and a.startswith("{out}")), None)
+
+
+CASES += [
+    (f"{command}-{kind}", [a.replace("{cfg}", cfg) if isinstance(a, str) else a
+                           for a in argv], words, _output(argv))
+    for command, argv in SCENARIO_COMMANDS.items()
+    for kind, (cfg, words) in SCENARIO_FILES.items()
+    if not (command == "explore" and importlib.util.find_spec("panel") is None)
+]
+
+_SIM = ["simulate", "--case", "a", "--model", "dumbbell", "--until", "1", "--out", "{out}.csv"]
+_MC = ["montecarlo", "{mc.toml}", "--samples", "2", "--seed", "1", "--scheduler", "serial",
+       "--out", "{out}.parquet"]
+_SUM = ["montecarlo", "summarize", "{results}", "--plots", "{out}"]
+_LC = ["limitcycle", "--case", "a", "--no-diagram", "--out", "{out}.csv"]
+
+# Each flag of each command: a wrong type, a value out of range, a non-finite value.
+FLAGS = [
+    ("analyze-units", ["analyze", "--case", "a", "--units", "imperial"], ["--units", "imperial"]),
+    ("analyze-format", ["analyze", "--case", "a", "--format", "xml"], ["--format", "xml"]),
+    ("analyze-case", ["analyze", "--case", "z"], ["--case", "'z'"]),
+    ("config-case", ["config", "--case", "g"], ["--case", "'g'"]),
+    ("derive-format", ["derive", "--format", "pdf"], ["--format", "pdf"]),
+    ("modes-format", ["modes", "--case", "a", "--format", "csv"], ["--format", "csv"]),
+    ("examples-name", ["examples", "nosuch"], ["nosuch"]),
+    ("explore-port-type", ["explore", "--case", "a", "--port", "http"], ["--port", "http"]),
+    ("simulate-model", [*_SIM[:3], "--model", "rocket", *_SIM[5:]], ["--model", "rocket"]),
+    ("simulate-theta0-nan", [*_SIM, "--theta0", "nan deg"], ["--theta0", "nan"]),
+    ("simulate-theta0-type", [*_SIM, "--theta0", "5 ft"], ["--theta0", "5 ft"]),
+    ("simulate-altitude-negative", [*_SIM, "--altitude=-5 ft"], ["--altitude", "-1.52"]),
+    ("simulate-wind-type", [*_SIM, "--wind-n1", "breezy"], ["--wind-n1", "breezy"]),
+    ("simulate-wind-inf", [*_SIM, "--wind-n1", "inf ft/s"], ["--wind-n1", "inf"]),
+    ("simulate-rtol-type", [*_SIM, "--rtol", "tight"], ["--rtol", "'tight'"]),
+    ("simulate-until-type", [*_SIM[:5], "--until", "soon", *_SIM[7:]], ["--until", "soon"]),
+    ("simulate-aero-endless", ["simulate", "--case", "a", "--model", "multibody", "--aero",
+                               "/dev/zero", "--until", "1", "--out", "{out}.csv"],
+     ["--aero", "/dev/zero"]),
+    ("pivot-altitude-type", ["study", "pivot", "--case", "a", "--altitude", "high", "--out",
+                             "{out}"], ["--altitude", "high"]),
+    ("pivot-range-nan", ["study", "pivot", "--case", "a", "--range",
+                         "aero.normal_force_slope=nan:1:3", "--out", "{out}"],
+     ["--range aero.normal_force_slope=nan:1:3"]),
+    ("map-x-count", ["study", "map", "--case", "a", "--x", "aero.normal_force_slope=0:1.2:x",
+                     "--out", "{out}"], ["--x aero.normal_force_slope=0:1.2:x", "point count"]),
+    ("map-hold", ["study", "map", "--case", "a", "--hold", "neither", "--out", "{out}"],
+     ["--hold", "neither"]),
+    ("map-unsteady-huge", ["study", "map", "--case", "a", "--unsteady=-8:8:1000000000000",
+                           "--out", "{out}"], ["--unsteady -8:8:1000000000000", "at most"]),
+    ("sweep-key", ["study", "sweep", "--case", "a", "--sweep", "aero.bogus=0:1:3", "--out",
+                   "{out}.csv"], ["aero.bogus"]),
+    ("sweep-inf", ["study", "sweep", "--case", "a", "--sweep",
+                   "aero.normal_force_slope=0:inf:3", "--out", "{out}.csv"],
+     ["--sweep aero.normal_force_slope=0:inf:3"]),
+    ("sweep-count-zero", ["study", "sweep", "--case", "a", "--sweep",
+                          "aero.normal_force_slope=0:1:0", "--out", "{out}.csv"],
+     ["--sweep aero.normal_force_slope=0:1:0", "point count 0"]),
+    ("clusters-canopies-type", ["study", "clusters", "--case", "a", "--canopies", "two",
+                                "--out", "{out}.csv"], ["--canopies", "two"]),
+    ("clusters-canopies-range", ["study", "clusters", "--case", "a", "--canopies", "9",
+                                 "--out", "{out}.csv"], ["--canopies", "9"]),
+    ("clusters-duration-inf", ["study", "clusters", "--case", "a", "--duration", "inf",
+                               "--out", "{out}.csv"], ["--duration", "inf"]),
+    ("clusters-kick-nan", ["study", "clusters", "--case", "a", "--kick", "nan", "--out",
+                           "{out}.csv"], ["--kick", "nan"]),
+    ("apparent-mass-duration", ["study", "apparent-mass", "--case", "a", "--duration", "-1",
+                                "--out", "{out}"], ["--duration", "-1"]),
+    ("apparent-mass-duration-nan", ["study", "apparent-mass", "--case", "a", "--duration",
+                                    "nan", "--out", "{out}"], ["--duration", "nan"]),
+    ("montecarlo-workers-zero", [*_MC, "--workers", "0"], ["--workers", "'0'"]),
+    ("montecarlo-samples-type", [*_MC[:2], "--samples", "many", *_MC[4:]],
+     ["--samples", "'many'"]),
+    ("montecarlo-scheduler", [*_MC[:6], "--scheduler", "cloud", *_MC[8:]],
+     ["scheduler", "cloud"]),
+    ("montecarlo-distributions-endless", [*_MC, "--distributions", "/dev/zero"],
+     ["--distributions", "/dev/zero", "64 MiB"]),
+    ("summarize-confidence-range", [*_SUM, "--confidence", "1.5"], ["--confidence", "1.5"]),
+    ("summarize-confidence-nan", [*_SUM, "--confidence", "nan"], ["--confidence", "nan"]),
+    ("summarize-limit-name", [*_SUM, "--limit", "bogus>1"], ["bogus"]),
+    ("summarize-limit-unit", [*_SUM, "--limit", "horizontal_speed>3 kg"], ["3 kg"]),
+    ("summarize-interval", [*_SUM, "--interval", "bayes"], ["--interval", "bayes"]),
+    ("identify-time-alone", ["identify", DROP, "--time", "no_such_column"], ["--time"]),
+    ("identify-length-unit-alone", ["identify", DROP, "--length-unit", "kg"],
+     ["--length-unit"]),
+    ("identify-columns-endless", ["identify", DROP, "--columns", "/dev/zero"],
+     ["/dev/zero", "64 MiB"]),
+    ("identify-data-missing", ["identify", "{dir}/missing.csv"], ["missing.csv"]),
+    ("limitcycle-starts-range", [*_LC, "--starts", "100"], ["--starts", "100"]),
+    ("limitcycle-starts-nan", [*_LC, "--starts", "nan"], ["--starts", "nan"]),
+    ("limitcycle-aero", [*_LC, "--aero", "floppy"], ["floppy"]),
+    ("limitcycle-parameters", [*_LC, "--parameters", "bogus"], ["--parameters", "bogus"]),
+    ("observations-amplitude-range", ["observations", "--case", "a", "--amplitude", "100"],
+     ["--amplitude", "100"]),
+    ("observations-amplitude-nan", ["observations", "--case", "a", "--amplitude", "nan"],
+     ["--amplitude", "nan"]),
+    ("observations-models", ["observations", "--case", "a", "--models", "bogus"],
+     ["--models", "bogus"]),
+    ("observations-file-endless", ["observations", "--list", "--observations", "/dev/zero"],
+     ["/dev/zero", "64 MiB"]),
+    ("reproduce-t-end-type", ["reproduce", "--t-end", "long", "--out", "{out}"],
+     ["--t-end", "long"]),
+    ("reproduce-t-end-negative", ["reproduce", "--t-end=-1", "--out", "{out}"],
+     ["--t-end", "-1"]),
+]
+
+# Output places that cannot be written: under /proc, under a device, under a file.
+OUTPUTS = [
+    ("simulate-out-proc", [*_SIM[:-1], "/proc/x.csv"], ["--out", "/proc"]),
+    ("simulate-out-dev-null", [*_SIM[:-1], "/dev/null/x.csv"], ["--out", "/dev/null"]),
+    ("simulate-plot-dev-null", [*_SIM, "--plot", "/dev/null/x.png"], ["--plot", "/dev/null"]),
+    ("pivot-out-dev-null", ["study", "pivot", "--case", "a", "--out", "/dev/null/x"],
+     ["--out", "/dev/null/x"]),
+    ("map-out-under-a-file", ["study", "map", "--case", "a", "--out", "{a_file}/m"],
+     ["--out", "a_file"]),
+    ("sweep-out-dev-null", ["study", "sweep", "--case", "a", "--sweep",
+                            "aero.normal_force_slope=0:1:3", "--out", "/dev/null/s.csv"],
+     ["--out", "/dev/null"]),
+    ("clusters-figures-is-a-file", ["study", "clusters", "--case", "a", "--figures",
+                                    "{a_file}"], ["--figures", "a_file", "not a folder"]),
+    ("apparent-mass-out-is-a-file", ["study", "apparent-mass", "--case", "a", "--out",
+                                     "{a_file}"], ["--out", "a_file", "not a folder"]),
+    ("montecarlo-out-proc", [*_MC[:-1], "/proc/r.parquet"], ["--out", "/proc/r.parquet"]),
+    ("montecarlo-out-dev-null", [*_MC[:-1], "/dev/null/r.parquet"], ["--out", "/dev/null"]),
+    ("montecarlo-out-under-a-file", [*_MC[:-1], "{a_file}/r.parquet"], ["--out", "a_file"]),
+    ("summarize-plots-dev-null", [*_SUM[:-1], "/dev/null/x"], ["--plots", "/dev/null"]),
+    ("identify-plot-dev-null", ["identify", DROP, "--plot", "/dev/null/x"],
+     ["--plot", "/dev/null"]),
+    ("limitcycle-out-dev-null", [*_LC[:-1], "/dev/null/x.csv"], ["--out", "/dev/null"]),
+    ("limitcycle-diagram-under-a-file", ["limitcycle", "--case", "a", "--diagram",
+                                         "{a_file}/d.png"], ["--diagram", "a_file"]),
+    ("observations-figures-is-a-file", ["observations", "--case", "a", "--figures",
+                                        "{a_file}"], ["--figures", "a_file", "not a folder"]),
+    ("reproduce-out-dev-null", ["reproduce", "--out", "/dev/null/x"], ["--out", "/dev/null"]),
+    ("examples-out-dev-null", ["examples", "montecarlo", "--out", "/dev/null/x.toml"],
+     ["--out", "/dev/null"]),
+]
+
+CASES += [(name, argv, words, _output(argv)) for name, argv, words in FLAGS + OUTPUTS]
 
 
 def _fill(text, files, results, out):

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from ..errors import ChutedynError
+from ..errors import ChutedynError, spelled
 from ..files import output_file
 from .common import (
     add_scenario_options,
@@ -13,6 +13,12 @@ from .common import (
     print_written,
     scenario_from_args,
 )
+
+#: The options' settings that the flags set, as a refusal names them (values in SI).
+FLAGS = {"InitialCondition.altitude": "--altitude [m]", "InitialCondition.theta": "--theta0 [rad]",
+         "InitialCondition.theta_dot": "--theta-dot0 [rad/s]",
+         "ModelOptions.wind": "--wind-n1/--wind-n2 [m/s]", "ModelOptions.aero": "--aero",
+         "ModelOptions.density": "--density"}
 
 #: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
 START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
@@ -129,15 +135,17 @@ def run(args):
     output_file(out, "--out", create=False)
     if args.plot:
         output_file(args.plot, "--plot", create=False)
-    start = _start(args)
     from ..options import ModelOptions, SolverOptions
     from ..simulation import simulate
 
-    result = simulate(scenario, args.model, initial=start, until=until,
-                      options=ModelOptions(capsule=args.capsule, aero=args.aero,
-                                           density=args.density, wind=_wind(args),
-                                           apparent_mass=args.apparent_mass),
-                      solver=SolverOptions(rtol=args.rtol, atol=args.atol, dt_out=args.dt_out))
+    with spelled(**FLAGS):
+        start = _start(args)
+        result = simulate(scenario, args.model, initial=start, until=until,
+                          options=ModelOptions(capsule=args.capsule, aero=args.aero,
+                                               density=args.density, wind=_wind(args),
+                                               apparent_mass=args.apparent_mass),
+                          solver=SolverOptions(rtol=args.rtol, atol=args.atol,
+                                               dt_out=args.dt_out))
     series = result.series
     summary = result.landing.to_dict(args.units) if result.landing else {}
     series.write(out, units=args.units)

@@ -104,6 +104,10 @@ def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
                             "number >= 1")
     if workers is not None and not (isinstance(workers, int) and workers >= 1):
         raise ChutedynError(f"{setting('workers', repr(workers))}: must be a whole number >= 1")
+    if not (isinstance(scheduler, str) and (scheduler in ("serial", "local")
+                                            or "://" in scheduler)):
+        raise ChutedynError(f"{setting('scheduler', repr(scheduler))}: use serial, local or "
+                            "an address such as tcp://HOST:PORT")
     if scheduler != "serial":
         require("montecarlo", "a Monte Carlo run on Dask (--scheduler serial runs without it)")
     if dashboard and scheduler != "local":
