@@ -21,7 +21,7 @@ import sys
 import threading
 import warnings
 
-from ..errors import ChutedynError, ChutedynWarning
+from ..errors import ChutedynError, ChutedynWarning, spelled
 
 #: What ``chutedyn --help`` says the tool is.
 ABOUT = ("chutedyn: the pendulum motion of a capsule under a cluster of parachutes, after the "
@@ -112,6 +112,17 @@ def _chosen(parser, ns):
     return parser
 
 
+def _flags(parser) -> dict[str, str]:
+    """``{dest: "--flag"}`` of ``parser``'s options: a refusal from the library names the
+    argument ``dest`` as the flag that set it (:func:`chutedyn.errors.spelled`)."""
+    flags = {}
+    for action in parser._actions:
+        long = [o for o in action.option_strings if o.startswith("--")]
+        if long and action.dest != "help":
+            flags[action.dest] = long[0]
+    return flags
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with every subcommand registered."""
     parser = _Parser(prog="chutedyn", description=ABOUT)
@@ -150,7 +161,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     args.argv = argv
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), spelled(**_flags(_chosen(parser, args))):
             _print_warnings_once(args.command)
             return args.func(args) or 0
     except ChutedynError as exc:
