@@ -269,7 +269,7 @@ def test_cli_simulate_writes_and_reports(tmp_path, capsys):
 @pytest.mark.parametrize("argv, words", [
     (["--until", "soon"], "--until 'soon'"),
     (["--out", "x.txt"], "--out"),
-    (["--aero", "wobbly"], "aero = 'wobbly'"),
+    (["--aero", "wobbly"], "--aero 'wobbly'"),
     (["--aero", "missing.csv"], "missing.csv: cannot read"),
     (["--altitude", "12 kg"], "--altitude"),
 ])

@@ -29,8 +29,9 @@ CORE_LEAVES = {"chutedyn.errors", "chutedyn.compiled"}
 CORE_THIRD_PARTY = {"numpy", "scipy", "numba", "ambiance"}
 
 #: Standard-library modules the core may import: none of them reads or writes files.
-CORE_STDLIB = {"__future__", "abc", "cmath", "collections", "dataclasses", "enum",
-               "functools", "itertools", "math", "numbers", "operator", "typing", "warnings"}
+CORE_STDLIB = {"__future__", "abc", "cmath", "collections", "contextlib", "contextvars",
+               "dataclasses", "enum", "functools", "itertools", "math", "numbers", "operator",
+               "typing", "warnings"}
 
 #: The I/O layers: nothing below them imports them.
 TOP = ("chutedyn.cli", "chutedyn.__main__", "chutedyn.reproduce", "chutedyn.plotting",
