@@ -176,7 +176,7 @@ CASES = [
      ["1e+10 grid points", "at most"], None),
     ("map-huge-stability-panel", ["study", "map", "--case", "a", "--unsteady"
                                   "=-8:8:100000", "--slope=-1:1.5:100000", "--out",
-                                  "{out}"], ["C_N_alpha_dot (100000) x C_N_alpha (100000)",
+                                  "{out}"], ["--unsteady (100000) x --slope (100000)",
                                              "at most"],
      None),
     ("pivot-huge-range", ["study", "pivot", "--case", "a", "--range",

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..analysis import LinearAnalysis, linear_analysis
 from ..core.aerodynamics import total_damping, unsteady_derivative
-from ..errors import ChutedynError
+from ..errors import ChutedynError, named
 from ..params import Scenario
 from ..results import readonly
 from ..units import display_unit, from_si, pretty_unit
@@ -208,6 +208,11 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
     if x.key == y.key:
         raise ChutedynError(f"the map's two axes are both {x.key}")
     V = _airspeed(scenario)
+    # both grids sized before either is computed
+    U = readonly(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
+                if unsteady is None else unsteady)
+    S = readonly(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
+    check_grid((U.size, S.size), (named("unsteady"), named("slope")))
     sysp, aero = scenario.system, scenario.aero
     la0 = linear_analysis(sysp, aero)
     C_Nad0 = float(unsteady_derivative(aero.damping_total, aero.normal_force_slope,
@@ -235,10 +240,6 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
         fields += [Field2D("period", "time", readonly(period_c), "coupled"),
                    Field2D("zeta", "dimensionless", readonly(zeta_c), "coupled")]
 
-    U = readonly(parse_range("C_N_alpha_dot", DEFAULT_UNSTEADY, "time_per_angle")
-                if unsteady is None else unsteady)
-    S = readonly(parse_range("C_N_alpha", DEFAULT_SLOPE, "per_angle") if slope is None else slope)
-    check_grid((U.size, S.size), ("C_N_alpha_dot", "C_N_alpha"))
     la_s = linear_analysis(sysp, replace(aero, normal_force_slope=S))
     stable = la_s.omega_n2 > 0
     L_C = np.where(stable, la_s.L_C, np.nan)
