@@ -10,6 +10,7 @@ unit per system, listed in :data:`DISPLAY_UNITS`.
 
 from __future__ import annotations
 
+import functools
 import math
 import pickle
 import re
@@ -353,7 +354,15 @@ def parse_quantity(raw, kind: str) -> float:
         example = "a number" if kind == "dimensionless" else \
             f"a string such as '1.0 {pretty_unit(si_unit)}'"
         raise QuantityError(f"expected {example}")
-    return _in_si(quantity(raw), kind)
+    return _text_in_si(raw, kind)
+
+
+@functools.lru_cache(maxsize=8192)
+def _text_in_si(text: str, kind: str) -> float:
+    """:func:`parse_quantity` of a string, remembered: a scenario's values are read again
+    each time a preset or a file is loaded, and reading one with pint takes about 0.3 ms.
+    A refusal is not remembered (the error is raised again)."""
+    return _in_si(quantity(text), kind)
 
 
 def parse_unit(text: str, kind: str) -> float:

@@ -5,15 +5,19 @@ follows the unit system, the wind from due west runs, and no deprecated Panel AP
 
 from __future__ import annotations
 
+import importlib.util
 import warnings
 
 import pytest
 
 import chutedyn
+from chutedyn.explorer import COLORS, FIELDS, Explorer
 
-pytest.importorskip("panel")
-
-from chutedyn.explorer import COLORS, FIELDS, Explorer  # noqa: E402
+#: Panel is imported by the first test that builds a page, not when the tests are collected:
+#: the tests of both explorer files run in one worker process (pytest-xdist's group).
+pytestmark = [pytest.mark.skipif(importlib.util.find_spec("panel") is None,
+                                 reason="needs the explore extra (Panel)"),
+              pytest.mark.xdist_group("explorer")]
 
 
 def field(page, key):

@@ -2,16 +2,20 @@
 
 from __future__ import annotations
 
+import importlib.util
 import tomllib
 
 import pytest
 
 import chutedyn
 from chutedyn.config import scenario_from_dict
+from chutedyn.explorer import FIELDS, Explorer
 
-pytest.importorskip("panel")
-
-from chutedyn.explorer import FIELDS, Explorer  # noqa: E402
+#: Panel is imported by the first test that builds a page, not when the tests are collected:
+#: the tests of both explorer files run in one worker process (pytest-xdist's group).
+pytestmark = [pytest.mark.skipif(importlib.util.find_spec("panel") is None,
+                                 reason="needs the explore extra (Panel)"),
+              pytest.mark.xdist_group("explorer")]
 
 
 def field(page, key):

@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import atexit
 import difflib
+import functools
 import importlib
 import os
 import sys
@@ -154,9 +155,16 @@ def _print_warnings_once(command: str) -> None:
     warnings.showwarning = once
 
 
+@functools.cache
+def _parser() -> argparse.ArgumentParser:
+    """:func:`build_parser`, built once a process (about 10 ms): parsing leaves a parser
+    as it was, so :func:`main` called again from Python reuses it."""
+    return build_parser()
+
+
 def main(argv=None) -> int:
     """Entry point of the ``chutedyn`` console script; returns the exit code."""
-    parser = build_parser()
+    parser = _parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
     args.argv = argv
