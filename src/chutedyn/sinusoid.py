@@ -23,7 +23,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
-from scipy.signal import lombscargle
 
 from .errors import ChutedynError
 
@@ -149,6 +148,8 @@ def dominant_frequency(t, y) -> float:
     :data:`COARSE_SAMPLES` evenly picked samples), then at ten per peak width around the
     best three, on all samples.
     """
+    from scipy.signal import lombscargle  # 0.7 s to import: only where a fit needs it
+
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     y = y - y.mean()
