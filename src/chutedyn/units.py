@@ -5,7 +5,9 @@ Everything inside :mod:`chutedyn.core` is plain floats and arrays in SI units
 
 Two output unit systems are offered: ``"us"`` (US customary, the paper's: ft, slug,
 lbf, s) and ``"si"`` (m, kg, N, s). Each physical *kind* of quantity has one display
-unit per system, listed in :data:`DISPLAY_UNITS`.
+unit per system, listed in :data:`DISPLAY_UNITS`: angles, angular rates and angular
+accelerations are shown in degrees in both systems, angular frequencies in rad/s (the table
+of every kind with its unit in each system is in the docs' "Model and conventions", Units).
 """
 
 from __future__ import annotations
