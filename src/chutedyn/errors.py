@@ -48,14 +48,19 @@ def spelled(**flags: str):
         _SPELLING.reset(token)
 
 
+def flag(name: str) -> str | None:
+    """The flag that set the argument ``name`` within :func:`spelled`, else None."""
+    return (_SPELLING.get() or {}).get(name)
+
+
 def named(name: str) -> str:
     """The argument ``name`` as the caller spells it: its flag within :func:`spelled`, else
     ``name`` itself."""
-    return (_SPELLING.get() or {}).get(name, name)
+    return flag(name) or name
 
 
 def setting(name: str, value) -> str:
     """The argument ``name`` set to ``value`` as the caller wrote it: ``"--dt-out 1e-09 s"``
     on the command line (within :func:`spelled`), ``"dt_out = 1e-09 s"`` from Python."""
-    flag = (_SPELLING.get() or {}).get(name)
-    return f"{flag} {value}" if flag else f"{name} = {value}"
+    spelled_as = flag(name)
+    return f"{spelled_as} {value}" if spelled_as else f"{name} = {value}"

@@ -66,6 +66,9 @@ COLORS = ("#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#000000")
 EARLIER = ("<span class='mb-earlier'>the plots are of a run of earlier inputs: run again for "
            "these</span>")
 
+#: The multibody run's status while an input is invalid.
+NOT_RUN = "<span class='mb-invalid'>an input is invalid: not run</span>"
+
 #: Start altitude of the multibody run [m] (4500 ft, the shipped Monte Carlo example's).
 START_ALTITUDE = 1371.6
 
@@ -192,7 +195,7 @@ class Explorer:
         self.time_text.object = ""
         for w in (self.download_toml, self.download_csv, self.mb_button):
             w.disabled = True
-        self.mb_status.object = "<span class='mb-invalid'>an input is invalid: not run</span>"
+        self.mb_status.object = NOT_RUN
 
     def _load(self, scenario, case):
         """Show ``scenario`` in the fields and redraw everything."""
@@ -532,7 +535,7 @@ class Explorer:
             self.mb_status.object = str(exc)
             return
         if not self.valid:
-            self.mb_status.object = "<span class='mb-invalid'>an input is invalid: not run</span>"
+            self.mb_status.object = NOT_RUN
             return
         text = self.mb_altitude.value
         try:

@@ -572,7 +572,8 @@ def check_plausibility(scenario: Scenario, written: dict | None = None,
                        "risers are normally longer than the canopy is wide")
     trim = aero.trim_angle
     if scalar(trim) and trim > PLAUSIBLE["trim_angle"]:
-        out.append(f"{value('aero', 'trim_angle', trim, 'angle')} is above 30 deg: "
+        out.append(f"{value('aero', 'trim_angle', trim, 'angle')} is above "
+                   f"{math.degrees(PLAUSIBLE['trim_angle']):g} deg: "
                    "parachutes trim at much smaller angles of attack (the paper's: 10 deg); "
                    "is it the angle of attack at trim, in the right unit?")
     if warn:

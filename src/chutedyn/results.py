@@ -16,7 +16,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from .errors import ChutedynError, named
+from .errors import ChutedynError, flag
 from .files import written
 from .units import SI_UNITS, display_unit, from_si, pretty_unit
 
@@ -137,7 +137,7 @@ class TimeSeries:
         suffix = path.suffix.lower()
         if suffix not in (".csv", ".parquet", ".pq"):
             raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
-        with written(path, named("out") if named("out") != "out" else None) as tmp:
+        with written(path, flag("out")) as tmp:
             self._write(tmp, suffix, units)
         return path
 

@@ -19,7 +19,7 @@ FOOTPRINT = ("landing_east", "landing_north")
 
 
 def _label(s: Summary, name: str, units: str) -> str:
-    return f"{name} [{pretty_unit(display_unit(s.outputs[name]['kind'], units))}]"
+    return f"{name} [{_unit(s, name, units)}]"
 
 
 def _first(s: Summary, names):
