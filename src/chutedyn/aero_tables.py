@@ -61,10 +61,8 @@ def canopy_model(spec: str, trim_angle: float, normal_force_slope: float,
         ``"linear"`` or ``"cubic"`` (calibrated from the [aero] values at the flyout), a
         shipped table name (:data:`TABLES`) or the path of a CSV table
         (:func:`read_table`), used as it is.
-    trim_angle, normal_force_slope, axial_force_coefficient : float
-        The scenario's [aero] values, SI.
-    flyout : float
-        The canopy's flyout angle psi [rad]; 0 for the planar dumbbell.
+    trim_angle, normal_force_slope, axial_force_coefficient, flyout : float
+        As :func:`chutedyn.core.aero_models.canopy_model` takes them (SI).
 
     Returns
     -------
