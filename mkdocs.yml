@@ -50,6 +50,7 @@ hooks:
 
 exclude_docs: |
   hooks/
+  figures/
 
 validation:
   omitted_files: warn
@@ -118,56 +119,73 @@ nav:
       - Limit cycles: limitcycles.md
       - Two vs three canopies: clusters.md
       - Apparent mass: apparent-mass.md
+      - Architecture: architecture.md
   - API reference:
       - api/index.md
       - Package:
           - chutedyn: api/chutedyn.md
-      - Model:
-          - chutedyn.params: api/params.md
-          - chutedyn.config: api/config.md
-          - chutedyn.presets: api/presets.md
-          - chutedyn.analysis: api/analysis.md
-          - chutedyn.simulation: api/simulation.md
-          - chutedyn.options: api/options.md
-          - chutedyn.aero_tables: api/aero_tables.md
-          - chutedyn.outputs: api/outputs.md
-          - chutedyn.response: api/response.md
-          - chutedyn.modes: api/modes.md
-          - chutedyn.damping: api/damping.md
-          - chutedyn.apparent_mass: api/apparent_mass.md
-          - chutedyn.dumbbell: api/dumbbell.md
-          - chutedyn.multibody: api/multibody.md
-          - chutedyn.symbolic: api/symbolic.md
-      - Studies and data:
-          - chutedyn.studies: api/studies.md
-          - chutedyn.montecarlo: api/montecarlo.md
-          - chutedyn.identify: api/identify.md
-          - chutedyn.flighttests: api/flighttests.md
-          - chutedyn.limitcycle: api/limitcycle.md
-          - chutedyn.sinusoid: api/sinusoid.md
-          - chutedyn.periodic: api/periodic.md
-          - chutedyn.results: api/results.md
-          - chutedyn.examples: api/examples.md
-          - chutedyn.reproduce: api/reproduce.md
-          - chutedyn.explorer: api/explorer.md
+      - Foundations:
+          - chutedyn.base: api/base/index.md
+          - chutedyn.base.errors: api/base/errors.md
+          - chutedyn.base.extras: api/base/extras.md
+          - chutedyn.base.files: api/base/files.md
+          - chutedyn.base.limits: api/base/limits.md
+          - chutedyn.base.results: api/base/results.md
+          - chutedyn.base.units: api/base/units.md
       - Numeric core:
           - chutedyn.core: api/core/index.md
-          - chutedyn.core.kinematics: api/core/kinematics.md
-          - chutedyn.core.dynamics: api/core/dynamics.md
-          - chutedyn.core.aerodynamics: api/core/aerodynamics.md
-          - chutedyn.core.linear: api/core/linear.md
-          - chutedyn.core.pivot: api/core/pivot.md
-          - chutedyn.core.dumbbell_rhs: api/core/dumbbell_rhs.md
           - chutedyn.core.aero_models: api/core/aero_models.md
+          - chutedyn.core.aerodynamics: api/core/aerodynamics.md
+          - chutedyn.core.apparent_mass: api/core/apparent_mass.md
+          - chutedyn.core.atmosphere: api/core/atmosphere.md
+          - chutedyn.core.capsule_aero: api/core/capsule_aero.md
           - chutedyn.core.cluster_aero: api/core/cluster_aero.md
           - chutedyn.core.cluster_contact: api/core/cluster_contact.md
+          - chutedyn.core.dumbbell_rhs: api/core/dumbbell_rhs.md
+          - chutedyn.core.dynamics: api/core/dynamics.md
           - chutedyn.core.harmonic_balance: api/core/harmonic_balance.md
-          - chutedyn.core.atmosphere: api/core/atmosphere.md
-          - chutedyn.core.apparent_mass: api/core/apparent_mass.md
-          - chutedyn.core.capsule_aero: api/core/capsule_aero.md
-      - Support:
-          - chutedyn.units: api/units.md
-          - chutedyn.errors: api/errors.md
-          - chutedyn.limits: api/limits.md
-          - chutedyn.files: api/files.md
-          - chutedyn.extras: api/extras.md
+          - chutedyn.core.jacobian: api/core/jacobian.md
+          - chutedyn.core.kinematics: api/core/kinematics.md
+          - chutedyn.core.linear: api/core/linear.md
+          - chutedyn.core.periodic: api/core/periodic.md
+          - chutedyn.core.pivot: api/core/pivot.md
+          - chutedyn.core.sinusoid: api/core/sinusoid.md
+      - Model layer:
+          - chutedyn.model: api/model/index.md
+          - chutedyn.model.aero_tables: api/model/aero_tables.md
+          - chutedyn.model.config: api/model/config.md
+          - chutedyn.model.keys: api/model/keys.md
+          - chutedyn.model.options: api/model/options.md
+          - chutedyn.model.outputs: api/model/outputs.md
+          - chutedyn.model.params: api/model/params.md
+          - chutedyn.model.presets: api/model/presets.md
+      - Linear analysis:
+          - chutedyn.linear: api/linear/index.md
+          - chutedyn.linear.analysis: api/linear/analysis.md
+          - chutedyn.linear.response: api/linear/response.md
+      - Simulations:
+          - chutedyn.simulation: api/simulation/index.md
+          - chutedyn.simulation.dumbbell: api/simulation/dumbbell.md
+          - chutedyn.simulation.multibody: api/simulation/multibody/index.md
+          - chutedyn.simulation.plots: api/simulation/plots.md
+          - chutedyn.simulation.simulate: api/simulation/simulate.md
+          - chutedyn.simulation.symbolic: api/simulation/symbolic.md
+      - Stability:
+          - chutedyn.stability: api/stability/index.md
+          - chutedyn.stability.damping: api/stability/damping/index.md
+          - chutedyn.stability.limitcycle: api/stability/limitcycle/index.md
+          - chutedyn.stability.modes: api/stability/modes.md
+      - Studies:
+          - chutedyn.studies: api/studies/index.md
+          - chutedyn.studies.apparent_mass: api/studies/apparent_mass.md
+      - Monte Carlo:
+          - chutedyn.montecarlo: api/montecarlo/index.md
+      - Flight tests:
+          - chutedyn.flight: api/flight/index.md
+          - chutedyn.flight.comparison: api/flight/comparison/index.md
+          - chutedyn.flight.identify: api/flight/identify/index.md
+      - Applications:
+          - chutedyn.app: api/app/index.md
+          - chutedyn.app.examples: api/app/examples.md
+          - chutedyn.app.explorer: api/app/explorer.md
+          - chutedyn.app.reproduce: api/app/reproduce/index.md

@@ -3,7 +3,7 @@
 Times, in the same process and pinned to one core, (1) the compiled model (numba
 right-hand side inside the compiled Dormand-Prince 5(4) integrator) after
 compilation, and (2) the same physics interpreted -- the Python source of the very
-same functions (:mod:`chutedyn.multibody.interpreted`) -- integrated by
+same functions (:mod:`chutedyn.simulation.multibody.interpreted`) -- integrated by
 ``scipy.integrate.solve_ivp`` (RK45, the same 5(4) pair) at the same tolerances, and
 prints both and their ratio. Targets (issue 3, section 6): compiled <= 2 ms per run,
 ratio >= 50.
@@ -19,9 +19,9 @@ import statistics
 import time
 
 from chutedyn import InitialCondition, ModelOptions, SolverOptions, preset, simulate
-from chutedyn.multibody.interpreted import solve_ivp_run
-from chutedyn.multibody.physics import integrate
-from chutedyn.multibody.simulate import prepare
+from chutedyn.simulation.multibody.interpreted import solve_ivp_run
+from chutedyn.simulation.multibody.physics import integrate
+from chutedyn.simulation.multibody.simulate import prepare
 
 
 def main():

@@ -16,9 +16,9 @@ import time
 import numpy as np
 
 from chutedyn import analyze, preset
-from chutedyn.errors import ChutedynError
-from chutedyn.identify import identify, read_trajectory, synthetic_flight_data
-from chutedyn.response import closed_form_response
+from chutedyn.base.errors import ChutedynError
+from chutedyn.flight.identify import identify, read_trajectory, synthetic_flight_data
+from chutedyn.linear.response import closed_form_response
 
 SEEDS = range(5)
 NOISES = (0.0, 0.1, 0.3, 1.0, 3.0)

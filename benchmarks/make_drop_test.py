@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from chutedyn import preset, scenario_to_toml
-from chutedyn.identify import DROP_TEST, DROP_TEST_SCENARIO, synthetic_flight_data
-from chutedyn.response import closed_form_response
+from chutedyn.flight.identify import DROP_TEST, DROP_TEST_SCENARIO, synthetic_flight_data
+from chutedyn.linear.response import closed_form_response
 
 DAMPING = 0.08  # s/rad
 OPTIONS = dict(rate=10.0, jitter=0.8, azimuth=np.radians(35.0), canopies=2, spread=15.0,

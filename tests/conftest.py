@@ -2,7 +2,7 @@
 
 import pytest
 
-from chutedyn.cli import main
+from chutedyn.app.cli import main
 
 
 @pytest.fixture

@@ -1,7 +1,7 @@
 """Drive ``chutedyn explore`` in headless Chromium (Selenium): start the page's server and
 the browser, find elements inside Bokeh's shadow roots, type into fields, time a redraw.
 
-Used by ``tests/cli/test_explore.py`` and ``benchmarks/bench_explore.py``; needs Debian's
+Used by ``tests/app/test_explore.py`` and ``benchmarks/bench_explore.py``; needs Debian's
 ``chromium`` and ``chromium-driver`` and the ``explore`` extra (Panel) with selenium.
 """
 

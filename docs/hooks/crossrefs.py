@@ -1,6 +1,6 @@
 """MkDocs hook: Sphinx-style roles in docstrings as code, linked where the target exists.
 
-The docstrings name other objects with Sphinx roles (``:func:`chutedyn.analysis.analyze```),
+The docstrings name other objects with Sphinx roles (``:func:`chutedyn.linear.analysis.analyze```),
 which Markdown shows as the role's text followed by a code span. This hook rewrites each
 into the code span alone, wrapped in an optional cross-reference: the autorefs plugin turns
 it into a link when the object is documented on the site and leaves plain code otherwise.

@@ -4,24 +4,28 @@ The reference is "Linear Analysis of a Two-Parachute System Undergoing Pendulum
 Motion" (NESC, 2019); docstrings cite its equation numbers.
 
 Layers: :mod:`chutedyn.core` (pure numeric functions, SI) under the validated model
-layer (:mod:`chutedyn.params`, :mod:`chutedyn.config`, :mod:`chutedyn.analysis`, ...)
-under I/O, plots and the command line (:mod:`chutedyn.cli`).
+layer (:mod:`chutedyn.model.params`, :mod:`chutedyn.model.config`, :mod:`chutedyn.linear.analysis`,
+...)
+under I/O, plots and the command line (:mod:`chutedyn.app.cli`).
 """
 
 #: Public names of the package and the module each comes from. They are imported on
-#: first use (PEP 562), so that ``import chutedyn.cli`` or ``import chutedyn.units``
+#: first use (PEP 562), so that ``import chutedyn.app.cli`` or ``import chutedyn.base.units``
 #: does not import the whole library (the command line's start-up time).
 _EXPORTS = {
-    "LinearAnalysis": "analysis", "analyze": "analysis", "linear_analysis": "analysis",
-    "load_scenario": "config", "scenario_from_dict": "config", "scenario_to_toml": "config",
-    "ChutedynError": "errors", "ChutedynWarning": "errors", "ConfigError": "errors",
-    "ModalAnalysis": "modes", "modal_analysis": "modes",
-    "InitialCondition": "options", "ModelOptions": "options", "SolverOptions": "options",
-    "Landing": "outputs",
-    "AeroParameters": "params", "FlightParameters": "params", "Scenario": "params",
-    "SystemParameters": "params",
-    "CASES": "presets", "preset": "presets",
-    "Simulation": "simulation", "simulate": "simulation",
+    "LinearAnalysis": "linear.analysis", "analyze": "linear.analysis",
+    "linear_analysis": "linear.analysis",
+    "load_scenario": "model.config", "scenario_from_dict": "model.config",
+    "scenario_to_toml": "model.config",
+    "ChutedynError": "base.errors", "ChutedynWarning": "base.errors", "ConfigError": "base.errors",
+    "ModalAnalysis": "stability.modes", "modal_analysis": "stability.modes",
+    "InitialCondition": "model.options", "ModelOptions": "model.options",
+    "SolverOptions": "model.options",
+    "Landing": "model.outputs",
+    "AeroParameters": "model.params", "FlightParameters": "model.params",
+    "Scenario": "model.params", "SystemParameters": "model.params",
+    "CASES": "model.presets", "preset": "model.presets",
+    "Simulation": "simulation.simulate", "simulate": "simulation.simulate",
 }
 
 

@@ -1,5 +1,5 @@
 """``python -m chutedyn`` runs the command line."""
 
-from .cli import run
+from chutedyn.app.cli import run
 
 run()

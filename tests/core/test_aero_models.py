@@ -1,8 +1,8 @@
 """Coefficient models: linear about trim, the cubic, and CSV tables (Fig. 1 shapes).
 
 The core parses a table's text; the shipped tables' text is read here with
-``importlib.resources`` (reading files by name is chutedyn.aero_tables', tested in
-tests/models/test_aero_tables.py).
+``importlib.resources`` (reading files by name is chutedyn.model.aero_tables', tested in
+tests/model/test_aero_tables.py).
 """
 
 import math
@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core.aero_models import (
     AeroModel,
     canopy_model,
@@ -21,7 +22,6 @@ from chutedyn.core.aero_models import (
     parse_table,
     unsteady_coefficients,
 )
-from chutedyn.errors import ChutedynError
 
 
 def shipped(name):

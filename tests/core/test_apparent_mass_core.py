@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from chutedyn import symbolic as S
 from chutedyn.core import dumbbell_rhs, dynamics
+from chutedyn.simulation import symbolic as S
 
 RNG_SEED = 20260511
 NPTS = 300

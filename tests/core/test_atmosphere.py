@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core.atmosphere import make_environment, us1976_density
-from chutedyn.errors import ChutedynError
 
 #: U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), Table I, geometric altitude [m] ->
 #: density [kg/m^3] as printed.

@@ -10,10 +10,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from chutedyn.aero_tables import capsule_table
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core import capsule_aero as ca
 from chutedyn.core import dynamics
-from chutedyn.errors import ChutedynError
+from chutedyn.model.aero_tables import capsule_table
 
 finite = st.floats(-50.0, 50.0, allow_nan=False)
 

@@ -6,6 +6,7 @@ from importlib import resources
 import numpy as np
 import pytest
 
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core.aero_models import AeroModel, canopy_model, parse_table
 from chutedyn.core.cluster_aero import (
     canopy_angles,
@@ -16,7 +17,6 @@ from chutedyn.core.cluster_aero import (
     regular_azimuths,
     spin_derivatives,
 )
-from chutedyn.errors import ChutedynError
 
 ALPHA = np.radians(np.linspace(-35.0, 35.0, 141))
 PSI = math.radians(12.0)

@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 
 from chutedyn import analyze, linear_analysis, preset
 from chutedyn.core import linear
-from chutedyn.presets import CASES
+from chutedyn.model.presets import CASES
 
 # (omega_n^2 [rad^2/s^2], b [1/s]) for every regime
 REGIME_POINTS = {

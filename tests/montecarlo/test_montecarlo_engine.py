@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
 from chutedyn.montecarlo.sampling import draw_inputs, evaluate, sample_seed
 from chutedyn.montecarlo.store import MANIFEST, pending_chunks

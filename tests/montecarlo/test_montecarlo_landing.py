@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from chutedyn import analyze, preset
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core import linear
-from chutedyn.errors import ChutedynError
 from chutedyn.montecarlo.linear_landing import landing
 
 RHO = 1.0543  # kg/m^3

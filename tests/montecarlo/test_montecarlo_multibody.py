@@ -20,7 +20,7 @@ from chutedyn.montecarlo.multibody_landing import (
 )
 from chutedyn.montecarlo.sampling import column, draw_inputs, evaluate, evaluate_chunk, sample_seed
 from chutedyn.montecarlo.spec import MonteCarloSpec, Study
-from chutedyn.multibody.model import build_model
+from chutedyn.simulation.multibody.model import build_model
 
 EXAMPLE = resources.files("chutedyn") / "data" / "montecarlo_multibody.toml"
 
@@ -219,7 +219,7 @@ def _three_canopies():
 def test_the_records_descent_rate_is_the_capsules_at_touchdown():
     """``vertical_speed`` is the capsule's own last state; with a swing it is not the start
     trim's descent rate (the landing record's ``trim_descent_rate``)."""
-    from chutedyn.multibody.simulate import fly
+    from chutedyn.simulation.multibody.simulate import fly
 
     scenario, options = _three_canopies(), OPTIONS.replace(aero="linear")
     inputs = {**INPUTS, "altitude": 600.0, "wind_speed": 0.0, "initial_swing_rate": 0.0,

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.montecarlo import Runner, load_study
 from chutedyn.montecarlo.distributions import Fixed, Normal, Triangular, TruncatedNormal, Uniform
 from mc_helpers import write_config

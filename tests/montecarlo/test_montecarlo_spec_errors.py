@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.montecarlo import load_study, run_montecarlo
 from chutedyn.montecarlo.distributions import DISTRIBUTIONS
 from chutedyn.montecarlo.multibody_landing import INPUTS as MULTIBODY_INPUTS
@@ -158,7 +158,7 @@ def test_bad_confidence_exits_2_naming_the_flag(results, tmp_path, cli, value):
 
 
 def test_confidence_message(results, capsys):
-    from chutedyn.cli import main
+    from chutedyn.app.cli import main
 
     with pytest.raises(SystemExit):
         main(["montecarlo", "summarize", str(results), "--confidence", "nan"])

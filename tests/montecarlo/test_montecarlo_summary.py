@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.montecarlo import ResultStore, load_study, run_montecarlo
 from chutedyn.montecarlo.summary import interval, parse_limit, summarize
 from mc_helpers import write_config

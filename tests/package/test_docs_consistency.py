@@ -1,14 +1,14 @@
 """What the documentation says about the package matches the package.
 
 - every test file the pages, the README, the configuration and the docstrings cite
-  (``tests/models/test_dumbbell.py``, a glob such as ``tests/models/test_multibody*.py``, a
+  (``tests/simulation/test_dumbbell.py``, a glob such as ``tests/simulation/test_multibody*.py``, a
   folder, or a bare ``test_x.py``) exists;
 - the listing of ``chutedyn examples`` on the command-line page is what the command prints,
   and every shipped example is named there;
 - the command table of the command-line page has one row per subcommand of the parser, and
   each subcommand has its own section;
 - the table of units in docs/model.md (the one place that says what each unit system
-  gives) is :data:`chutedyn.units.DISPLAY_UNITS`, and what it says of angles holds.
+  gives) is :data:`chutedyn.base.units.DISPLAY_UNITS`, and what it says of angles holds.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pytest
 
-from chutedyn.cli import build_parser
-from chutedyn.examples import EXAMPLES
+from chutedyn.app.cli import build_parser
+from chutedyn.app.examples import EXAMPLES
 
 ROOT = Path(__file__).resolve().parents[2]
 CLI_PAGE = ROOT / "docs" / "cli.md"
@@ -101,7 +101,7 @@ def _unit(text: str) -> str:
 
 
 def test_the_units_table_of_the_model_page_is_the_package_s():
-    from chutedyn.units import DISPLAY_UNITS, SI_UNITS, pretty_unit
+    from chutedyn.base.units import DISPLAY_UNITS, SI_UNITS, pretty_unit
 
     text = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
     section = text.split("\n## Units\n", 1)[1].split("\n## ", 1)[0]
@@ -122,7 +122,7 @@ def test_si_output_gives_angles_in_degrees_and_objects_hold_radians():
     import numpy as np
 
     import chutedyn
-    from chutedyn.units import from_si
+    from chutedyn.base.units import from_si
 
     series = chutedyn.simulate(chutedyn.preset("a"), "dumbbell", until=2.0).series
     assert series.kind("swing") == "angle"

@@ -24,28 +24,36 @@ from pathlib import Path
 
 import pytest
 
-from chutedyn.cli import build_parser
+from chutedyn.app.cli import build_parser
 
 ROOT = Path(__file__).resolve().parents[2]
 
 #: Modules that are not part of the Python API: the command line (documented on the site's
 #: command-line page), the compilation decorator, the plotting helpers.
-INTERNAL = {"chutedyn.__main__", "chutedyn.cli", "chutedyn.compiled", "chutedyn.plotting"}
+INTERNAL = {"chutedyn.__main__", "chutedyn.app.cli", "chutedyn.base.compiled",
+            "chutedyn.base.plotting"}
 
 #: Subpackages whose public names are their ``__all__`` (their modules are not pages).
-SUBPACKAGES = ("chutedyn.flighttests", "chutedyn.identify", "chutedyn.limitcycle",
-               "chutedyn.montecarlo",
-               "chutedyn.multibody", "chutedyn.studies")
+SUBPACKAGES = ("chutedyn.flight.comparison", "chutedyn.flight.identify",
+               "chutedyn.stability.limitcycle", "chutedyn.montecarlo",
+               "chutedyn.simulation.multibody", "chutedyn.studies")
 
 
 def public_modules() -> list[str]:
-    """The modules that must each have an API page: the package, its top-level modules and
-    subpackages (less :data:`INTERNAL`), and the modules of :mod:`chutedyn.core`."""
-    import chutedyn.core
+    """The modules that must each have an API page: the package, each of its layers (the
+    subpackages of ``chutedyn``) and each module or subpackage inside a layer (less
+    :data:`INTERNAL`); a subpackage of :data:`SUBPACKAGES` is one page for all its modules."""
+    import chutedyn
 
-    names = ["chutedyn", "chutedyn.core"]
-    names += [f"chutedyn.{m.name}" for m in pkgutil.iter_modules(chutedyn.__path__)]
-    names += [f"chutedyn.core.{m.name}" for m in pkgutil.iter_modules(chutedyn.core.__path__)]
+    names = ["chutedyn"]
+    for layer in pkgutil.iter_modules(chutedyn.__path__, "chutedyn."):
+        if not layer.ispkg:
+            continue
+        names.append(layer.name)
+        if layer.name in SUBPACKAGES:
+            continue
+        path = importlib.import_module(layer.name).__path__
+        names += [m.name for m in pkgutil.iter_modules(path, f"{layer.name}.")]
     return sorted(set(names) - INTERNAL)
 
 
@@ -57,8 +65,6 @@ def public_names(module_name: str) -> list[tuple[str, str]]:
     module = importlib.import_module(module_name)
     if module_name == "chutedyn" or module_name in SUBPACKAGES:
         names = list(module.__all__)
-    elif module_name == "chutedyn.core":
-        names = []
     else:
         names = [n for n, o in vars(module).items()
                  if not n.startswith("_") and (inspect.isfunction(o) or inspect.isclass(o))

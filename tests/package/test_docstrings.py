@@ -1,10 +1,11 @@
 """Documentation rules: every public object has a docstring; the numeric core cites the
-paper (an equation, table, figure or section) or its other source (the US Standard
-Atmosphere) in each function's docstring."""
+paper (an equation, table, figure or section) or another publication (its name and year in
+parentheses) in each function's docstring."""
 
 import importlib
 import inspect
 import pkgutil
+import re
 
 import chutedyn
 import chutedyn.core
@@ -33,16 +34,29 @@ CLI_PLUMBING = {"register", "run"}
 def test_every_public_object_has_a_docstring():
     missing = [f"{m.__name__}.{n}" for m in _modules(chutedyn) for n, o in _public(m)
                if not (o.__doc__ or "").strip()
-               and not (m.__name__.startswith("chutedyn.cli.") and n in CLI_PLUMBING)]
+               and not (m.__name__.startswith("chutedyn.app.cli.") and n in CLI_PLUMBING)]
     missing += [m.__name__ for m in _modules(chutedyn) if not (m.__doc__ or "").strip()]
     assert not missing, missing
 
 
-def test_core_functions_cite_the_paper():
-    words = ("Eq.", "Eqs.", "Table", "Sec.", "Fig.", "Standard Atmosphere")
+#: A citation of the paper: an equation, table, section or figure.
+PAPER_WORDS = ("Eq.", "Eqs.", "Table", "Sec.", "Fig.", "Standard Atmosphere")
+
+#: A citation of another publication: its year inside the parentheses that name it.
+PUBLICATION = re.compile(r"\([^()]*\b(?:19|20)\d\d\b[^()]*\)")
+
+
+def test_core_functions_cite_the_paper_or_a_publication():
     uncited = [f"{m.__name__}.{n}" for m in _modules(chutedyn.core) for n, o in _public(m)
-               if inspect.isfunction(o) and not any(w in (o.__doc__ or "") for w in words)]
+               if inspect.isfunction(o) and not any(w in (o.__doc__ or "") for w in PAPER_WORDS)
+               and not PUBLICATION.search(o.__doc__ or "")]
     assert not uncited, uncited
+
+
+def test_a_citation_is_recognised_and_a_bare_year_is_not():
+    assert PUBLICATION.search("(Lomb, 1976; Scargle, 1982)")
+    assert not PUBLICATION.search("a step of 1976 s")
+    assert not any(w in "a central difference" for w in PAPER_WORDS)
 
 
 def test_numpydoc_parameters_sections_name_real_arguments():
@@ -67,7 +81,7 @@ def test_model_doc_lists_every_config_key():
     """docs/model.md carries the key table generated from the parameter dataclasses."""
     from pathlib import Path
 
-    from chutedyn.config import describe_keys
+    from chutedyn.model.config import describe_keys
 
     doc = (Path(__file__).parents[2] / "docs" / "model.md").read_text(encoding="utf-8")
-    assert describe_keys() in doc, "regenerate the table with chutedyn.config.describe_keys()"
+    assert describe_keys() in doc, "regenerate the table with chutedyn.model.config.describe_keys()"

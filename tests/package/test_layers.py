@@ -3,12 +3,16 @@
 The import graph is read from the source (every ``import`` statement, those inside
 functions included), so a lazy import cannot hide a cycle or a dependency.
 
+The layers are the folders of ``src/chutedyn``, in the order of the table of
+``docs/architecture.md`` (read from the page, so the page and the package cannot part): a
+module imports only its own folder and the folders of lower layers.
+
 The numeric core (``chutedyn.core``) imports only the core, the numerics of
 :data:`CORE_THIRD_PARTY`, the side-effect-free standard modules of :data:`CORE_STDLIB`,
 and the two leaf utilities of :data:`CORE_LEAVES` -- a deliberate rule, stated in
 ``chutedyn.core``'s docstring: they hold no physics, read and write nothing, and import no
-other chutedyn module (checked here too). File reading (``chutedyn.files``), request
-limits (``chutedyn.limits``) and units stay above the core.
+other chutedyn module (checked here too). File reading (``chutedyn.base.files``), request
+limits (``chutedyn.base.limits``) and units stay out of the core.
 """
 
 from __future__ import annotations
@@ -16,14 +20,21 @@ from __future__ import annotations
 import ast
 import functools
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[2] / "src" / "chutedyn"
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGE = ROOT / "src" / "chutedyn"
+ARCHITECTURE = ROOT / "docs" / "architecture.md"
+
+#: The plot style: imported only by modules that draw (their names begin with these).
+PLOT_STYLE = "chutedyn.base.plotting"
+DRAWING = ("plots", "figures")
 
 #: The package modules the core may import: the exception classes and numba's options.
-CORE_LEAVES = {"chutedyn.errors", "chutedyn.compiled"}
+CORE_LEAVES = {"chutedyn.base.errors", "chutedyn.base.compiled"}
 
 #: Third-party packages the core may import: numerics.
 CORE_THIRD_PARTY = {"numpy", "scipy", "numba", "ambiance"}
@@ -33,9 +44,20 @@ CORE_STDLIB = {"__future__", "abc", "cmath", "collections", "contextlib", "conte
                "dataclasses", "enum", "functools", "itertools", "math", "numbers", "operator",
                "typing", "warnings"}
 
-#: The I/O layers: nothing below them imports them.
-TOP = ("chutedyn.cli", "chutedyn.__main__", "chutedyn.reproduce", "chutedyn.plotting",
-       "chutedyn.explorer")
+
+
+@functools.cache
+def layers() -> dict[str, int]:
+    """``folder -> layer number`` from the table of ``docs/architecture.md``."""
+    rows = re.findall(r"^\| (\d+) \| `(\w+)` \|", ARCHITECTURE.read_text(encoding="utf-8"),
+                      re.M)
+    return {folder: int(n) for n, folder in rows}
+
+
+def layer_of(module: str) -> str | None:
+    """The folder (layer) of a module, ``None`` for the package and ``__main__``."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 and parts[1] != "__main__" else None
 
 
 def _name(path: Path) -> str:
@@ -158,16 +180,72 @@ def test_importing_the_core_loads_no_module_above_it():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env=env, check=True).stdout.split()
     assert "chutedyn.core.aero_models" in out
-    above = sorted(m for m in out if not _core(m) and m not in CORE_LEAVES | {"chutedyn"})
+    above = sorted(m for m in out
+             if not _core(m) and m not in CORE_LEAVES | {"chutedyn", "chutedyn.base"})
     assert not above, f"importing the core loads {above}"
 
 
-def test_nothing_below_the_io_layers_imports_them():
+def test_every_module_lives_in_a_layer():
+    """No module at the top of the package but ``__init__`` and ``__main__``; every folder
+    is a row of the architecture page's table."""
+    loose = sorted(p.name for p in PACKAGE.glob("*.py")
+                   if p.name not in ("__init__.py", "__main__.py"))
+    assert not loose, f"modules outside the layers: {loose}"
+    folders = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").exists()}
+    assert folders == set(layers()), (
+        f"folders {sorted(folders)} vs docs/architecture.md {sorted(layers())}")
+
+
+def test_every_layer_package_says_what_it_holds():
+    for folder in layers():
+        doc = ast.get_docstring(ast.parse((PACKAGE / folder / "__init__.py").read_text()))
+        assert doc and "import" in doc.lower(), f"chutedyn.{folder}'s docstring names no imports"
+
+
+def test_every_module_imports_only_its_layer_and_those_below():
+    graph, rank = import_graph(), layers()
+    up = []
+    for module, deps in graph.items():
+        here = layer_of(module)
+        if here is None:
+            continue
+        for dep in deps:
+            there = layer_of(dep)
+            if there is None or there == here:
+                continue
+            if rank[there] >= rank[here]:
+                up.append(f"{module} -> {dep}")
+    assert not up, "imports that go up or sideways:\n" + "\n".join(sorted(up))
+
+
+def test_the_architecture_figure_is_drawn_from_these_imports():
+    """The figure's arrows (``docs/figures/architecture.py``) are the layer pairs that the
+    source imports, so a new import between layers shows on the page."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "architecture_figure", ROOT / "docs" / "figures" / "architecture.py")
+    figure = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(figure)
+    graph = import_graph()
+    expected = {(layer_of(m), layer_of(d)) for m, deps in graph.items() for d in deps
+                if layer_of(m) and layer_of(d) and layer_of(m) != layer_of(d)}
+    assert figure.layer_imports(graph) == expected
+    assert figure.ARROWS == expected, "rerun python docs/figures/architecture.py"
+
+
+def test_only_drawing_modules_import_the_plot_style():
+    graph = import_graph()
+    users = sorted(m for m, deps in graph.items() if PLOT_STYLE in deps)
+    assert users, "nothing imports the plot style: the test looks at the wrong name"
+    others = [m for m in users if not m.rsplit(".", 1)[-1].startswith(DRAWING)]
+    assert not others, f"modules that are not plots import {PLOT_STYLE}: {others}"
+
+
+def test_nothing_below_the_applications_imports_them():
     graph = import_graph()
     for module, deps in graph.items():
-        if module.startswith(TOP) or module == "chutedyn":
+        if layer_of(module) in (None, "app"):
             continue
-        up = sorted(d for d in deps if d.startswith(TOP))
-        if module.endswith((".plots", ".plot", ".figures")):  # a plotting module uses plotting
-            up = [d for d in up if d != "chutedyn.plotting"]
+        up = sorted(d for d in deps if layer_of(d) == "app")
         assert not up, f"{module} imports {up}"

@@ -134,8 +134,8 @@ def check(shown: str, value: float, what: str) -> None:
 
 def check_reproduce_the_paper(text: str, tmp_path) -> None:
     import chutedyn
-    from chutedyn.reproduce.table3 import table3_frame
-    from chutedyn.response import closed_form_response
+    from chutedyn.app.reproduce.table3 import table3_frame
+    from chutedyn.linear.response import closed_form_response
 
     table = table3_frame()
     (largest,), = grab(text, r"largest \|L_L - L_L paper\|: (\S+) ft")
@@ -186,10 +186,10 @@ def check_reproduce_the_paper(text: str, tmp_path) -> None:
 
 def check_your_own_cluster(text: str, tmp_path) -> None:
     import chutedyn
-    from chutedyn.examples import write_example
+    from chutedyn.app.examples import write_example
+    from chutedyn.model.options import InitialCondition, ModelOptions
     from chutedyn.montecarlo import load_study, run_montecarlo
     from chutedyn.montecarlo.summary import summarize
-    from chutedyn.options import InitialCondition, ModelOptions
     from chutedyn.studies import design_map
 
     swings = grab(text, r"(\d) canopies: largest swing in 80-100 s = (\S+) deg")
@@ -229,8 +229,8 @@ def check_your_own_cluster(text: str, tmp_path) -> None:
 
 def check_reconstruct_a_drop_test(text: str, tmp_path) -> None:
     import chutedyn
-    from chutedyn.examples import write_example
-    from chutedyn.identify import identify_file
+    from chutedyn.app.examples import write_example
+    from chutedyn.flight.identify import identify_file
 
     write_example("drop-test", tmp_path / "drop_test.csv")
     write_example("drop-test-config", tmp_path / "drop_test.toml")

@@ -69,7 +69,7 @@ def test_the_models_beside_the_descent(files):
     +0.015 1/s of b and -0.11 rad/s of the frequency; the paper's equation 9.98 s and
     0.016 1/s; the coupled dumbbell 10.13 s and 0.016 1/s."""
     import chutedyn
-    from chutedyn.damping import damping_budget
+    from chutedyn.stability.damping import damping_budget
 
     sc = chutedyn.load_scenario(files / "vehicle.toml")
     b = damping_budget(sc, "multibody")

@@ -1,7 +1,7 @@
 """Figure regression: the figures of ``chutedyn reproduce`` against stored baselines.
 
-Each figure of :mod:`chutedyn.reproduce.figures` (Figs. 4-10) and
-:mod:`chutedyn.reproduce.figures_sec4b` (Figs. 11-12) is drawn at :data:`DPI` under a fixed
+Each figure of :mod:`chutedyn.app.reproduce.figures_sec4a` (Figs. 4-10) and
+:mod:`chutedyn.app.reproduce.figures_sec4b` (Figs. 11-12) is drawn at :data:`DPI` under a fixed
 style (matplotlib's ``default`` style, the Agg backend, DejaVu Sans, no antialiasing,
 which keeps the PNGs small) and compared with
 ``tests/paper/baseline/figNN.png`` by :func:`matplotlib.testing.compare.compare_images` with an
@@ -29,10 +29,10 @@ matplotlib.use("Agg")
 import matplotlib.style  # noqa: E402
 from matplotlib.testing.compare import compare_images  # noqa: E402
 
-from chutedyn.reproduce import sec4a_responses  # noqa: E402
-from chutedyn.reproduce.figures import FIGURES  # noqa: E402
-from chutedyn.reproduce.figures_sec4b import FIGURES as FIGURES_SEC4B  # noqa: E402
-from chutedyn.reproduce.sec4b import sec4b_runs  # noqa: E402
+from chutedyn.app.reproduce.figures_sec4a import FIGURES  # noqa: E402
+from chutedyn.app.reproduce.figures_sec4b import FIGURES as FIGURES_SEC4B  # noqa: E402
+from chutedyn.app.reproduce.sec4a import sec4a_responses  # noqa: E402
+from chutedyn.app.reproduce.sec4b import sec4b_runs  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
 DPI = 45

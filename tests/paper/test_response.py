@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from chutedyn import analyze, preset
-from chutedyn.reproduce import sec4a_responses
-from chutedyn.response import POINTS, closed_form_response
+from chutedyn.app.reproduce.sec4a import sec4a_responses
+from chutedyn.linear.response import POINTS, closed_form_response
 
 T = np.linspace(0, 60, 3001)
 
@@ -70,7 +70,7 @@ def test_initial_conditions_of_sec4a(responses):
 
 
 def test_bad_time_grid_is_rejected():
-    from chutedyn.errors import ChutedynError
+    from chutedyn.base.errors import ChutedynError
 
     with pytest.raises(ChutedynError, match="increasing"):
         closed_form_response(preset("a"), [0.0, 2.0, 1.0])

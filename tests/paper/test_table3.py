@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from chutedyn import analyze, preset
-from chutedyn.presets import CASES, TABLE3
-from chutedyn.reproduce.table3 import table3_frame
-from chutedyn.units import ureg
+from chutedyn.app.reproduce.table3 import table3_frame
+from chutedyn.base.units import ureg
+from chutedyn.model.presets import CASES, TABLE3
 
 FT = ureg.Quantity(1, "ft").to("m").magnitude
 

@@ -14,8 +14,8 @@ import warnings
 import pytest
 
 from chutedyn import ChutedynWarning, preset, simulate
-from chutedyn.damping import damping_budget
-from chutedyn.options import PAPER_OPTIONS, InitialCondition, ModelOptions, SolverOptions
+from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions, SolverOptions
+from chutedyn.stability.damping import damping_budget
 from chutedyn.studies import ClusterCase, ClusterGrid, cluster_scenario, cluster_study
 from chutedyn.studies.clusters import NO_CONTACT, NO_EQUILIBRIUM, measure
 

@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 from chutedyn import ChutedynError, preset
-from chutedyn.apparent_mass import (
+from chutedyn.app.cli import main
+from chutedyn.stability.modes import modal_analysis
+from chutedyn.studies.apparent_mass import (
     COLUMNS,
     apparent_mass_effect,
     normal_coefficient_sweep,
 )
-from chutedyn.cli import main
-from chutedyn.modes import modal_analysis
 
 
 @pytest.fixture(scope="module")

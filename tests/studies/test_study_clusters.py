@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from chutedyn import preset, simulate
+from chutedyn.base.errors import ChutedynError
 from chutedyn.core import aerodynamics, pivot
-from chutedyn.errors import ChutedynError
-from chutedyn.multibody import build_model
-from chutedyn.options import SolverOptions
+from chutedyn.model.options import SolverOptions
+from chutedyn.simulation.multibody import build_model
 from chutedyn.studies import (
     ClusterCase,
     ClusterGrid,
@@ -137,7 +137,7 @@ def test_the_effective_parachute_predicts_the_small_swing(small):
 
 def test_the_linearised_multibody_model_predicts_the_small_swing_of_a_flown_out_cluster(small):
     # a flown-out cluster descends vertically: its prediction is the pendulum mode of the
-    # multibody model linearised about that descent (chutedyn.multibody.linearise);
+    # multibody model linearised about that descent (chutedyn.simulation.multibody.linearise);
     # against the damped sinusoid fitted to the run's first 60 s. Measured: 2 across
     # -0.0107 vs -0.0094 1/s, 3 at 0 deg -0.0534 vs -0.0489 (lambda = 0) and -0.0481 vs
     # -0.0502 1/s (lambda = 1); periods within 1.1 %. The single sinusoid fitted to a

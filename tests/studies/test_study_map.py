@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from chutedyn import analyze, preset
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.studies import design_map, parse_sweep
 from chutedyn.studies.maps import coupled_model
 
@@ -80,7 +80,7 @@ def test_a_coupled_model_is_evaluated_on_both_grids():
 
 def test_coupled_model_hook_follows_the_modes_module():
     try:
-        import chutedyn.modes  # noqa: F401
+        import chutedyn.stability.modes  # noqa: F401
     except ImportError:
         assert coupled_model() is None
     else:

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from chutedyn import analyze, preset
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
 from chutedyn.studies.pivot import pivot_study, trend
 

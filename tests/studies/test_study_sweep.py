@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from chutedyn import analyze, preset
-from chutedyn.errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 from chutedyn.studies import KEYS, apply_values, parse_sweep, sweep
 
 LBF = 4.4482216152605

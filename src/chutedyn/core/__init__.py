@@ -10,12 +10,14 @@ One module per part of the paper's Sec. III:
 
 and beside them :mod:`.aero_models` (C_N and C_A curves, Fig. 1), :mod:`.cluster_aero` (the
 effective curve of a cluster of flown-out canopies in its swing plane), :mod:`.atmosphere`
-and :mod:`.dumbbell_rhs`.
+and :mod:`.dumbbell_rhs`; and the numerics the layers above share: :mod:`.jacobian`
+(linearisation), :mod:`.sinusoid` (damped-sinusoid fit), :mod:`.periodic` (periodic orbits)
+and :mod:`.harmonic_balance`.
 
 Nothing here knows about units, files or plots; every function broadcasts. The core
 imports only its own modules, numerics (NumPy, SciPy, numba, ambiance) and two leaf modules
-of the package, by design: :mod:`chutedyn.errors` (the exceptions it raises) and
-``chutedyn.compiled`` (numba's options); neither imports any other chutedyn module.
-Reading files -- a coefficient table's CSV, for instance (:mod:`chutedyn.aero_tables`) --
+of the package, by design: :mod:`chutedyn.base.errors` (the exceptions it raises) and
+``chutedyn.base.compiled`` (numba's options); neither imports any other chutedyn module.
+Reading files -- a coefficient table's CSV, for instance (:mod:`chutedyn.model.aero_tables`) --
 belongs to the layers above (tests/package/test_layers.py checks the rule).
 """

@@ -18,7 +18,7 @@ Three models, each a function of the angle of attack ``alpha`` [rad]:
   ceiling ``C_N,max`` (reached only in rounding), so ``|C_N| <= C_N,max`` beyond the
   trims (between 0 and a trim the cubic's hump, at most ``C_N_alpha alpha_0 / 3^1.5``). The
   ceiling is the model's ``c_n_max``; the calibrated canopy
-  (:func:`chutedyn.aero_tables.cubic_ceiling`) takes the least, over
+  (:func:`chutedyn.model.aero_tables.cubic_ceiling`) takes the least, over
   ``|alpha| >= 2 alpha_0``, of the shipped tables' envelope (the larger ``|C_N|`` of
   ``stable.csv`` and ``unstable.csv`` at each angle), so the curve never rises above
   the Fig. 1 shapes beyond twice its trim angle. The unbounded cubic grows as
@@ -30,7 +30,7 @@ Three models, each a function of the angle of attack ``alpha`` [rad]:
   extended as an odd and ``C_A`` as an even function to negative angles, and the end
   values hold beyond ``alpha_max``. ``chutedyn/data/stable.csv`` and ``unstable.csv`` are
   curves shaped like the dashed and solid curves of Fig. 1; reading them, or a table file,
-  is :mod:`chutedyn.aero_tables`'s (the numeric core reads no files).
+  is :mod:`chutedyn.model.aero_tables`'s (the numeric core reads no files).
 
 The sign convention is the paper's: a positive ``C_N`` gives a normal force along
 ``-b3`` (Eq. 18), so a positive slope at a zero of ``C_N`` is a stable trim.
@@ -46,8 +46,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..compiled import kernel
-from ..errors import ChutedynError
+from chutedyn.base.compiled import kernel
+from chutedyn.base.errors import ChutedynError
 
 #: Model names, indexed by the integer code the compiled core uses.
 MODELS = ("linear", "cubic", "table")
@@ -224,7 +224,7 @@ class AeroModel:
         Axial force coefficient (> 0) of the linear and cubic models.
     c_n_max : float, optional
         Ceiling of the cubic's ``|C_N|`` (> 0; required by the cubic, ignored by the
-        others): :func:`chutedyn.aero_tables.cubic_ceiling` gives the shipped tables'.
+        others): :func:`chutedyn.model.aero_tables.cubic_ceiling` gives the shipped tables'.
     table : ndarray, shape (m, 3), optional
         Rows ``(alpha [rad], C_N, C_A)`` of the table model (see :func:`parse_table`).
     name : str
@@ -261,7 +261,7 @@ class AeroModel:
             if self.c_n_max is None or not (math.isfinite(self.c_n_max) and self.c_n_max > 0):
                 raise ChutedynError(f"the cubic model's c_n_max = {self.c_n_max!r} must be a "
                                     "finite number > 0 (its ceiling of |C_N|; "
-                                    "chutedyn.aero_tables.cubic_ceiling gives the shipped "
+                                    "chutedyn.model.aero_tables.cubic_ceiling gives the shipped "
                                     "tables')")
             object.__setattr__(self, "_tail", _cubic_tail(self.alpha_0, self.slope,
                                                           self.c_n_max))
@@ -365,7 +365,7 @@ def parse_table(text: str, source: str = "table", name: str | None = None) -> Ae
 
     Lines starting with ``#`` are comments; the first other line is the header. Reading
     the file (a path, or a shipped table by name) is
-    :func:`chutedyn.aero_tables.read_table`'s; this function only parses text.
+    :func:`chutedyn.model.aero_tables.read_table`'s; this function only parses text.
 
     Parameters
     ----------
@@ -417,15 +417,15 @@ def canopy_model(spec, trim_angle: float, normal_force_slope: float,
     spec : str or AeroModel
         ``"linear"`` or ``"cubic"`` (calibrated as above), or a model used as it is (a
         table: :func:`parse_table`; a shipped table or a CSV file by name:
-        :func:`chutedyn.aero_tables.canopy_model`).
+        :func:`chutedyn.model.aero_tables.canopy_model`).
     trim_angle, normal_force_slope, axial_force_coefficient : float
         The scenario's [aero] values, SI.
     flyout : float
         The canopy's flyout angle psi [rad]; 0 for the planar dumbbell.
     c_n_max : float, optional
         The cubic's ceiling of ``|C_N|`` at its trim alpha_t (required by ``"cubic"``;
-        :func:`chutedyn.aero_tables.canopy_model` passes the shipped tables'
-        :func:`~chutedyn.aero_tables.cubic_ceiling`). The tail starts beyond the trim, so
+        :func:`chutedyn.model.aero_tables.canopy_model` passes the shipped tables'
+        :func:`~chutedyn.model.aero_tables.cubic_ceiling`). The tail starts beyond the trim, so
         the calibration above holds unchanged.
 
     Returns
@@ -443,7 +443,7 @@ def canopy_model(spec, trim_angle: float, normal_force_slope: float,
         return spec, 1.0
     if spec not in ("linear", "cubic"):
         raise ChutedynError(f"canopy model {spec!r}: use 'linear', 'cubic' or an AeroModel "
-                            "(a table by name or file: chutedyn.aero_tables.canopy_model)")
+                            "(a table by name or file: chutedyn.model.aero_tables.canopy_model)")
     a0, psi = trim_angle, flyout
     if psi > 0 and a0 <= 0:
         raise ChutedynError("aero.trim_angle must be > 0 for the linear and cubic canopy "

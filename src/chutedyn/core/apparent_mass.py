@@ -28,7 +28,7 @@ riser length), and ``dT_f/dr_i = -dT_f/dr_att + (T_f / mu) grad(mu)``. The pair
 its axis (M. M. Munk, "The aerodynamic forces on airship hulls", NACA Report 184, 1924),
 here carried by the riser line. With no other forces the system's kinetic energy plus
 ``T_f`` is constant (tests/core/test_apparent_mass_core.py,
-tests/models/test_apparent_mass.py).
+tests/simulation/test_apparent_mass.py).
 
 The air's own acceleration is taken as zero: the steady horizontal winds chutedyn flies
 do not accelerate the air, and the wind's gradient along the canopy's path is left out of
@@ -38,7 +38,7 @@ fluid's acceleration ``Dw/Dt``, zero here; T. R. Auton, J. C. R. Hunt and M. Pru
 Mech. 197, 1988).
 
 Every function takes and returns plain floats or 3-tuples (components in any one
-orthonormal frame), so the compiled multibody model (:mod:`chutedyn.multibody.physics`)
+orthonormal frame), so the compiled multibody model (:mod:`chutedyn.simulation.multibody.physics`)
 and the broadcasting dumbbell (:mod:`chutedyn.core.dumbbell_rhs`) share them; SI units.
 """
 

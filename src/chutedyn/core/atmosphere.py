@@ -20,8 +20,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..compiled import kernel
-from ..errors import ChutedynError
+from chutedyn.base.compiled import kernel
+from chutedyn.base.errors import ChutedynError
 
 #: Density of the US Standard Atmosphere 1976 at sea level (h = 0) [kg/m^3].
 SEA_LEVEL_DENSITY = 1.225

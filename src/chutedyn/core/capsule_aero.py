@@ -14,7 +14,7 @@ paper's presets.
   pitching moment from a table against the capsule's angle of attack
   (:func:`table_coefficients`, :func:`body_loads`), acting at a moment reference point.
 
-Body axes (as :class:`chutedyn.params.CapsuleParameters`): z along the capsule's axis of
+Body axes (as :class:`chutedyn.model.params.CapsuleParameters`): z along the capsule's axis of
 symmetry, towards the heat shield (down when the capsule hangs level under its risers).
 The angle of attack ``alpha`` is the angle between the body z axis and the velocity of the
 moment reference point relative to the air, ``u_b``: 0 with the heat shield leading (the
@@ -36,8 +36,8 @@ as the particle (``C_D S``), and ``D = sqrt(4 S / pi)``.
 
 Every function here is pure; :func:`table_coefficients` and :func:`body_loads` are
 compiled (numba), :func:`particle_drag` broadcasts over arrays (the dumbbell) and
-:mod:`chutedyn.multibody.physics` compiles it; the table is an array, read from a file
-above the core (:func:`chutedyn.aero_tables.capsule_table`).
+:mod:`chutedyn.simulation.multibody.physics` compiles it; the table is an array, read from a file
+above the core (:func:`chutedyn.model.aero_tables.capsule_table`).
 """
 
 from __future__ import annotations
@@ -46,9 +46,9 @@ import math
 
 import numpy as np
 
-from ..compiled import kernel
-from ..errors import ChutedynError
-from .aero_models import bracket as _bracket
+from chutedyn.base.compiled import kernel
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core.aero_models import bracket as _bracket
 
 #: Header of a capsule table's CSV text (:func:`parse_capsule_table`).
 CAPSULE_TABLE_HEADER = ["alpha [deg]", "C_A", "C_N", "C_m"]
@@ -236,7 +236,7 @@ def parse_capsule_table(text: str, source: str = "table") -> np.ndarray:
 
     Lines starting with ``#`` are comments; the first other line is the header. Returns
     the rows with alpha in radians (:func:`check_capsule_table`). Reading a file is
-    :func:`chutedyn.aero_tables.capsule_table`'s.
+    :func:`chutedyn.model.aero_tables.capsule_table`'s.
 
     Raises
     ------

@@ -46,8 +46,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import ChutedynError
-from .aero_models import AeroModel
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core.aero_models import AeroModel
 
 #: Smallest ``sin(alpha_i)`` for which a canopy's normal direction is defined (the
 #: multibody model's own threshold): below it the canopy's normal force is left out.

@@ -1,8 +1,8 @@
 """Canopy-canopy contact in a cluster: a repulsion that never pulls, and the drag loss.
 
-Pure numeric core (floats, SI). :mod:`chutedyn.multibody.physics` compiles
-:func:`repulsion_shape` through :func:`chutedyn.compiled.kernel`; the model layer
-(:mod:`chutedyn.multibody.model`) calibrates the strength with
+Pure numeric core (floats, SI). :mod:`chutedyn.simulation.multibody.physics` compiles
+:func:`repulsion_shape` through :func:`chutedyn.base.compiled.kernel`; the model layer
+(:mod:`chutedyn.simulation.multibody.model`) calibrates the strength with
 :func:`flyout_balance` and the drag loss with :func:`cluster_efficiency`
 (docs/multibody.md, "Contact and flyout").
 
@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from .aerodynamics import nominal_diameter
+from chutedyn.core.aerodynamics import nominal_diameter
 
 #: Ratio of the inflated (projected) diameter to the nominal diameter, ``D_p / D_0``.
 #: An assumption shaped like the ratios that Knacke, *Parachute Recovery Systems Design

@@ -44,7 +44,15 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import aero_models, aerodynamics, apparent_mass, capsule_aero, dynamics, kinematics, linear
+from chutedyn.core import (
+    aero_models,
+    aerodynamics,
+    apparent_mass,
+    capsule_aero,
+    dynamics,
+    kinematics,
+    linear,
+)
 
 
 class DumbbellParams(NamedTuple):

@@ -29,7 +29,7 @@ the total damping at which the swing repeats, ``C_N_alpha (L_C(C_N_alpha) - L_C(
 V_inf``, differs from zero only by the move of the pivot point with the slope.
 
 This is an estimate (it keeps one harmonic, drops the translation of B* and the variation of
-the dynamic pressure); :mod:`chutedyn.limitcycle` reports its error against the computed
+the dynamic pressure); :mod:`chutedyn.stability.limitcycle` reports its error against the computed
 orbits and never uses it as the answer.
 """
 
@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import linear, pivot
+from chutedyn.core import linear, pivot
 
 #: Quadrature points of the describing function (trapezoidal rule on a period).
 QUADRATURE = 256

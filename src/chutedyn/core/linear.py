@@ -24,7 +24,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import aerodynamics, dynamics
+from chutedyn.core import aerodynamics, dynamics
 
 #: Regime names, indexed by the codes :func:`regime_code` returns.
 REGIMES = (

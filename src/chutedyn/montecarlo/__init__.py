@@ -13,13 +13,16 @@
 - :mod:`.engine` -- chunks on a Dask cluster (or serially) into the store;
 - :mod:`.summary` -- percentiles and exceedance probabilities with confidence intervals;
   :mod:`.plots` draws them.
+
+Imports the layers below it (:mod:`chutedyn.stability` and down), never
+:mod:`chutedyn.studies`, :mod:`chutedyn.flight` or :mod:`chutedyn.app`.
 """
 
-from .engine import RunReport, run_montecarlo
-from .registry import register_runner, resolve_runner, runner_names
-from .runners import Quantity, Runner
-from .spec import MonteCarloSpec, Study, load_study
-from .store import ResultStore
+from chutedyn.montecarlo.engine import RunReport, run_montecarlo
+from chutedyn.montecarlo.registry import register_runner, resolve_runner, runner_names
+from chutedyn.montecarlo.runners import Quantity, Runner
+from chutedyn.montecarlo.spec import MonteCarloSpec, Study, load_study
+from chutedyn.montecarlo.store import ResultStore
 
 __all__ = [
     "MonteCarloSpec",

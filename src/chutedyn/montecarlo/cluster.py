@@ -35,7 +35,7 @@ from contextlib import contextmanager
 import dask
 from distributed import Client, LocalCluster, WorkerPlugin
 
-from ..errors import ChutedynError
+from chutedyn.base.errors import ChutedynError
 
 #: Dask settings of the workers of the engine's own local cluster: no statistical
 #: profiler (it samples the worker's threads every 10 ms for a dashboard the engine does

@@ -27,8 +27,8 @@ from functools import cached_property
 import numpy as np
 from scipy.special import log_ndtr, ndtr, ndtri, ndtri_exp
 
-from ..errors import ConfigError
-from ..units import QuantityError, parse_quantity
+from chutedyn.base.errors import ConfigError
+from chutedyn.base.units import QuantityError, parse_quantity
 
 
 @dataclass(frozen=True)
@@ -164,7 +164,7 @@ def parse_distribution(key: str, raw, kind: str, source: str):
     raw : str, number or dict
         A quantity (a fixed value) or an inline table ``{distribution = ..., ...}``.
     kind : str
-        Kind of quantity (:data:`chutedyn.units.SI_UNITS`).
+        Kind of quantity (:data:`chutedyn.base.units.SI_UNITS`).
     source : str
         The file name in messages.
 

@@ -25,13 +25,13 @@ import sys
 import time
 from dataclasses import dataclass
 
-from .. import __version__
-from ..errors import ChutedynError, named, setting
-from ..extras import require
-from ..limits import check_size
-from .sampling import columns, evaluate_chunk
-from .spec import Study
-from .store import ResultStore, pending_chunks
+from chutedyn import __version__
+from chutedyn.base.errors import ChutedynError, named, setting
+from chutedyn.base.extras import require
+from chutedyn.base.limits import check_size
+from chutedyn.montecarlo.sampling import columns, evaluate_chunk
+from chutedyn.montecarlo.spec import Study
+from chutedyn.montecarlo.store import ResultStore, pending_chunks
 
 #: Each chunk is retried this many times if its task raises (a worker's death is handled
 #: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
@@ -215,7 +215,7 @@ def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):
     """
     from distributed import as_completed
 
-    from .cluster import connect
+    from chutedyn.montecarlo.cluster import connect
 
     with connect(scheduler, workers, dashboard) as client:
         threads = max(1, sum(client.nthreads().values()))

@@ -3,7 +3,7 @@
 Both runners place the pendulum's axes on the map the same way. The swing plane's n1
 axis points to azimuth ``swing_azimuth`` (clockwise from north) and n3 down, so n2 =
 n3 x n1 points 90 deg clockwise from n1 (n1 west gives n2 north, the CAPDYN/FAST axes of
-:mod:`chutedyn.multibody`); the cluster glides along -n1 (``gamma = -alpha_0``). The wind
+:mod:`chutedyn.simulation.multibody`); the cluster glides along -n1 (``gamma = -alpha_0``). The wind
 is steady and horizontal and blows *from* ``wind_direction`` (clockwise from north, as in
 weather reports). Map vectors are ``(east, north)`` pairs [m or m/s].
 """
@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from .runners import Quantity
+from chutedyn.montecarlo.runners import Quantity
 
 #: Inputs the landing runners share (name -> Quantity).
 SHARED_INPUTS = {

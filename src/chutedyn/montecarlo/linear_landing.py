@@ -24,12 +24,12 @@ import math
 
 import numpy as np
 
-from ..analysis import analyze, swing_model
-from ..core import aerodynamics, kinematics, linear
-from ..errors import ChutedynError
-from ..limits import check_size
-from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
-from .runners import Quantity, Runner
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.limits import check_size
+from chutedyn.core import aerodynamics, kinematics, linear
+from chutedyn.linear.analysis import analyze, swing_model
+from chutedyn.montecarlo.landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
+from chutedyn.montecarlo.runners import Quantity, Runner
 
 INPUTS = {
     "air_density": Quantity("density", "air density rho; V_inf = sqrt(2 q_inf/rho) (Eq. 17)",

@@ -1,7 +1,7 @@
 """The multibody descent to the ground as a Monte Carlo runner.
 
 Each sample flies the multibody model as :func:`chutedyn.simulate` does
-(:func:`chutedyn.multibody.simulate.fly`: trim, compiled integration, landing record,
+(:func:`chutedyn.simulation.multibody.simulate.fly`: trim, compiled integration, landing record,
 without the derived time history) and nothing else: the runner only turns the map
 inputs into the model's frame and its results into landing quantities.
 
@@ -14,7 +14,7 @@ inputs into the model's frame and its results into landing quantities.
   is the plane h = 0 (sea level of the US Standard Atmosphere 1976). The steady wind of
   ``wind_speed`` from ``wind_direction`` is the constant air velocity
   ``(w . n1, w . n2, 0)`` in N.
-- **Landing** (:class:`~chutedyn.multibody.results.Landing`): the capsule's mass centre
+- **Landing** (:class:`~chutedyn.simulation.multibody.results.Landing`): the capsule's mass centre
   reaches the ground. ``swing_angle`` and ``swing_rate`` are the 3-D angle of the
   canopy-centroid-to-capsule line from the vertical (>= 0) and its rate;
   ``max_swing_final`` is the largest of that angle on the output rows (every ``dt_out``
@@ -36,13 +36,13 @@ from functools import partial
 
 import numpy as np
 
-from ..aero_tables import DEFAULT_AERO
-from ..multibody.model import build_model
-from ..multibody.results import swing_angle
-from ..multibody.simulate import fly
-from ..options import InitialCondition, ModelOptions, SolverOptions
-from .landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
-from .runners import Quantity, Runner
+from chutedyn.model.aero_tables import DEFAULT_AERO
+from chutedyn.model.options import InitialCondition, ModelOptions, SolverOptions
+from chutedyn.montecarlo.landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
+from chutedyn.montecarlo.runners import Quantity, Runner
+from chutedyn.simulation.multibody.model import build_model
+from chutedyn.simulation.multibody.results import swing_angle
+from chutedyn.simulation.multibody.simulate import fly
 
 INPUTS = {
     "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0",
@@ -65,7 +65,7 @@ OUTPUTS = {
 #: Integrator steps allowed per sample: a descent from 4,500 ft takes about 600 (a few
 #: thousand from 10 km); a sample whose step size keeps collapsing stops here after about
 #: 0.3 s instead of the 5 s that the multibody model's default limit costs
-#: (:data:`chutedyn.options.SOLVER_DEFAULTS`).
+#: (:data:`chutedyn.model.options.SOLVER_DEFAULTS`).
 MAX_STEPS = 100_000
 
 #: The scenario sections every multibody runner needs (the rigid capsule's also [capsule]).
@@ -182,7 +182,7 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
 TOLERANCE = 1e-5
 
 #: The built-in runners' modelling choices: the default canopy model
-#: (:data:`chutedyn.options.DEFAULT_AERO`, the bounded ``cubic``), smooth through alpha = 0,
+#: (:data:`chutedyn.model.options.DEFAULT_AERO`, the bounded ``cubic``), smooth through alpha = 0,
 #: which the swings of a wide distribution reach (the ``linear`` model's normal force
 #: jumps there); the US Standard Atmosphere 1976. With the shipped example's
 #: distributions (seed 1, from 4,500 ft) 53 of the first 60 samples stop on the bounded

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..files import output_folder
-from ..plotting import finish, legend_outside, new_figure
-from ..units import display_unit, pretty_unit
-from .summary import Summary
+from chutedyn.base.files import output_folder
+from chutedyn.base.plotting import finish, legend_outside, new_figure
+from chutedyn.base.units import display_unit, pretty_unit
+from chutedyn.montecarlo.summary import Summary
 
 #: Outputs drawn against each other, if the runner has them (first of each list found).
 SWING = ("max_swing_final", "swing_angle")

@@ -19,10 +19,10 @@ from __future__ import annotations
 import importlib
 from importlib.metadata import entry_points
 
-from ..errors import ChutedynError
-from .linear_landing import LINEAR_LANDING
-from .multibody_landing import MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID
-from .runners import Runner
+from chutedyn.base.errors import ChutedynError
+from chutedyn.montecarlo.linear_landing import LINEAR_LANDING
+from chutedyn.montecarlo.multibody_landing import MULTIBODY_LANDING, MULTIBODY_LANDING_RIGID
+from chutedyn.montecarlo.runners import Runner
 
 #: Entry-point group in which installed packages declare runners.
 ENTRY_POINT_GROUP = "chutedyn.runners"

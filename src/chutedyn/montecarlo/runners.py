@@ -11,7 +11,7 @@ declaration of what it needs and what it returns:
 - ``seed`` is the sample's own seed (an int < 2**64) for any randomness inside the model;
 - the result maps each name of :attr:`Runner.outputs` to an SI float (landing quantities).
 
-A run raises :class:`~chutedyn.errors.ChutedynError` for a sample it cannot evaluate; the
+A run raises :class:`~chutedyn.base.errors.ChutedynError` for a sample it cannot evaluate; the
 engine records the message and keeps going. A config names its runner
 (``[montecarlo] runner = "linear-landing"``); :mod:`.registry` finds it by that name.
 """
@@ -21,8 +21,8 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields
 
-from ..params import CHECKS, Scenario, check_value
-from ..units import SI_UNITS
+from chutedyn.base.units import SI_UNITS
+from chutedyn.model.params import CHECKS, Scenario, check_value
 
 #: Where a config gives a runner's inputs: the prefix of their names in messages.
 INPUTS_TABLE = "montecarlo.inputs"
@@ -35,9 +35,9 @@ SCENARIO_SECTIONS = tuple(f.name for f in fields(Scenario)
 
 @dataclass(frozen=True)
 class Quantity:
-    """A declared input or output: its kind (:data:`chutedyn.units.SI_UNITS`) and meaning.
+    """A declared input or output: its kind (:data:`chutedyn.base.units.SI_UNITS`) and meaning.
 
-    ``check`` (a key of :data:`chutedyn.params.CHECKS`, e.g. ``"positive"``) is what an
+    ``check`` (a key of :data:`chutedyn.model.params.CHECKS`, e.g. ``"positive"``) is what an
     input may be: a fixed value outside it is refused when the study is loaded, a drawn
     one makes its sample fail (:meth:`Runner.__call__`). Outputs leave it as it is.
     """
@@ -76,7 +76,7 @@ class Runner:
         e.g. ``("flight", "riser", "cluster")``): a study whose scenario lacks one is
         refused when it is loaded, instead of every sample failing.
     check : callable, optional
-        ``check(scenario)`` raises :class:`~chutedyn.errors.ChutedynError` where no sample
+        ``check(scenario)`` raises :class:`~chutedyn.base.errors.ChutedynError` where no sample
         of the scenario can run (a model that cannot be built, a statically divergent
         case). It is called when the study is loaded, on the scenario with the fixed
         inputs applied, if no scenario key is drawn from a distribution (a drawn value
@@ -99,7 +99,7 @@ class Runner:
 
     def __call__(self, scenario, inputs, seed) -> dict:
         """The function's outputs as floats, after each input is checked (its
-        :attr:`Quantity.check`: :class:`~chutedyn.params.ParameterError` names it)."""
+        :attr:`Quantity.check`: :class:`~chutedyn.model.params.ParameterError` names it)."""
         for name, q in self.inputs.items():
             check_value(INPUTS_TABLE, name, inputs[name], q.check)
         result = self.function(scenario, inputs, seed)

@@ -15,11 +15,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import ChutedynError
-from ..studies.keys import KEYS, apply_values
-from ..units import SI_UNITS, pretty_unit
-from .spec import Study
-from .store import part_schema
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.units import SI_UNITS, pretty_unit
+from chutedyn.model.keys import KEYS, apply_values
+from chutedyn.montecarlo.spec import Study
+from chutedyn.montecarlo.store import part_schema
 
 
 def sample_seed(seed: int, index: int) -> int:

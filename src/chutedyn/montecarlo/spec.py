@@ -24,14 +24,14 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..config import scenario_from_dict
-from ..errors import ChutedynError, ConfigError
-from ..files import read_toml
-from ..params import ParameterError, Scenario, check_value
-from ..studies.keys import KEYS, apply_values, get_value
-from .distributions import Fixed, parse_distribution
-from .registry import resolve_runner
-from .runners import INPUTS_TABLE, Runner
+from chutedyn.base.errors import ChutedynError, ConfigError
+from chutedyn.base.files import read_toml
+from chutedyn.model.config import scenario_from_dict
+from chutedyn.model.keys import KEYS, apply_values, get_value
+from chutedyn.model.params import ParameterError, Scenario, check_value
+from chutedyn.montecarlo.distributions import Fixed, parse_distribution
+from chutedyn.montecarlo.registry import resolve_runner
+from chutedyn.montecarlo.runners import INPUTS_TABLE, Runner
 
 SECTION = "montecarlo"
 
@@ -213,7 +213,7 @@ def load_study(config, distributions=None) -> Study:
     Raises
     ------
     ConfigError
-        As :func:`chutedyn.config.scenario_from_dict` and :func:`parse_spec`; also when
+        As :func:`chutedyn.model.config.scenario_from_dict` and :func:`parse_spec`; also when
         no file has a [montecarlo] section.
     """
     path = Path(config)

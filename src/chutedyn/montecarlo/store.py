@@ -32,9 +32,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
-from .. import __version__
-from ..errors import ChutedynError
-from ..files import output_folder, read_text
+from chutedyn import __version__
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.files import output_folder, read_text
 
 MANIFEST = "_chutedyn.json"
 FORMAT = "chutedyn-montecarlo/1"
@@ -330,7 +330,7 @@ def _check_manifest(path: Path, manifest):
             raise ChutedynError(f"{path}: damaged manifest: entry {key!r} is {what}")
     if manifest["format"] != FORMAT:
         raise ChutedynError(f"{path}: format {manifest['format']!r} is not {FORMAT!r}")
-    from ..units import SI_UNITS
+    from chutedyn.base.units import SI_UNITS
 
     for name, q in manifest["outputs"].items():
         if not (isinstance(q, dict) and q.get("kind") in SI_UNITS):

@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.stats import beta, norm
 
-from ..errors import ChutedynError
-from ..units import QuantityError, display_unit, from_si, parse_quantity, pretty_unit
-from .sampling import column
-from .store import ResultStore
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.units import QuantityError, display_unit, from_si, parse_quantity, pretty_unit
+from chutedyn.montecarlo.sampling import column
+from chutedyn.montecarlo.store import ResultStore
 
 INTERVALS = ("clopper-pearson", "wilson")
 DEFAULT_PERCENTILES = (1.0, 5.0, 50.0, 95.0, 99.0)

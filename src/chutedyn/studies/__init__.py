@@ -1,13 +1,17 @@
 """Studies: sweeps of any config key, the paper's four pivot-point conclusions, design maps
 with the stability boundary, and the cluster mechanism study.
 
-The first three evaluate :func:`chutedyn.analysis.linear_analysis` on broadcasting arrays;
+The first three evaluate :func:`chutedyn.linear.analysis.linear_analysis` on broadcasting arrays;
 the cluster study (:mod:`.clusters`) flies the multibody model over canopy count, layout,
 unsteady derivative, flyout, interference and canopy curve, and sets the cluster's effective
 parachute beside each run. Figures (:mod:`.figures`) only draw the results.
+
+Imports the layers below it (:mod:`chutedyn.stability` and down), never
+:mod:`chutedyn.montecarlo`, :mod:`chutedyn.flight` or :mod:`chutedyn.app`.
 """
 
-from .clusters import (
+from chutedyn.model.keys import KEYS, apply_values, get_value, parameter_key
+from chutedyn.studies.clusters import (
     ClusterCase,
     ClusterCurve,
     ClusterGrid,
@@ -22,10 +26,9 @@ from .clusters import (
     predict,
     symmetric_clockings,
 )
-from .keys import KEYS, apply_values, get_value, parameter_key
-from .maps import DesignMap, coupled_model, design_map
-from .pivot import PivotStudy, pivot_study
-from .sweep import Sweep, SweepAxis, parse_sweep, sweep
+from chutedyn.studies.maps import DesignMap, coupled_model, design_map
+from chutedyn.studies.pivot import PivotStudy, pivot_study
+from chutedyn.studies.sweep import Sweep, SweepAxis, parse_sweep, sweep
 
 __all__ = [
     "KEYS",

@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis import analyze
-from ..core import aerodynamics
-from ..core.atmosphere import US1976_RANGE, us1976_density
-from ..errors import ChutedynError
-from ..params import Scenario
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core import aerodynamics
+from chutedyn.core.atmosphere import US1976_RANGE, us1976_density
+from chutedyn.linear.analysis import analyze
+from chutedyn.model.params import Scenario
 
 
 def standard_density(altitude):

@@ -23,7 +23,7 @@ over the factors that could make the difference:
 Each case keeps the canopies of the base scenario (per canopy: area, dry weight,
 entrapped-air mass) and its capsule, so more canopies mean a lighter loading. Every run
 is :func:`chutedyn.simulate` with the multibody model from the cluster's own steady
-descent, for a fixed time; its swing angle is fitted with :mod:`chutedyn.sinusoid`
+descent, for a fixed time; its swing angle is fitted with :mod:`chutedyn.core.sinusoid`
 (growth rate ``-b`` of Eq. 33 over the first :data:`FIT_WINDOW` seconds) and its amplitude
 read at the end (largest swing from vertical in the last :data:`LATE_WINDOW` seconds).
 
@@ -32,7 +32,7 @@ parachute (:func:`predict`): the cluster's own curve (:mod:`chutedyn.core.cluste
 gives its trim, ``C_N_alpha``, ``C_A`` and the share ``D`` of the canopies' unsteady term;
 the canopies spread in the swing plane add a damping that a lumped parachute lacks
 (:func:`chutedyn.core.cluster_aero.spin_derivatives`); the coupled modes of the dumbbell
-(:mod:`chutedyn.modes`) with these coefficients give the growth rate. The figures are in
+(:mod:`chutedyn.stability.modes`) with these coefficients give the growth rate. The figures are in
 :mod:`chutedyn.studies.figures`, the findings in docs/clusters.md.
 """
 
@@ -46,15 +46,15 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..aero_tables import TABLES, read_table
-from ..core import aerodynamics, cluster_contact, dynamics, pivot
-from ..core.cluster_aero import cluster_trims
-from ..errors import ChutedynError, ConfigError
-from ..limits import check_duration
-from ..options import SEC4B_THETA_DOT, InitialCondition, ModelOptions, SolverOptions
-from ..params import AeroParameters, Scenario
-from ..results import readonly
-from ..units import display_unit, from_si, pretty_unit
+from chutedyn.base.errors import ChutedynError, ConfigError
+from chutedyn.base.limits import check_duration
+from chutedyn.base.results import readonly
+from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.core import aerodynamics, cluster_contact, dynamics, pivot
+from chutedyn.core.cluster_aero import cluster_trims
+from chutedyn.model.aero_tables import TABLES, read_table
+from chutedyn.model.options import SEC4B_THETA_DOT, InitialCondition, ModelOptions, SolverOptions
+from chutedyn.model.params import AeroParameters, Scenario
 
 #: The canopy curves of the study: the shipped tables and the calibrated analytic models.
 CURVES = ("unstable", "stable", "cubic", "linear")
@@ -72,7 +72,7 @@ MAX_CANOPIES = 8
 #: :data:`NO_EQUILIBRIUM` rows.
 BASE_CURVE = "linear"
 
-#: The base flyout [rad]: the presets' 12 deg (:data:`chutedyn.presets.MULTIBODY`).
+#: The base flyout [rad]: the presets' 12 deg (:data:`chutedyn.model.presets.MULTIBODY`).
 BASE_FLYOUT = math.radians(12.0)
 
 #: The status of a case whose cluster has no steady descent at its flyout.
@@ -90,7 +90,7 @@ DT_OUT = 0.1
 def symmetric_clockings(n: int) -> tuple[float, ...]:
     """The clockings [rad] at which ``n`` canopies are symmetric about the pendulum plane.
 
-    ``0`` and ``pi / n`` (:func:`chutedyn.multibody.model.canopy_azimuths`): two canopies
+    ``0`` and ``pi / n`` (:func:`chutedyn.simulation.multibody.model.canopy_azimuths`): two canopies
     across the plane and along it; three with one canopy ahead of the glide and with
     one behind it; four as a + and as an x. One canopy has the single layout ``0``.
     """
@@ -444,12 +444,12 @@ def predict(base: Scenario, case: ClusterCase, alpha: float | None = None) -> Pr
     distance from B* to P_C (Eq. 4); the last term is the spread damping, the couple
     ``C_m_Omega`` of the canopies' differing drag turned into the normal force at P_C
     that has its moment about B* (Eq. 15). For one canopy (and a lumped cluster) the
-    growth rate is ``-b`` of the pendulum mode of :func:`chutedyn.modes.modal_analysis`
+    growth rate is ``-b`` of the pendulum mode of :func:`chutedyn.stability.modes.modal_analysis`
     with these coefficients. A cluster flown out by its contact descends vertically
     (docs/multibody.md, "Contact and flyout"), which the gliding effective parachute does
     not: for two or more canopies the growth rate and period are those of the pendulum
     mode of the multibody model itself, linearised about its steady descent
-    (:func:`chutedyn.multibody.linearise`, the damping budget's machinery); the damping
+    (:func:`chutedyn.simulation.multibody.linearise`, the damping budget's machinery); the damping
     parts above stay the effective parachute's breakdown.
 
     Returns
@@ -457,8 +457,8 @@ def predict(base: Scenario, case: ClusterCase, alpha: float | None = None) -> Pr
     Prediction
         NaN fields where the cluster curve has no stable trim.
     """
-    from .. import modes
-    from ..multibody.model import build_model
+    from chutedyn.simulation.multibody.model import build_model
+    from chutedyn.stability import modes
 
     scn = cluster_scenario(base, case)
     model = build_model(scn, cluster_options(case))
@@ -501,8 +501,8 @@ def predict(base: Scenario, case: ClusterCase, alpha: float | None = None) -> Pr
 def _linearised(model) -> tuple[float, float]:
     """Growth rate ``Re(lambda)`` [1/s] and period ``2 pi / Im(lambda)`` [s] of the
     pendulum mode of the multibody ``model`` linearised about its steady descent at the
-    runs' start altitude (:func:`chutedyn.multibody.linearise`); NaN if it has none."""
-    from ..multibody.linear import linearise
+    runs' start altitude (:func:`chutedyn.simulation.multibody.linearise`); NaN if it has none."""
+    from chutedyn.simulation.multibody.linear import linearise
 
     try:
         lin = linearise(model, InitialCondition().altitude)
@@ -556,8 +556,8 @@ _STOPPED = re.compile(r"stopped at t = ([-+0-9.eE]+) s")
 
 def fly_case(base: Scenario, case: ClusterCase, duration: float = DURATION):
     """Fly ``case`` with :func:`chutedyn.simulate` (the multibody model) for ``duration``
-    seconds; returns the :class:`~chutedyn.simulation.Simulation`."""
-    from ..simulation import simulate
+    seconds; returns the :class:`~chutedyn.simulation.simulate.Simulation`."""
+    from chutedyn.simulation.simulate import simulate
 
     return simulate(cluster_scenario(base, case), "multibody", initial=cluster_initial(case),
                     until=duration, options=cluster_options(case),
@@ -578,7 +578,7 @@ def _crossing_frequency(t, y) -> float | None:
 
 def measure(run, duration: float = DURATION) -> Measured:
     """The measurements of a finished multibody run (:class:`Measured`)."""
-    from ..sinusoid import fit_damped_sinusoid
+    from chutedyn.core.sinusoid import fit_damped_sinusoid
 
     s = run.series
     t, theta, swing = s.t, s["theta"], s["swing"]
@@ -608,7 +608,8 @@ def measure(run, duration: float = DURATION) -> Measured:
 
 def no_equilibrium(exc: Exception) -> str | None:
     """:data:`NO_EQUILIBRIUM` or :data:`NO_CONTACT` if ``exc`` is the model's refusal of a
-    flyout it cannot hold (:func:`chutedyn.multibody.model.build_model`), else ``None``."""
+    flyout it cannot hold (:func:`chutedyn.simulation.multibody.model.build_model`), else
+    ``None``."""
     if not isinstance(exc, ConfigError) or "cluster.flyout_angle" not in str(exc):
         return None
     return NO_CONTACT if "beyond the contact range" in str(exc) else NO_EQUILIBRIUM
@@ -713,9 +714,9 @@ CURVE_ANGLES = np.radians(np.linspace(-40.0, 40.0, 321))
 
 def cluster_curve(base: Scenario, case: ClusterCase) -> ClusterCurve:
     """The effective curve of the canopies of ``case`` as the model flies them (their
-    calibration included, :func:`chutedyn.multibody.model.build_model`)."""
-    from ..core.cluster_aero import cluster_coefficients
-    from ..multibody.model import build_model
+    calibration included, :func:`chutedyn.simulation.multibody.model.build_model`)."""
+    from chutedyn.core.cluster_aero import cluster_coefficients
+    from chutedyn.simulation.multibody.model import build_model
 
     model = build_model(cluster_scenario(base, case), cluster_options(case))
     normal = cluster_coefficients(model.aero, CURVE_ANGLES, model.flyout,

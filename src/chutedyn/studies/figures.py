@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..plotting import coincide, finish, legend_outside, new_figure
-from ..units import display_unit, from_si, pretty_unit
-from .clusters import BASE_CURVE
-from .pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
+from chutedyn.base.plotting import coincide, finish, legend_outside, new_figure
+from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.studies.clusters import BASE_CURVE
+from chutedyn.studies.pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
 
 #: Quantities drawn for each conclusion (descent rate where it changes and matters).
 PANELS = {1: ("L_L", "period"), 2: ("L_L", "period", "descent_rate"),
@@ -487,7 +487,7 @@ def plot_cluster_study(study, out_dir) -> list[Path]:
             for plot, name in zip(plots, CLUSTER_FIGURES, strict=True)]
 def plot_apparent_mass_effect(effect, path, units: str = "us") -> Path:
     """Period and damping rate of each scenario without and with the canopies' apparent
-    mass (:class:`chutedyn.apparent_mass.ApparentMassEffect`): the linearised dumbbell,
+    mass (:class:`chutedyn.studies.apparent_mass.ApparentMassEffect`): the linearised dumbbell,
     the fit to a dumbbell run, and multibody runs where there are any."""
     fig, (ax_t, ax_b) = new_figure(2, 1, width=8.0, height_per_row=2.8)
     x = np.arange(len(effect.scenarios))
@@ -518,9 +518,9 @@ def plot_apparent_mass_effect(effect, path, units: str = "us") -> Path:
 
 def plot_normal_coefficient_sweep(sweep, path, units: str = "us") -> Path:
     """Linearised period and damping rate against the normal apparent-mass coefficient
-    (:class:`chutedyn.apparent_mass.NormalCoefficientSweep`), each scenario's own
+    (:class:`chutedyn.studies.apparent_mass.NormalCoefficientSweep`), each scenario's own
     coefficient marked."""
-    from ..plotting import CASE_COLOURS
+    from chutedyn.base.plotting import CASE_COLOURS
 
     fig, (ax_t, ax_b) = new_figure(1, 2, width=9.0, height_per_row=3.4, sharex=True)
     for i, name in enumerate(sweep.scenarios):

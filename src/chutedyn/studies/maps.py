@@ -1,6 +1,6 @@
 """Design maps: L_L, period and damping over two parameters, and the stability boundary.
 
-Two grids, both evaluated at once through :func:`chutedyn.analysis.linear_analysis`:
+Two grids, both evaluated at once through :func:`chutedyn.linear.analysis.linear_analysis`:
 
 - the *design grid*, two swept keys (default C_N_alpha x C_A), giving L_L (Eq. 41), the
   period ``2 pi / omega_d`` (Eqs. 32, 34) and the damping ratio ``zeta = b / omega_n``
@@ -18,7 +18,7 @@ Coupled modes
 -------------
 A *coupled model* is a callable ``model(scenario) -> (b, omega_d)`` [1/s, rad/s] of a
 single scenario: the decay rate and damped frequency of the pendulum mode of a fuller
-model. When one is given (:func:`coupled_model` wraps the one of :mod:`chutedyn.modes`),
+model. When one is given (:func:`coupled_model` wraps the one of :mod:`chutedyn.stability.modes`),
 it is evaluated at every grid point and the map carries
 its period, damping ratio and b beside the paper's.
 """
@@ -30,14 +30,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..analysis import LinearAnalysis, linear_analysis
-from ..core.aerodynamics import total_damping, unsteady_derivative
-from ..errors import ChutedynError, named
-from ..params import Scenario
-from ..results import readonly
-from ..units import display_unit, from_si, pretty_unit
-from .keys import apply_values, get_value
-from .sweep import SweepAxis, check_grid, grid_values, parse_range, parse_sweep
+from chutedyn.base.errors import ChutedynError, named
+from chutedyn.base.results import readonly
+from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.core.aerodynamics import total_damping, unsteady_derivative
+from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
+from chutedyn.model.keys import apply_values, get_value
+from chutedyn.model.params import Scenario
+from chutedyn.studies.sweep import SweepAxis, check_grid, grid_values, parse_range, parse_sweep
 
 #: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
 CoupledModel = Callable[[Scenario], tuple[float, float]]
@@ -52,12 +52,12 @@ HOLDS = ("total", "unsteady")
 
 
 def coupled_model() -> CoupledModel:
-    """The coupled pendulum mode of :mod:`chutedyn.modes` as a :data:`CoupledModel`.
+    """The coupled pendulum mode of :mod:`chutedyn.stability.modes` as a :data:`CoupledModel`.
 
     The adapter takes ``modes.modal_analysis(scenario).pendulum`` and returns its ``b`` and
     ``omega_d``.
     """
-    from .. import modes
+    from chutedyn.stability import modes
 
     def pendulum(scenario: Scenario) -> tuple[float, float]:
         mode = modes.modal_analysis(scenario).pendulum

@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .. import __version__
-from ..config import scenario_to_toml
-from ..errors import ChutedynError
-from ..files import written
-from ..params import Scenario
+from chutedyn import __version__
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.files import written
+from chutedyn.model.config import scenario_to_toml
+from chutedyn.model.params import Scenario
 
 SUFFIXES = (".csv", ".parquet", ".pq")
 

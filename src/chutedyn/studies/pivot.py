@@ -2,7 +2,7 @@
 
 Eq. 41, ``L_L = m_C g C_A L / D`` with ``D = (m_C g - W_C) C_A + W_tot C_N_alpha``, and
 Eq. 32, ``omega_n^2 = D / (m_C L C_A)``, are evaluated along one parameter at a time,
-through :func:`chutedyn.analysis.linear_analysis` (vectorised), from the scenario's values:
+through :func:`chutedyn.linear.analysis.linear_analysis` (vectorised), from the scenario's values:
 
 1. C_N_alpha up -> L_L down. ``dL_L/dC_N_alpha = -W_tot L_L / D < 0`` wherever ``D > 0``:
    holds for every statically stable C_N_alpha, ``C_N_alpha > -(m_C g - W_C) C_A / W_tot``.
@@ -32,15 +32,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..analysis import linear_analysis
-from ..core.aerodynamics import equilibrium_airspeed
-from ..core.dynamics import mass_at_density
-from ..errors import ChutedynError, named
-from ..params import Scenario
-from ..results import readonly
-from ..units import display_unit, from_si, pretty_unit
-from .atmosphere import flight_density, standard_altitude, standard_density
-from .sweep import parse_range
+from chutedyn.base.errors import ChutedynError, named
+from chutedyn.base.results import readonly
+from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.core.aerodynamics import equilibrium_airspeed
+from chutedyn.core.dynamics import mass_at_density
+from chutedyn.linear.analysis import linear_analysis
+from chutedyn.model.params import Scenario
+from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
+from chutedyn.studies.sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
 CURVE_QUANTITIES = {

@@ -6,7 +6,7 @@ for angles, ``1/rad`` for C_N_alpha) or numbers with a unit (``15000lbf``, ``0.3
 ``10deg``), parsed with pint. Several specs span the outer product of their values.
 
 :func:`sweep` sets every swept field to an array (one axis per spec) and evaluates the
-closed-form linear analysis (:func:`chutedyn.analysis.linear_analysis`, Eqs. 3-4, 17,
+closed-form linear analysis (:func:`chutedyn.linear.analysis.linear_analysis`, Eqs. 3-4, 17,
 31-34, 41) once for the whole grid.
 """
 
@@ -18,12 +18,19 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ..analysis import LinearAnalysis, linear_analysis
-from ..errors import ChutedynError
-from ..limits import GRID_POINT_BYTES, check_size
-from ..params import Scenario
-from ..units import SI_UNITS, QuantityError, display_unit, from_si, parse_quantity, pretty_unit
-from .keys import ParameterKey, apply_values, parameter_key
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.limits import GRID_POINT_BYTES, check_size
+from chutedyn.base.units import (
+    SI_UNITS,
+    QuantityError,
+    display_unit,
+    from_si,
+    parse_quantity,
+    pretty_unit,
+)
+from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
+from chutedyn.model.keys import ParameterKey, apply_values, parameter_key
+from chutedyn.model.params import Scenario
 
 _NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 
@@ -146,7 +153,7 @@ class Sweep:
 
 def check_grid(sizes, names) -> int:
     """The number of points of the outer product of axes of ``sizes``, checked against
-    :data:`chutedyn.limits.MAX_BYTES` (:func:`chutedyn.limits.check_size`).
+    :data:`chutedyn.base.limits.MAX_BYTES` (:func:`chutedyn.base.limits.check_size`).
 
     Raises
     ------

@@ -1,0 +1,159 @@
+"""Options shared by several subcommands: choosing a scenario, units, output format."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import TYPE_CHECKING
+
+from chutedyn.base.errors import ChutedynError
+from chutedyn.model.presets import CASES, REALISTIC, preset
+
+if TYPE_CHECKING:
+    from chutedyn.model.params import Scenario
+
+
+def add_scenario_options(parser, *, units=True, fmt=True):
+    """Add ``[CONFIG] [--case X]`` and optionally ``--units`` and ``--format``."""
+    parser.add_argument("config", nargs="?", metavar="CONFIG",
+                        help="scenario TOML file (see `chutedyn config --case a`)")
+    parser.add_argument("--case", choices=CASES, help="a preset case of Table 3 instead of CONFIG")
+    parser.add_argument("--preset", choices=tuple(REALISTIC),
+                        help="a realistic preset instead of CONFIG: a capsule under two or "
+                             "three CPAS-like mains, capsule aerodynamics on (docs/scenarios.md)")
+    if units:
+        add_units_option(parser)
+    if fmt:
+        add_format_option(parser)
+
+
+def add_units_option(parser, what: str = "every number printed or written"):
+    """Add ``--units us|si``; ``what`` says what it applies to (in the help)."""
+    parser.add_argument("--units", choices=("us", "si"), default="us",
+                        help=f"unit system of {what}: us (ft, lbf, slug) or si (m, N, kg); "
+                             "angles in deg either way (default: us, as in the paper)")
+
+
+def add_format_option(parser):
+    """Add ``--format table|json``."""
+    parser.add_argument("--format", choices=("table", "json"), default="table",
+                        help="output format: an aligned table or JSON with a unit next to "
+                             "each value (default: table)")
+
+
+def add_quiet_option(parser):
+    """Add ``--quiet``: no progress on standard error."""
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="no progress messages on standard error (they are also left out "
+                             "when standard error is not a terminal)")
+
+
+def progress_shown(args) -> bool:
+    """Whether to show progress: not ``--quiet`` (``--no-progress``) and standard error is a
+    terminal."""
+    if getattr(args, "quiet", False) or getattr(args, "no_progress", False):
+        return False
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def progress_printer(args):
+    """A ``say(message)`` that prints a progress line on standard error, or does nothing.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``--quiet``).
+
+    Returns
+    -------
+    callable
+        ``say(message: str) -> None``; never writes to standard output.
+    """
+    if not progress_shown(args):
+        return lambda message: None
+
+    def say(message: str) -> None:
+        print(f"  {message}", file=sys.stderr, flush=True)
+
+    return say
+
+
+def print_written(paths) -> None:
+    """One ``wrote PATH`` line on standard output per file written."""
+    for p in paths:
+        print(f"wrote {p}")
+
+
+def scenario_from_args(args) -> Scenario:
+    """The scenario named by ``CONFIG``, ``--case`` or ``--preset`` (exactly one of them)."""
+    named = getattr(args, "preset", None)
+    given = [x for x in (args.config and "CONFIG", args.case and "--case",
+                         named and "--preset") if x]
+    if len(given) == 2:
+        raise ChutedynError(f"give either {given[0]} or {given[1]}, not both")
+    if len(given) > 2:
+        raise ChutedynError("give one of CONFIG, --case and --preset, not all three")
+    if named:
+        return preset(named)
+    if args.case:
+        return preset(args.case)
+    if args.config:
+        from chutedyn.model.config import load_scenario
+
+        return load_scenario(args.config)
+    raise ChutedynError("no scenario: give a CONFIG file, --case a..f or --preset "
+                        f"{'|'.join(REALISTIC)}")
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a finite number > 0 (argparse names the flag in its error)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: must be a finite number > 0")
+    return value
+
+
+def whole_number(minimum: int):
+    """argparse type: a whole number >= ``minimum`` (argparse names the flag in its error)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = None
+        if value is None or value < minimum:
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not allowed: must be a whole number >= {minimum}")
+        return value
+
+    parse.__name__ = f"whole number >= {minimum}"
+    return parse
+
+
+def dumps_json(obj) -> str:
+    """JSON text with non-finite floats written as null (JSON has no inf or NaN)."""
+    return json.dumps(_clean(obj), indent=2)
+
+
+def _clean(obj):
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def format_quantity_table(rows) -> str:
+    """Align ``(name, value, unit, note)`` rows as a plain-text table."""
+    rows = [(n, "-" if v is None else f"{v:.6g}", u, d) for n, v, u, d in rows]
+    w = [max(len(r[i]) for r in rows) for i in range(3)]
+    return "\n".join(f"{n:<{w[0]}}  {v:>{w[1]}}  {u:<{w[2]}}  {d}".rstrip() for n, v, u, d in rows)

@@ -1,0 +1,182 @@
+"""``chutedyn montecarlo``: landing dispersions, serially or on Dask; and their summary.
+
+``chutedyn montecarlo CONFIG --samples N --seed S --out results.parquet`` runs (or
+continues) a study; ``chutedyn montecarlo summarize results.parquet [--limit ...]`` prints
+percentiles and exceedance probabilities and draws the figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shlex
+import sys
+from pathlib import Path
+
+from chutedyn.app.cli.common import (
+    add_format_option,
+    add_units_option,
+    dumps_json,
+    print_written,
+    progress_shown,
+    whole_number,
+)
+from chutedyn.base.errors import ChutedynError
+
+SUMMARIZE = "summarize"
+
+
+def register(sub):
+    p = sub.add_parser(
+        "montecarlo", help="Monte Carlo landing dispersions (Dask); summarize results",
+        usage="chutedyn montecarlo CONFIG --samples N --seed S --out RESULTS [options]\n"
+              "       chutedyn montecarlo summarize RESULTS [--limit NAME>VALUE ...] [options]",
+        description="Run the [montecarlo] study of CONFIG into the Parquet dataset folder "
+                    "RESULTS (rerun the same command to continue an interrupted run), or "
+                    "summarize a RESULTS folder.")
+    p.add_argument("config", metavar="CONFIG", help=f"scenario TOML with [montecarlo], or "
+                                                    f"'{SUMMARIZE}'")
+    p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
+    run = p.add_argument_group("run options")
+    run.add_argument("--samples", type=whole_number(1), metavar="N",
+                     help="number of samples (required to run)")
+    run.add_argument("--seed", type=whole_number(0), metavar="S",
+                     help="root seed (required to run)")
+    run.add_argument("--out", metavar="RESULTS",
+                     help="results folder, e.g. results.parquet (required to run)")
+    run.add_argument("--distributions", metavar="FILE",
+                     help="TOML file with the [montecarlo] section (default: CONFIG's)")
+    run.add_argument("--scheduler", default="local", metavar="ADDRESS",
+                     help="'local' (a LocalCluster of processes), 'serial' (this process) or a "
+                          "Dask scheduler address tcp://HOST:PORT (default: local)")
+    run.add_argument("--workers", type=whole_number(1), metavar="W",
+                     help=f"worker processes of the local cluster (default {os.cpu_count()})")
+    run.add_argument("--chunk-size", type=whole_number(1), default=200, metavar="K",
+                     help="samples per task and part file (default 200)")
+    run.add_argument("-q", "--quiet", "--no-progress", dest="no_progress",
+                     action="store_true",
+                     help="no progress bar on standard error (it is also left out when "
+                          "standard error is not a terminal)")
+    run.add_argument("--dashboard", action="store_true",
+                     help="open the local cluster's Dask dashboard on 127.0.0.1 (its address "
+                          "is printed on standard error)")
+    summ = p.add_argument_group("summarize options")
+    summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
+                      help="exceedance limit, e.g. horizontal_speed>10ft/s; a value without a unit "
+                           "is in SI; repeatable (default: none)")
+    summ.add_argument("--confidence", type=_confidence, default=0.95,
+                      help="confidence level of the intervals, in (0, 1) "
+                                                               "(default 0.95)")
+    summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
+                      default="clopper-pearson",
+                      help="confidence interval of the exceedance probabilities: exact "
+                           "(clopper-pearson) or wilson (default: clopper-pearson)")
+    summ.add_argument("--plots", metavar="DIR",
+                      help="folder for the figures and tables (default: RESULTS_summary)")
+    add_units_option(summ, "the table, figures and JSON")
+    add_format_option(summ)
+    p.set_defaults(func=run_command)
+
+
+def _confidence(text: str) -> float:
+    """argparse type of ``--confidence``: a level in (0, 1) (argparse names the flag)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: must be a number in "
+                                         "(0, 1), e.g. 0.95")
+    return value
+
+
+def run_command(args):
+    """Run a Monte Carlo study, or summarise one (``montecarlo summarize FILE``)."""
+    if args.config == SUMMARIZE:
+        return _summarize(args)
+    if args.results is not None:
+        raise ChutedynError(f"unexpected argument {args.results!r}; did you mean "
+                            f"'chutedyn montecarlo {SUMMARIZE} {args.results}'?")
+    return _run(args)
+
+
+def _run(args):
+    from chutedyn.montecarlo import load_study, run_montecarlo
+
+    missing = [o for o, v in (("--samples", args.samples), ("--seed", args.seed),
+                              ("--out", args.out)) if v is None]
+    if missing:
+        raise ChutedynError(f"{missing[0]} is required to run a study")
+    if args.limit:
+        raise ChutedynError(f"--limit is an option of '{SUMMARIZE}'")
+    study = load_study(args.config, args.distributions)
+    try:
+        report = run_montecarlo(study, args.out, args.samples, args.seed,
+                                chunk_size=args.chunk_size, scheduler=args.scheduler,
+                                workers=args.workers, dashboard=args.dashboard,
+                                progress=progress_shown(args))
+    except KeyboardInterrupt as exc:
+        saved = f", {exc}" if str(exc) else ""
+        again = shlex.join(["chutedyn", *args.argv])
+        raise KeyboardInterrupt(f"interrupted{saved}; to continue, run: {again}") from None
+    rate = report.computed / report.compute_time if report.compute_time > 0 else float("nan")
+    settings = study.spec.runner.settings
+    print(f"runner {study.spec.runner.name}, aero {settings.get('aero', '-')}, unsteady "
+          f"{settings.get('unsteady_form', '-')}")
+    print(f"{report.path}: {report.done_before + report.computed} samples "
+          f"({report.done_before} already done, {report.computed} computed in "
+          f"{report.chunks} chunks on {report.workers} workers, {report.scheduler}); "
+          f"{report.elapsed:.1f} s total, {rate:.0f} samples/s while computing")
+    return 0
+
+
+def _aero(manifest: dict, key: str = "aero") -> str:
+    """The canopy model (or, with ``key="unsteady"``, the form of its unsteady term) the
+    results were flown with (the runner's recorded settings)."""
+    return str(manifest.get("study", {}).get("runner_settings", {}).get(key, "-"))
+
+
+def _summarize(args):
+    from chutedyn.base.files import output_folder, write_text, written
+    from chutedyn.montecarlo.plots import plot_summary
+    from chutedyn.montecarlo.summary import summarize
+
+    if args.results is None:
+        raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
+    out = output_folder(args.plots or f"{Path(args.results).with_suffix('')}_summary",
+                        "--plots", create=False)
+    s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
+    for d in s.damaged:
+        print(f"damaged part {d}; its samples are counted as missing", file=sys.stderr)
+    table = s.percentiles_in(args.units)
+    with written(out / "percentiles.csv") as tmp:
+        table.to_csv(tmp, index_label="output")
+    figures = plot_summary(s, out, args.units)
+    result = {"results": str(args.results), "samples": s.samples, "failed": s.failed,
+              "failures": s.failures, "missing": s.missing,
+              "damaged": [{"part": str(d.path), "reason": d.reason} for d in s.damaged],
+              "seed": s.manifest["seed"],
+              "runner": s.manifest["runner"], "aero": _aero(s.manifest),
+              "unsteady_form": _aero(s.manifest, "unsteady_form"),
+              "package": s.manifest["package"],
+              "percentiles": table.reset_index(names="output").to_dict(orient="records"),
+              "exceedance": s.exceedance, "figures": [str(f) for f in figures],
+              "written": [str(out / "percentiles.csv"), str(out / "summary.json"),
+                          *(str(f) for f in figures)]}
+    write_text(out / "summary.json", dumps_json(result))
+    if args.format == "json":
+        print(dumps_json(result))
+        return 0
+    print(f"{args.results}: {s.samples} samples, {s.failed} failed, {s.missing} missing "
+          f"(seed {s.manifest['seed']}, runner {s.manifest['runner']}, "
+          f"aero {_aero(s.manifest)}, unsteady {_aero(s.manifest, 'unsteady_form')}, "
+          f"{s.manifest['package']})")
+    for msg, n in s.failures.items():
+        print(f"  failed x{n}: {msg}")
+    print(table.to_string(float_format=lambda v: f"{v:.5g}"))
+    for e in s.exceedance:
+        print(f"P({e['limit']}) = {e['p']:.4g}  ({e['k']}/{e['n']}; "
+              f"{100 * e['confidence']:g}% {e['interval']} interval "
+              f"[{e['low']:.4g}, {e['high']:.4g}])")
+    print_written([out / "percentiles.csv", out / "summary.json", *figures])
+    return 0

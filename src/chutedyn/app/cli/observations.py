@@ -1,0 +1,152 @@
+"""``chutedyn observations``: published flight-test observations and chutedyn beside them."""
+
+from __future__ import annotations
+
+from chutedyn.app.cli.common import (
+    add_quiet_option,
+    add_scenario_options,
+    dumps_json,
+    progress_printer,
+    scenario_from_args,
+)
+from chutedyn.base.errors import ChutedynError
+from chutedyn.model.aero_tables import DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
+
+
+def register(sub):
+    p = sub.add_parser(
+        "observations", help="published flight-test observations and chutedyn's predictions",
+        description="Print the table of published observations of cluster pendulum motion "
+                    "(swing amplitude and period, vertical velocity at twice the swing "
+                    "frequency, descent rates; each with its source, and marked where it was "
+                    "read only second-hand), then chutedyn beside them: the linear period over "
+                    "the riser length (Eq. 34) and simulations started at the observed "
+                    "amplitude. See docs/flight-tests.md.")
+    add_scenario_options(p)
+    p.add_argument("--models", default="dumbbell,multibody", metavar="M[,M]",
+                   help="models to fly, comma-separated: dumbbell, reduced, multibody, or "
+                        "none (default: dumbbell,multibody)")
+    p.add_argument("--amplitude", type=float, metavar="DEG",
+                   help="start swing angle in deg, released at rest (default: the observed "
+                        "amplitude, 24.5 deg)")
+    p.add_argument("--observations", metavar="FILE",
+                   help="a table of observations of the same form (default: the shipped one)")
+    p.add_argument("--limit-cycle", metavar="CONFIG",
+                   help="add the stable limit cycles of this scenario (chutedyn limitcycle) as "
+                        "predicted amplitudes, e.g. the file of `chutedyn examples limitcycle`")
+    p.add_argument("--limit-cycle-aero", default="unstable", metavar="MODEL",
+                   help="the canopy curve of --limit-cycle (default: unstable)")
+    p.add_argument("--limit-cycle-unsteady-form", choices=UNSTEADY_FORMS,
+                   default=DEFAULT_UNSTEADY_FORM,
+                   help="the form of the canopy's unsteady term of --limit-cycle (default: "
+                        f"{DEFAULT_UNSTEADY_FORM}; docs/limitcycles.md)")
+    p.add_argument("--list", action="store_true",
+                   help="print the observations only, without the comparison")
+    p.add_argument("--figures", metavar="DIR",
+                   help="write flight_period.png, flight_vertical_velocity.png, "
+                        "flight_descent_rate.png, flight_amplitude.png into DIR (default: "
+                        "no figures)")
+    add_quiet_option(p)
+    p.set_defaults(func=run)
+
+
+def _models(text: str) -> tuple[str, ...]:
+    from chutedyn.model.options import MODELS
+
+    if text.strip() == "none":
+        return ()
+    names = tuple(m.strip() for m in text.split(",") if m.strip())
+    for m in names:
+        if m not in MODELS:
+            raise ChutedynError(f"--models: {m!r} is not a model; use dumbbell, reduced, "
+                                f"multibody (comma-separated) or none")
+    if not names:
+        raise ChutedynError("--models: name at least one model, or none")
+    return names
+
+
+def run(args):
+    import math
+
+    from chutedyn.base.files import output_folder
+    from chutedyn.flight.comparison import compare, load_observations
+
+    if args.list and (args.figures or args.config or args.case or args.amplitude is not None
+                      or args.models != "dumbbell,multibody" or args.limit_cycle):
+        raise ChutedynError("--list prints the observations only: it takes no scenario, "
+                            "--models, --amplitude, --limit-cycle or --figures")
+    models = _models(args.models)
+    amplitude = None
+    if args.amplitude is not None:
+        if not (math.isfinite(args.amplitude) and 0.0 < args.amplitude < 90.0):
+            raise ChutedynError(f"--amplitude {args.amplitude:g} is not allowed: must be an "
+                                f"angle in (0, 90) deg")
+        amplitude = math.radians(args.amplitude)
+    if args.figures:
+        output_folder(args.figures, "--figures", create=False)
+    table = load_observations(args.observations)
+    if args.list:
+        if args.format == "json":
+            print(dumps_json({"observations": table.to_records(args.units)}))
+        else:
+            print(_observation_text(table, args.units))
+        return 0
+    scenario = scenario_from_args(args) if (args.config or args.case) else None
+    say = progress_printer(args)
+    cycles = None
+    if args.limit_cycle:
+        from chutedyn.model.config import load_scenario
+        from chutedyn.model.options import ModelOptions
+        from chutedyn.stability.limitcycle import limit_cycles
+
+        ModelOptions(aero=args.limit_cycle_aero)
+        lc_scenario = load_scenario(args.limit_cycle)
+        say(f"limit cycles of {args.limit_cycle}")
+        cycles = limit_cycles(lc_scenario, args.limit_cycle_aero, follow=False,
+                              unsteady_form=args.limit_cycle_unsteady_form)
+    result = compare(scenario, models=models, amplitude=amplitude, observations=table,
+                     cycles=cycles, progress=say)
+    paths = []
+    if args.figures:
+        from chutedyn.flight.comparison.plots import write_figures
+
+        say("figures")
+        paths = write_figures(result, args.figures, args.units, flag="--figures")
+    if args.format == "json":
+        print(dumps_json({**result.to_dict(args.units),
+                          "figures": [str(p) for p in paths]}))
+        return 0
+    print(_observation_text(table, args.units))
+    print()
+    print(f"chutedyn beside them: scenario {result.scenario_name}, runs released at rest "
+          f"from {math.degrees(result.start_amplitude):.3g} deg")
+    print(_align([("quantity", "by", "value", "unit", "note")] + [
+        (r["quantity"], r["by"] + (" *" if r["second_hand"] else ""),
+         "-" if r["value"] is None else f"{r['value']:.5g}", r["unit"], r["note"])
+        for r in result.rows(args.units)]))
+    for p in paths:
+        print(f"wrote {p}")
+    return 0
+
+
+def _observation_text(table, units: str) -> str:
+    """The observations as an aligned table; ``*`` marks a second-hand number."""
+    lines = [f"observations ({table.path}); * read only where another text quotes it"]
+    rows = [("id", "quantity", "value", "unit", "published", "canopies", "source")]
+    for rec, row in zip(table.to_records(units), table.rows, strict=True):
+        if rec["value"] is not None:
+            value = f"{rec['value']:.5g}"
+        else:
+            value = f"{rec['low']:.4g} to {rec['high']:.4g}"
+        source = row.source_id or row.source.split(",")[0]
+        where = f", {row.where_in_source}" if row.where_in_source else ""
+        rows.append((row.id + (" *" if row.second_hand else ""), row.quantity, value,
+                     rec["unit"], row.published, str(row.canopies), source + where))
+    lines.append(_align(rows))
+    return "\n".join(lines)
+
+
+def _align(rows) -> str:
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
+    return "\n".join(("  ".join(f"{c:<{w}}" for c, w in zip(r[:-1], widths, strict=True))
+                      + "  " + r[-1]).rstrip() for r in rows)

@@ -1,0 +1,171 @@
+"""``chutedyn simulate``: fly a scenario with the nonlinear dumbbell or the multibody model
+(:func:`chutedyn.simulate`)."""
+
+from __future__ import annotations
+
+from chutedyn.app.cli.common import (
+    add_scenario_options,
+    dumps_json,
+    format_quantity_table,
+    positive_float,
+    print_written,
+    scenario_from_args,
+)
+from chutedyn.base.errors import ChutedynError, spelled
+from chutedyn.base.files import output_file
+from chutedyn.model.aero_tables import DEFAULT_AERO
+
+#: The options' settings that the flags set, as a refusal names them (values in SI).
+FLAGS = {"InitialCondition.altitude": "--altitude [m]", "InitialCondition.theta": "--theta0 [rad]",
+         "InitialCondition.theta_dot": "--theta-dot0 [rad/s]",
+         "ModelOptions.wind": "--wind-n1/--wind-n2 [m/s]", "ModelOptions.aero": "--aero",
+         "ModelOptions.density": "--density"}
+
+#: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
+START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
+
+
+def register(sub):
+    p = sub.add_parser(
+        "simulate", help="time history of a descent (dumbbell, reduced or multibody model)",
+        description="Simulate a descent. With --case the start is the paper's Sec. IV.B "
+                    "(B* at 4500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s, v_B*(0) as "
+                    "printed); with CONFIG the same altitude and swing and the trim velocity, "
+                    "unless --altitude/--theta0/--theta-dot0 say otherwise.")
+    add_scenario_options(p)
+    p.add_argument("--model", choices=("dumbbell", "reduced", "multibody"), required=True,
+                   help="dumbbell: the nonlinear dumbbell; reduced: the paper's reduced dumbbell "
+                        "(Eq. 29); multibody: the multibody model (required)")
+    p.add_argument("--capsule", choices=("particle", "rigid"), default="particle",
+                   help="multibody capsule: 3-DOF particle or 6-DOF rigid body (default: particle)")
+    p.add_argument("--until", default="ground", metavar="ground|SECONDS",
+                   help="stop where the capsule reaches the ground, or after SECONDS [s] "
+                        "(default: ground)")
+    p.add_argument("--out", required=True, metavar="FILE",
+                   help="time history to write: FILE.csv or FILE.parquet, columns in "
+                        "--units with the unit in each name (required)")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="also write a figure of the run (default: none)")
+    p.add_argument("--aero", default=DEFAULT_AERO, metavar="MODEL",
+                   help="canopy C_N, C_A model: linear, cubic, stable, unstable, or a CSV "
+                        f"table (default: {DEFAULT_AERO}, bounded; linear for the paper's "
+                        "Eq. 19)")
+    p.add_argument("--apparent-mass", action="store_true",
+                   help="give each canopy the apparent mass of CONFIG's [apparent_mass] "
+                        "section (the presets carry reference values; dumbbell and multibody "
+                        "models, docs/apparent-mass.md) (default: off, the paper's model)")
+    p.add_argument("--density", choices=("constant", "us1976"),
+                   help="constant rho = 2 q_inf / V_inf^2 (as in Sec. IV.B) or the US Standard "
+                        "Atmosphere 1976 (default: CONFIG's environment.density, else constant)")
+    p.add_argument("--altitude",
+                   help=f"B* altitude at t = 0, a length with its unit, e.g. '4500 ft' "
+                        f"(default {START_DEFAULTS['altitude']})")
+    p.add_argument("--theta0",
+                   help="swing angle at t = 0, with its unit, e.g. '5 deg' (default 0 deg)")
+    p.add_argument("--theta-dot0", help="swing rate at t = 0, with its unit, e.g. '1 deg/s' "
+                        "(default 0.02 rad/s)")
+    p.add_argument("--wind-n1", metavar="SPEED",
+                   help="constant wind along n1 (the paper's west), e.g. '10 ft/s'; with "
+                        "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
+                        "wind, else calm)")
+    p.add_argument("--wind-n2", metavar="SPEED",
+                   help="constant wind along n2 (north), e.g. '5 ft/s' (default: as --wind-n1)")
+    p.add_argument("--rtol", type=positive_float, default=1e-6,
+                   help="relative tolerance of the integrator [-] (default 1e-6)")
+    p.add_argument("--atol", type=positive_float, default=1e-6,
+                   help="absolute tolerance of the integrator [SI units of the state] "
+                        "(default 1e-6)")
+    p.add_argument("--dt-out", type=positive_float, default=0.1,
+                   help="output spacing [s] (default 0.1)")
+    p.set_defaults(func=run)
+
+
+def _until(text: str):
+    if text == "ground":
+        return "ground"
+    from chutedyn.base.limits import check_duration
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise ChutedynError(f"--until {text!r}: use 'ground' or a number of seconds") from None
+    return check_duration("--until", value)
+
+
+def _wind(args):
+    """The constant wind ``(w1, w2, 0)`` [m/s] of ``--wind-n1/--wind-n2``, or None."""
+    if args.wind_n1 is None and args.wind_n2 is None:
+        return None
+    from chutedyn.base.units import parse_quantity
+
+    w = []
+    for flag, text in (("--wind-n1", args.wind_n1), ("--wind-n2", args.wind_n2)):
+        try:
+            w.append(parse_quantity(text, "velocity") if text is not None else 0.0)
+        except ValueError as exc:
+            raise ChutedynError(f"{flag} {text!r}: {exc}") from None
+    return (w[0], w[1], 0.0)
+
+
+def _start(args):
+    from chutedyn.base.units import parse_quantity
+    from chutedyn.model.options import InitialCondition
+
+    given = {"altitude": args.altitude, "theta0": args.theta0, "theta_dot0": args.theta_dot0}
+    kinds = {"altitude": "length", "theta0": "angle", "theta_dot0": "angular_rate"}
+    values = {}
+    for key, raw in given.items():
+        text = raw if raw is not None else START_DEFAULTS[key]
+        try:
+            values[key] = parse_quantity(text, kinds[key])
+        except ValueError as exc:
+            raise ChutedynError(f"--{key.replace('_', '-')} {text!r}: {exc}") from None
+    velocity = None
+    if args.case and all(v is None for v in given.values()):
+        return InitialCondition.sec4b(args.case)
+    if args.case:
+        velocity = InitialCondition.sec4b(args.case).velocity
+    return InitialCondition(values["altitude"], values["theta0"], values["theta_dot0"], velocity)
+
+
+def run(args):
+    scenario = scenario_from_args(args)
+    until = _until(args.until)
+    out = args.out
+    if not str(out).lower().endswith((".csv", ".parquet", ".pq")):
+        raise ChutedynError(f"--out {out}: use a .csv or .parquet file")
+    output_file(out, "--out", create=False)
+    if args.plot:
+        output_file(args.plot, "--plot", create=False)
+    from chutedyn.model.options import ModelOptions, SolverOptions
+    from chutedyn.simulation.simulate import simulate
+
+    with spelled(**FLAGS):
+        start = _start(args)
+        result = simulate(scenario, args.model, initial=start, until=until,
+                          options=ModelOptions(capsule=args.capsule, aero=args.aero,
+                                               density=args.density, wind=_wind(args),
+                                               apparent_mass=args.apparent_mass),
+                          solver=SolverOptions(rtol=args.rtol, atol=args.atol,
+                                               dt_out=args.dt_out))
+    series = result.series
+    summary = result.landing.to_dict(args.units) if result.landing else {}
+    series.write(out, units=args.units)
+    if args.plot:
+        from chutedyn.simulation.plots import plot_run
+
+        plot_run(series, args.plot, args.units, title=f"{scenario.name} ({args.model})")
+    if args.format == "json":
+        written = [str(out)] + ([str(args.plot)] if args.plot else [])
+        print(dumps_json({"out": str(out), "aero": series.meta["aero"], "landing": summary,
+                          "written": written}))
+    else:
+        print(f"scenario: {scenario.name or '-'}  model: {args.model}  "
+              f"aero: {series.meta['aero']}  rows: {len(series)}")
+        if summary:
+            print("landing:")
+            print(format_quantity_table([(k, v["value"], v["unit"], "") for k, v in
+                                         summary.items()]))
+        print_written([out] + ([args.plot] if args.plot else []))
+    return 0
+

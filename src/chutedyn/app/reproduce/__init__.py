@@ -1,0 +1,101 @@
+"""``chutedyn reproduce``: every table and figure of the paper's Sec. IV, one command.
+
+Writes Table 3 (CSV and Markdown), Figs. 4-10 (closed form, Sec. IV.A), Figs. 11-12
+(dumbbell and multibody simulations, Sec. IV.B) as PNG, and ``report.md``/``report.html``.
+"""
+
+from __future__ import annotations
+
+import time
+
+from chutedyn.app.reproduce.figures_sec4a import CAPTIONS, FIGURES
+from chutedyn.app.reproduce.figures_sec4b import CAPTIONS as CAPTIONS_SEC4B
+from chutedyn.app.reproduce.figures_sec4b import FIGURES as FIGURES_SEC4B
+from chutedyn.app.reproduce.findings_sec4a import findings
+from chutedyn.app.reproduce.findings_sec4b import sec4b_findings
+from chutedyn.app.reproduce.report import write_report
+from chutedyn.app.reproduce.sec4a import sec4a_responses
+from chutedyn.app.reproduce.sec4b import sec4b_runs
+from chutedyn.app.reproduce.table3 import table3_frame, table3_markdown
+from chutedyn.base.files import output_folder, write_text, written
+from chutedyn.base.units import ureg
+from chutedyn.linear.analysis import analyze
+from chutedyn.model.presets import preset
+
+NOTES = [
+    "**Gravity.** Table 2 does not state g. The printed L_L of every case and R_L = 114.43 ft "
+    "are reproduced to two decimals only for 32.16999 ≤ g ≤ 32.17243 ft/s²; the standard "
+    "32.174 ft/s² would print 174.03 and 135.53 ft for cases b and f. chutedyn's presets use "
+    "g = 32.17 ft/s².",
+    "**Dynamic pressure.** Our q∞ follows from equilibrium, W_tot = 2 q∞ S_ref C_A "
+    "(Sec. III.E): 1.196 lbf/ft² for C_A = 0.85 and 2.391 lbf/ft² for C_A = 0.425. The paper's "
+    "printed q∞ for case f agrees; for cases a-e it differs by -0.5 % to +1.6 % and varies with "
+    "C_Nα, which no equation of the paper does: those values presumably come from the "
+    "simulations of Sec. IV.B. q∞ does not enter Eq. 41, so L_L is unaffected; chutedyn keeps "
+    "the equilibrium value, which is the one the analysis (Eqs. 27-28) uses.",
+    "**Figures 4-10.** θ0 = 0, θ̇0 = 0.0873 rad/s, r(0) = −(10 n1 + 4270 n3) ft, "
+    "v(0) = −20 n1 + 20 n3 ft/s; the paper does not print its time span, we show 0-60 s "
+    "(four to five periods). θ, θ̇, θ̈ from the closed form (Eqs. 33, 44, 29); "
+    "A_x = W_tot, A_z from Eq. 26.",
+    "**Figures 11-12.** The Sec. IV.B start: r(0) = −4500 n3 ft, θ0 = 0, θ̇0 = 0.02 rad/s, "
+    "v_B*(0) = −5.94 n1 + 33.67 n3 ft/s (−8.3351 n1 + 47.27 n3 for case f), constant density "
+    "ρ = 2q∞/V∞², no wind, linear C_N about α0 = 10°. Black: the paper's dumbbell (Eq. 29 with "
+    "Eq. 13, A_x = W_tot, A_z from Eq. 26). Blue: chutedyn's multibody model in place of "
+    "CAPDYN and FAST (particle capsule, two canopies on elastic tension-only risers, 10° "
+    "flyout; docs/multibody.md). Grey: the nonlinear dumbbell (Eqs. 13, 16 with α from Eq. 22 "
+    "at the instantaneous state). All run until the multibody capsule lands.",
+]
+
+
+def reproduce(out_dir, *, t_end: float = 60.0, progress=None) -> dict:
+    """Write Table 3, Figs. 4-10 and the report into ``out_dir``; return the paths.
+
+    Parameters
+    ----------
+    out_dir : path
+        Output folder (created if needed).
+    t_end : float
+        Time span of Figs. 4-10 [s].
+    progress : callable, optional
+        ``progress(message)`` is called before each stage and each figure
+        (``"fig 7/9: Fig. 10"``); the command line prints it on standard error.
+
+    Returns
+    -------
+    dict
+        ``{"table3_csv", "table3_md", "figures": {num: path}, "report_md", "report_html",
+        "findings"}``.
+    """
+    say = progress or (lambda message: None)
+    total = len(FIGURES) + len(FIGURES_SEC4B)
+    count = iter(range(1, total + 1))
+
+    def draw_one(num, draw, data):
+        say(f"fig {next(count)}/{total}: Fig. {num}")
+        return draw(data, out / f"fig{num:02d}.png")
+
+    start = time.perf_counter()
+    out = output_folder(out_dir)
+    say("Table 3 and the closed-form responses of cases a-e (Sec. IV.A)")
+    responses = sec4a_responses(t_end)
+    df = table3_frame()
+    csv_path = out / "table3.csv"
+    with written(csv_path) as tmp:
+        df.to_csv(tmp, index=False)
+    table_md = table3_markdown(df)
+    md_path = write_text(out / "table3.md", table_md + "\n")
+
+    figures = {num: draw_one(num, draw, responses) for num, draw in FIGURES.items()}
+    L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
+    L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
+    found = findings(responses, L_L, L_ft)
+    say("simulations of Sec. IV.B (dumbbell, nonlinear dumbbell, multibody)")
+    runs = sec4b_runs()
+    figures.update({num: draw_one(num, draw, runs) for num, draw in FIGURES_SEC4B.items()})
+    found += sec4b_findings(runs)
+    say("report")
+    report_md, report_html = write_report(
+        out, table_md=table_md, figures=figures, captions={**CAPTIONS, **CAPTIONS_SEC4B},
+        findings=found, notes=NOTES, elapsed_s=time.perf_counter() - start)
+    return {"table3_csv": csv_path, "table3_md": md_path, "figures": figures,
+            "report_md": report_md, "report_html": report_html, "findings": found}

@@ -1,0 +1,180 @@
+"""Immutable, labelled time-series results (SI inside) and their writers.
+
+Every simulation and closed-form response of chutedyn returns a :class:`TimeSeries`:
+named columns of equal length, each with a *kind* of quantity (see
+:data:`chutedyn.base.units.SI_UNITS`) so that it converts to either unit system, a
+description, and metadata (scenario, model, options). Column names in pandas, CSV
+and Parquet carry their unit: ``"theta [rad]"``, ``"r_PL_n1 [ft]"``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from chutedyn.base.errors import ChutedynError, flag
+from chutedyn.base.files import written
+from chutedyn.base.units import SI_UNITS, display_unit, from_si, pretty_unit
+
+
+def readonly(a, dtype=float) -> np.ndarray:
+    """A read-only copy of ``a`` as an array (the storage of every immutable result)."""
+    arr = np.array(a, dtype=dtype)
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class TimeSeries:
+    """Named columns sampled at times ``t``; all values SI and read-only.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], increasing.
+    columns : mapping
+        ``name -> (kind, values, description)``; ``values`` has the length of ``t``.
+    meta : mapping, optional
+        Free metadata (scenario name, model, solver options); JSON-serialisable values.
+    """
+
+    t: np.ndarray
+    columns: Mapping[str, tuple[str, np.ndarray, str]]
+    meta: Mapping[str, object] = field(default_factory=dict)
+
+    def __post_init__(self):
+        t = readonly(self.t)
+        cols = {}
+        for name, (kind, values, doc) in self.columns.items():
+            v = readonly(values)
+            if v.shape != t.shape:
+                raise ValueError(f"column {name!r} has shape {v.shape}, t has {t.shape}")
+            display_unit(kind, "si")  # raises KeyError on an unknown kind
+            cols[name] = (kind, v, doc)
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "columns", MappingProxyType(cols))
+        object.__setattr__(self, "meta", MappingProxyType(dict(self.meta)))
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """Column ``name`` in SI."""
+        try:
+            return self.columns[name][1]
+        except KeyError:
+            raise KeyError(f"no column {name!r}; columns are {list(self.columns)}") from None
+
+    def __contains__(self, name) -> bool:
+        return name in self.columns
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def __repr__(self) -> str:
+        span = f"t = {self.t[0]:g} .. {self.t[-1]:g} s" if len(self.t) else "no samples"
+        names = ", ".join(f"{n} [{SI_UNITS[k] or '-'}]" for n, (k, _, _) in
+                          list(self.columns.items())[:6])
+        more = f", ... ({len(self.columns)} columns)" if len(self.columns) > 6 else ""
+        return f"TimeSeries({len(self.t)} samples, {span}, SI: {names}{more})"
+
+    @property
+    def names(self) -> list[str]:
+        """Column names, in order."""
+        return list(self.columns)
+
+    def kind(self, name: str) -> str:
+        """Kind of quantity of column ``name``."""
+        return self.columns[name][0]
+
+    def unit(self, name: str, units: str = "si") -> str:
+        """Printable unit of column ``name`` in unit system ``units``."""
+        return pretty_unit(display_unit(self.kind(name), units))
+
+    def value(self, name: str, units: str = "si") -> np.ndarray:
+        """Column ``name`` converted to unit system ``units`` (display units:
+        docs/model.md, "Units"; angles in degrees in both systems, while ``self[name]``
+        is SI, radians)."""
+        return from_si(self[name], self.kind(name), units)
+
+    def label(self, name: str, units: str = "si") -> str:
+        """``"name [unit]"``, the column label used in tables and files."""
+        return f"{name} [{self.unit(name, units)}]"
+
+    def with_columns(self, columns: Mapping[str, tuple[str, np.ndarray, str]]) -> TimeSeries:
+        """A new result with ``columns`` added (or replaced)."""
+        return TimeSeries(self.t, {**self.columns, **columns}, self.meta)
+
+    def labelled(self, units: str = "us") -> dict[str, np.ndarray]:
+        """``{"t [s]": t, label: values in units, ...}``: the columns of tables and files."""
+        data = {"t [s]": self.t}
+        data.update({self.label(n, units): self.value(n, units) for n in self.columns})
+        return data
+
+    def to_pandas(self, units: str = "us"):
+        """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns
+        (display units: docs/model.md, "Units"; angles in degrees in both systems)."""
+        import pandas as pd
+
+        df = pd.DataFrame(self.labelled(units))
+        df.attrs.update({k: v for k, v in self.meta.items()})
+        return df
+
+    def to_xarray(self, units: str = "us"):
+        """An :class:`xarray.Dataset` on dimension ``t``; units and descriptions as attrs."""
+        import xarray as xr
+
+        data = {n: ("t", self.value(n, units),
+                    {"units": self.unit(n, units), "description": self.columns[n][2]})
+                for n in self.columns}
+        return xr.Dataset(data, coords={"t": ("t", self.t, {"units": "s"})},
+                          attrs={k: str(v) for k, v in self.meta.items()})
+
+    def write(self, path, units: str = "us") -> Path:
+        """Write CSV or Parquet, chosen by the suffix of ``path`` (``.csv``, ``.parquet``)."""
+        path = Path(path)
+        suffix = path.suffix.lower()
+        if suffix not in (".csv", ".parquet", ".pq"):
+            raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
+        with written(path, flag("out")) as tmp:
+            self._write(tmp, suffix, units)
+        return path
+
+    def _write(self, path, suffix, units):
+        if suffix == ".csv":
+            write_csv(path, self.labelled(units))
+        elif suffix in (".parquet", ".pq"):
+            import json
+
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            # Arrow arrays over the columns' memory: pa.array() or pandas would import
+            # pandas (0.3 s of ``chutedyn simulate``); NaN stays NaN, as in the CSV
+            data = self.labelled(units)
+            columns = [np.ascontiguousarray(v, dtype=float) for v in data.values()]
+            arrays = [pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)])
+                      for v in columns]
+            meta = {"chutedyn": json.dumps({k: str(v) for k, v in self.meta.items()})}
+            pq.write_table(pa.Table.from_arrays(arrays, names=list(data), metadata=meta), path)
+
+
+def write_csv(path, data: Mapping[str, np.ndarray]) -> None:
+    """Write equal-length float columns ``{header: values}`` as CSV, without pandas.
+
+    The text is what ``pandas.DataFrame(data).to_csv(path, index=False)`` writes
+    (shortest round-trip numbers, NaN as an empty field, ``os.linesep`` line ends);
+    importing pandas would add about 0.4 s to ``chutedyn simulate``.
+    """
+    import csv
+    import io
+    import os
+
+    cells = [["" if x != x else repr(x) for x in np.asarray(v, dtype=float).tolist()]
+             for v in data.values()]
+    header = io.StringIO()
+    csv.writer(header, lineterminator=os.linesep).writerow(data)  # quotes where needed
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        f.write(header.getvalue())
+        f.writelines(",".join(row) + os.linesep for row in zip(*cells, strict=True))

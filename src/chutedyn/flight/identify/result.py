@@ -1,0 +1,194 @@
+"""The result of a flight-test reconstruction: frozen, SI inside, ``to_dict(units)`` outside."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from chutedyn.base.results import readonly
+from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.core.sinusoid import DampedSinusoidFit
+from chutedyn.flight.identify.inversion import ModelComparison
+from chutedyn.flight.identify.pivot_search import PivotSearch
+
+if TYPE_CHECKING:  # chutedyn.flight.identify.modal needs chutedyn.stability.modes, which may be
+    # absent
+    from chutedyn.flight.identify.modal import CoupledInversion
+
+#: Measured quantities: name -> (kind of quantity, description).
+QUANTITIES: dict[str, tuple[str, str]] = {
+    "L_L": ("length", "capsule to the point of least acceleration across the line "
+                      "(pivot, Eq. 38)"),
+    "L_L_total": ("length", "capsule to the point of least total acceleration"),
+    "L": ("length", "mean measured distance capsule to cluster"),
+    "period": ("time", "swing period 2 pi / omega_d"),
+    "b": ("rate", "damping rate, Eq. 30 (> 0: decay)"),
+    "omega_d": ("frequency", "damped frequency, Eq. 34"),
+    "omega_n": ("frequency", "natural frequency sqrt(omega_d^2 + b^2), Eq. 34"),
+    "theta_amplitude": ("angle", "swing amplitude at mid-record, Eq. 33"),
+    "theta_offset": ("angle", "mean swing angle (trim offset)"),
+    "theta_residual": ("angle", "RMS residual of the damped-sinusoid fit"),
+    "phi_rms": ("angle", "RMS swing across the pendulum plane"),
+    "azimuth": ("angle", "pendulum plane direction, from north towards east"),
+    "acceleration_min": ("acceleration", "RMS acceleration across the line at L_L, "
+                                         "noise removed"),
+}
+
+#: Quantities of the comparison with a scenario: name -> (kind, description).
+MODEL_QUANTITIES: dict[str, tuple[str, str]] = {
+    "L_L_eq41": ("length", "Eq. 41 with the scenario's C_N_alpha"),
+    "L_L_inferred": ("length", "Eq. 41 with the inferred C_N_alpha (= g / omega_n^2)"),
+    "C_N_alpha": ("per_angle", "normal-force slope inferred from omega_n, Eqs. 32, 34"),
+    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot inferred from b, Eq. 31"),
+    "L": ("length", "the scenario's L"),
+    "nominal_C_N_alpha": ("per_angle", "the scenario's C_N_alpha"),
+    "nominal_damping_total": ("time_per_angle", "the scenario's (C_N_alpha_dot)_tot"),
+    "nominal_period": ("time", "the scenario's period, Eqs. 32, 34"),
+    "nominal_b": ("rate", "the scenario's damping rate, Eq. 31"),
+}
+
+#: Quantities of the coupled-mode inversion: name -> (kind, description).
+COUPLED_QUANTITIES: dict[str, tuple[str, str]] = {
+    "C_N_alpha": ("per_angle", "normal-force slope whose coupled pendulum mode is the swing"),
+    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot of that mode"),
+    "L_L": ("length", "the coupled model's pivot distance with them"),
+}
+
+
+@dataclass(frozen=True, eq=False)
+class IdentifyResult:
+    """Period, damping, pendulum plane and pivot point measured from a trajectory (SI).
+
+    Attributes
+    ----------
+    source : str
+        The data file (or a label).
+    t, theta, theta_fit, phi : ndarray
+        Times [s] of the samples used, the swing angle in the pendulum plane [rad], the
+        fitted damped sinusoid (Eq. 33) there [rad], the swing across the plane [rad].
+    azimuth : float
+        Direction of the pendulum plane from north towards east [rad].
+    in_plane_fraction : float
+        Share of the line's horizontal variance in the pendulum plane (1: planar).
+    fit : DampedSinusoidFit
+        Period and damping with their covariance.
+    pivot : PivotSearch
+        Measured L_L (acceleration across the line, Eq. 38) with its standard error and
+        the acceleration profile along the line.
+    pivot_total : PivotSearch
+        The same for the whole acceleration.
+    model : ModelComparison or None
+        Eq. 41 and the inferred C_N_alpha, (C_N_alpha_dot)_tot, with a scenario.
+    coupled : CoupledInversion or None
+        The same coefficients from the coupled pendulum mode
+        (:mod:`chutedyn.flight.identify.modal`),
+        where :mod:`chutedyn.stability.modes` is available and the scenario has a [flight] section.
+    samples, outliers, missing, segments, canopy_count : int
+        Samples used, rejected as outliers, dropped for empty values; gap-free segments;
+        canopies averaged into the cluster point.
+    cutoff : float
+        Cut-off of the smoothing splines [rad/s].
+    acceleration_from : str
+        ``"positions"`` or ``"velocities"``.
+    """
+
+    source: str
+    t: np.ndarray
+    theta: np.ndarray
+    theta_fit: np.ndarray
+    phi: np.ndarray
+    azimuth: float
+    in_plane_fraction: float
+    fit: DampedSinusoidFit
+    pivot: PivotSearch
+    pivot_total: PivotSearch
+    model: ModelComparison | None
+    coupled: CoupledInversion | None
+    samples: int
+    outliers: int
+    missing: int
+    segments: int
+    canopy_count: int
+    cutoff: float
+    acceleration_from: str
+
+    def __post_init__(self):
+        for name in ("t", "theta", "theta_fit", "phi"):
+            object.__setattr__(self, name, readonly(getattr(self, name)))
+
+    def values(self) -> dict[str, tuple[float, float | None]]:
+        """Measured quantities in SI: ``name -> (value, standard error or None)``."""
+        f = self.fit
+        w_n = math.hypot(f.omega_d, f.b)
+        g = np.array([f.b, f.omega_d]) / w_n
+        return {
+            "L_L": (self.pivot.L_L, self.pivot.L_L_sigma),
+            "L_L_total": (self.pivot_total.L_L, self.pivot_total.L_L_sigma),
+            "L": (self.pivot.L, None),
+            "period": (f.period, f.period_sigma),
+            "b": (f.b, f.sigma("b")),
+            "omega_d": (f.omega_d, f.sigma("omega_d")),
+            "omega_n": (w_n, float(np.sqrt(g @ f.covariance[3:5, 3:5] @ g))),
+            "theta_amplitude": (f.amplitude, f.amplitude_sigma),
+            "theta_offset": (float(f.params[0]), f.sigma("c0")),
+            "theta_residual": (f.rms, None),
+            "phi_rms": (float(np.sqrt(np.mean(self.phi**2))), None),
+            "azimuth": (self.azimuth, None),
+            "acceleration_min": (self.pivot.rms_min, None),
+        }
+
+    def model_values(self) -> dict[str, tuple[float, float | None]]:
+        """The comparison with the scenario in SI (empty without one)."""
+        m = self.model
+        if m is None:
+            return {}
+        sig = {"L_L_inferred": m.L_L_inferred_sigma, "C_N_alpha": m.C_N_alpha_sigma,
+               "damping_total": m.damping_total_sigma}
+        return {name: (getattr(m, name), sig.get(name)) for name in MODEL_QUANTITIES}
+
+    def coupled_values(self) -> dict[str, tuple[float, float | None]]:
+        """The coupled-mode inversion in SI (empty without one)."""
+        c = self.coupled
+        if c is None:
+            return {}
+        return {"C_N_alpha": (c.C_N_alpha, c.C_N_alpha_sigma),
+                "damping_total": (c.damping_total, c.damping_total_sigma), "L_L": (c.L_L, None)}
+
+    def to_dict(self, units: str = "us") -> dict:
+        """JSON-ready dictionary in unit system ``units`` (``"us"`` or ``"si"``).
+
+        Every quantity is ``{"value", "unit"}``, plus ``"sigma"`` (its standard error, in
+        the same unit) where one is estimated; ``"model"`` holds the comparison with a
+        scenario (or ``None``), ``"coupled"`` the coupled-mode inversion (or ``None``),
+        ``"data"`` the sample counts and options.
+        """
+        out = {name: _entry(v, s, QUANTITIES[name][0], units)
+               for name, (v, s) in self.values().items()}
+        out["in_plane_fraction"] = self.in_plane_fraction
+        out["model"] = ({name: _entry(v, s, MODEL_QUANTITIES[name][0], units)
+                         for name, (v, s) in self.model_values().items()}
+                        if self.model is not None else None)
+        out["coupled"] = ({name: _entry(v, s, COUPLED_QUANTITIES[name][0], units)
+                           for name, (v, s) in self.coupled_values().items()}
+                          if self.coupled is not None else None)
+        out["data"] = {"source": self.source, "samples": self.samples,
+                       "outliers": self.outliers, "missing": self.missing,
+                       "segments": self.segments, "canopies": self.canopy_count,
+                       "acceleration_samples": self.pivot.samples,
+                       "acceleration_from": self.acceleration_from,
+                       "cycles": self.fit.cycles,
+                       "cutoff": _entry(self.cutoff, None, "frequency", units)}
+        return out
+
+
+def _entry(value, sigma, kind, units) -> dict:
+    unit = pretty_unit(display_unit(kind, units))
+    v = float(from_si(value, kind, units))
+    entry = {"value": v if math.isfinite(v) else None, "unit": unit}
+    if sigma is not None:
+        s = float(from_si(sigma, kind, units))
+        entry["sigma"] = s if math.isfinite(s) else None
+    return entry

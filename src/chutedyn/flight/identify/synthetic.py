@@ -1,0 +1,113 @@
+"""Synthetic flight-test files from simulated trajectories: sampling, noise, gaps, outliers.
+
+Used to validate :func:`chutedyn.flight.identify.identify` against a model whose pivot point is
+known (Eq. 41), to build the shipped "drop test" (``benchmarks/make_drop_test.py``) and
+to estimate beforehand the accuracy a planned test will reach.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import TimeSeries
+from chutedyn.flight.identify.geodetic import ned_to_geodetic
+
+
+def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = "PC",
+                          rate: float = 10.0, jitter: float = 0.0, azimuth: float = 0.0,
+                          canopies: int = 1, spread: float = 0.0, noise: float = 0.0,
+                          velocity_noise: float = 0.0, gaps=(),
+                          dropout: float = 0.0, outliers: float = 0.0,
+                          outlier_size: float = 20.0, origin=None, velocity: bool = False,
+                          seed: int = 0):
+    """Sample a simulated planar trajectory as a measured NED (or GPS) file would hold it.
+
+    Parameters
+    ----------
+    ts : TimeSeries
+        A densely sampled simulation with columns ``r_<capsule>_n1``, ``r_<capsule>_n3``,
+        ``r_<canopy>_n1``, ``r_<canopy>_n3`` (horizontal along n1 and down, [m]), e.g.
+        :func:`chutedyn.linear.response.closed_form_response` (points ``"PL"``, ``"PC"``).
+    capsule, canopy : str
+        Point names of the capsule and of the cluster in ``ts``.
+    rate : float
+        Mean sampling rate [Hz].
+    jitter : float
+        Sampling-time jitter, uniform within +-jitter/2 of a sample step (0 <= jitter < 1).
+    azimuth : float
+        Direction of the paper's n1 in the file's frame, from north towards east [rad].
+    canopies : int
+        Number of canopies written; they sit at offsets across the pendulum plane, spread
+        evenly over ``[-spread, spread]`` [m], so that their centroid is the cluster point.
+    noise : float
+        Standard deviation of white position noise per axis and body [m].
+    velocity_noise : float
+        Standard deviation of white velocity noise per axis and body [m/s].
+    gaps : sequence of (start, end)
+        Time intervals [s] without samples.
+    dropout : float
+        Fraction of the remaining rows whose first canopy's values are empty.
+    outliers : float
+        Fraction of samples of each body displaced by ``outlier_size`` [m] in a random
+        direction.
+    origin : (lat, lon, alt), optional
+        Write WGS-84 latitude, longitude [deg] and altitude [m] about this origin
+        instead of north, east, down.
+    velocity : bool
+        Also write north, east, down velocities.
+    seed : int
+        Seed of every random choice.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns named as :meth:`chutedyn.flight.identify.ColumnMap.detect` expects, with units:
+        ``t [s]``, ``capsule_n [m]`` ... (or ``capsule_lat [deg]`` ...), ``canopy1_n [m]`` ...
+    """
+    import pandas as pd
+
+    if not 0 <= jitter < 1:
+        raise ChutedynError(f"jitter = {jitter!r} is not allowed: must be in [0, 1)")
+    rng = np.random.default_rng(seed)
+    step = 1.0 / rate
+    t = np.arange(ts.t[0], ts.t[-1] - step, step)
+    t = t + jitter * step * rng.uniform(-0.5, 0.5, len(t)) + 0.5 * jitter * step
+    for a, b in gaps:
+        t = t[(t < a) | (t >= b)]
+    n1 = np.array([np.cos(azimuth), np.sin(azimuth), 0.0])
+    n2 = np.array([-np.sin(azimuth), np.cos(azimuth), 0.0])
+    n3 = np.array([0.0, 0.0, 1.0])
+    offsets = np.linspace(-spread, spread, canopies) if canopies > 1 else np.zeros(1)
+    bodies = {"capsule": (capsule, 0.0)}
+    bodies.update({(f"canopy{i + 1}" if canopies > 1 else "canopy"): (canopy, off)
+                   for i, off in enumerate(offsets)})
+    data = {"t [s]": t}
+    for name, (point, offset) in bodies.items():
+        spline = CubicSpline(ts.t, np.column_stack([ts[f"r_{point}_n1"], ts[f"r_{point}_n3"]]))
+        xz = spline(t)
+        pos = np.outer(xz[:, 0], n1) + np.outer(xz[:, 1], n3) + offset * n2
+        pos += noise * rng.standard_normal(pos.shape)
+        hit = rng.random(len(t)) < outliers
+        jump = rng.standard_normal((int(hit.sum()), 3))
+        pos[hit] += outlier_size * jump / np.linalg.norm(jump, axis=1, keepdims=True)
+        if origin is None:
+            cols = dict(zip(("n", "e", "d"), pos.T, strict=True))
+            data.update({f"{name}_{k} [m]": v for k, v in cols.items()})
+        else:
+            lat, lon, alt = ned_to_geodetic(pos, origin)
+            data.update({f"{name}_lat [deg]": lat, f"{name}_lon [deg]": lon,
+                         f"{name}_alt [m]": alt})
+        if velocity:
+            dxz = spline(t, 1)
+            vel = np.outer(dxz[:, 0], n1) + np.outer(dxz[:, 1], n3)
+            vel += velocity_noise * rng.standard_normal(vel.shape)
+            data.update({f"{name}_v{k} [m/s]": v
+                         for k, v in zip(("n", "e", "d"), vel.T, strict=True)})
+    df = pd.DataFrame(data)
+    if dropout > 0:
+        first = "canopy1" if canopies > 1 else "canopy"
+        rows = rng.random(len(df)) < dropout
+        df.loc[rows, [c for c in df.columns if c.startswith(first + "_")]] = np.nan
+    return df

@@ -1,0 +1,91 @@
+"""Closed-form small-angle response and the kinematics of B*, Q, P_C, P_L (paper Sec. IV.A).
+
+θ(t), θ̇(t) and θ̈(t) come from the closed form of Eq. 29 (Eqs. 33-36, 44;
+:func:`chutedyn.core.linear.closed_form`, valid in every regime). The aerodynamic forces
+are those of the linear analysis: ``A_x = W_tot`` (Eq. 17 at the equilibrium dynamic
+pressure) and ``A_z`` from Eq. 26. The acceleration of B* follows from Eq. 12, those of
+Q, P_C and P_L from Eqs. 37, 7 and 8. The trajectory of B* integrates Eq. 13 from r(0),
+v(0); the points' positions and velocities follow from Eqs. 5-6 and Table 1. The columns
+are the simulations' (:mod:`chutedyn.model.outputs`, :func:`chutedyn.model.outputs.line_points`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import TimeSeries
+from chutedyn.core import linear
+from chutedyn.core.dynamics import acceleration_mass_centre_n
+from chutedyn.linear.analysis import analyze, swing_model
+from chutedyn.model import outputs
+from chutedyn.model.params import Scenario
+
+#: Points on the dumbbell line, in the order of the paper's figures, with descriptions.
+POINTS = {name: outputs.POINTS[name] for name in ("Bstar", "Q", "PC", "PL")}
+
+
+def point_offsets(scenario: Scenario) -> dict[str, float]:
+    """Signed offset ``d`` of each point from B* along b1 [m] (Eqs. 3-4, 37)."""
+    la = analyze(scenario)
+    R_L, R_C, L_L = float(la.R_L), float(la.R_C), float(la.L_L)
+    return {"Bstar": 0.0, "Q": R_L - L_L, "PC": -R_C, "PL": R_L}
+
+
+def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
+                         theta_dot0: float = 0.0873, r0=(-3.048, -1301.496),
+                         v0=(-6.096, 6.096), rtol: float = 1e-11) -> TimeSeries:
+    """Swing angle, accelerations, velocities and trajectories of the dumbbell's points.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The system and its linear aerodynamics.
+    t : array_like
+        Increasing sample times [s], starting at 0.
+    theta0, theta_dot0 : float
+        Initial swing angle [rad] and rate [rad/s] (the paper: 0 and 0.0873 rad/s).
+    r0, v0 : pair of float
+        Initial position [m] and velocity [m/s] of B* in N, components ``(n1, n3)``; the
+        defaults are Sec. IV.A's ``-(10 n1 + 4270 n3) ft`` and ``-20 n1 + 20 n3 ft/s``.
+    rtol : float
+        Relative tolerance of the integration of Eq. 13 for the trajectory.
+
+    Returns
+    -------
+    TimeSeries
+        Columns ``theta``, ``theta_dot``, ``swing``, ``swing_rate``, ``theta_ddot``,
+        ``A_x``, ``A_z``; for each point P in :data:`POINTS` the position ``r_P_n1``,
+        ``r_P_n3`` (n3 down), velocity ``v_P_n1``, ``v_P_n3`` and acceleration ``a_P_n1``,
+        ``a_P_n3`` in N, then ``v_P_b1``, ``v_P_b3``, ``v_P_mag``, ``a_P_b1``, ``a_P_b3``,
+        ``a_P_mag`` (``h_PL`` for P_L), all SI.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
+        raise ChutedynError("t must be increasing sample times starting at 0 s")
+    model = swing_model(scenario)
+
+    def trajectory_rhs(tt, y):
+        th, _, _, A_x, A_z, _, _ = linear.swing_response(tt, theta0, theta_dot0, model)
+        a1, a3 = acceleration_mass_centre_n(th, A_x, A_z, model.W_tot, model.m_tot)  # Eq. 13
+        return [y[2], y[3], a1, a3]
+
+    sol = solve_ivp(trajectory_rhs, (t[0], t[-1]), [r0[0], r0[1], v0[0], v0[1]],
+                    method="DOP853", t_eval=t, rtol=rtol, atol=1e-9)
+    if not sol.success:
+        raise ChutedynError(f"integration of Eq. 13 failed: {sol.message}")
+    xB, zB, vxB, vzB = sol.y
+
+    th, thd, thdd, A_x, A_z, aB1, aB3 = linear.swing_response(t, theta0, theta_dot0, model)
+    cols = outputs.swing_columns(th, thd, *outputs.planar_swing(th, thd), equation="Eq. 33")
+    cols.update({
+        "theta_ddot": ("angular_acceleration", thdd, "swing acceleration, Eq. 29"),
+        "A_x": ("force", A_x, "axial force resultant, Eq. 17"),
+        "A_z": ("force", A_z, "normal force resultant, Eq. 26"),
+    })
+    cols.update(outputs.line_points(th, thd, (xB, zB), (vxB, vzB), point_offsets(scenario),
+                                    (aB1, aB3, thdd)))
+    meta = {"scenario": scenario.name, "model": "closed form (Sec. IV.A)",
+            "theta0 [rad]": theta0, "theta_dot0 [rad/s]": theta_dot0}
+    return TimeSeries(t, cols, meta)

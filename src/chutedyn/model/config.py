@@ -1,0 +1,366 @@
+"""Scenario TOML files: read, validate, write.
+
+A scenario file has one table per section of :data:`chutedyn.model.params.SECTIONS`, and
+optionally an [environment] section (density model and wind of the multibody model,
+:class:`~chutedyn.model.params.EnvironmentParameters`; keys in :data:`ENVIRONMENT_KEYS`).
+Every dimensional value is a string holding a number and a unit, parsed with pint
+(``"235 ft"`` and ``"71.63 m"`` are the same length); dimensionless values are bare
+numbers. A key with a default (``cluster.clocking_angle``) may be left out. Unknown,
+missing or ill-typed keys, wrong dimensions, non-finite values and
+values that physics forbids are rejected with a :class:`~chutedyn.base.errors.ConfigError`
+whose message names the file, the key, the value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import re
+from dataclasses import MISSING, fields
+from pathlib import Path
+
+from chutedyn.base.errors import ConfigError
+from chutedyn.base.files import read_text, read_toml
+from chutedyn.base.units import (
+    SI_UNITS,
+    QuantityError,
+    format_si,
+    parse_quantity,
+    parse_unit,
+    pretty_unit,
+)
+from chutedyn.model.params import (
+    CHECKS,
+    DENSITY_MODELS,
+    OPTIONAL_SECTIONS,
+    SECTIONS,
+    EnvironmentParameters,
+    ParameterError,
+    Scenario,
+    check_plausibility,
+    resolve_unsteady_derivative,
+)
+
+#: Sections a scenario file may hold for other layers; the scenario reader skips them
+#: (``[montecarlo]``: input distributions, read by :mod:`chutedyn.montecarlo.spec`).
+OTHER_SECTIONS = frozenset({"montecarlo"})
+
+#: Keys of the optional [environment] section: ``key -> (symbol, SI unit, allowed, meaning)``.
+ENVIRONMENT_KEYS = {
+    "density": ("rho(h)", "-", " or ".join(map(repr, DENSITY_MODELS)),
+                "density model: constant rho = 2 q_inf / V_inf^2 (default) or the US Standard "
+                "Atmosphere 1976"),
+    "wind_speed": ("V_w", "m/s", CHECKS["nonnegative"],
+                   "constant wind speed, with wind_from (default: calm)"),
+    "wind_from": ("psi_w", "rad", CHECKS["finite"],
+                  "direction the constant wind blows from, clockwise from north (225 deg: "
+                  "from the southwest)"),
+    "wind_profile": ("w(h)", "-", "a CSV file or an array of tables, >= 2 rows",
+                     "wind against altitude: rows of altitude, speed and from "
+                     "(instead of wind_speed)"),
+}
+
+#: Columns of a wind profile (inline rows or CSV headers ``name [unit]``) and their kinds.
+PROFILE_COLUMNS = {"altitude": "length", "speed": "velocity", "from": "angle"}
+
+
+def _section_fields(cls):
+    return [f for f in fields(cls) if "kind" in f.metadata]
+
+
+def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
+                       base_dir=None) -> Scenario:
+    """Build a validated :class:`Scenario` from a parsed TOML document.
+
+    Parameters
+    ----------
+    data : dict
+        The TOML document as nested dicts.
+    source : str
+        The file name used in error messages.
+    name : str
+        The scenario's label.
+    base_dir : str or pathlib.Path, optional
+        Folder against which a relative ``environment.wind_profile`` CSV path is read
+        (the TOML file's folder); the current folder if omitted.
+
+    Raises
+    ------
+    ConfigError
+        On any invalid content, naming ``source``, the key, the value and what is allowed.
+
+    Warns
+    -----
+    ChutedynWarning
+        For each value that is allowed but probably not meant
+        (:func:`chutedyn.model.params.check_plausibility`).
+    """
+    unknown = sorted(set(data) - set(SECTIONS) - OTHER_SECTIONS - {EnvironmentParameters.SECTION})
+    if unknown:
+        allowed = [*SECTIONS, EnvironmentParameters.SECTION, *sorted(OTHER_SECTIONS)]
+        raise ConfigError(f"{source}: unknown section [{unknown[0]}]; "
+                          f"allowed sections are {', '.join(f'[{s}]' for s in allowed)}")
+    sections = {}
+    for sec, cls in SECTIONS.items():
+        table = data.get(sec)
+        if table is None and sec in OPTIONAL_SECTIONS:
+            continue
+        if table is None:
+            raise ConfigError(f"{source}: missing section [{sec}]")
+        if not isinstance(table, dict):
+            raise ConfigError(f"{source}: {sec} must be a table [{sec}], not {table!r}")
+        flds = _section_fields(cls)
+        names = [f.name for f in flds]
+        extra = sorted(set(table) - set(names))
+        if extra:
+            raise ConfigError(f"{source}: unknown key {sec}.{extra[0]}; "
+                              f"allowed keys in [{sec}] are {', '.join(names)}")
+        values = {}
+        derived = _derived_keys(source, sec, table)
+        for f in flds:
+            key = f"{sec}.{f.name}"
+            if f.name in derived:
+                values[f.name] = derived[f.name]
+                continue
+            if f.name not in table and f.default is not MISSING:
+                continue  # an optional key: the field's default
+            if f.name not in table:
+                unit = pretty_unit(SI_UNITS[f.metadata['kind']])
+                hint = f"'<number> {unit}'" if unit != "-" else "a number"
+                raise ConfigError(f"{source}: missing key {key} ({f.metadata['doc']}); "
+                                  f"give it as {hint}")
+            raw = table[f.name]
+            try:
+                values[f.name] = parse_quantity(raw, f.metadata["kind"])
+            except QuantityError as exc:
+                raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+        try:
+            sections[sec] = cls(**values)
+        except ParameterError as exc:
+            raw = table.get(exc.key, exc.value)
+            raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
+                              f"must be {exc.allowed}") from None
+    if EnvironmentParameters.SECTION in data:
+        sections["environment"] = environment_from_dict(
+            data[EnvironmentParameters.SECTION], source,
+            Path.cwd() if base_dir is None else Path(base_dir))
+    scenario = Scenario(name=name, **sections)
+    try:
+        scenario = resolve_unsteady_derivative(scenario)
+    except ParameterError as exc:
+        raise ConfigError(f"{source}: {exc.section}.{exc.key} = "
+                          f"{data['aero'].get(exc.key, exc.value)!r} is not allowed: must be "
+                          f"{exc.allowed}") from None
+    check_plausibility(scenario, written=data)
+    return scenario
+
+
+def _derived_keys(source: str, sec: str, table: dict) -> dict:
+    """Placeholders of the keys that another key of the section gives: [aero]
+    ``damping_total`` when ``unsteady_derivative_nd`` is given (the two are one
+    quantity; :func:`chutedyn.model.params.resolve_unsteady_derivative` sets the total)."""
+    if sec != "aero" or "unsteady_derivative_nd" not in table:
+        return {}
+    if "damping_total" in table:
+        raise ConfigError(f"{source}: aero.damping_total = {table['damping_total']!r} and "
+                          f"aero.unsteady_derivative_nd = {table['unsteady_derivative_nd']!r}"
+                          " are both given: give one (the dimensional total of Eq. 25, or "
+                          "the canopy's nondimensional unsteady derivative per D_0 / (2 V))")
+    return {"damping_total": 0.0}  # replaced by the total the derivative implies
+
+
+def environment_from_dict(table, source: str, base_dir: Path) -> EnvironmentParameters:
+    """The validated [environment] section ``table`` (keys :data:`ENVIRONMENT_KEYS`).
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key, the value and what is allowed.
+    """
+    sec = EnvironmentParameters.SECTION
+    if not isinstance(table, dict):
+        raise ConfigError(f"{source}: {sec} must be a table [{sec}], not {table!r}")
+    extra = sorted(set(table) - set(ENVIRONMENT_KEYS))
+    if extra:
+        raise ConfigError(f"{source}: unknown key {sec}.{extra[0]}; allowed keys in [{sec}] "
+                          f"are {', '.join(ENVIRONMENT_KEYS)}")
+    values = {"density": table.get("density")}
+    for key, kind in (("wind_speed", "velocity"), ("wind_from", "angle")):
+        if key in table:
+            values[key] = _quantity(source, f"{sec}.{key}", table[key], kind)
+    if "wind_profile" in table:
+        raw = table["wind_profile"]
+        key = f"{sec}.wind_profile"
+        if "wind_speed" in values or "wind_from" in values:
+            raise ConfigError(f"{source}: {key} = {raw!r} is not allowed: must be left out "
+                              "when wind_speed and wind_from give a constant wind")
+        if isinstance(raw, str):
+            values["wind_profile"] = _profile_csv(source, key, base_dir / raw)
+        elif isinstance(raw, list) and all(isinstance(row, dict) for row in raw):
+            values["wind_profile"] = _profile_rows(source, key, raw)
+        else:
+            raise ConfigError(f"{source}: {key} = {raw!r} is not allowed: must be the path "
+                              "of a CSV file or an array of tables [[environment.wind_profile]]"
+                              " with keys altitude, speed, from")
+    try:
+        return EnvironmentParameters(**values)
+    except ParameterError as exc:
+        raw = table.get(exc.key, exc.value)
+        raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
+                          f"must be {exc.allowed}") from None
+
+
+def _quantity(source, key, raw, kind) -> float:
+    try:
+        return parse_quantity(raw, kind)
+    except QuantityError as exc:
+        raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+
+
+def _profile_rows(source, key, rows):
+    """``(altitude, speed, from)`` lists [SI] of inline rows ``{altitude, speed, from}``."""
+    cols = {c: [] for c in PROFILE_COLUMNS}
+    for i, row in enumerate(rows):
+        if set(row) != set(PROFILE_COLUMNS):
+            raise ConfigError(f"{source}: {key}[{i}] has keys {', '.join(sorted(row))}; each "
+                              f"row needs exactly {', '.join(PROFILE_COLUMNS)}")
+        for c, kind in PROFILE_COLUMNS.items():
+            cols[c].append(_quantity(source, f"{key}[{i}].{c}", row[c], kind))
+    return tuple(cols.values())
+
+
+def _profile_csv(source, key, path: Path):
+    """``(altitude, speed, from)`` lists [SI] of a CSV file with headers ``name [unit]``."""
+    where = f"{source}: {key} = {str(path)!r}"
+    try:
+        text = read_text(path)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {key}: {exc}") from None
+    lines = [r for r in csv.reader(io.StringIO(text, newline=""))
+             if r and any(c.strip() for c in r)]
+    if not lines:
+        raise ConfigError(f"{where}: the file is empty")
+    factors = {}
+    for col, cell in enumerate(lines[0]):
+        m = re.fullmatch(r"\s*(\w+)\s*\[(.+)\]\s*", cell)
+        name = m.group(1) if m else cell.strip()
+        if name not in PROFILE_COLUMNS or m is None or name in factors:
+            raise ConfigError(f"{where}: column {cell!r} is not allowed: the header must be "
+                              "altitude [unit], speed [unit], from [unit], e.g. "
+                              "'altitude [ft],speed [kn],from [deg]'")
+        try:
+            factors[name] = (col, parse_unit(m.group(2), PROFILE_COLUMNS[name]))
+        except QuantityError as exc:
+            raise ConfigError(f"{where}: column {cell!r}: {exc}") from None
+    missing = [c for c in PROFILE_COLUMNS if c not in factors]
+    if missing:
+        raise ConfigError(f"{where}: no column {missing[0]!r}; the header must name "
+                          f"{', '.join(PROFILE_COLUMNS)} with their units")
+    cols = {c: [] for c in PROFILE_COLUMNS}
+    for line_no, row in enumerate(lines[1:], start=2):
+        for c, (col, factor) in factors.items():
+            try:
+                value = float(row[col])
+            except (IndexError, ValueError):
+                value = math.nan
+            if not math.isfinite(value):
+                raise ConfigError(f"{where}: line {line_no}, column {c!r}: "
+                                  f"{(row[col:col + 1] or [''])[0]!r} is not a finite number")
+            cols[c].append(value * factor)
+    return tuple(cols.values())
+
+
+def load_scenario(path) -> Scenario:
+    """Read and validate a scenario TOML file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML file.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is not valid TOML, or has invalid content.
+    """
+    path = Path(path)
+    data, _ = read_toml(path)
+    return scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
+
+
+def scenario_to_toml(scenario: Scenario, units: str = "us") -> str:
+    """Write a scenario as TOML text, each value with its unit in system ``units``.
+
+    The text reads back with :func:`load_scenario` to the same scenario (to the
+    printed number of digits). Each key is followed by a comment with its paper
+    symbol and meaning.
+    """
+    lines = [f"# chutedyn scenario{(' ' + scenario.name) if scenario.name else ''}", ""]
+    for sec in SECTIONS:
+        obj = getattr(scenario, sec)
+        if obj is None:
+            continue
+        lines.append(f"[{sec}]")
+        for f in _section_fields(type(obj)):
+            kind = f.metadata["kind"]
+            value = getattr(obj, f.name)
+            if value is None or (f.name == "damping_total"
+                                 and getattr(obj, "unsteady_derivative_nd", None) is not None):
+                continue  # left out, or given by the nondimensional derivative
+            if kind == "dimensionless":
+                text = f"{value}" if f.metadata["check"] == "count" else f"{value:.10g}"
+            else:
+                u = "us" if units == "us" else "si"
+                if kind in ("angle",):
+                    text = f'"{value * 180 / 3.141592653589793:.10g} deg"'
+                else:
+                    text = f'"{format_si(value, kind, u, digits=10)}"'
+            doc = f.metadata["doc"].split(" [")[0]
+            lines.append(f"{f.name} = {text}  # {f.metadata['symbol']}: {doc}")
+        lines.append("")
+    if scenario.environment is not None:
+        lines += _environment_toml(scenario.environment, "us" if units == "us" else "si")
+    return "\n".join(lines)
+
+
+def _environment_toml(env: EnvironmentParameters, units: str) -> list[str]:
+    """TOML lines of the [environment] section (wind profile rows inline)."""
+    def deg(x):
+        return f'"{math.degrees(x):.10g} deg"'
+
+    def speed(x):
+        return f'"{format_si(x, "velocity", units, digits=10)}"'
+
+    lines = [f"[{env.SECTION}]"]
+    if env.density is not None:
+        lines.append(f'density = "{env.density}"')
+    if env.wind_speed is not None:
+        lines.append(f"wind_speed = {speed(env.wind_speed)}")
+        lines.append(f"wind_from = {deg(env.wind_from)}  # clockwise from north")
+    lines.append("")
+    if env.wind_profile is not None:
+        for h, v, d in zip(*env.wind_profile, strict=True):
+            lines += [f"[[{env.SECTION}.wind_profile]]",
+                      f'altitude = "{format_si(h, "length", units, digits=10)}"',
+                      f"speed = {speed(v)}", f"from = {deg(d)}", ""]
+    return lines
+
+
+def describe_keys() -> str:
+    """A Markdown table of every section and key, with kind, check and meaning."""
+    rows = ["| key | symbol | unit (SI) | allowed | meaning |", "|---|---|---|---|---|"]
+    for sec, cls in SECTIONS.items():
+        for f in _section_fields(cls):
+            m = f.metadata
+            rows.append(f"| `{sec}.{f.name}` | {m['symbol']} | "
+                        f"{pretty_unit(SI_UNITS[m['kind']])} | {CHECKS[m['check']]} | "
+                        f"{m['doc'].split(' [')[0]} |")
+    for key, (symbol, unit, allowed, doc) in ENVIRONMENT_KEYS.items():
+        rows.append(f"| `{EnvironmentParameters.SECTION}.{key}` | {symbol} | {unit} | {allowed} "
+                    f"| {doc} |")
+    return "\n".join(rows)

@@ -1,0 +1,304 @@
+"""The choices of a simulation: model options, solver settings and the start (SI).
+
+Three frozen dataclasses, each validated on construction (a :class:`ChutedynError` names
+the field, the value and what is allowed):
+
+- :class:`ModelOptions`: what is flown -- capsule, canopy aerodynamics, density, wind;
+- :class:`SolverOptions`: how it is integrated -- tolerances, output spacing, step limit,
+  trim solver, method. A setting left ``None`` takes the model's default
+  (:data:`SOLVER_DEFAULTS`, :meth:`SolverOptions.for_model`);
+- :class:`InitialCondition`: where it starts (Sec. IV.B by default).
+
+:func:`chutedyn.simulate` takes all three for every model (:data:`MODELS`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from chutedyn.base.errors import ChutedynError, named, setting
+from chutedyn.base.limits import check_duration
+
+# the one default canopy model and the form of its unsteady term, re-exported here
+from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS  # noqa: F401
+from chutedyn.model.params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
+
+#: The models of :func:`chutedyn.simulate`: the nonlinear dumbbell (Eqs. 13, 16-19, 22),
+#: the paper's reduced dumbbell (Eqs. 13, 26, 29; Figs. 11-12) and the multibody model
+#: (docs/multibody.md).
+MODELS = ("dumbbell", "reduced", "multibody")
+
+CAPSULES = ("particle", "rigid")
+TRIM_SOLVERS = ("interpreted", "compiled")
+
+#: Each model's solver defaults, and the settings it has: the dumbbells integrate with
+#: SciPy's ``solve_ivp`` (DOP853 by default, or LSODA), the multibody model with its
+#: compiled Dormand-Prince 5(4) (:mod:`chutedyn.simulation.multibody.integrator`), which alone has a
+#: step limit and a trim solver.
+SOLVER_DEFAULTS = {
+    "dumbbell": {"rtol": 1e-10, "atol": 1e-10, "method": "DOP853", "methods": ("DOP853", "LSODA")},
+    "reduced": {"rtol": 1e-10, "atol": 1e-10, "method": "DOP853", "methods": ("DOP853", "LSODA")},
+    "multibody": {"rtol": 1e-6, "atol": 1e-6, "method": "DOPRI5", "methods": ("DOPRI5",),
+                  "max_steps": 2_000_000, "trim": "interpreted"},
+}
+
+#: Every method a model offers.
+METHODS = tuple(dict.fromkeys(m for d in SOLVER_DEFAULTS.values() for m in d["methods"]))
+
+#: Sec. IV.B's start: B* at 4,500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s.
+SEC4B_ALTITUDE, SEC4B_THETA_DOT = 4500 * 0.3048, 0.02
+
+
+def _refuse(owner: str, name: str, value, allowed: str):
+    raise ChutedynError(f"{setting(f'{owner}.{name}', repr(value))} is not allowed: must be "
+                        f"{allowed}")
+
+
+def _number(owner: str, name: str, value, positive: bool = False) -> None:
+    """Refuse ``value`` unless it is a finite number (> 0 with ``positive``)."""
+    ok = not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
+    if not ok or (positive and value <= 0):
+        _refuse(owner, name, value, "a finite number > 0" if positive else "a finite number")
+
+
+def _choice(owner: str, name: str, value, allowed, none: bool = False) -> None:
+    """Refuse ``value`` unless it is one of ``allowed`` (or ``None`` with ``none``)."""
+    if not (value is None and none) and value not in allowed:
+        words = ", ".join(map(repr, allowed)) + (" or None" if none else "")
+        _refuse(owner, name, value, f"one of {words}")
+
+
+@dataclass(frozen=True, eq=False)
+class ModelOptions:
+    """What a simulation flies, beyond the scenario's numbers.
+
+    Parameters
+    ----------
+    capsule : {"particle", "rigid"}
+        3-DOF particle or 6-DOF rigid body (the multibody model only; needs the
+        scenario's [capsule] section). The dumbbells' capsule is a particle.
+    aero : str
+        Canopy coefficient model: ``"linear"`` (Eq. 19) or ``"cubic"`` (calibrated from
+        [aero]; :data:`DEFAULT_AERO`), a shipped table name (``"stable"``,
+        ``"unstable"``), or the path of a CSV table
+        (:func:`chutedyn.model.aero_tables.read_table`). The reduced dumbbell is linear by
+        definition (Eqs. 26, 29): it takes ``"linear"`` or ``"cubic"``, whose linearisation
+        about the trim is Eq. 19 (same trim, same slope), and flies Eq. 19.
+    density : {"constant", "us1976"} or None
+        Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
+        US Standard Atmosphere 1976 (not the reduced dumbbell); ``None``: the scenario's
+        [environment] density, else constant.
+    wind : None, 3 floats, or (h, w) arrays
+        Air velocity in N [m/s]: constant ``(w1, w2, w3)``, or tabulated against altitude
+        [m] (:func:`chutedyn.core.atmosphere.make_environment`; the multibody model
+        only); ``None``: the scenario's [environment] wind, else calm. The planar
+        dumbbells take a constant wind in their plane, ``w2 = 0``.
+    apparent_mass : bool
+        Give each canopy the apparent (added) mass of the scenario's [apparent_mass]
+        section (:class:`~chutedyn.model.params.ApparentMassParameters`; the nonlinear dumbbell
+        and the multibody model, docs/apparent-mass.md). Default ``False``: the paper's
+        model, the entrapped air in m_C alone.
+    unsteady_form : {"additive", "lag"}
+        Form of the canopies' unsteady term (Eq. 19) on a nonlinear curve (the nonlinear
+        dumbbell and the multibody model): ``"lag"`` (:data:`DEFAULT_UNSTEADY_FORM`) evaluates the
+        curve at the lagged angle ``alpha + tau alpha_dot``, ``tau = C_N_alpha_dot /
+        C_N_alpha`` (:func:`chutedyn.core.aero_models.unsteady_coefficients`), so that the
+        unsteady force follows the curve's local slope and is bounded with it;
+        ``"additive"`` adds ``C_N_alpha_dot alpha_dot`` to ``C_N(alpha)`` at every angle.
+        Both are Eq. 19 on the linear curve and about any trim (docs/dumbbell.md).
+    """
+
+    capsule: str = "particle"
+    aero: str = DEFAULT_AERO
+    density: str | None = None
+    wind: object = None
+    apparent_mass: bool = False
+    unsteady_form: str = DEFAULT_UNSTEADY_FORM
+
+    def __post_init__(self):
+        from chutedyn.core.atmosphere import wind_on_grid
+        from chutedyn.model.aero_tables import TABLES
+
+        owner = "ModelOptions"
+        _choice(owner, "capsule", self.capsule, CAPSULES)
+        if not isinstance(self.aero, str) or not (
+                self.aero in ("linear", "cubic") or self.aero in TABLES
+                or self.aero.lower().endswith(".csv")):
+            _refuse(owner, "aero", self.aero,
+                    f"'linear', 'cubic', {', '.join(map(repr, TABLES))} or a CSV table file")
+        _choice(owner, "density", self.density, DENSITY_MODELS, none=True)
+        if not isinstance(self.apparent_mass, bool):
+            _refuse(owner, "apparent_mass", self.apparent_mass, "True or False")
+        _choice(owner, "unsteady_form", self.unsteady_form, UNSTEADY_FORMS)
+        try:
+            wind_on_grid(np.zeros(1), self.wind)
+        except (ChutedynError, TypeError, ValueError):
+            _refuse(owner, "wind", self.wind, "None, three finite components (w1, w2, w3) "
+                    "[m/s] or a table (h, w) of increasing altitudes [m] and 3 components each")
+
+    def replace(self, **changes) -> ModelOptions:
+        """A copy with ``changes`` applied, validated again unless only the wind changes
+        (a Monte Carlo sample's, checked where it is tabulated,
+        :func:`chutedyn.core.atmosphere.make_environment`)."""
+        new = copy_with(self, changes)
+        if changes.keys() - {"wind"}:
+            new.__post_init__()
+        return new
+
+    def resolved(self, scenario: Scenario) -> ModelOptions:
+        """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
+        where they are ``None`` (constant density and calm air where it has none)."""
+        if self.density is not None and self.wind is not None:
+            return self
+        env = scenario.environment or EnvironmentParameters()
+        return self.replace(density=self.density or env.density or "constant",
+                            wind=self.wind if self.wind is not None else env.wind)
+
+
+#: The paper's canopy curve, the linear Eq. 19 (``aero="linear"``), in place of the default
+#: :data:`DEFAULT_AERO`: the options of every run that reproduces or stands for the paper's
+#: model (Sec. IV.B, the flight-test comparison of Table 3's cases, the damping budget,
+#: whose terms are written with C_N_alpha).
+PAPER_OPTIONS = ModelOptions(aero="linear")
+
+
+@dataclass(frozen=True, eq=False)
+class SolverOptions:
+    """How a simulation is integrated; ``None`` takes the model's default.
+
+    Parameters
+    ----------
+    rtol, atol : float or None
+        Relative and absolute error tolerances (> 0); defaults 1e-10 for the dumbbells,
+        1e-6 for the multibody model (:data:`SOLVER_DEFAULTS`).
+    dt_out : float
+        Output spacing [s] (> 0): rows at ``k dt_out``, and the ground contact.
+    max_steps : int or None
+        Limit on the multibody integrator's step attempts (default 2,000,000).
+    trim : {"interpreted", "compiled"} or None
+        How the multibody steady-descent solver runs (:func:`chutedyn.simulation.multibody.trim.
+        solve_trim`; the result is the same to its tolerance): ``"interpreted"`` (the
+        default) for single runs, ``"compiled"`` where many trims amortise about 12 s of
+        compilation (Monte Carlo: 0.3 ms a trim instead of about 15 ms).
+    method : {"DOP853", "LSODA", "DOPRI5"} or None
+        Integration method: ``solve_ivp``'s DOP853 (default) or LSODA for the dumbbells,
+        the compiled DOPRI5 for the multibody model.
+    """
+
+    rtol: float | None = None
+    atol: float | None = None
+    dt_out: float = 0.1
+    max_steps: int | None = None
+    trim: str | None = None
+    method: str | None = None
+
+    def __post_init__(self):
+        owner = "SolverOptions"
+        for name in ("rtol", "atol"):
+            if getattr(self, name) is not None:
+                _number(owner, name, getattr(self, name), positive=True)
+        _number(owner, "dt_out", self.dt_out, positive=True)
+        steps = self.max_steps
+        if steps is not None and (isinstance(steps, bool) or not isinstance(steps, int)
+                                  or steps < 1):
+            _refuse(owner, "max_steps", steps, "a whole number >= 1 or None")
+        _choice(owner, "trim", self.trim, TRIM_SOLVERS, none=True)
+        _choice(owner, "method", self.method, METHODS, none=True)
+
+    def replace(self, **changes) -> SolverOptions:
+        """A copy with ``changes`` applied (validated again)."""
+        new = copy_with(self, changes)
+        new.__post_init__()
+        return new
+
+    def for_model(self, model: str) -> SolverOptions:
+        """A copy with every ``None`` setting of ``model`` filled in from its defaults.
+
+        Raises
+        ------
+        ChutedynError
+            If a setting does not apply to ``model`` (a step limit or trim solver for a
+            dumbbell, a method the model does not offer).
+        """
+        _choice("simulate", "model", model, MODELS)
+        defaults = SOLVER_DEFAULTS[model]
+        for name in ("max_steps", "trim"):
+            if getattr(self, name) is not None and name not in defaults:
+                _refuse("SolverOptions", name, getattr(self, name),
+                        f"None with model {model!r} (a setting of the multibody model)")
+        if self.method is not None:
+            _choice("SolverOptions", "method", self.method, defaults["methods"])
+        return copy_with(self, {k: v for k, v in defaults.items()
+                                if k != "methods" and getattr(self, k) is None})
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    """Start of a run (SI): B* altitude, swing angle and rate, B* velocity.
+
+    Parameters
+    ----------
+    altitude : float
+        Altitude of the mass centre B* [m] (> 0); default Sec. IV.B's 4,500 ft.
+    theta : float
+        Swing angle [rad] (Table 1); default 0.
+    theta_dot : float
+        Swing rate [rad/s]; default Sec. IV.B's 0.02 rad/s.
+    velocity : (float, float) or None
+        ``(v1, v3)`` of B* relative to the air [m/s]; ``None`` for the model's steady
+        descent (its trim velocity).
+    """
+
+    altitude: float = SEC4B_ALTITUDE
+    theta: float = 0.0
+    theta_dot: float = SEC4B_THETA_DOT
+    velocity: tuple | None = None
+
+    def __post_init__(self):
+        owner = "InitialCondition"
+        for name in ("altitude", "theta", "theta_dot"):
+            _number(owner, name, getattr(self, name), positive=name == "altitude")
+        if self.velocity is not None:
+            v = self.velocity
+            if not isinstance(v, tuple | list) or len(v) != 2:
+                _refuse(owner, "velocity", v, "(v1, v3) [m/s] or None")
+            for k, name in enumerate(("velocity[0]", "velocity[1]")):
+                _number(owner, name, v[k])
+
+    @classmethod
+    def sec4b(cls, case: str) -> InitialCondition:
+        """The paper's Sec. IV.B start of preset ``case`` (its printed velocity)."""
+        from chutedyn.model.presets import sec4b_start
+
+        return cls(**sec4b_start(case))
+
+
+def end_time(until, altitude: float, descent_rate: float) -> tuple[float, bool]:
+    """The end time [s] of a run and whether the ground ends it.
+
+    Parameters
+    ----------
+    until : "ground" or float
+        Stop at ground contact, or at this time [s] (:func:`chutedyn.base.limits.check_duration`).
+    altitude, descent_rate : float
+        Start altitude [m] and steady descent rate [m/s]: a run to the ground ends by
+        three times the steady descent and two minutes more.
+
+    Returns
+    -------
+    t_end : float
+    ground : bool
+    """
+    if isinstance(until, str) and until == "ground":
+        return 3.0 * altitude / max(descent_rate, 1e-3) + 120.0, True
+    return check_duration(named("until"), until), False
+
+
+def request_text(ground: bool, t_end: float, dt_out: float) -> str:
+    """A run's output request as a size error quotes it (:mod:`chutedyn.base.limits`)."""
+    span = f"a descent of up to {t_end:.4g} s" if ground else setting("until", f"{t_end:g} s")
+    return f"{span} at {setting('dt_out', f'{dt_out:g} s')}"
+

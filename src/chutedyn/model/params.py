@@ -1,0 +1,683 @@
+"""Validated, frozen parameter dataclasses (SI inside).
+
+Each dataclass is one section of a scenario TOML file; each field is one key and
+carries in its metadata the *kind* of quantity (see :data:`chutedyn.base.units.SI_UNITS`),
+the check it must pass, the paper's symbol and a one-line description. The same
+metadata drive validation here, the TOML reader (:mod:`chutedyn.model.config`), the TOML
+writer and the documentation, so that they cannot drift.
+
+Fields may hold NumPy arrays instead of floats: every check is element-wise, and
+the analysis functions broadcast (a sweep is ``dataclasses.replace`` with an array).
+Values are SI: m, kg, N, s, rad.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field, fields, replace
+from functools import cache
+
+import numpy as np
+
+from chutedyn.base.errors import ChutedynError, ChutedynWarning
+
+#: Checks a field can carry, with the words that say what they allow.
+CHECKS = {
+    "positive": "a finite number > 0",
+    "nonnegative": "a finite number >= 0",
+    "finite": "a finite number",
+    "count": "a whole number >= 1",
+    "trim": "an angle in [0, 90) deg",
+}
+
+
+class ParameterError(ChutedynError):
+    """A parameter value is not allowed.
+
+    Attributes
+    ----------
+    section : str
+        The dataclass' TOML section (``"system"``, ``"aero"``, ...).
+    key : str
+        The field name, which is also the TOML key.
+    value : object
+        The rejected value (SI).
+    allowed : str
+        What values are allowed.
+    """
+
+    def __init__(self, section: str, key: str, value, allowed: str):
+        self.section, self.key, self.value, self.allowed = section, key, value, allowed
+        super().__init__(f"{section}.{key} = {value!r} is not allowed: must be {allowed}")
+
+
+def qfield(kind: str, check: str, symbol: str, doc: str, **kw):
+    """Declare a parameter field with its quantity kind, check, paper symbol and doc."""
+    return field(metadata={"kind": kind, "check": check, "symbol": symbol, "doc": doc}, **kw)
+
+
+#: The rule of each check on finite values, for a float or an array alike (element-wise).
+_RULES = {
+    "positive": lambda x: x > 0,
+    "nonnegative": lambda x: x >= 0,
+    "finite": lambda x: True,
+    "count": lambda x: (x >= 1) & (x == np.floor(x)),
+    "trim": lambda x: (x >= 0) & (x < np.pi / 2),
+}
+
+
+def check_value(section: str, name: str, value, check: str):
+    """Return ``value`` as float or read-only float array, or raise ParameterError.
+
+    ``check`` is a key of :data:`CHECKS`; ``section`` and ``name`` name the value in the
+    error (``section.name = value is not allowed: must be ...``).
+
+    A Python float or int (a Monte Carlo sample's value, a TOML number) is checked without
+    building an array: the same rule, a few microseconds less per field.
+    """
+    if isinstance(value, bool):
+        raise ParameterError(section, name, value, CHECKS[check])
+    if type(value) is float or type(value) is int:
+        x = float(value)
+        if not (math.isfinite(x) and _RULES[check](x)):
+            raise ParameterError(section, name, x, CHECKS[check])
+        return int(x) if check == "count" else x
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(section, name, value, CHECKS[check]) from None
+    ok = np.isfinite(arr) & _RULES[check](arr)
+    if not np.all(ok):
+        bad = arr if arr.ndim == 0 else arr[~ok].flat[0]
+        raise ParameterError(section, name, float(bad), CHECKS[check])
+    if arr.ndim == 0:
+        return int(arr) if check == "count" else float(arr)
+    arr.setflags(write=False)
+    return arr
+
+
+@cache
+def _checks(cls) -> dict:
+    """``{field name: its check, or None}`` of the dataclass ``cls``."""
+    return {f.name: f.metadata.get("check") for f in fields(cls)}
+
+
+def copy_with(obj, changes: dict):
+    """A copy of the frozen dataclass instance ``obj`` with the fields ``changes`` set.
+
+    The copy is made without ``__init__`` (and so without ``__post_init__``), which costs
+    a fraction of :func:`dataclasses.replace`: the caller checks what it changes. Only
+    for dataclasses whose instance dictionary holds their fields alone.
+
+    Raises
+    ------
+    TypeError
+        If a name in ``changes`` is not a field of ``obj`` (as
+        :func:`dataclasses.replace`).
+    """
+    cls = type(obj)
+    names = _checks(cls)
+    for name in changes:
+        if name not in names:
+            raise TypeError(f"{cls.__name__} has no field {name!r}")
+    new = object.__new__(cls)
+    new.__dict__.update(obj.__dict__)
+    new.__dict__.update(changes)
+    return new
+
+
+class _Validated:
+    """Mixin: validate every :func:`qfield` on construction."""
+
+    SECTION = ""
+
+    def __post_init__(self):
+        self._check_fields(_checks(type(self)))
+        self._check_relations()
+
+    def _check_fields(self, names):
+        """Check the fields ``names`` (:func:`check_value`) and store the checked values."""
+        checks = _checks(type(self))
+        for name in names:
+            if checks[name] is not None and getattr(self, name) is not None:
+                object.__setattr__(self, name, check_value(self.SECTION, name,
+                                                           getattr(self, name), checks[name]))
+
+    def _check_relations(self):
+        """Cross-field checks; overridden where a section has them."""
+
+    def replace(self, **changes):
+        """Return a copy with ``changes`` applied.
+
+        The changed fields are checked (:func:`check_value`), then the relations between
+        fields; the others were checked when this instance was made.
+        """
+        new = copy_with(self, changes)
+        new._check_fields(changes)
+        new._check_relations()
+        return new
+
+
+@dataclass(frozen=True, eq=False)
+class SystemParameters(_Validated):
+    """Mass and geometry of the capsule-parachute system (paper Sec. III.A, Table 2).
+
+    All values SI: m, m^2, N, kg, m/s^2.
+    """
+
+    SECTION = "system"
+
+    parachute_count: int = qfield("dimensionless", "count", "N_p",
+                                  "number of parachutes in the cluster (the paper: 2)")
+    reference_area: float = qfield("area", "positive", "S_ref",
+                                   "reference area of one parachute [m^2]")
+    riser_length: float = qfield("length", "positive", "L",
+                                 "distance from P_C to P_L [m]")
+    capsule_weight: float = qfield("force", "positive", "W_L", "capsule weight [N]")
+    parachute_dry_weight: float = qfield("force", "nonnegative", "W_C",
+                                         "dry weight of all parachutes together [N]")
+    parachute_mass: float = qfield("mass", "positive", "m_C",
+                                   "mass of all parachutes, dry plus entrapped air [kg]")
+    gravity: float = qfield("acceleration", "positive", "g",
+                            "gravitational acceleration [m/s^2]")
+
+    def _check_relations(self):
+        # m_C includes the dry mass W_C/g: the entrapped-air mass cannot be negative.
+        air = self.parachute_mass * self.gravity - self.parachute_dry_weight
+        if (air < 0).any() if isinstance(air, np.ndarray) else air < 0:  # a sweep, or a float
+            raise ParameterError(
+                self.SECTION, "parachute_mass", self.parachute_mass,
+                "at least the dry mass parachute_dry_weight/gravity (entrapped air >= 0)")
+
+
+@dataclass(frozen=True, eq=False)
+class AeroParameters(_Validated):
+    """Parachute aerodynamics about trim (paper Sec. III.E, Eqs. 17-19, 25).
+
+    Coefficients are those of one parachute; angles in rad, damping in s/rad.
+
+    The damping is given one of two ways: ``damping_total``, the paper's dimensional
+    ``(C_N_alpha_dot)_tot`` (Eq. 25; the presets), or ``unsteady_derivative_nd``, the
+    canopy's unsteady derivative made nondimensional by ``D_0 / (2 V_inf)``
+    (:func:`chutedyn.core.aerodynamics.unsteady_derivative_from_nondimensional`), which
+    stays a property of the canopy when speed, density, size or canopy count change. With
+    ``unsteady_derivative_nd`` set, ``damping_total`` holds the total it implies for the
+    scenario (:func:`resolve_unsteady_derivative`, applied where a scenario is read or its
+    values changed), so that every model reads one number.
+    """
+
+    SECTION = "aero"
+
+    axial_force_coefficient: float = qfield("dimensionless", "positive", "C_A",
+                                            "axial force coefficient of one parachute")
+    normal_force_slope: float = qfield("per_angle", "finite", "C_N_alpha",
+                                       "normal force slope at trim [1/rad]")
+    damping_total: float = qfield("time_per_angle", "finite", "(C_N_alpha_dot)_tot",
+                                  "total aerodynamic damping, Eq. 25 [s/rad]")
+    trim_angle: float = qfield("angle", "trim", "alpha_0", "trim angle of attack [rad]")
+    unsteady_derivative_nd: float | None = qfield(
+        "dimensionless", "finite", "(C_N_alpha_dot)_nd",
+        "the canopy's unsteady normal-force derivative per D_0 / (2 V_inf); instead of "
+        "damping_total (optional)", default=None)
+
+    def _check_fields(self, names):
+        # unsteady_derivative_nd is optional: None leaves it out (damping_total is given)
+        super()._check_fields([n for n in names if not (
+            n == "unsteady_derivative_nd" and self.unsteady_derivative_nd is None)])
+
+
+@dataclass(frozen=True, eq=False)
+class FlightParameters(_Validated):
+    """Flight condition of the simulations (paper Sec. IV.B); optional section [flight].
+
+    The air density of a constant-density run follows from equilibrium,
+    ``rho = 2 q_inf / V_inf^2`` with ``q_inf`` from ``W_tot = n_p q_inf S_ref C_A``.
+    """
+
+    SECTION = "flight"
+
+    airspeed: float = qfield("velocity", "positive", "V_inf",
+                             "speed of the pivot point Q in steady descent, Eq. 20 [m/s]")
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A complete scenario: the sections of one TOML file.
+
+    Attributes
+    ----------
+    system : SystemParameters
+    aero : AeroParameters
+    flight : FlightParameters or None
+        Optional [flight] section (needed by the simulations).
+    riser, cluster, capsule : RiserParameters, ClusterParameters, CapsuleParameters or None
+        Optional sections of the multibody model (:mod:`chutedyn.simulation.multibody`).
+    apparent_mass : ApparentMassParameters or None
+        Optional [apparent_mass] section: the canopies' added-mass coefficients, used when
+        a simulation turns the model on (``ModelOptions(apparent_mass=True)``).
+    environment : EnvironmentParameters or None
+        Optional [environment] section: density model and wind of the multibody model.
+    name : str
+        A label (the preset letter or the file name).
+    """
+
+    system: SystemParameters
+    aero: AeroParameters
+    flight: FlightParameters | None = None
+    name: str = ""
+    riser: RiserParameters | None = None
+    cluster: ClusterParameters | None = None
+    capsule: CapsuleParameters | None = None
+    environment: EnvironmentParameters | None = None
+    apparent_mass: ApparentMassParameters | None = None
+
+    def replace(self, **changes):
+        """Return a copy with whole sections (or the name) replaced."""
+        return copy_with(self, changes)
+
+
+#: The scenario sections, in file order: TOML section name -> dataclass.
+SECTIONS: dict[str, type] = {
+    "system": SystemParameters,
+    "aero": AeroParameters,
+    "flight": FlightParameters,
+}
+
+#: Sections a file may leave out (the scenario then has ``None`` there).
+OPTIONAL_SECTIONS = frozenset({"flight"})
+
+
+@dataclass(frozen=True, eq=False)
+class RiserParameters(_Validated):
+    """Riser lines of the multibody model; optional section [riser].
+
+    Each riser is a massless, tension-only spring-damper from the capsule's attachment
+    point to one canopy, ``T = max(0, k (l - l0) + c dl/dt)``; ``l0`` is derived so that
+    the loaded length in steady descent is ``riser_length / cos(flyout_angle)``.
+    """
+
+    SECTION = "riser"
+
+    stiffness: float = qfield("stiffness", "positive", "k", "axial stiffness of one riser [N/m]")
+    damping: float = qfield("damping", "nonnegative", "c", "axial damping of one riser [N s/m]")
+
+
+@dataclass(frozen=True, eq=False)
+class ClusterParameters(_Validated):
+    """Flyout and canopy-canopy contact of the multibody model; optional section [cluster].
+
+    The canopies push each other apart by a contact repulsion that never pulls and
+    vanishes beyond a range of 1.5 inflated diameters
+    (:mod:`chutedyn.core.cluster_contact`); ``flyout_angle`` sets its strength so that the
+    symmetric steady descent at that flyout is the equilibrium of the repulsion with each
+    canopy's own normal force and dry weight (docs/multibody.md, "Contact and flyout").
+    ``proximity_stiffness`` (the former spring) is optional and unused: a file that
+    gives it still reads, and the multibody model warns.
+    ``clocking_angle`` turns the canopies about the cluster axis relative to the pendulum
+    plane n1-n3 (:func:`chutedyn.simulation.multibody.model.canopy_azimuths`): 0 is Fig. 2b's layout
+    (two canopies side by side across the plane), 90 deg puts two canopies in it.
+    """
+
+    SECTION = "cluster"
+
+    flyout_angle: float = qfield("angle", "trim", "psi",
+                                 "angle of each riser from the cluster axis, steady descent [rad]")
+    clocking_angle: float = qfield("angle", "finite", "phi_c",
+                                   "turn of the cluster about its axis from the reference "
+                                   "layout, from n1 towards n2 (optional, default 0) [rad]",
+                                   default=0.0)
+    proximity_stiffness: float | None = qfield(
+        "stiffness", "nonnegative", "k_p",
+        "deprecated: read and ignored with a warning (the canopies are held apart by "
+        "their contact) [N/m]",
+        default=None)
+    contact_range: float | None = qfield(
+        "length", "positive", "R_c",
+        "range of the canopy-canopy repulsion (optional; left out, 1.05 D_0, an "
+        "assumption: chutedyn.core.cluster_contact.contact_range) [m]", default=None)
+
+
+@dataclass(frozen=True, eq=False)
+class CapsuleParameters(_Validated):
+    """Rigid-body capsule of the multibody model; optional section [capsule].
+
+    Body axes x, y, z coincide with n1, n2, n3 at zero attitude (z down). The inertia
+    tensor is about the mass centre, in body axes.
+
+    Capsule aerodynamics (:mod:`chutedyn.core.capsule_aero`; none in the paper, Sec.
+    III.A): ``drag_area`` is the capsule's drag area heat shield first, ``C_D S``. The
+    particle capsule (the dumbbell's P_L, the multibody particle) feels the drag
+    ``-(1/2) rho |u| C_D S u``; the rigid capsule the axial and normal force and pitching
+    moment of the shipped table (:func:`chutedyn.model.aero_tables.capsule_table`) against its
+    angle of attack, scaled to the same drag heat shield first, at the moment reference
+    point ``moment_reference_x/y/z`` (body axes, from the mass centre). 0 turns the
+    capsule's aerodynamics off (the paper's presets).
+    """
+
+    SECTION = "capsule"
+
+    inertia_xx: float = qfield("inertia", "positive", "I_xx", "moment of inertia about x [kg m^2]")
+    inertia_yy: float = qfield("inertia", "positive", "I_yy", "moment of inertia about y [kg m^2]")
+    inertia_zz: float = qfield("inertia", "positive", "I_zz", "moment of inertia about z [kg m^2]")
+    inertia_xy: float = qfield("inertia", "finite", "I_xy", "product of inertia xy [kg m^2]")
+    inertia_xz: float = qfield("inertia", "finite", "I_xz", "product of inertia xz [kg m^2]")
+    inertia_yz: float = qfield("inertia", "finite", "I_yz", "product of inertia yz [kg m^2]")
+    attachment_x: float = qfield("length", "finite", "r_x",
+                                 "riser attachment point from the mass centre, x [m]")
+    attachment_y: float = qfield("length", "finite", "r_y",
+                                 "riser attachment point from the mass centre, y [m]")
+    attachment_z: float = qfield("length", "finite", "r_z",
+                                 "riser attachment point from the mass centre, z (down) [m]")
+    drag_area: float = qfield("area", "nonnegative", "C_D S",
+                              "capsule drag area heat shield first; 0: no capsule "
+                              "aerodynamics [m^2]")
+    moment_reference_x: float = qfield("length", "finite", "r_m,x",
+                                       "rigid capsule's aerodynamic moment reference point "
+                                       "from the mass centre, x (optional, default 0) [m]",
+                                       default=0.0)
+    moment_reference_y: float = qfield("length", "finite", "r_m,y",
+                                       "moment reference point, y (optional, default 0) [m]",
+                                       default=0.0)
+    moment_reference_z: float = qfield("length", "finite", "r_m,z",
+                                       "moment reference point, z (down; optional, default "
+                                       "0) [m]", default=0.0)
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """The inertia tensor [kg m^2], 3 x 3, body axes (products with a minus sign)."""
+        return np.array([[self.inertia_xx, -self.inertia_xy, -self.inertia_xz],
+                         [-self.inertia_xy, self.inertia_yy, -self.inertia_yz],
+                         [-self.inertia_xz, -self.inertia_yz, self.inertia_zz]])
+
+    @property
+    def attachment(self) -> np.ndarray:
+        """Attachment point from the mass centre in body axes [m]."""
+        return np.array([self.attachment_x, self.attachment_y, self.attachment_z])
+
+    @property
+    def moment_reference(self) -> np.ndarray:
+        """Aerodynamic moment reference point from the mass centre in body axes [m]."""
+        return np.array([self.moment_reference_x, self.moment_reference_y,
+                         self.moment_reference_z])
+
+    def _check_relations(self):
+        if np.ndim(self.inertia_xx) == 0:
+            eig = np.linalg.eigvalsh(self.inertia)
+            if eig[0] <= 0 or 2 * eig.max() > eig.sum() * (1 + 1e-12):
+                raise ParameterError(self.SECTION, "inertia_xx", self.inertia_xx,
+                                     "part of a physical inertia tensor (positive principal "
+                                     "moments, each at most the sum of the other two)")
+
+
+@dataclass(frozen=True, eq=False)
+class ApparentMassParameters(_Validated):
+    """Apparent (added) mass of the canopies; optional section [apparent_mass].
+
+    Each canopy drags along outside air when it accelerates relative to the air: the mass
+    ``k rho V_enc`` along its axis (``k = axial_coefficient``) and across it
+    (``normal_coefficient``), on the volume of the air it encloses, ``V_enc = (m_C -
+    W_C / g) / rho_ref`` (:func:`chutedyn.core.dynamics.enclosed_volume`), at the local
+    density. Used only where a simulation turns it on (``ModelOptions(apparent_mass=True)``,
+    ``--apparent-mass``); docs/apparent-mass.md gives the model and its reference values.
+    """
+
+    SECTION = "apparent_mass"
+
+    axial_coefficient: float = qfield("dimensionless", "nonnegative", "k_a",
+                                      "added-mass coefficient along the canopy axis, on the "
+                                      "enclosed-air volume")
+    normal_coefficient: float = qfield("dimensionless", "nonnegative", "k_n",
+                                       "added-mass coefficient across the canopy axis, on "
+                                       "the enclosed-air volume")
+
+
+SECTIONS.update({"riser": RiserParameters, "cluster": ClusterParameters,
+                 "capsule": CapsuleParameters, "apparent_mass": ApparentMassParameters})
+OPTIONAL_SECTIONS = OPTIONAL_SECTIONS | {"riser", "cluster", "capsule", "apparent_mass"}
+
+
+#: Density models of the multibody environment (:func:`chutedyn.core.atmosphere.make_environment`).
+DENSITY_MODELS = ("constant", "us1976")
+
+
+def wind_components(speed, wind_from):
+    """Wind velocity ``(w1, w2)`` along n1 (west) and n2 (north) [m/s].
+
+    ``speed`` [m/s] and ``wind_from`` [rad], the meteorological direction the wind blows
+    *from*, clockwise from north: 0 a north wind (blowing south), pi/2 an east wind.
+    The axes are CAPDYN's and FAST's, n1 west, n2 north, n3 down (paper Sec. IV.B).
+    """
+    speed, wind_from = np.asarray(speed, dtype=float), np.asarray(wind_from, dtype=float)
+    return speed * np.sin(wind_from), -speed * np.cos(wind_from)
+
+
+@dataclass(frozen=True, eq=False)
+class EnvironmentParameters:
+    """Air of the multibody model; optional section [environment] (docs/multibody.md).
+
+    Every field may be left out (``None``): the model then uses constant density and
+    calm air. The wind is either constant (``wind_speed`` with ``wind_from``) or a
+    profile against altitude, linearly interpolated in its n1, n2 components between
+    rows and held beyond the first and last. SI: m, m/s, rad.
+
+    Attributes
+    ----------
+    density : {"constant", "us1976"} or None
+        Constant ``rho = 2 q_inf / V_inf^2`` (Sec. IV.B) or the US Standard Atmosphere 1976.
+    wind_speed, wind_from : float or None
+        Constant wind speed [m/s] and the direction it blows from, clockwise from north
+        [rad] (:func:`wind_components`).
+    wind_profile : (altitude, speed, from) arrays or None
+        Rows of altitude above the ground point O [m] (increasing), speed [m/s] and
+        direction blown from [rad].
+    """
+
+    SECTION = "environment"
+
+    density: str | None = None
+    wind_speed: float | None = None
+    wind_from: float | None = None
+    wind_profile: tuple | None = None
+
+    def __post_init__(self):
+        sec = self.SECTION
+        if self.density is not None and self.density not in DENSITY_MODELS:
+            raise ParameterError(sec, "density", self.density,
+                                 f"one of {', '.join(map(repr, DENSITY_MODELS))}")
+        constant = (self.wind_speed, self.wind_from)
+        if (constant[0] is None) != (constant[1] is None):
+            key = "wind_from" if constant[1] is None else "wind_speed"
+            raise ParameterError(sec, key, None, "given with "
+                                 f"{'wind_speed' if key == 'wind_from' else 'wind_from'} "
+                                 "(a constant wind is a speed and a direction)")
+        if constant[0] is not None:
+            if self.wind_profile is not None:
+                raise ParameterError(sec, "wind_profile", "...", "left out when wind_speed "
+                                     "and wind_from give a constant wind")
+            object.__setattr__(self, "wind_speed",
+                               check_value(sec, "wind_speed", self.wind_speed, "nonnegative"))
+            object.__setattr__(self, "wind_from",
+                               check_value(sec, "wind_from", self.wind_from, "finite"))
+        if self.wind_profile is not None:
+            object.__setattr__(self, "wind_profile", self._checked_profile(self.wind_profile))
+
+    @classmethod
+    def _checked_profile(cls, profile):
+        allowed = ("rows of altitude, speed and direction: at least two, altitudes "
+                   "increasing, speeds >= 0, all finite")
+        try:
+            h, speed, wind_from = (np.array(a, dtype=float) for a in profile)
+        except (TypeError, ValueError):
+            raise ParameterError(cls.SECTION, "wind_profile", profile, allowed) from None
+        ok = (h.ndim == 1 and h.size >= 2 and speed.shape == h.shape
+              and wind_from.shape == h.shape)
+        ok = ok and bool(np.all(np.isfinite(h)) and np.all(np.isfinite(speed))
+                         and np.all(np.isfinite(wind_from)))
+        if not (ok and np.all(np.diff(h) > 0) and np.all(speed >= 0)):
+            raise ParameterError(cls.SECTION, "wind_profile", profile, allowed)
+        for a in (h, speed, wind_from):
+            a.setflags(write=False)
+        return h, speed, wind_from
+
+    @property
+    def wind(self):
+        """The wind as :func:`chutedyn.core.atmosphere.make_environment` takes it.
+
+        ``None`` (calm), ``(w1, w2, 0)`` [m/s], or ``(h, w)`` with ``w`` of shape
+        ``(len(h), 3)``.
+        """
+        if self.wind_speed is not None:
+            w1, w2 = wind_components(self.wind_speed, self.wind_from)
+            return (float(w1), float(w2), 0.0)
+        if self.wind_profile is not None:
+            h, speed, wind_from = self.wind_profile
+            w1, w2 = wind_components(speed, wind_from)
+            return h, np.column_stack([w1, w2, np.zeros_like(h)])
+        return None
+
+    def replace(self, **changes):
+        """Return a copy with ``changes`` applied (validated again)."""
+        return replace(self, **changes)
+
+
+#: Bounds of the plausibility warnings (:func:`check_plausibility`), SI.
+PLAUSIBLE = {
+    "normal_force_slope": 5.0,           # |C_N_alpha| [1/rad]: above, a 1/deg value?
+    "trim_angle": math.radians(30.0),    # alpha_0 [rad]
+    "density_margin": 1e-3,              # rho_ref may exceed sea level by this fraction
+}
+
+
+def check_plausibility(scenario: Scenario, written: dict | None = None,
+                       warn: bool = True) -> list[str]:
+    """Warn of values that are allowed but probably not meant (:class:`ChutedynWarning`).
+
+    The checks, each on one key of a validated scenario:
+
+    - ``flight.airspeed``: the reference density it implies, ``rho = 2 q_inf / V_inf^2``
+      with ``W_tot = n_p q_inf S_ref C_A``, denser than the sea-level standard
+      1.225 kg/m^3 (by more than 0.1 %): an airspeed too low for the weight?
+    - ``aero.normal_force_slope``: ``|C_N_alpha|`` above 5 1/rad: a slope per degree
+      written per radian?
+    - ``system.riser_length``: shorter than the canopy's nominal diameter
+      ``D_0 = sqrt(4 S_ref / pi)``;
+    - ``aero.trim_angle``: above 30 deg.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        A validated scenario (one parameter set; array fields of a sweep are not checked).
+    written : dict, optional
+        The scenario's document as read (``{"system": {"riser_length": "50 ft"}, ...}``),
+        so that each message quotes the value as written; else the SI value is quoted.
+    warn : bool
+        Issue each message as a :class:`~chutedyn.base.errors.ChutedynWarning` (Python's
+        :mod:`warnings`), besides returning it.
+
+    Returns
+    -------
+    list of str
+        One message per suspicious value, naming the key, its value and why.
+    """
+    from chutedyn.base.units import format_si
+    from chutedyn.core.aerodynamics import (
+        equilibrium_dynamic_pressure,
+        flight_density,
+        nominal_diameter,
+    )
+    from chutedyn.core.atmosphere import SEA_LEVEL_DENSITY
+
+    written = written if isinstance(written, dict) else {}
+
+    def scalar(x):
+        return x is not None and np.ndim(x) == 0
+
+    def value(section, key, si, kind):
+        table = written.get(section)
+        raw = table.get(key) if isinstance(table, dict) else None
+        text = format_si(si, kind, "si", digits=4)
+        if raw is None:
+            return f"{section}.{key} = {text}"
+        return f"{section}.{key} = {raw!r}" + ("" if str(raw) == text else f" ({text})")
+
+    sysp, aero, flight = scenario.system, scenario.aero, scenario.flight
+    out = []
+    if flight is not None and all(scalar(x) for x in (
+            flight.airspeed, sysp.capsule_weight, sysp.parachute_dry_weight,
+            sysp.reference_area, aero.axial_force_coefficient, sysp.parachute_count)):
+        q_inf = equilibrium_dynamic_pressure(sysp.capsule_weight + sysp.parachute_dry_weight,
+                                             sysp.reference_area, aero.axial_force_coefficient,
+                                             sysp.parachute_count)
+        rho = float(flight_density(q_inf, flight.airspeed))
+        if rho > SEA_LEVEL_DENSITY * (1 + PLAUSIBLE["density_margin"]):
+            out.append(f"{value('flight', 'airspeed', flight.airspeed, 'velocity')} implies an "
+                       f"air density of {rho:.4g} kg/m^3 (rho = 2 q_inf / V_inf^2, W_tot = n_p "
+                       f"q_inf S_ref C_A), denser than sea level ({SEA_LEVEL_DENSITY} kg/m^3): "
+                       "is the airspeed too low for the weights, reference_area and "
+                       "axial_force_coefficient?")
+    slope = aero.normal_force_slope
+    if scalar(slope) and abs(slope) > PLAUSIBLE["normal_force_slope"]:
+        out.append(f"{value('aero', 'normal_force_slope', slope, 'per_angle')} is above "
+                   f"{PLAUSIBLE['normal_force_slope']:g} 1/rad in size: a slope per degree "
+                   "written per radian? (0.1 1/deg is 5.7 1/rad)")
+    if scalar(sysp.riser_length) and scalar(sysp.reference_area):
+        d0 = float(nominal_diameter(sysp.reference_area))
+        if sysp.riser_length < d0:
+            out.append(f"{value('system', 'riser_length', sysp.riser_length, 'length')} is "
+                       f"shorter than the canopy's nominal diameter D0 = sqrt(4 S_ref / pi) = "
+                       f"{format_si(d0, 'length', 'si', digits=4)} (from "
+                       f"{value('system', 'reference_area', sysp.reference_area, 'area')}): "
+                       "risers are normally longer than the canopy is wide")
+    trim = aero.trim_angle
+    if scalar(trim) and trim > PLAUSIBLE["trim_angle"]:
+        out.append(f"{value('aero', 'trim_angle', trim, 'angle')} is above "
+                   f"{math.degrees(PLAUSIBLE['trim_angle']):g} deg: "
+                   "parachutes trim at much smaller angles of attack (the paper's: 10 deg); "
+                   "is it the angle of attack at trim, in the right unit?")
+    if warn:
+        for message in out:
+            warnings.warn(message, ChutedynWarning, stacklevel=2)
+    return out
+
+
+def resolve_unsteady_derivative(scenario: Scenario) -> Scenario:
+    """``scenario`` with ``aero.damping_total`` the total that its
+    ``aero.unsteady_derivative_nd`` implies (unchanged when that is ``None``).
+
+    ``C_N_alpha_dot = (C_N_alpha_dot)_nd D_0 / (2 V_inf)``
+    (:func:`chutedyn.core.aerodynamics.unsteady_derivative_from_nondimensional`) and, by
+    Eq. 25, ``(C_N_alpha_dot)_tot = C_N_alpha_dot + C_N_alpha L_C / V_inf`` with
+    ``L_C = L - L_L`` (Eq. 41). Every model then recovers the same ``C_N_alpha_dot`` from
+    the total (:func:`chutedyn.core.aerodynamics.unsteady_derivative`). Arrays (a sweep)
+    are resolved element-wise.
+
+    Raises
+    ------
+    ParameterError
+        If ``unsteady_derivative_nd`` is set and the scenario has no [flight] section
+        (the reference time needs ``V_inf``).
+    """
+    aero = scenario.aero
+    if aero.unsteady_derivative_nd is None:
+        return scenario
+    if scenario.flight is None:
+        raise ParameterError("aero", "unsteady_derivative_nd", aero.unsteady_derivative_nd,
+                             "given with a [flight] section (its airspeed V_inf sets the "
+                             "reference time D_0 / (2 V_inf)), or left out for damping_total")
+    from chutedyn.core import aerodynamics, pivot
+
+    sysp, V = scenario.system, scenario.flight.airspeed
+    w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
+    l_c = sysp.riser_length - pivot.pivot_distance(
+        sysp.parachute_mass, sysp.gravity, sysp.parachute_dry_weight, w_tot,
+        aero.axial_force_coefficient, aero.normal_force_slope, sysp.riser_length)
+    unsteady = aerodynamics.unsteady_derivative_from_nondimensional(
+        aero.unsteady_derivative_nd, sysp.reference_area, V)
+    total = aerodynamics.total_damping(unsteady, aero.normal_force_slope, l_c, V)
+    if isinstance(total, np.ndarray):
+        total = np.array(total, dtype=float)
+        total.setflags(write=False)
+    else:
+        total = float(total)
+    return scenario.replace(aero=copy_with(aero, {"damping_total": total}))

@@ -1,0 +1,302 @@
+"""Compiled Dormand-Prince 5(4) integrator with dense output and a terminal event.
+
+:func:`dopri5` integrates any compiled right-hand side: the model passes its functions
+(numba compiles the integrator for them), so nothing here knows of risers or canopies;
+the multibody model's are :func:`chutedyn.simulation.multibody.physics.integrate`'s.
+
+Why adaptive DOPRI5 rather than a fixed step set by the riser frequency: the risers'
+axial mode (about 4 rad/s for the presets, 10-20 rad/s for the "stiff risers" of the
+validation) is damped out within seconds of the start, after which the step is set
+by the slow pendulum and the trajectory (error control at ``rtol``), while DOPRI5's
+stability limit ``|h lambda| < 3.3`` still keeps it stable; a fixed step would have
+to resolve the riser mode for the whole descent, several times more steps. The error
+is controlled in the RMS norm ``sqrt(mean((err / (atol + rtol max(|y0|, |y1|)))^2)) <= 1``
+and the step by Hairer's PI controller (``h_new = h min(10, max(0.2, 0.9
+err^-(0.2 - 0.75 beta) err_old^beta))``; Hairer, Norsett & Wanner, *Solving ODEs I*, II.4
+and IV.2), which avoids most rejected steps where the step is limited by stability
+rather than accuracy. ``beta = 0.06``, between DOPRI5's default 0.04 and the 0.08 Hairer
+suggests for stiffer problems: for the presets' descent it needs 12 % fewer step
+attempts than 0.04 at rtol 1e-6 and about as many at 1e-8, while 0.08 takes more steps
+at tight tolerances and 0.1 takes twice as many.
+
+Outputs are sampled on the uniform grid ``k dt_out`` by the method's 4th-order
+continuous extension (Hairer's ``contd5``); a terminal event (the event function
+crossing from below 0 to 0 or above) is located on that interpolant by the Illinois
+method to a step fraction of 1e-13.
+
+:func:`dopri5` and :func:`_locate` take functions as arguments, which numba types by the
+function itself: compiled standalone they could not be cached on disk (numba refers to
+such an argument by its address in the process). They are therefore inlined
+(``inline="always"``) into the model's compiled caller, which is cached with them (about
+0.4 s more compilation than a caller written for one model; numba checks only the
+caller's own file for changes, so after editing this module clear the cache, e.g.
+``find src -name "*.nbi" -delete``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from chutedyn.base.compiled import kernel
+
+#: Status codes returned by :func:`dopri5`, and their meaning.
+STATUS = {
+    0: "reached the end time",
+    1: "the terminal event occurred",
+    2: "the state or its derivative became non-finite",
+    3: "the step size fell below its minimum (1e-10 s): the problem is too stiff or singular",
+    4: "the maximum number of steps was reached",
+}
+
+BETA = 0.06  # PI step-size control (module docstring)
+A21 = 1.0 / 5.0
+A31, A32 = 3.0 / 40.0, 9.0 / 40.0
+A41, A42, A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0
+A51, A52, A53, A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0
+A61, A62, A63 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0
+A64, A65 = 49.0 / 176.0, -5103.0 / 18656.0
+A71, A73, A74 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0
+A75, A76 = -2187.0 / 6784.0, 11.0 / 84.0
+E1, E3, E4 = 71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0
+E5, E6, E7 = -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0
+D1, D3 = -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0
+D4, D5 = -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0
+D6, D7 = -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0
+
+
+@kernel()
+def _dense(cont, theta, out):
+    """Evaluate the continuous extension at step fraction ``theta`` into ``out``."""
+    t1 = 1.0 - theta
+    for k in range(out.shape[0]):
+        out[k] = cont[0, k] + theta * (cont[1, k] + t1 * (cont[2, k] + theta * (
+            cont[3, k] + t1 * cont[4, k])))
+
+
+@kernel()
+def _copy(src, dst):
+    """``dst[:] = src``: an explicit loop compiles seconds faster than array assignment."""
+    for k in range(src.shape[0]):
+        dst[k] = src[k]
+
+
+@kernel(inline="always")
+def _locate(event, args, work, cont, f_old, f_new, yw):
+    """Step fraction in [0, 1] where the event function of the interpolated state is 0.
+
+    The Illinois method on the continuous extension, from ``f_old < 0 <= f_new``;
+    ``yw`` is scratch space of the state's length.
+    """
+    a, b = 0.0, 1.0
+    fa, fb = f_old, f_new
+    side = 0
+    th = 1.0
+    for _ in range(100):
+        th = (a * fb - b * fa) / (fb - fa)
+        _dense(cont, th, yw)
+        f = event(yw, args, work)
+        if abs(f) <= 1e-12 * (1.0 + abs(f_old)) or b - a < 1e-13:
+            break
+        if f * fb > 0.0:
+            b, fb = th, f
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = th, f
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    return th
+
+
+@kernel()
+def _finite(a):
+    for k in range(a.shape[0]):
+        if not math.isfinite(a[k]):
+            return False
+    return True
+
+
+@kernel(inline="always")
+def dopri5(rhs, event, observe, args, work, y0, t_end, dt_out, rtol, atol, terminal, h0,
+           max_steps):
+    """Integrate ``dy/dt = rhs(y)`` from ``t = 0`` (compiled; module docstring).
+
+    Parameters
+    ----------
+    rhs : compiled function
+        ``rhs(y, args, dy, work)`` writes the time derivative of state ``y`` into ``dy``
+        (and may write ``work``).
+    event : compiled function
+        ``event(y, args, work) -> float``; with ``terminal`` the run ends where it crosses
+        from below 0 to 0 or above between accepted steps.
+    observe : compiled function
+        ``observe(y, args, work)``, called at the start and after each accepted step, when
+        the last call of ``rhs`` was at ``y`` (the method's first-same-as-last stage): the
+        place to record in ``work`` what ``rhs`` computed there.
+    args
+        What the model's functions read (e.g. the compiled model), passed as it is.
+    work : ndarray
+        What they write besides ``dy``, passed as it is.
+    y0 : ndarray
+        Initial state.
+    t_end : float
+        End time [s] (an upper bound with a terminal event).
+    dt_out : float
+        Output spacing [s].
+    rtol, atol : float
+        Relative and absolute error tolerances.
+    terminal : bool
+        Whether the event ends the run (status 1).
+    h0 : float
+        First trial step [s].
+    max_steps : int
+        Maximum number of step attempts.
+
+    Returns
+    -------
+    t : ndarray
+        Output times [s]: the grid ``k dt_out`` up to the end, and the end time.
+    Y : ndarray, shape (len(t), len(y0))
+        States at ``t``.
+    status : int
+        Key of :data:`STATUS`.
+    t_stop : float
+        Time at which the run ended [s].
+    counts : ndarray of int
+        Accepted steps, rejected steps, right-hand side evaluations.
+    """
+    n = y0.shape[0]
+    n_out = int(t_end / dt_out) + 2
+    T = np.empty(n_out)
+    Y = np.empty((n_out, n))
+    k1 = np.empty(n)
+    k2 = np.empty(n)
+    k3 = np.empty(n)
+    k4 = np.empty(n)
+    k5 = np.empty(n)
+    k6 = np.empty(n)
+    k7 = np.empty(n)
+    yt = np.empty(n)
+    y1 = np.empty(n)
+    y = y0.copy()
+    cont = np.empty((5, n))
+    counts = np.zeros(3, dtype=np.int64)
+    rhs(y, args, k1, work)
+    counts[2] += 1
+    observe(y, args, work)
+    f_old = event(y, args, work)
+    T[0] = 0.0
+    _copy(y, Y[0])
+    i_out = 1
+    t = 0.0
+    h = min(h0, t_end)
+    status = 0
+    t_stop = 0.0
+    err_old = 1e-4
+    if not (_finite(y) and _finite(k1)):
+        return T[:1], Y[:1], 2, 0.0, counts
+    while True:
+        if counts[0] + counts[1] >= max_steps:
+            status = 4
+            break
+        if h < 1e-10:
+            status = 3
+            break
+        last = t + h >= t_end
+        if last:
+            h = t_end - t
+        for k in range(n):
+            yt[k] = y[k] + h * A21 * k1[k]
+        rhs(yt, args, k2, work)
+        for k in range(n):
+            yt[k] = y[k] + h * (A31 * k1[k] + A32 * k2[k])
+        rhs(yt, args, k3, work)
+        for k in range(n):
+            yt[k] = y[k] + h * (A41 * k1[k] + A42 * k2[k] + A43 * k3[k])
+        rhs(yt, args, k4, work)
+        for k in range(n):
+            yt[k] = y[k] + h * (A51 * k1[k] + A52 * k2[k] + A53 * k3[k] + A54 * k4[k])
+        rhs(yt, args, k5, work)
+        for k in range(n):
+            yt[k] = y[k] + h * (A61 * k1[k] + A62 * k2[k] + A63 * k3[k] + A64 * k4[k]
+                                + A65 * k5[k])
+        rhs(yt, args, k6, work)
+        for k in range(n):
+            y1[k] = y[k] + h * (A71 * k1[k] + A73 * k3[k] + A74 * k4[k] + A75 * k5[k]
+                                + A76 * k6[k])
+        rhs(y1, args, k7, work)
+        counts[2] += 6
+        err = 0.0
+        for k in range(n):
+            sc = atol + rtol * max(abs(y[k]), abs(y1[k]))
+            ek = h * (E1 * k1[k] + E3 * k3[k] + E4 * k4[k] + E5 * k5[k] + E6 * k6[k]
+                      + E7 * k7[k])
+            err += (ek / sc) ** 2
+        err = math.sqrt(err / n)
+        if not math.isfinite(err):
+            if _finite(y1) and _finite(k7):
+                err = 1e10  # overflow in the estimate only: retry smaller
+            else:
+                h *= 0.2
+                if h < 1e-10:
+                    status = 2
+                    break
+                continue
+        fac11 = err ** -(0.2 - 0.75 * BETA)
+        if err > 1.0:
+            counts[1] += 1
+            h *= max(0.2, 0.9 * fac11)
+            continue
+        counts[0] += 1
+        for k in range(n):
+            ydiff = y1[k] - y[k]
+            bspl = h * k1[k] - ydiff
+            cont[0, k] = y[k]
+            cont[1, k] = ydiff
+            cont[2, k] = bspl
+            cont[3, k] = ydiff - h * k7[k] - bspl
+            cont[4, k] = h * (D1 * k1[k] + D3 * k3[k] + D4 * k4[k] + D5 * k5[k]
+                              + D6 * k6[k] + D7 * k7[k])
+        t_new = t + h
+        observe(y1, args, work)
+        f_new = event(y1, args, work)
+        hit = terminal and f_new >= 0.0
+        t_stop = t_new
+        if hit:
+            t_stop = t + h * _locate(event, args, work, cont, f_old, f_new, yt)
+        while i_out < n_out - 1 and i_out * dt_out <= t_stop - 1e-12 * dt_out:
+            _dense(cont, (i_out * dt_out - t) / h, yt)
+            T[i_out] = i_out * dt_out
+            _copy(yt, Y[i_out])
+            i_out += 1
+        if hit:
+            _dense(cont, (t_stop - t) / h, yt)
+            T[i_out] = t_stop
+            _copy(yt, Y[i_out])
+            i_out += 1
+            status = 1
+            break
+        t = t_new
+        f_old = f_new
+        for k in range(n):
+            y[k] = y1[k]
+            k1[k] = k7[k]
+        if last or t >= t_end:
+            T[i_out] = t
+            _copy(y, Y[i_out])
+            i_out += 1
+            t_stop = t
+            status = 0
+            break
+        h *= min(10.0, max(0.2, 0.9 * max(err, 1e-10) ** -(0.2 - 0.75 * BETA) * err_old ** BETA))
+        err_old = max(err, 1e-4)
+    if status >= 2:
+        T[i_out] = t
+        _copy(y, Y[i_out])
+        i_out += 1
+        t_stop = t
+    return T[:i_out], Y[:i_out], status, t_stop, counts

@@ -1,0 +1,239 @@
+"""Derived outputs of a multibody run and its landing record.
+
+The columns follow the package's naming scheme (:mod:`chutedyn.model.outputs`): the capsule's
+mass centre ``PL``, each canopy ``PC1`` ... ``PCN`` (with ``alpha_PCi``, the total angle
+of attack, ``q_PCi``, the dynamic pressure, and ``T_i``, ``l_i``, the tension and length
+of riser i), their centroid ``PC``, the pivot point ``Q`` on the capsule-centroid line
+at ``L_L`` (Eq. 41) from the capsule, and the system's mass centre ``Bstar``, in N
+(n3 down), 3-D. ``theta`` is the swing angle of the line from the centroid to the
+capsule projected on the pendulum plane n1-n3 (Table 1: ``n1 . b1 = sin(theta)``,
+``n3 . b1 = cos(theta)``), ``swing`` that line's angle from the vertical in 3-D. The
+rigid capsule adds its attitude quaternion ``q0`` ... ``q3`` (body -> N), body rates
+``omega_x`` ... and ``tilt``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from chutedyn.base.results import TimeSeries
+from chutedyn.model.outputs import Landing, point_columns, swing_columns
+from chutedyn.simulation.multibody.interpreted import python_version
+from chutedyn.simulation.multibody.physics import (
+    D_ALPHA,
+    D_LENGTH,
+    D_Q,
+    D_TENSION,
+    ND,
+    P_ML,
+    P_N,
+    canopy_mass,
+    evaluate,
+)
+
+#: :func:`.physics.canopy_mass` interpreted, for arrays of densities: NumPy's arithmetic,
+#: where the compiled function would need an array overload (0.4 s to compile cold).
+_canopy_masses = python_version(canopy_mass)
+
+
+def _from_vertical(d):
+    """Angle of the lines ``d`` from the vertical, ``arccos(d3 / |d|)`` [rad]; ``|d|``;
+    ``d3 / |d|``."""
+    norm = np.sqrt(np.add.reduce(d * d, axis=-1))  # np.linalg.norm's sum, without its checks
+    u = d[..., 2] / norm
+    return np.arccos(np.minimum(np.maximum(u, -1.0), 1.0)), norm, u
+
+
+def line_angles(d, dd):
+    """Swing angles and rates of the line ``d`` (capsule minus centroid) with rate ``dd``.
+
+    Returns
+    -------
+    theta, theta_dot, swing, swing_rate : ndarray
+        In-plane angle ``atan2(d1, d3)`` [rad] and its rate [rad/s]; 3-D angle from the
+        vertical ``arccos(d3 / |d|)`` [rad] and its rate [rad/s].
+    """
+    d1, d3 = d[..., 0], d[..., 2]
+    theta = np.arctan2(d1, d3)
+    theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
+    swing, norm, u = _from_vertical(d)
+    u_dot = dd[..., 2] / norm - d3 * np.add.reduce(d * dd, axis=-1) / norm**3
+    sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
+    moving = sin_s > 1e-12
+    swing_rate = np.where(moving, -u_dot / np.where(moving, sin_s, 1.0), 0.0)
+    return theta, theta_dot, swing, swing_rate
+
+
+def tilt_angles(Y):
+    """Capsule tilt: angle between body z and n3 from the quaternions ``Y[:, 6:10]`` [rad]."""
+    q = Y[:, 6:10] / np.linalg.norm(Y[:, 6:10], axis=1)[:, None]
+    r33 = 1.0 - 2.0 * (q[:, 1] ** 2 + q[:, 2] ** 2)
+    return np.arccos(np.clip(r33, -1.0, 1.0))
+
+
+def _canopy_mean(model, Y, width: int):
+    """Mean over the canopies of their first ``width`` state columns at the rows of ``Y``."""
+    c = np.zeros((len(Y), width))
+    for i in range(model.n):
+        b = model.base(i)
+        c += Y[:, b:b + width] / model.n
+    return c
+
+
+def centroid(model, Y):
+    """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
+    c = _canopy_mean(model, Y, 6)
+    return c[:, 0:3], c[:, 3:6]
+
+
+def swing_angles(model, Y):
+    """:func:`line_angles` of the centroid-capsule line at the rows of ``Y``.
+
+    Returns
+    -------
+    theta, theta_dot, swing, swing_rate : ndarray
+        [rad], [rad/s], [rad], [rad/s] (the series' columns of the same names).
+    """
+    rc, vc = centroid(model, Y)
+    return line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
+
+
+def swing_angle(model, Y):
+    """``swing`` alone of :func:`swing_angles` at the rows of ``Y`` [rad] (a third of the
+    cost of all four)."""
+    return _from_vertical(Y[:, 0:3] - _canopy_mean(model, Y, 3))[0]  # positions alone
+
+
+def diagnostics(Y, M) -> np.ndarray:
+    """Per-canopy diagnostics (``diag`` of :func:`.physics.evaluate`) at every row of ``Y``.
+
+    Calls the compiled :func:`.physics.evaluate` on the compiled model ``M``
+    (:class:`.physics.Model`), with the argument types the integrator compiled it for
+    (about 3 microseconds a row; the interpreted twin takes 80).
+
+    Returns
+    -------
+    ndarray, shape (len(Y), N, ND)
+    """
+    Y = np.ascontiguousarray(Y, dtype=float)
+    n = int(M.P[P_N])
+    out = np.empty((Y.shape[0], n, ND))
+    dy = np.empty(Y.shape[1])
+    for r in range(Y.shape[0]):
+        evaluate(Y[r], M, dy, out[r])
+    return out
+
+
+def _point(point, what, r, v, altitude=False):
+    """:func:`chutedyn.model.outputs.point_columns` of ``(n, 3)`` positions and velocities."""
+    return point_columns(point, what, r.T, v.T, altitude=altitude)
+
+
+def pivot_point(model, r_l, v_l, r_c, v_c):
+    """Position and velocity of the pivot point Q [m, m/s]: on the line from the capsule
+    ``r_l`` to the canopies' centroid ``r_c``, at ``L_L`` (Eq. 41) from the capsule."""
+    d, dd = r_c - r_l, v_c - v_l
+    norm = np.sqrt(np.add.reduce(d * d, axis=-1))[:, None]
+    u = d / norm
+    u_dot = (dd - u * np.add.reduce(u * dd, axis=-1)[:, None]) / norm
+    return r_l + model.pivot_distance * u, v_l + model.pivot_distance * u_dot
+
+
+def build_series(model, t, Y, meta) -> TimeSeries:
+    """The :class:`TimeSeries` of a run: states and derived outputs (module docstring)."""
+    diag = diagnostics(Y, model.compiled)
+    cols = _point("PL", "the capsule P_L", Y[:, 0:3], Y[:, 3:6], altitude=True)
+    if model.rigid:
+        for k in range(4):
+            cols[f"q{k}"] = ("dimensionless", Y[:, 6 + k], f"attitude quaternion q{k} (body->N)")
+        for k, ax in enumerate("xyz"):
+            cols[f"omega_{ax}"] = ("angular_rate", Y[:, 10 + k], f"capsule body rate about {ax}")
+        cols["tilt"] = ("angle", tilt_angles(Y), "capsule tilt: body z from vertical")
+    mass = np.full(len(t), model.P[P_ML])
+    mr = model.P[P_ML] * Y[:, 0:3]
+    mv = model.P[P_ML] * Y[:, 3:6]
+    for i in range(model.n):
+        b = model.base(i)
+        r, v = Y[:, b:b + 3], Y[:, b + 3:b + 6]
+        name, k = f"PC{i + 1}", i + 1
+        cols.update(_point(name, f"canopy {k}", r, v))
+        cols[f"alpha_{name}"] = ("angle", diag[:, i, D_ALPHA], f"canopy {k} total angle of attack")
+        cols[f"T_{k}"] = ("force", diag[:, i, D_TENSION], f"riser {k} tension")
+        cols[f"l_{k}"] = ("length", diag[:, i, D_LENGTH], f"riser {k} length")
+        cols[f"q_{name}"] = ("pressure", diag[:, i, D_Q], f"canopy {k} dynamic pressure")
+        m = _canopy_masses(model.environment.density(-r[:, 2]), model.P)
+        mass += m
+        mr += m[:, None] * r
+        mv += m[:, None] * v
+    rc, vc = centroid(model, Y)
+    cols.update(_point("PC", "the canopy centroid P_C", rc, vc))
+    cols.update(_point("Q", "the pivot point Q (Eq. 41)",
+                       *pivot_point(model, Y[:, 0:3], Y[:, 3:6], rc, vc)))
+    cols.update(_point("Bstar", "the system mass centre B*", mr / mass[:, None],
+                       mv / mass[:, None]))
+    cols.update(swing_columns(*swing_angles(model, Y)))
+    return TimeSeries(t, cols, meta)
+
+
+#: :func:`series_width` by number of canopies and capsule kind.
+_WIDTHS: dict = {}
+
+
+def series_width(model) -> int:
+    """Number of columns of :func:`build_series` for ``model`` (and ``t``), for sizing a
+    run's output before it is flown: counted on an empty series, once per number of
+    canopies and capsule kind."""
+    key = (model.n, model.rigid)
+    if key not in _WIDTHS:
+        empty = np.empty((0, model.state_size))
+        _WIDTHS[key] = 1 + len(build_series(model, np.empty(0), empty, {}).columns)
+    return _WIDTHS[key]
+
+
+#: Mean rate of turn of a cluster about the vertical above which a run warns [rad/s]:
+#: 0.1 deg/s, the bound under which a cluster counts as not spinning (docs/multibody.md,
+#: "Spin about the vertical"; a choice of this package, not a published number).
+SPIN_WARNING_RATE = np.radians(0.1)
+
+
+def cluster_azimuth(model, Y):
+    """Azimuth of canopy 1 about the canopies' centroid in the horizontal plane n1-n2,
+    ``atan2(y_1 - y_c, x_1 - x_c)`` unwrapped, at each row of ``Y`` [rad]: the turn of the
+    cluster about the vertical. Raises ValueError for one canopy (no cluster)."""
+    if model.n < 2:
+        raise ValueError("cluster_azimuth: a cluster needs two or more canopies")
+    bases = [model.base(i) for i in range(model.n)]
+    centroid = sum(Y[:, b:b + 2] for b in bases) / model.n
+    d = Y[:, bases[0]:bases[0] + 2] - centroid
+    return np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+
+
+def spin_rate(model, t, Y) -> float:
+    """Mean rate of turn of the cluster about the vertical over a run [rad/s]: the net
+    turn of :func:`cluster_azimuth` from the first to the last row over the time between
+    them (0 for one canopy or a single row)."""
+    if model.n < 2 or len(t) < 2 or t[-1] <= t[0]:
+        return 0.0
+    az = cluster_azimuth(model, Y)
+    return float(abs(az[-1] - az[0]) / (t[-1] - t[0]))
+
+
+def landing_record(model, t, Y, peak_tension: float, steady_rate: float) -> Landing:
+    """The landing record from the last row of a run that ended on the ground.
+
+    Parameters
+    ----------
+    model : MultibodyModel
+    t, Y : ndarray
+        Output times [s] and states (SI) of the run.
+    peak_tension : float
+        Largest riser tension [N].
+    steady_rate : float
+        Descent rate of the run's starting trim at ground-level density [m/s] (the
+        record's ``trim_descent_rate``; its ``vertical_speed`` is the touchdown's).
+    """
+    last = Y[-1:]
+    angles = [a[0] for a in swing_angles(model, last)]
+    tilt = float(tilt_angles(last)[0]) if model.rigid else float("nan")
+    return Landing.at(t[-1], last[0, 3:6], angles, tilt=tilt, peak_tension=peak_tension,
+                      trim_descent_rate=steady_rate)

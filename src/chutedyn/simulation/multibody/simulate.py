@@ -1,0 +1,163 @@
+"""Fly the multibody model: trim, initial state, compiled integration, results.
+
+:func:`fly` is what :func:`chutedyn.simulate` runs for ``model="multibody"``; the Monte
+Carlo runner calls it directly for the landing record and the states, without the
+derived time history.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from chutedyn.base.errors import ChutedynError, ChutedynWarning
+from chutedyn.base.limits import check_output_grid
+from chutedyn.base.results import TimeSeries
+from chutedyn.model.options import (
+    InitialCondition,
+    ModelOptions,
+    SolverOptions,
+    end_time,
+    request_text,
+)
+from chutedyn.model.outputs import Landing
+from chutedyn.model.params import Scenario
+from chutedyn.simulation.multibody import integrator
+from chutedyn.simulation.multibody import physics as ph
+from chutedyn.simulation.multibody.model import MultibodyModel, build_model
+from chutedyn.simulation.multibody.physics import D_TENSION, integrate
+from chutedyn.simulation.multibody.results import (
+    SPIN_WARNING_RATE,
+    build_series,
+    diagnostics,
+    landing_record,
+    series_width,
+    spin_rate,
+)
+from chutedyn.simulation.multibody.trim import Trim, initial_state, solve_trim
+
+#: The integrator's status codes (:data:`.integrator.STATUS`), its event the ground contact.
+STATUS = {**integrator.STATUS, 1: "the capsule reached the ground"}
+
+
+@dataclass(frozen=True, eq=False)
+class MultibodyRun:
+    """A multibody run.
+
+    Attributes
+    ----------
+    t : ndarray
+        Output times [s]: every ``dt_out``, and the ground contact.
+    states : ndarray, shape (len(t), state size)
+        The state vector at ``t`` (SI, :mod:`.physics`).
+    series : TimeSeries
+        States and derived outputs (:mod:`.results`), built on first access (they cost
+        more than the run itself; a Monte Carlo sample needs only ``landing``).
+    landing : Landing or None
+        Ground-contact conditions (``None`` if the run ended in the air).
+    trim : Trim
+        The steady descent the run started from.
+    model : MultibodyModel
+    meta : dict
+        The series' metadata (model, options, solver status, accepted and rejected steps,
+        right-hand side evaluations ``nfev``).
+    """
+
+    t: np.ndarray
+    states: np.ndarray
+    landing: Landing | None
+    trim: Trim
+    model: MultibodyModel
+    meta: dict
+
+    @cached_property
+    def series(self) -> TimeSeries:
+        """States and derived outputs (:func:`.results.build_series`), built once, on first
+        access."""
+        return build_series(self.model, self.t, self.states, self.meta)
+
+
+def prepare(scenario: Scenario, options: ModelOptions | None, initial: InitialCondition, *,
+            compiled_trim: bool = False):
+    """Build, trim and place the model: ``(trim, y0)`` (``compiled_trim``:
+    :func:`.trim.solve_trim`'s compiled solver)."""
+    l_max = scenario.system.riser_length * 3
+    model = build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
+    trim = solve_trim(model, initial.altitude, compiled=compiled_trim)
+    y0 = initial_state(trim, altitude=initial.altitude, theta=initial.theta,
+                       theta_dot=initial.theta_dot, velocity=initial.velocity)
+    return trim, y0
+
+
+def fly(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
+        initial: InitialCondition, until) -> MultibodyRun:
+    """Simulate the capsule and its N canopies.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Needs [flight], [riser], [cluster] (and [capsule] for the rigid capsule).
+    options : ModelOptions
+    solver : SolverOptions
+        Filled in for the multibody model (:meth:`SolverOptions.for_model`).
+    initial : InitialCondition
+    until : "ground" or float
+        Stop at ground contact, or at this time [s].
+
+    Returns
+    -------
+    MultibodyRun
+
+    Raises
+    ------
+    ChutedynError
+        On invalid input, if no trim exists, or if the integration fails (the message
+        gives the time and the cause).
+    """
+    trim, y0 = prepare(scenario, options, initial, compiled_trim=solver.trim == "compiled")
+    model = trim.model
+    t_end, ground = end_time(until, initial.altitude, trim.descent_rate)
+    # the integrator's output, then the time history derived from it
+    check_output_grid(request_text(ground, t_end, solver.dt_out), t_end, solver.dt_out,
+                      y0.size + series_width(model))
+    t, Y, status, t_stop, peak, counts = integrate(
+        y0, model.compiled, t_end, solver.dt_out, solver.rtol, solver.atol, ground,
+        min(0.01, solver.dt_out), solver.max_steps)
+    if status >= 2:
+        raise ChutedynError(f"multibody simulation stopped at t = {t_stop:.6g} s: "
+                            f"{STATUS[status]}")
+    if ground and status != 1:
+        raise ChutedynError(f"the capsule did not reach the ground by t = {t_stop:.6g} s")
+    options = model.options
+    spin = spin_rate(model, t, Y)
+    if spin > SPIN_WARNING_RATE:
+        warnings.warn(
+            f"the cluster turned about the vertical at a mean {math.degrees(spin):.3g} deg/s "
+            f"over the run (more than {math.degrees(SPIN_WARNING_RATE):g} deg/s): with the "
+            f"{options.aero!r} canopy curve at this flyout the cluster is not held in azimuth "
+            f"(docs/multibody.md, 'Spin about the vertical')", ChutedynWarning, stacklevel=3)
+    meta = {"model": "multibody", "scenario": scenario.name, "capsule": options.capsule,
+            "aero": options.aero, "unsteady_form": options.unsteady_form,
+            "density": options.density, "canopies": model.n,
+            "apparent_mass": (f"k_a = {model.P[ph.P_KA]:g}, k_n = {model.P[ph.P_KN]:g}"
+                              if options.apparent_mass else "off"),
+            "rtol": solver.rtol, "atol": solver.atol, "status": STATUS[status],
+            "flyout_deg": math.degrees(model.flyout), "kappa": model.kappa,
+            "unsteady_derivative_s_per_rad": model.unsteady,
+            "trim_glide_deg": math.degrees(trim.glide_angle),
+            "spin_rate_deg_s": math.degrees(spin),
+            **dict(zip(("accepted_steps", "rejected_steps", "nfev"), counts.tolist(),
+                       strict=True))}
+    landing = None
+    if status == 1:
+        rho_ground = float(model.environment.density(0.0))
+        # the peak over the accepted steps and the output points between them
+        peak = max(float(np.maximum.reduce(peak)),
+                   float(diagnostics(Y, model.compiled)[:, :, D_TENSION].max()))
+        landing = landing_record(model, t, Y, peak,
+                                 trim.descent_rate_at(rho_ground))
+    return MultibodyRun(t, Y, landing, trim, model, meta)

@@ -1,0 +1,357 @@
+"""Steady descent (trim) of the multibody model, and the initial state built on it.
+
+The trim is the state in which every body moves with one constant velocity, the wind
+at the trim altitude plus ``V = (V1, 0, V3)`` through the air (glide in the pendulum
+plane n1-n3): the accelerations that
+:func:`.physics.evaluate` returns vanish, and each riser's loaded length equals the
+configured ``L / cos(psi)``, which sets its unstretched length ``l0`` (the issue's
+derived default). The flyout is not imposed: the canopies sit where the contact's
+repulsion balances their own normal force and dry weight, which the model's contact
+strength makes ``psi`` in the symmetric vertical descent (:mod:`.model`).
+Unknowns: ``V1, V3``, each canopy's position from the attachment point, each ``l0``;
+equations: the 3 N + 3 accelerations and the N lengths, solved in
+the least-squares sense by Gauss-Newton with a central-difference Jacobian and step
+halving, from the symmetric guess (one equation is redundant: the system's yaw
+about n3 is free). The residual is the compiled right-hand side
+(:func:`.physics.evaluate`), the model's own physics, and the solver is compiled with
+it, so a trim costs well under a millisecond (a Monte Carlo sample solves one). The
+rigid capsule is held level with zero rate: its trim is exact when the risers'
+resultant passes through its mass centre (no drag, or an attachment point on the
+vertical through it); otherwise it settles from there.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from chutedyn.base.compiled import kernel
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core.aerodynamics import equilibrium_airspeed
+from chutedyn.simulation.multibody.interpreted import python_version
+from chutedyn.simulation.multibody.model import MultibodyModel
+from chutedyn.simulation.multibody.physics import (
+    D_ALPHA,
+    D_TENSION,
+    ND,
+    P_G,
+    P_K,
+    P_ML,
+    P_N,
+    P_RIGID,
+    canopy_mass,
+    evaluate,
+)
+
+
+@dataclass(frozen=True, eq=False)
+class Trim:
+    """A steady descent (SI).
+
+    Attributes
+    ----------
+    model : MultibodyModel
+        The model with the trimmed ``l0``.
+    altitude : float
+        Altitude of the attachment point at which the trim was solved [m].
+    velocity : ndarray
+        Common velocity in N [m/s] (over the ground: air velocity plus the wind).
+    wind : ndarray
+        Wind at the trim altitude [m/s].
+    offsets : ndarray, shape (N, 3)
+        Canopy positions from the attachment point [m].
+    tension, alpha : ndarray
+        Riser tensions [N] and total angles of attack [rad].
+    residual : float
+        Largest remaining acceleration [m/s^2].
+    density : float
+        Air density at the trim altitude [kg/m^3].
+    state : ndarray
+        The state vector of the steady descent (read-only): the attachment point at
+        ``altitude``, the canopies at ``offsets`` from it, every body at ``velocity``.
+    """
+
+    model: MultibodyModel
+    altitude: float
+    velocity: np.ndarray
+    wind: np.ndarray
+    offsets: np.ndarray
+    tension: np.ndarray
+    alpha: np.ndarray
+    residual: float
+    density: float
+    state: np.ndarray
+
+    @property
+    def descent_rate(self) -> float:
+        """``V3`` [m/s]."""
+        return float(self.velocity[2])
+
+    @property
+    def airspeed(self) -> float:
+        """``|V - w|`` [m/s]."""
+        return float(np.linalg.norm(self.velocity - self.wind))
+
+    @property
+    def glide_angle(self) -> float:
+        """Flight path angle through the air, ``tan(gamma) = V1 / V3`` (Sec. II) [rad]."""
+        air = self.velocity - self.wind
+        return math.atan2(air[0], air[2])
+
+    @property
+    def flyout(self) -> np.ndarray:
+        """Angle of each riser from the capsule-centroid line [rad]."""
+        axis = self.offsets.mean(axis=0)
+        axis = axis / np.linalg.norm(axis)
+        u = self.offsets / np.linalg.norm(self.offsets, axis=1)[:, None]
+        return np.arccos(np.clip(u @ axis, -1.0, 1.0))
+
+    def descent_rate_at(self, rho: float) -> float:
+        """Steady descent rate through the air at density ``rho`` [m/s].
+
+        Every steady force is ``~ rho V^2``, so ``V3 ~ rho^-1/2``.
+        """
+        return (self.velocity[2] - self.wind[2]) * math.sqrt(self.density / rho)
+
+
+@kernel()
+def _place(y, altitude, velocity, offsets, M):
+    """Fill ``y``: the capsule's attachment point at ``altitude`` (level capsule), the
+    canopies at ``offsets`` from it, every body moving with ``velocity``."""
+    P, r_att = M.P, M.r_att
+    rigid = P[P_RIGID] > 0.5
+    base = 13 if rigid else 6
+    y[:] = 0.0
+    for k in range(3):
+        y[k] = -r_att[k]  # level capsule: body axes = N axes
+        y[3 + k] = velocity[k]
+    y[2] -= altitude
+    if rigid:
+        y[6] = 1.0
+    for i in range(int(P[P_N])):
+        b = base + 6 * i
+        for k in range(3):
+            y[b + k] = offsets[i, k]
+            y[b + 3 + k] = velocity[k]
+        y[b + 2] -= altitude
+
+
+def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
+    """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
+    y = np.empty(model.state_size)
+    _place.py_func(y, float(altitude), np.asarray(velocity, dtype=float),
+                   np.asarray(offsets, dtype=float), model.compiled)
+    return y
+
+
+@kernel()
+def _residual(x, M, altitude, wind, length, y, dy, diag, out):
+    """Trim equations at unknowns ``x = (V1, V3, offsets, l0)`` into ``out``.
+
+    The 3 N + 3 translational accelerations from :func:`.physics.evaluate` (the model
+    itself) at the uniform translation ``(V1, 0, V3)`` through the air, then the N loaded
+    riser lengths minus ``length``, scaled by ``g / length``.
+    """
+    P = M.P
+    n = int(P[P_N])
+    M.l0[:] = x[2 + 3 * n:]  # the work copy of l0 (solve_trim); M keeps evaluate's types
+    offsets = np.empty((n, 3))
+    for i in range(n):
+        for k in range(3):
+            offsets[i, k] = x[2 + 3 * i + k]
+    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
+    _place(y, altitude, velocity, offsets, M)
+    evaluate(y, M, dy, diag)
+    base = 13 if P[P_RIGID] > 0.5 else 6
+    for k in range(3):
+        out[k] = dy[3 + k]
+        for i in range(n):
+            out[3 + 3 * i + k] = dy[base + 6 * i + 3 + k]
+    for i in range(n):
+        d = math.sqrt(offsets[i, 0] ** 2 + offsets[i, 1] ** 2 + offsets[i, 2] ** 2)
+        out[3 + 3 * n + i] = (d - length) * (P[P_G] / length)
+
+
+@kernel()
+def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
+    """Least-squares root of the trim equations (:func:`_residual`) from ``x0``.
+
+    Gauss-Newton with step halving; the Jacobian is by central differences (relative
+    step 1e-6). The iteration stops when the step is below ``tol`` relative to ``x`` or
+    the residual stops decreasing. Compiled: a trim takes some 200 evaluations of the
+    right-hand side, which interpreted would cost more than the descent itself.
+
+    Returns
+    -------
+    x, fun : ndarray
+        The solution and the residual there.
+    """
+    n = int(M.P[P_N])
+    y = np.empty((13 if M.P[P_RIGID] > 0.5 else 6) + 6 * n)
+    dy = np.empty_like(y)
+    diag = np.empty((n, ND))
+    m = 3 + 4 * n
+    x = x0.copy()
+    fun = np.empty(m)
+    _residual(x, M, altitude, wind, length, y, dy, diag, fun)
+    fp, fm, trial = np.empty(m), np.empty(m), np.empty(m)
+    jac = np.empty((m, x.size))
+    for _ in range(iterations):
+        for j in range(x.size):
+            step = 1e-6 * max(1.0, abs(x[j]))
+            xp, xm = x.copy(), x.copy()
+            xp[j] += step
+            xm[j] -= step
+            _residual(xp, M, altitude, wind, length, y, dy, diag, fp)
+            _residual(xm, M, altitude, wind, length, y, dy, diag, fm)
+            jac[:, j] = (fp - fm) / (2 * step)
+        dx = np.linalg.lstsq(jac, -fun)[0]
+        norm0 = np.sqrt(np.sum(fun * fun))
+        accepted = False
+        for _halving in range(30):
+            _residual(x + dx, M, altitude, wind, length, y, dy, diag, trial)
+            if np.all(np.isfinite(trial)) and np.sqrt(np.sum(trial * trial)) < norm0:
+                accepted = True
+                break
+            dx = dx / 2
+        if not accepted:
+            return x, fun
+        x = x + dx
+        fun[:] = trial
+        if np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol:
+            break
+    return x, fun
+
+
+def glide_guesses(model: MultibodyModel) -> list[float]:
+    """Starting in-plane glide angles for the trim: the trim cone's, then vertical descent.
+
+    A canopy trimmed at ``alpha_t`` and flown out by ``psi`` glides at
+    ``arccos(cos(alpha_t) / cos(psi))`` in the pendulum plane when ``alpha_t > psi``
+    (two canopies); a cluster that cannot (three or more canopies around the axis, or a
+    flyout beyond the trim) may descend vertically instead.
+    """
+    trims = model.aero.trims()
+    guesses = []
+    if trims.size and trims[0] > model.flyout:
+        guesses.append(math.acos(math.cos(trims[0]) / math.cos(model.flyout)))
+    return guesses + [0.0]
+
+
+#: The interpreted twin of :func:`gauss_newton` and :func:`_residual` (the same source),
+#: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
+#: a single run then compiles nothing more (the compiled solver costs about 12 s cold).
+_gauss_newton_interpreted = python_version(gauss_newton, {evaluate: evaluate})
+
+
+def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False) -> Trim:
+    """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
+
+    ``compiled`` chooses the compiled Gauss-Newton solver (about 0.3 ms a trim, after
+    about 12 s of compilation once per machine) over its interpreted twin (about 15 ms).
+
+    Raises
+    ------
+    ChutedynError
+        If no steady descent is found.
+    """
+    n = model.n
+    length = model.riser_length
+    air = model.environment.at(altitude)
+    rho, wind = air[0], air[1:]
+    sysp = model.scenario.system
+    tension = model.total_weight / (n * math.cos(model.flyout))
+    M = model.compiled
+    best = None
+    for glide in glide_guesses(model):
+        c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
+        c_a = c_a * model.efficiency  # the cluster's drag loss
+        # each riser carries the weight's share along its flyout angle
+        speed = float(equilibrium_airspeed(model.total_weight, rho, sysp.reference_area,
+                                           c_a * math.cos(model.flyout), n))
+        x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
+                             model.canopy_offsets.ravel(),
+                             [length - tension / model.P[P_K]] * n])
+        work = M._replace(l0=M.l0.copy())  # l0 is an unknown
+        solver = gauss_newton if compiled else _gauss_newton_interpreted
+        x, fun = solver(x0, work, float(altitude), wind, length)
+        finite = all(map(math.isfinite, x.tolist()))
+        # fun.max()'s reduction (NaN wins), without its Python wrapper
+        worst = float(np.maximum.reduce(np.abs(fun))) if finite else math.inf
+        if best is None or worst < best[2]:
+            best = (x, fun, worst)
+        if worst <= 1e-7 * sysp.gravity:
+            break
+    x, fun, worst = best
+    if worst > 1e-7 * sysp.gravity:
+        raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
+                            f"(largest acceleration left {worst:.3g} m/s^2)")
+    trimmed = model.with_l0(x[2 + 3 * n:])
+    offsets = x[2:2 + 3 * n].reshape(n, 3)
+    velocity = np.array([x[0], 0.0, x[1]]) + wind
+    dy = np.empty(model.state_size)
+    diag = np.empty((n, ND))
+    y = _state(trimmed, altitude, velocity, offsets)
+    evaluate(y, trimmed.compiled, dy, diag)
+    if any(t <= 0 for t in diag[:, D_TENSION].tolist()):
+        raise ChutedynError("the steady descent found has a slack riser")
+    y.setflags(write=False)
+    return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
+                diag[:, D_ALPHA].copy(), worst, rho, y)
+
+
+def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
+    """Position of the system's mass centre B* [m] (canopy masses at local density)."""
+    num = model.P[P_ML] * y[0:3]
+    den = model.P[P_ML]
+    for i in range(model.n):
+        b = model.base(i)
+        m = canopy_mass.py_func(model.environment.at(-y[b + 2])[0], model.P)
+        num = num + m * y[b:b + 3]
+        den += m
+    return num / den
+
+
+def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot: float = 0.0,
+                  velocity=None) -> np.ndarray:
+    """The trim configuration placed and perturbed as in Sec. IV.B.
+
+    Parameters
+    ----------
+    trim : Trim
+    altitude : float
+        Altitude of the mass centre B* [m] (Sec. IV.B: ``r^{OB*}(0) = -4500 n3`` ft).
+    theta, theta_dot : float
+        Swing angle [rad] and rate [rad/s]: the trim configuration is turned by
+        ``theta`` about n2 through B* and spun at ``theta_dot`` (``omega = theta_dot n2``).
+    velocity : (float, float), optional
+        ``(v1, v3)`` of B* relative to the air [m/s] (the wind at the trim altitude is
+        added); the trim velocity if omitted.
+
+    Returns
+    -------
+    ndarray
+        The state vector.
+    """
+    model = trim.model
+    y = trim.state.copy()
+    b_star = mass_centre(model, y)
+    shift = np.array([0.0, 0.0, -altitude]) - b_star
+    centre = b_star + shift
+    c, s = math.cos(theta), math.sin(theta)
+    rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
+    v_b = trim.velocity if velocity is None else (
+        np.array([velocity[0], 0.0, velocity[1]]) + trim.wind)
+    bodies = [0] + [model.base(i) for i in range(model.n)]
+    for b in bodies:
+        rel = rot @ (y[b:b + 3] - b_star)
+        y[b:b + 3] = centre + rel
+        # v_b + w x rel, w = theta_dot n2
+        y[b + 3], y[b + 4], y[b + 5] = (v_b[0] + theta_dot * rel[2], v_b[1] + 0.0,
+                                        v_b[2] + -theta_dot * rel[0])
+    if model.rigid:
+        y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
+        y[10:13] = rot.T @ np.array([0.0, theta_dot, 0.0])  # omega
+    return y

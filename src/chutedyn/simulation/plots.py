@@ -1,0 +1,57 @@
+"""Figure of a run of any model: swing angle, capsule speeds, riser tensions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from chutedyn.base.results import TimeSeries
+
+
+def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Path:
+    """Write a PNG with the swing angle, capsule speeds and (if present) riser tensions.
+
+    Columns used when present (:mod:`chutedyn.model.outputs`): ``theta``, ``v_PL_n1``,
+    ``v_PL_n3`` and the riser tensions ``T_1`` ....
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from chutedyn.base.plotting import coincide, note_zoom, save
+
+    tension = [n for n in series.names if n.startswith("T_")]
+    rows = 3 if tension else 2
+    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.6 * rows + 0.6), sharex=True,
+                           layout="constrained")
+    t = series.t
+    if "theta" in series:
+        ax[0].plot(t, np.degrees(series["theta"]))
+        ax[0].set_ylabel("theta [deg]")
+    for name, sign, label in (("v_PL_n1", -1.0, "-v1 (eastward)"),
+                              ("v_PL_n3", 1.0, "v3 (downward)")):
+        if name in series:
+            ax[1].plot(t, sign * series.value(name, units), label=label)
+    ax[1].set_ylabel(f"capsule speed [{series.unit('v_PL_n1', units)}]" if "v_PL_n1" in series
+                     else "capsule speed")
+    ax[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    drawn = []
+    for i, name in enumerate(tension):  # later risers dashed, narrower: coinciding ones show
+        y = series.value(name, units)
+        same = [n for n, v in drawn if coincide(v, y)]
+        ax[2].plot(t, y, lw=max(3.0 - 1.2 * i, 1.0), ls="-" if i == 0 else (0, (4, 2 + i)),
+                   label=name + (f" (coincides with {same[0]})" if same else ""))
+        drawn.append((name, y))
+    if tension:
+        unit = series.unit(tension[0], units)
+        ax[2].set_ylabel(f"riser tension [{unit}]")
+        note_zoom(ax[2], unit)
+        ax[2].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    ax[-1].set_xlabel("t [s]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+    if title:
+        fig.suptitle(title)
+    return save(fig, path)

@@ -1,0 +1,450 @@
+"""Finding the limit cycles of the nonlinear dumbbell at a scenario's parameters.
+
+The small-angle analysis (Eqs. 29-36) says only whether the trim is stable. The steady swing
+that results from a nonlinear ``C_N(alpha)`` is a periodic orbit of the nonlinear dumbbell
+(:mod:`.family`), found here in three ways that check one another:
+
+1. **From the trim.** Where a small swing neither grows nor decays (a Hopf point), a family
+   of cycles is born. It is followed by amplitude (:func:`chutedyn.core.periodic.
+   continue_in_amplitude`) with the total damping ``(C_N_alpha_dot)_tot`` as the unknown
+   parameter: for each swing amplitude, the damping at which that swing repeats.
+2. **By simulation.** Long runs from the trim with swings ``theta_0`` of :data:`STARTS`
+   settle on what attracts them: the trim, a stable cycle (found again by shooting from the
+   last swing maximum), or an escape (the angle of attack reaches 90 deg).
+3. **Along every family found.** Each stable cycle found in 2 that is not on the trim's
+   family is followed by amplitude in both directions too; a fold of the damping along a
+   family is where a stable and an unstable cycle are born together.
+
+The cycles at the scenario are where a family crosses the scenario's total damping, each
+solved again by shooting with the damping fixed, with its Floquet multipliers. The smallest
+unstable cycle about a stable trim bounds the trim's basin: the smallest swing that escapes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core import dumbbell_rhs, harmonic_balance, periodic
+from chutedyn.model.aero_tables import DEFAULT_AERO
+from chutedyn.model.options import DEFAULT_UNSTEADY_FORM
+from chutedyn.model.params import Scenario
+from chutedyn.stability.limitcycle.cycle import QUANTITIES, Cycle, describe, leaves_model
+from chutedyn.stability.limitcycle.family import THETA, THETA_DOT, Family
+
+#: Swing angles [deg] from which the simulations of step 2 start (at rest, trim velocity).
+STARTS = (3.0, 10.0, 25.0, 45.0)
+
+#: Relative change of the swing's maximum over one period below which a simulation has
+#: settled on a cycle.
+SETTLED = 1e-4
+
+#: Labels of the two kinds of family: cycles about the glide trim and cycles that swing
+#: through both (mirrored) trims.
+ABOUT_TRIM, THROUGH_BOTH = "cycles about the trim", "cycles through both trims"
+
+#: Amplitude grid of the continuations: first amplitude and step [deg], largest [deg].
+FIRST, STEP, LARGEST = 0.05, 2.0, 50.0
+
+
+@dataclass(frozen=True)
+class Settling:
+    """Where a simulation from a swing ``theta_0`` [rad] at rest ended after ``time`` [s]:
+    ``outcome`` ``"trim"``, ``"cycle"`` (swinging with a steady amplitude: the maximum
+    changed by less than :data:`SETTLED` of it over the last period; ``swing_amplitude``
+    [rad], half the range of theta over its last period, and ``period`` [s], the time
+    between its last two maxima), ``"unsettled"`` (still growing or decaying) or
+    ``"escapes"`` (the angle of attack reached 90 deg)."""
+
+    theta_0: float
+    outcome: str
+    time: float
+    swing_amplitude: float = 0.0
+    period: float = math.nan
+    peak: tuple | None = None
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """The one-term harmonic balance (:mod:`chutedyn.core.harmonic_balance`) of a cycle:
+    its swing amplitude [rad] and period [s], and their relative errors against the
+    computed orbit (``None`` when the estimate has no cycle near it)."""
+
+    swing_amplitude: float | None
+    period: float | None
+    amplitude_error: float | None
+    period_error: float | None
+
+
+#: Kind of quantity of each column of :meth:`LimitCycles.rows` that has a unit.
+_KINDS = {**{k: v[0] for k, v in QUANTITIES.items()}, "hb_swing_amplitude": "angle",
+          "hb_period": "time"}
+
+
+@dataclass(frozen=True)
+class LimitCycles:
+    """The limit cycles of one scenario's nonlinear dumbbell (SI).
+
+    Attributes
+    ----------
+    scenario : str
+        The scenario's name.
+    aero : str
+        The coefficient model.
+    unsteady_form : str
+        The form of the canopy's unsteady term (``"lag"`` or ``"additive"``).
+    damping_total : float
+        The scenario's ``(C_N_alpha_dot)_tot`` [s/rad].
+    trim_growth : float
+        Real part of the trim's oscillatory eigenvalue [1/s] (< 0: the trim is stable).
+    trim_period : float
+        Period of the trim's small swing [s].
+    cycles : tuple of Cycle
+        Cycles at the scenario, by amplitude. A cycle about the glide trim has a mirror
+        image about the mirrored trim (C_N odd, C_A even), not listed again.
+    estimates : tuple of Estimate
+        The harmonic balance's estimate of each cycle.
+    basin : float or None
+        Amplitude [rad] of the smallest unstable cycle about a stable trim: swings above it
+        escape the trim; ``None`` when there is none (or the trim is unstable).
+    basin_below : float or None
+        When the trim is stable and its family of cycles starts, at the smallest amplitude
+        followed, at a damping above the scenario's: that amplitude [rad], an upper bound of
+        the basin (``None`` otherwise).
+    settling : tuple of Settling
+        The simulations of step 2.
+    branches : dict
+        Family label -> tuple of :class:`Cycle` along it (the bifurcation diagram in the
+        total damping; each cycle's ``parameter`` is its damping).
+    """
+
+    scenario: str
+    aero: str
+    damping_total: float
+    trim_growth: float
+    trim_period: float
+    cycles: tuple
+    estimates: tuple
+    basin: float | None
+    settling: tuple
+    branches: dict = field(default_factory=dict)
+    basin_below: float | None = None
+    unsteady_form: str = DEFAULT_UNSTEADY_FORM
+
+    @property
+    def trim_stable(self) -> bool:
+        """Whether small swings about the trim decay."""
+        return self.trim_growth < 0
+
+    def rows(self) -> list[dict]:
+        """One dict per cycle, SI, with its estimate (keys of :data:`.cycle.QUANTITIES`)."""
+        out = []
+        for c, e in zip(self.cycles, self.estimates, strict=True):
+            row = {k: getattr(c, k) for k in QUANTITIES if k != "parameter"}
+            row.update(stable=c.stable, through_both_trims=c.through_both_trims,
+                       hb_swing_amplitude=e.swing_amplitude, hb_period=e.period,
+                       hb_amplitude_error=e.amplitude_error, hb_period_error=e.period_error)
+            out.append(row)
+        return out
+
+    def to_dict(self, units: str = "us") -> dict:
+        """JSON-ready summary: the trim, each cycle (values in ``units``, angles in deg)
+        with its estimate, and the settling simulations."""
+        from chutedyn.base.units import display_unit, from_si, pretty_unit
+
+        def q(value, kind):
+            if value is None:
+                return None
+            return {"value": float(from_si(value, kind, units)),
+                    "unit": pretty_unit(display_unit(kind, units))}
+
+        kinds = _KINDS
+        return {
+            "scenario": self.scenario, "aero": self.aero, "unsteady_form": self.unsteady_form,
+            "damping_total": q(self.damping_total, "time_per_angle"),
+            "trim": {"stable": self.trim_stable, "growth": q(self.trim_growth, "rate"),
+                     "period": q(self.trim_period, "time"),
+                     "basin": q(self.basin, "angle"),
+                     "basin_below": q(self.basin_below, "angle")},
+            "cycles": [{k: (q(v, kinds[k]) if k in kinds else v) for k, v in row.items()}
+                       for row in self.rows()],
+            "simulations": [{"theta_0": q(st.theta_0, "angle"), "outcome": st.outcome,
+                             "time": q(st.time, "time"),
+                             "swing_amplitude": q(st.swing_amplitude, "angle"),
+                             "period": q(st.period, "time") if st.outcome == "cycle" else None}
+                            for st in self.settling],
+        }
+
+    def table_text(self, units: str = "us") -> str:
+        """The cycles as an aligned text table, one row per cycle (angles in deg)."""
+        from chutedyn.base.units import display_unit, from_si, pretty_unit
+
+        vel = pretty_unit(display_unit("velocity", units))
+        head = ("cycle", "swing [deg]", "centre [deg]", "alpha [deg]", "period [s]", "|mu|",
+                f"descent rate [{vel}]", f"v_z swing [{vel}]", "estimate: swing [deg]",
+                "estimate: period [s]")
+        rows = [head]
+        for c, e in zip(self.cycles, self.estimates, strict=True):
+            d = math.degrees
+            est_a = ("-" if e.swing_amplitude is None else
+                     f"{d(e.swing_amplitude):.2f} ({100 * e.amplitude_error:+.1f} %)")
+            est_t = ("-" if e.period is None else
+                     f"{e.period:.3f} ({100 * e.period_error:+.1f} %)")
+            rows.append((("stable" if c.stable else "unstable")
+                         + (", both trims" if c.through_both_trims else ""),
+                         f"{d(c.swing_amplitude):.3f}", f"{d(c.swing_centre):.3f}",
+                         f"{d(c.alpha_min):.2f} to {d(c.alpha_max):.2f}", f"{c.period:.4f}",
+                         f"{c.multiplier:.4g}",
+                         f"{from_si(c.descent_rate, 'velocity', units):.4f}",
+                         f"{from_si(c.descent_rate_swing, 'velocity', units):.3f}",
+                         est_a, est_t))
+        w = [max(len(r[i]) for r in rows) for i in range(len(head))]
+        return "\n".join("  ".join(f"{v:<{w[i]}}" for i, v in enumerate(r)).rstrip()
+                         for r in rows)
+
+    def to_pandas(self, units: str = "us"):
+        """A :class:`pandas.DataFrame`, one row per cycle, unit-labelled columns (display
+        units: docs/model.md, "Units"; angles in degrees in both systems)."""
+        import pandas as pd
+
+        from chutedyn.base.units import display_unit, from_si, pretty_unit
+
+        kinds = _KINDS
+        data = {}
+        for row in self.rows() or [{k: np.nan for k in kinds}]:
+            for k, v in row.items():
+                kind = kinds.get(k)
+                if kind:
+                    unit = pretty_unit(display_unit(kind, units))
+                    label = f"{k} [{unit}]"
+                    v = np.nan if v is None else from_si(v, kind, units)
+                else:
+                    label = k
+                data.setdefault(label, []).append(v)
+        df = pd.DataFrame(data if self.rows() else {k: [] for k in data})
+        df.attrs.update(scenario=self.scenario, aero=self.aero)
+        return df
+
+
+def settle(family: Family, value: float, theta_0: float, trim_period: float,
+           periods: float = 30.0, rtol: float = 1e-9) -> Settling:
+    """Simulate the reduced dumbbell at ``value`` of the family's parameter from a swing
+    ``theta_0`` [rad] at rest (trim velocity) for ``periods`` times ``trim_period`` [s];
+    the swing is measured over its last period from the maxima and minima of theta
+    (``peak``: the state at the last maximum); ``rtol`` of the integration (DOP853)."""
+    trim = family.trim
+    u0 = trim.copy()
+    u0[THETA] = theta_0
+    p = family.params(value)
+
+    def fun(t, u):
+        return family.rhs(u[:, None], value)[:, 0]
+
+    def backflow(t, u):
+        y = np.concatenate([[0.0, 0.0], u])
+        return dumbbell_rhs.canopy_air_velocity_b(y, p)[0] - 0.02 * p.V_inf
+
+    def maximum(t, u):
+        return u[THETA_DOT]
+
+    def minimum(t, u):
+        return u[THETA_DOT]
+
+    backflow.terminal = True
+    maximum.direction, minimum.direction = -1.0, 1.0
+    with np.errstate(all="ignore"):
+        out = solve_ivp(fun, (0.0, periods * trim_period), u0, method="DOP853", rtol=rtol,
+                        atol=1e-3 * rtol, events=(backflow, maximum, minimum))
+    if out.status == 1:
+        return Settling(theta_0, "escapes", float(out.t[-1]))
+    t_max, u_max = out.t_events[1], out.y_events[1]
+    t_min, u_min = out.t_events[2], out.y_events[2]
+    if t_max.size < 2 or t_min.size < 1:
+        return Settling(theta_0, "trim", float(out.t[-1]))
+    last_min = u_min[-1][THETA] if t_min[-1] < t_max[-1] else u_min[-2][THETA]
+    amplitude = 0.5 * (u_max[-1][THETA] - last_min)
+    if amplitude < 1e-5:
+        return Settling(theta_0, "trim", float(out.t[-1]))
+    # settled: the swing's maximum changed by less than SETTLED over the last period
+    change = abs(u_max[-1][THETA] - u_max[-2][THETA]) / amplitude
+    return Settling(theta_0, "cycle" if change < SETTLED else "unsettled", float(out.t[-1]),
+                    float(amplitude), float(t_max[-1] - t_max[-2]),
+                    tuple(map(float, u_max[-1])))
+
+
+def _polish(family: Family, value: float, y0, period) -> Cycle | None:
+    """Shoot with the parameter fixed from a guess; the described cycle or ``None``."""
+    orbit = periodic.shoot(family.rhs, y0, period, value, THETA_DOT)
+    if orbit is None or leaves_model(family, orbit):
+        return None
+    return describe(family, orbit)
+
+
+def family_label(cycle: Cycle) -> str:
+    """:data:`ABOUT_TRIM` or :data:`THROUGH_BOTH`, the kind of the cycle's family."""
+    return THROUGH_BOTH if cycle.through_both_trims else ABOUT_TRIM
+
+
+def _same(a: Cycle, b: Cycle) -> bool:
+    return (abs(a.swing_amplitude - b.swing_amplitude) < 1e-4 * max(1.0, a.swing_amplitude)
+            and abs(a.period - b.period) < 1e-4 * a.period)
+
+
+def family_branch(family: Family, start, amplitudes, progress=None):
+    """A family of cycles of ``family`` by amplitude from ``start`` (``(u0, T, value)``),
+    within the model's range and the parameter's :attr:`Family.bounds`; the
+    :class:`chutedyn.core.periodic.Branch` and its described cycles."""
+    lo, hi = family.bounds
+
+    def accept(orbit):
+        if not lo <= orbit.lam <= hi:
+            return (f"{family.parameter} = {orbit.lam:.4g} left the range {lo:.4g} to "
+                    f"{hi:.4g} followed")
+        return leaves_model(family, orbit)
+
+    branch = periodic.continue_in_amplitude(
+        family.rhs, start, THETA_DOT, THETA, family.trim[THETA], amplitudes, accept=accept,
+        progress=progress)
+    return branch, tuple(describe(family, o) for o in branch.orbits)
+
+
+def crossings(family: Family, branch, value: float) -> list[Cycle]:
+    """The cycles where a branch crosses the parameter ``value``, each shot again with the
+    parameter fixed."""
+    found = []
+    orbits = branch.orbits
+    for o1, o2 in zip(orbits[:-1], orbits[1:], strict=True):
+        d1, d2 = o1.lam - value, o2.lam - value
+        if d1 == 0 or d1 * d2 < 0:
+            r = d1 / (d1 - d2)
+            cycle = _polish(family, value, o1.y0 + r * (o2.y0 - o1.y0),
+                            o1.period + r * (o2.period - o1.period))
+            if cycle is not None:
+                found.append(cycle)
+    return found
+
+
+def _grid(start_deg: float, stop_deg: float) -> np.ndarray:
+    """Amplitudes [rad] from ``start_deg`` towards ``stop_deg``: two short steps (the first
+    has no predictor), then steps of :data:`STEP`."""
+    sign = 1.0 if stop_deg > start_deg else -1.0
+    near = start_deg + sign * np.array([0.25, 0.75])
+    n = max(1, int(abs(stop_deg - near[-1]) / STEP))
+    far = np.linspace(near[-1], stop_deg, n + 1)[1:]
+    return np.radians([a for a in np.r_[near, far] if (a - stop_deg) * sign <= 0 and a > 0])
+
+
+def _estimate(family: Family, cycle: Cycle, value: float) -> Estimate:
+    """The harmonic balance's cycle nearest ``cycle`` at the damping ``value``."""
+    p = family.params(value)
+    centre = 0.0 if cycle.through_both_trims else p.alpha_0
+    A = np.radians(np.linspace(0.05, LARGEST, 1200))
+    lam, period, _ = harmonic_balance.swing_branch(
+        p.aero, centre, A, m_C=p.m_C, g=p.g, W_C=p.W_C, W_tot=p.W_L + p.W_C, C_A=p.C_A,
+        L=p.L, V_inf=p.V_inf, C_N_alpha=p.C_N_alpha if p.lag else None)
+    total = lam - p.C_N_alpha_dot + value  # the same offset as the exact family's (Eq. 25)
+    d = total - value
+    idx = np.nonzero(np.isfinite(d[:-1]) & np.isfinite(d[1:]) & (d[:-1] * d[1:] <= 0))[0]
+    if idx.size == 0:
+        return Estimate(None, None, None, None)
+    roots = A[idx] - d[idx] * (A[idx + 1] - A[idx]) / (d[idx + 1] - d[idx])
+    k = int(np.argmin(np.abs(roots - cycle.swing_amplitude)))
+    a_hb = float(roots[k])
+    t_hb = float(np.interp(a_hb, A, period))
+    return Estimate(a_hb, t_hb, a_hb / cycle.swing_amplitude - 1.0, t_hb / cycle.period - 1.0)
+
+
+def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass: bool = False,
+                 starts=STARTS, periods: float = 30.0, follow: bool = True,
+                 progress=None, unsteady_form: str = DEFAULT_UNSTEADY_FORM) -> LimitCycles:
+    """The limit cycles of a scenario's nonlinear dumbbell (module docstring).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        One case with a [flight] section (V_inf); constant density, no wind.
+    aero : str
+        Coefficient model with a nonlinear C_N(alpha): ``"cubic"`` (calibrated from the
+        scenario's trim and slope), a shipped table (``"stable"``, ``"unstable"``) or a CSV
+        table file; ``"linear"`` is allowed (the dumbbell's geometry is still nonlinear).
+    apparent_mass : bool
+        Include the canopies' apparent mass (the scenario's [apparent_mass] section,
+        :mod:`chutedyn.studies.apparent_mass`).
+    starts : sequence of float
+        Swing angles [deg] of the settling simulations (step 2).
+    periods : float
+        Length of each settling simulation, in periods of the trim's small swing.
+    follow : bool
+        Follow the family of each cycle found by settling (step 3: its unstable partner,
+        the folds, the diagram in the damping); most of the time of a run.
+    progress : callable, optional
+        ``progress(message)`` after each step.
+    unsteady_form : {"lag", "additive"}
+        Form of the canopy's unsteady term (:class:`chutedyn.model.options.ModelOptions`).
+
+    Returns
+    -------
+    LimitCycles
+
+    Raises
+    ------
+    ChutedynError
+        If the scenario cannot be flown by the dumbbell (see
+        :func:`chutedyn.simulation.dumbbell.dumbbell_parameters`) or its trim has no oscillatory
+        mode.
+    """
+    say = progress or (lambda message: None)
+    family = Family(scenario, aero, "damping_total", apparent_mass, unsteady_form)
+    value = family.value
+    trim = family.trim
+    mode = periodic.oscillatory_mode(periodic.jacobian(family.rhs, trim, value))
+    if mode is None:
+        raise ChutedynError(f"scenario {scenario.name or '<unnamed>'!r} with aero = {aero!r}: "
+                            "the trim has no oscillatory mode (no pendulum swing to follow)")
+    trim_period = 2.0 * math.pi / mode.omega
+    branches, cycles = {}, []
+    guess = periodic.hopf_guess(family.rhs, trim, value, THETA, math.radians(FIRST))
+    amplitudes = np.radians(np.r_[FIRST, 0.25, 0.75, np.arange(STEP, LARGEST + 1e-9, STEP)])
+    hopf, hopf_cycles = family_branch(family, guess, amplitudes)
+    branches[ABOUT_TRIM] = hopf_cycles
+    from_trim = crossings(family, hopf, value)
+    cycles += from_trim
+    say(f"family from the trim: {len(hopf.orbits)} cycles ({hopf.stop})")
+    settling = []
+    for theta_0 in np.radians(np.asarray(starts, dtype=float)):
+        s = settle(family, value, float(theta_0), trim_period, periods)
+        settling.append(s)
+        if s.outcome in ("cycle", "unsettled"):
+            c = _polish(family, value, np.array(s.peak), s.period)
+            if c is not None and not any(_same(c, d) for d in cycles):
+                cycles.append(c)
+                if follow and not any(_same(c, d) for d in from_trim):
+                    a = c.swing_amplitude
+                    start = (np.array(c.start), c.period, value)
+                    label = family_label(c)
+                    up, up_cycles = family_branch(family, start, _grid(math.degrees(a),
+                                                                       LARGEST))
+                    down, down_cycles = family_branch(family, start,
+                                                      _grid(math.degrees(a), FIRST))
+                    branches[label] = tuple(reversed(down_cycles)) + up_cycles
+                    for b in (up, down):
+                        for d in crossings(family, b, value):
+                            if not any(_same(d, e) for e in cycles):
+                                cycles.append(d)
+        say(f"settling from {math.degrees(theta_0):g} deg: {s.outcome}")
+    cycles.sort(key=lambda c: c.swing_amplitude)
+    basin = None
+    if mode.growth < 0:
+        about = [c.swing_amplitude for c in cycles
+                 if not c.stable and not c.through_both_trims]
+        basin = min(about) if about else None
+    below = None
+    if mode.growth < 0 and basin is None and hopf.orbits and hopf.orbits[0].lam > value:
+        below = float(hopf.amplitudes[0])
+    estimates = tuple(_estimate(family, c, value) for c in cycles)
+    return LimitCycles(scenario.name, aero, value, mode.growth, trim_period, tuple(cycles),
+                       estimates, basin, tuple(settling), branches, below, unsteady_form)

@@ -1,0 +1,81 @@
+"""The dumbbell as a family in one parameter (chutedyn.stability.limitcycle.family): at the
+scenario's
+value every family is the scenario's own dumbbell, and each parameter moves what it names."""
+
+import math
+
+import numpy as np
+import pytest
+
+import chutedyn
+from chutedyn.base.errors import ChutedynError
+from chutedyn.core import dumbbell_rhs
+from chutedyn.simulation.dumbbell import dumbbell_parameters
+from chutedyn.stability.limitcycle import PARAMETERS, Family
+from chutedyn.stability.limitcycle.family import unstable_depth
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    sc = chutedyn.preset("a")
+    return sc.replace(aero=sc.aero.replace(damping_total=0.7))
+
+
+def _states(family, n=7, seed=3):
+    rng = np.random.default_rng(seed)
+    u = family.trim[:, None] + rng.normal(size=(4, n)) * np.array([[0.5], [0.5], [0.2], [0.05]])
+    return u
+
+
+@pytest.mark.parametrize("aero", ["unstable", "cubic"])
+@pytest.mark.parametrize("parameter", list(PARAMETERS))
+def test_at_the_scenarios_value_each_family_is_the_dumbbell(scenario, aero, parameter):
+    family = Family(scenario, aero, parameter)
+    u = _states(family)
+    y = np.vstack([np.zeros((2, u.shape[1])), u])
+    expected = dumbbell_rhs.rhs(0.0, y, dumbbell_parameters(scenario, aero=aero))[2:]
+    np.testing.assert_allclose(family.rhs(u, family.value), expected, rtol=1e-9, atol=1e-12)
+
+
+def test_the_riser_length_family_is_the_scenario_with_that_riser(scenario):
+    family = Family(scenario, "unstable", "riser_length")
+    L = 1.3 * scenario.system.riser_length
+    other = scenario.replace(system=scenario.system.replace(riser_length=L))
+    u = _states(family)
+    y = np.vstack([np.zeros((2, u.shape[1])), u])
+    expected = dumbbell_rhs.rhs(0.0, y, dumbbell_parameters(other, aero="unstable"))[2:]
+    np.testing.assert_allclose(family.rhs(u, L), expected, rtol=1e-9, atol=1e-12)
+
+
+def test_the_slope_family_scales_the_curve_and_keeps_the_trim(scenario):
+    family = Family(scenario, "unstable", "normal_force_slope")
+    p = family.params(2.0 * family.value)
+    base = family.base
+    alpha = np.radians([5.0, 12.0, 20.0, 33.0])
+    np.testing.assert_allclose(p.aero(alpha)[0], 2.0 * base.aero(alpha)[0], rtol=1e-12)
+    assert abs(float(p.aero(np.array([base.alpha_0]))[0][0])) < 1e-12
+    assert p.C_N_alpha == pytest.approx(2.0 * base.C_N_alpha)
+
+
+@pytest.mark.parametrize("depth", [0.01, 0.02, 0.0335, 0.06])
+def test_the_depth_family_has_the_depth_it_is_given(scenario, depth):
+    family = Family(scenario, "unstable", "unstable_depth")
+    p = family.params(depth)
+    assert unstable_depth(p.aero, p.alpha_0) == pytest.approx(depth, abs=2e-4)
+    # the trim stays, and the curve above it (the bump is zero there)
+    a0 = p.alpha_0
+    above = a0 + np.radians([0.0, 0.5, 3.0, 15.0])
+    np.testing.assert_allclose(p.aero(above)[0], family.base.aero(above)[0], atol=1e-15)
+    assert abs(float(p.aero(np.array([a0]))[0][0])) < 1e-12
+
+
+def test_the_unstable_tables_depth(scenario):
+    # data/unstable.csv: C_N = 0.5 a (a^2 - a0^2) / (2 a0^2) with a0 = 20 deg: the minimum
+    # -0.5 a0 / (3 sqrt 3) at a0 / sqrt 3 (the table's 2 deg rows bracket it)
+    family = Family(scenario, "unstable", "unstable_depth")
+    assert family.value == pytest.approx(0.5 * math.radians(20) / (3 * math.sqrt(3)), rel=3e-3)
+
+
+def test_unknown_parameter_is_refused(scenario):
+    with pytest.raises(ChutedynError, match="parameter = 'flyout'"):
+        Family(scenario, "unstable", "flyout")
