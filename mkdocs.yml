@@ -149,7 +149,6 @@ nav:
           - chutedyn.core.linear: api/core/linear.md
           - chutedyn.core.periodic: api/core/periodic.md
           - chutedyn.core.pivot: api/core/pivot.md
-          - chutedyn.core.sinusoid: api/core/sinusoid.md
       - Model layer:
           - chutedyn.model: api/model/index.md
           - chutedyn.model.aero_tables: api/model/aero_tables.md
@@ -163,6 +162,7 @@ nav:
           - chutedyn.linear: api/linear/index.md
           - chutedyn.linear.analysis: api/linear/analysis.md
           - chutedyn.linear.response: api/linear/response.md
+          - chutedyn.linear.sinusoid: api/linear/sinusoid.md
       - Simulations:
           - chutedyn.simulation: api/simulation/index.md
           - chutedyn.simulation.dumbbell: api/simulation/dumbbell.md

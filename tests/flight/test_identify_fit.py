@@ -4,12 +4,12 @@ import numpy as np
 import pytest
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.core.sinusoid import (
+from chutedyn.flight.identify.swing import swing_angle
+from chutedyn.linear.sinusoid import (
     check_oscillation,
     dominant_frequency,
     fit_damped_sinusoid,
 )
-from chutedyn.flight.identify.swing import swing_angle
 
 
 def signal(t, b=0.02, w=0.43, amp=0.1, phase=0.4, offset=0.01):

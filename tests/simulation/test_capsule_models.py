@@ -10,7 +10,7 @@ import pytest
 
 from chutedyn import InitialCondition, ModelOptions, SolverOptions, preset, simulate
 from chutedyn.core import capsule_aero as ca
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.model import build_model
 from chutedyn.simulation.multibody.trim import solve_trim

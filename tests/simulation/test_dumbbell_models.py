@@ -7,7 +7,7 @@ from chutedyn import InitialCondition, ModelOptions, preset, simulate
 from chutedyn.base.errors import ChutedynError
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.atmosphere import us1976_density
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 from chutedyn.model.options import DEFAULT_AERO
 from chutedyn.simulation.dumbbell import dumbbell_parameters
 

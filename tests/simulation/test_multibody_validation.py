@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from chutedyn import InitialCondition, SolverOptions, preset, simulate
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 from chutedyn.model.options import PAPER_OPTIONS
 
 #: The paper's canopy curve (Eq. 19): these runs are the paper's model.
@@ -25,7 +25,7 @@ PAPER = PAPER_OPTIONS
 
 def period_and_amplitude(t, theta):
     """Period of the damped sinusoid fitted to the whole record (Eq. 33,
-    :func:`chutedyn.core.sinusoid.fit_damped_sinusoid`) [s] and the largest |theta| [rad].
+    :func:`chutedyn.linear.sinusoid.fit_damped_sinusoid`) [s] and the largest |theta| [rad].
 
     The fit uses every sample. Zero crossings would not do: a record of 2.7 periods has
     two or three of them, and a start at theta = 0 counts as an upward crossing when

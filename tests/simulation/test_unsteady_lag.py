@@ -10,7 +10,7 @@ import pytest
 from test_multibody_contact import flyouts, released
 
 from chutedyn import ChutedynError, InitialCondition, ModelOptions, preset, simulate
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 from chutedyn.model.options import DEFAULT_UNSTEADY_FORM
 from chutedyn.simulation.multibody import build_model
 from chutedyn.simulation.multibody.physics import P_LAG

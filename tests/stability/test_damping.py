@@ -8,7 +8,7 @@ import pytest
 from chutedyn import ChutedynError, InitialCondition, SolverOptions, preset, simulate
 from chutedyn.base.errors import ConfigError
 from chutedyn.core import linear
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 from chutedyn.model.options import ModelOptions
 from chutedyn.simulation.multibody.linear import linearise
 from chutedyn.simulation.multibody.model import build_model

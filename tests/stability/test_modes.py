@@ -18,7 +18,7 @@ from chutedyn import (
 from chutedyn.app.cli import main
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.jacobian import jacobian, participation_factors
-from chutedyn.core.sinusoid import check_oscillation, fit_damped_sinusoid
+from chutedyn.linear.sinusoid import check_oscillation, fit_damped_sinusoid
 from chutedyn.model.options import PAPER_OPTIONS
 from chutedyn.simulation.dumbbell import dumbbell_parameters
 from chutedyn.stability.modes import modal_analysis

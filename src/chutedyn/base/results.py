@@ -13,12 +13,32 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError, flag
 from chutedyn.base.files import written
-from chutedyn.base.units import SI_UNITS, display_unit, from_si, pretty_unit
+from chutedyn.base.units import DEFAULT_UNITS, SI_UNITS, display_unit, from_si, pretty_unit
+
+
+@runtime_checkable
+class Result(Protocol):
+    """What every public result of chutedyn offers: a frozen object (SI attributes) that
+    converts to plain data and to a table in either unit system.
+
+    ``to_dict(units)`` gives JSON-ready values, each quantity as ``{"value", "unit"}``;
+    ``to_pandas(units)`` a :class:`pandas.DataFrame` whose columns name their unit
+    (``"b [1/s]"``). ``units`` is ``"us"`` or ``"si"`` and defaults to
+    :data:`chutedyn.base.units.DEFAULT_UNITS`. Results with dimensions (time series) also
+    have ``to_xarray(units)``. The command line writes its JSON from ``to_dict`` only.
+    """
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units``."""
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A table whose column names carry their units."""
 
 
 def readonly(a, dtype=float) -> np.ndarray:

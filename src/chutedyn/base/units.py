@@ -43,6 +43,11 @@ ureg = _make_registry()
 
 UNIT_SYSTEMS = ("us", "si")
 
+#: The unit system of every output that names none: the paper's US customary units (ft,
+#: slug, lbf; angles in degrees, as in SI output). Every ``units`` argument of the package
+#: defaults to it; SI values are the attributes of each result.
+DEFAULT_UNITS = "us"
+
 #: SI unit of each kind of quantity (the unit of the numeric core).
 SI_UNITS: dict[str, str] = {
     "length": "m",

@@ -14,7 +14,7 @@ for each scenario with and without it:
   the coupled pivot distance L_L, and the decay rate of the descent-rate (speed) mode,
   which the axial coefficient slows;
 - the same read off a *simulation* of the nonlinear dumbbell with apparent mass, by the
-  damped-sinusoid fit of :mod:`chutedyn.core.sinusoid` (the check of the linearisation);
+  damped-sinusoid fit of :mod:`chutedyn.linear.sinusoid` (the check of the linearisation);
 - a *multibody* run (the scenario's risers and flyout) without and with it, fitted alike.
 
 The simulations fly the paper's linear curve (Eq. 19): the fits check the linearisation,
@@ -131,7 +131,7 @@ def _fit(scenario, model: str, on: bool, duration: float, notes: list):
     Sec. IV.B's swing rate (:class:`chutedyn.model.options.InitialCondition`); NaN, with a line
     in ``notes``, where the fit finds no clean damped oscillation or a multibody run
     diverges (its swing grows until the integrator stops: docs/apparent-mass.md)."""
-    from chutedyn.core.sinusoid import check_oscillation, fit_damped_sinusoid
+    from chutedyn.linear.sinusoid import check_oscillation, fit_damped_sinusoid
     from chutedyn.model.options import InitialCondition, ModelOptions, SolverOptions
     from chutedyn.simulation.simulate import simulate
 

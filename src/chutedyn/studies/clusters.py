@@ -23,7 +23,7 @@ over the factors that could make the difference:
 Each case keeps the canopies of the base scenario (per canopy: area, dry weight,
 entrapped-air mass) and its capsule, so more canopies mean a lighter loading. Every run
 is :func:`chutedyn.simulate` with the multibody model from the cluster's own steady
-descent, for a fixed time; its swing angle is fitted with :mod:`chutedyn.core.sinusoid`
+descent, for a fixed time; its swing angle is fitted with :mod:`chutedyn.linear.sinusoid`
 (growth rate ``-b`` of Eq. 33 over the first :data:`FIT_WINDOW` seconds) and its amplitude
 read at the end (largest swing from vertical in the last :data:`LATE_WINDOW` seconds).
 
@@ -578,7 +578,7 @@ def _crossing_frequency(t, y) -> float | None:
 
 def measure(run, duration: float = DURATION) -> Measured:
     """The measurements of a finished multibody run (:class:`Measured`)."""
-    from chutedyn.core.sinusoid import fit_damped_sinusoid
+    from chutedyn.linear.sinusoid import fit_damped_sinusoid
 
     s = run.series
     t, theta, swing = s.t, s["theta"], s["swing"]

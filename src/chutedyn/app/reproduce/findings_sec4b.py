@@ -1,7 +1,7 @@
 """What the paper says of Figs. 11 and 12, checked against our dumbbell and multibody runs.
 
 Amplitude, period and mean of each speed come from a damped-sinusoid fit
-(:func:`chutedyn.core.sinusoid.fit_damped_sinusoid`, the amplitude at the first sample) of the
+(:func:`chutedyn.linear.sinusoid.fit_damped_sinusoid`, the amplitude at the first sample) of the
 finished series; agreement is the RMS
 difference between the models on common times. Nothing here integrates physics.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from chutedyn.app.reproduce.report import Finding
-from chutedyn.core.sinusoid import fit_damped_sinusoid
+from chutedyn.linear.sinusoid import fit_damped_sinusoid
 
 
 def _fit(run, name, model):

@@ -13,7 +13,7 @@ measured data put in one) and returns a :class:`SwingStatistics`:
 - the **oscillation of the vertical velocity**: the amplitudes of its components at the
   swing frequency and at twice it (least squares over the whole periods on ``1, cos,
   sin`` of ``omega tau`` and ``2 omega tau``), and the frequency of its highest
-  periodogram peak (:func:`chutedyn.core.sinusoid.dominant_frequency`) over ``omega``.
+  periodogram peak (:func:`chutedyn.linear.sinusoid.dominant_frequency`) over ``omega``.
 
 For a rigid pendulum of length ``l`` whose pivot descends steadily at ``V`` and swings as
 ``theta = theta_0 sin(omega t)``, the capsule's vertical velocity is
@@ -34,7 +34,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries
 from chutedyn.base.units import display_unit, from_si, pretty_unit
-from chutedyn.core.sinusoid import dominant_frequency
+from chutedyn.linear.sinusoid import dominant_frequency
 
 #: Fields of :class:`SwingStatistics`: name -> (kind of quantity, description).
 QUANTITIES: dict[str, tuple[str, str]] = {

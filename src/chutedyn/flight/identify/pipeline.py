@@ -7,8 +7,8 @@ The steps, each in its own module:
    (:func:`~chutedyn.flight.identify.smoothing.reject_outliers`);
 3. on the samples kept: the swing angle and pendulum plane
    (:func:`~chutedyn.flight.identify.swing.swing_angle`) and the damped-sinusoid fit
-   (:func:`~chutedyn.core.sinusoid.fit_damped_sinusoid`), which must show a real
-   oscillation (:func:`~chutedyn.core.sinusoid.check_oscillation`);
+   (:func:`~chutedyn.linear.sinusoid.fit_damped_sinusoid`), which must show a real
+   oscillation (:func:`~chutedyn.linear.sinusoid.check_oscillation`);
 4. accelerations of the capsule and of the cluster from smoothing splines with the cut-off
    ``cutoff_factor x omega_d`` (second derivative of positions, or first of velocities
    where the file has them), and their noise;
@@ -26,7 +26,6 @@ from __future__ import annotations
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.core.sinusoid import check_oscillation, fit_damped_sinusoid
 from chutedyn.flight.identify.columns import ColumnMap
 from chutedyn.flight.identify.inversion import invert_linear_model
 from chutedyn.flight.identify.pivot_search import pivot_search
@@ -39,6 +38,7 @@ from chutedyn.flight.identify.smoothing import (
     smoothed_derivative,
 )
 from chutedyn.flight.identify.swing import swing_angle
+from chutedyn.linear.sinusoid import check_oscillation, fit_damped_sinusoid
 from chutedyn.model.params import Scenario
 
 #: Fewest samples accepted.

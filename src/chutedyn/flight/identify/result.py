@@ -10,9 +10,9 @@ import numpy as np
 
 from chutedyn.base.results import readonly
 from chutedyn.base.units import display_unit, from_si, pretty_unit
-from chutedyn.core.sinusoid import DampedSinusoidFit
 from chutedyn.flight.identify.inversion import ModelComparison
 from chutedyn.flight.identify.pivot_search import PivotSearch
+from chutedyn.linear.sinusoid import DampedSinusoidFit
 
 if TYPE_CHECKING:  # chutedyn.flight.identify.modal needs chutedyn.stability.modes, which may be
     # absent
