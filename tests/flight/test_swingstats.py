@@ -14,7 +14,6 @@ from chutedyn.flight.comparison import (
     descent_rate_between,
     harmonic_amplitudes,
     swing_statistics,
-    upward_crossings,
     window_mean,
 )
 
@@ -89,8 +88,6 @@ def test_the_window_and_the_start_are_honoured():
 def test_helpers_against_closed_forms():
     t = np.linspace(0.0, 10.0, 10001)
     assert window_mean(t, t**2, 1.0, 4.0) == pytest.approx((64 - 1) / 9, rel=1e-6)
-    ups = upward_crossings(t, np.sin(2 * math.pi * t / 2.5 - 0.3))
-    assert np.allclose(np.diff(ups), 2.5, rtol=1e-6)
     c, a1, a2 = harmonic_amplitudes(t, 1.5 + 0.2 * np.cos(2.0 * t + 0.4)
                                     + 0.7 * np.sin(4.0 * t - 1.0), 2.0)
     assert (c, a1, a2) == pytest.approx((1.5, 0.2, 0.7), rel=1e-3)

@@ -48,6 +48,7 @@ import numpy as np
 
 from chutedyn.base.compiled import kernel
 from chutedyn.base.errors import ChutedynError
+from chutedyn.core.signals import upward_crossings
 
 #: Model names, indexed by the integer code the compiled core uses.
 MODELS = ("linear", "cubic", "table")
@@ -301,9 +302,7 @@ class AeroModel:
             return np.array([self.alpha_0]) if self.slope > 0 else np.array([])
         if self.kind == "cubic":
             return np.array([self.alpha_0]) if self.slope > 0 else np.array([])
-        a, cn = self.table[:, 0], self.table[:, 1]
-        up = np.nonzero((cn[:-1] <= 0) & (cn[1:] > 0))[0]
-        return a[up] - cn[up] * (a[up + 1] - a[up]) / (cn[up + 1] - cn[up])
+        return upward_crossings(self.table[:, 0], self.table[:, 1])
 
 
 def _cubic_tail(alpha_0: float, slope: float, c_n_max: float) -> np.ndarray:

@@ -48,6 +48,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.core.aero_models import AeroModel
+from chutedyn.core.signals import upward_crossing_indices
 
 #: Smallest ``sin(alpha_i)`` for which a canopy's normal direction is defined (the
 #: multibody model's own threshold): below it the canopy's normal force is left out.
@@ -291,7 +292,7 @@ def cluster_trims(model: AeroModel, flyout: float, azimuth, *, limit: float = np
         return float(cluster_coefficients(model, a, flyout, azimuth)[0])
 
     out = []
-    for k in np.nonzero((cn[:-1] <= 0) & (cn[1:] > 0))[0]:
+    for k in upward_crossing_indices(cn):
         lo, hi, flo, fhi = grid[k], grid[k + 1], cn[k], cn[k + 1]
         root = lo if flo == 0 else None
         for _ in range(100 if root is None else 0):  # regula falsi, Illinois variant

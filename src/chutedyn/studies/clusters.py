@@ -52,6 +52,7 @@ from chutedyn.base.results import readonly
 from chutedyn.base.units import display_unit, from_si, pretty_unit
 from chutedyn.core import aerodynamics, cluster_contact, dynamics, pivot
 from chutedyn.core.cluster_aero import cluster_trims
+from chutedyn.core.signals import upward_crossings
 from chutedyn.model.aero_tables import TABLES, read_table
 from chutedyn.model.options import SEC4B_THETA_DOT, InitialCondition, ModelOptions, SolverOptions
 from chutedyn.model.params import AeroParameters, Scenario
@@ -568,11 +569,9 @@ def _crossing_frequency(t, y) -> float | None:
     """``2 pi`` over the mean interval of the upward zero crossings of ``y - mean(y)``
     [rad/s], the fit's starting frequency (``None`` with fewer than two crossings: the
     fit's own periodogram search)."""
-    y = y - np.mean(y)
-    k = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
-    if k.size < 2:
+    tc = upward_crossings(t, y, float(np.mean(y)))
+    if tc.size < 2:
         return None
-    tc = t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
     return float(2 * np.pi / np.mean(np.diff(tc)))
 
 

@@ -34,7 +34,6 @@ from chutedyn.flight.comparison.swingstats import (
     descent_rate_between,
     harmonic_amplitudes,
     swing_statistics,
-    upward_crossings,
     window_mean,
 )
 
@@ -54,6 +53,5 @@ __all__ = [
     "load_observations",
     "period_curve",
     "swing_statistics",
-    "upward_crossings",
     "window_mean",
 ]

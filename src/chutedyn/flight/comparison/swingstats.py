@@ -34,6 +34,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries
 from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.core.signals import upward_crossings
 from chutedyn.linear.sinusoid import dominant_frequency
 
 #: Fields of :class:`SwingStatistics`: name -> (kind of quantity, description).
@@ -125,29 +126,6 @@ class SwingStatistics:
 
         return pd.DataFrame({f"{k} [{v['unit']}]": [v["value"]]
                              for k, v in self.to_dict(units).items()})
-
-
-def upward_crossings(t, y, level: float = 0.0) -> np.ndarray:
-    """Times [s] where ``y(t)`` crosses ``level`` upwards, interpolated linearly.
-
-    Parameters
-    ----------
-    t : array_like
-        Increasing sample times [s].
-    y : array_like
-        Samples (any unit).
-    level : float
-        The level crossed.
-
-    Returns
-    -------
-    ndarray
-        The crossing times, increasing.
-    """
-    t = np.asarray(t, dtype=float)
-    d = np.asarray(y, dtype=float) - level
-    i = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
-    return t[i] + (t[i + 1] - t[i]) * (-d[i]) / (d[i + 1] - d[i])
 
 
 def window_mean(t, y, t0: float, t1: float) -> float:

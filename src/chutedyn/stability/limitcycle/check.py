@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.core.signals import upward_crossings
 from chutedyn.model.options import DEFAULT_UNSTEADY_FORM, InitialCondition, ModelOptions
 from chutedyn.model.params import Scenario
 from chutedyn.simulation.simulate import simulate
@@ -110,9 +111,7 @@ def multibody_on_cycle(scenario: Scenario, aero: str, cycle: Cycle, *, layout: s
     late = t >= t_end - measured * cycle.period
     amplitude = 0.5 * float(th[late].max() - th[late].min())
     x = th[late] - 0.5 * float(th[late].max() + th[late].min())
-    tl = t[late]
-    up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]  # upward crossings of the mid-range
-    crossings = tl[up] - x[up] * (tl[up + 1] - tl[up]) / (x[up + 1] - x[up])
+    crossings = upward_crossings(t[late], x)  # upward crossings of the mid-range
     period = float(np.mean(np.diff(crossings))) if crossings.size >= 2 else math.nan
     return CycleCheck(layout, amplitude, period, amplitude / cycle.swing_amplitude - 1.0,
                       period / cycle.period - 1.0, t, th)
