@@ -79,7 +79,7 @@ def test_fast_exit_keeps_output_exit_code_and_exit_handlers(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": SRC},
                           capture_output=True, text=True)
     assert proc.returncode == 2 and proc.stdout == "before\n"
-    assert "use a .csv or .parquet file" in proc.stderr and marker.read_text() == "ran"
+    assert "--out x.txt: unknown table format" in proc.stderr and marker.read_text() == "ran"
     proc = _cli("analyze", "--case", "a", "--format", "json")
     out, err = proc.communicate()
     assert proc.returncode == 0 and out.lstrip().startswith("{") and err == ""

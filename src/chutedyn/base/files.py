@@ -18,7 +18,7 @@ import stat
 import tomllib
 from pathlib import Path
 
-from chutedyn.base.errors import ChutedynError, ConfigError
+from chutedyn.base.errors import ChutedynError, ConfigError, setting
 
 
 def _where(path, flag: str | None) -> str:
@@ -209,3 +209,20 @@ def write_text(path, text: str, flag: str | None = None) -> Path:
     with written(path, flag) as tmp:
         tmp.write_text(text, encoding="utf-8")
     return Path(path)
+
+
+#: The suffixes of the tables chutedyn writes: CSV or Parquet.
+TABLE_SUFFIXES = (".csv", ".parquet", ".pq")
+
+
+def check_table_path(path, name: str = "out") -> Path:
+    """``path`` as a Path, or a :class:`ChutedynError` naming the argument ``name`` (a flag
+    on the command line) when its suffix is not one of :data:`TABLE_SUFFIXES`."""
+    if str(path).endswith(("/", os.sep)):
+        raise ChutedynError(f"{setting(name, path)}: names a folder; name a .csv or .parquet "
+                            "file")
+    path = Path(path)
+    if path.suffix.lower() not in TABLE_SUFFIXES:
+        raise ChutedynError(f"{setting(name, path)}: unknown table format {path.suffix!r}; "
+                            "use .csv or .parquet")
+    return path

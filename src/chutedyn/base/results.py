@@ -17,8 +17,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from chutedyn.base.errors import ChutedynError, flag
-from chutedyn.base.files import written
+from chutedyn.base.errors import flag
+from chutedyn.base.files import check_table_path, written
 from chutedyn.base.units import DEFAULT_UNITS, SI_UNITS, display_unit, from_si, pretty_unit
 
 
@@ -152,32 +152,64 @@ class TimeSeries:
                           attrs={k: str(v) for k, v in self.meta.items()})
 
     def write(self, path, units: str = "us") -> Path:
-        """Write CSV or Parquet, chosen by the suffix of ``path`` (``.csv``, ``.parquet``)."""
-        path = Path(path)
-        suffix = path.suffix.lower()
-        if suffix not in (".csv", ".parquet", ".pq"):
-            raise ChutedynError(f"{path}: unknown output format {suffix!r}; use .csv or .parquet")
-        with written(path, flag("out")) as tmp:
-            self._write(tmp, suffix, units)
-        return path
+        """Write CSV or Parquet, chosen by the suffix of ``path`` (:func:`write_table`);
+        Parquet keeps :attr:`meta`."""
+        return write_table(path, self.labelled(units),
+                           {k: str(v) for k, v in self.meta.items()})
 
-    def _write(self, path, suffix, units):
-        if suffix == ".csv":
-            write_csv(path, self.labelled(units))
-        elif suffix in (".parquet", ".pq"):
-            import json
 
-            import pyarrow as pa
-            import pyarrow.parquet as pq
+def write_table(path, table, meta: Mapping | None = None, *, name: str = "out") -> Path:
+    """Write a table as CSV or Parquet, chosen by the suffix of ``path``: the one writer of
+    every table of the package (time series, studies, limit cycles).
 
-            # Arrow arrays over the columns' memory: pa.array() or pandas would import
-            # pandas (0.3 s of ``chutedyn simulate``); NaN stays NaN, as in the CSV
-            data = self.labelled(units)
-            columns = [np.ascontiguousarray(v, dtype=float) for v in data.values()]
-            arrays = [pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)])
-                      for v in columns]
-            meta = {"chutedyn": json.dumps({k: str(v) for k, v in self.meta.items()})}
-            pq.write_table(pa.Table.from_arrays(arrays, names=list(data), metadata=meta), path)
+    Parameters
+    ----------
+    path : str or Path
+        ``.csv``, ``.parquet`` or ``.pq`` (:func:`chutedyn.base.files.check_table_path`).
+    table : mapping or pandas.DataFrame
+        ``{"name [unit]": float values}`` (written without importing pandas), or a frame
+        whose column names carry their units.
+    meta : mapping, optional
+        JSON-serialisable metadata, kept by Parquet under the schema key ``chutedyn``
+        (CSV has no place for it).
+    name : str
+        The argument that named ``path``, for messages.
+
+    Returns
+    -------
+    Path
+        ``path``, written whole (:func:`chutedyn.base.files.written`).
+    """
+    path = check_table_path(path, name)
+    with written(path, flag(name)) as tmp:
+        if path.suffix.lower() == ".csv":
+            if isinstance(table, Mapping):
+                write_csv(tmp, table)
+            else:
+                table.to_csv(tmp, index=False)
+        else:
+            _write_parquet(tmp, table, meta or {})
+    return path
+
+
+def _write_parquet(path, table, meta: Mapping) -> None:
+    import json
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    if isinstance(table, Mapping):
+        # Arrow arrays over the columns' memory: pa.array() or pandas would import
+        # pandas (0.3 s of ``chutedyn simulate``); NaN stays NaN, as in the CSV
+        columns = [np.ascontiguousarray(v, dtype=float) for v in table.values()]
+        arrays = [pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)])
+                  for v in columns]
+        arrow = pa.Table.from_arrays(arrays, names=list(table))
+    else:
+        arrow = pa.Table.from_pandas(table, preserve_index=False)
+    schema_meta = dict(arrow.schema.metadata or {})
+    schema_meta[b"chutedyn"] = json.dumps(dict(meta)).encode()
+    pq.write_table(arrow.replace_schema_metadata(schema_meta), path)
 
 
 def write_csv(path, data: Mapping[str, np.ndarray]) -> None:

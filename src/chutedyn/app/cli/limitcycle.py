@@ -104,14 +104,15 @@ def run(args):
     import math
     from pathlib import Path
 
-    from chutedyn.base.files import output_folder
+    from chutedyn.base.files import check_table_path, output_folder
+    from chutedyn.base.results import write_table
     from chutedyn.model.options import ModelOptions
 
     ModelOptions(aero=args.aero)  # the model's name, checked like every other command's
     parameters = _parameters(args.parameters)
     starts = None if args.starts is None else _starts(args.starts)
-    if args.out and Path(args.out).suffix.lower() not in (".csv", ".parquet", ".pq"):
-        raise ChutedynError(f"--out {args.out}: use a .csv or .parquet file")
+    if args.out:
+        check_table_path(args.out)
     if not args.no_diagram:
         if Path(args.diagram).suffix.lower() != ".png":
             raise ChutedynError(f"--diagram {args.diagram}: the diagram is a .png file")
@@ -134,16 +135,8 @@ def run(args):
                           progress=say, unsteady_form=args.unsteady_form)
     paths = []
     if args.out:
-        from chutedyn.base.files import written
-
-        out = Path(args.out)
-        df = result.to_pandas(args.units)
-        with written(out) as tmp:
-            if out.suffix.lower() == ".csv":
-                df.to_csv(tmp, index=False)
-            else:
-                df.to_parquet(tmp, index=False)
-        paths.append(out)
+        paths.append(write_table(args.out, result.to_pandas(args.units),
+                                 {"limitcycles": result.to_dict(args.units)}))
     if not args.no_diagram:
         from chutedyn.stability.limitcycle.plots import plot_diagrams
 

@@ -12,7 +12,7 @@ from chutedyn.app.cli.common import (
     scenario_from_args,
 )
 from chutedyn.base.errors import ChutedynError, spelled
-from chutedyn.base.files import output_file
+from chutedyn.base.files import check_table_path, output_file
 from chutedyn.model.aero_tables import DEFAULT_AERO
 
 #: The options' settings that the flags set, as a refusal names them (values in SI).
@@ -132,8 +132,7 @@ def run(args):
     scenario = scenario_from_args(args)
     until = _until(args.until)
     out = args.out
-    if not str(out).lower().endswith((".csv", ".parquet", ".pq")):
-        raise ChutedynError(f"--out {out}: use a .csv or .parquet file")
+    check_table_path(out)
     output_file(out, "--out", create=False)
     if args.plot:
         output_file(args.plot, "--plot", create=False)

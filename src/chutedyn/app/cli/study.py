@@ -161,7 +161,7 @@ def run_pivot(args):
     from chutedyn.base.units import QuantityError, parse_quantity
     from chutedyn.studies.atmosphere import standard_density
     from chutedyn.studies.figures import FILE_NAMES, plot_pivot_study
-    from chutedyn.studies.output import write_table
+    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.pivot import pivot_study
 
     scenario = _scenario(args)
@@ -185,7 +185,7 @@ def run_pivot(args):
                "reference_altitude [m]": study.reference_altitude, "conclusions": []}
     for c in study.conclusions:
         tables.append(out / f"{FILE_NAMES[c.number]}.csv")
-        write_table(c.to_pandas(args.units), tables[-1], scenario, "pivot")
+        write_study_table(c.to_pandas(args.units), tables[-1], scenario, "pivot")
         summary["conclusions"].append({
             "number": c.number, "statement": c.statement, "holds_for": c.holds_for,
             "holds_at_scenario": c.holds,
@@ -203,7 +203,7 @@ def run_map(args):
     """``study map``: contour maps and the b = 0 stability boundary."""
     from chutedyn.studies.figures import plot_design_map
     from chutedyn.studies.maps import coupled_model, design_map
-    from chutedyn.studies.output import write_table
+    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.sweep import parse_range, parse_sweep
 
     scenario = _scenario(args)
@@ -225,8 +225,8 @@ def run_map(args):
         if bar is not None:
             bar.close()
     fig = plot_design_map(m, out / "design_map.png", args.units)
-    write_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
-    write_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
+    write_study_table(m.to_pandas(args.units), out / "design_map.csv", scenario, "map")
+    write_study_table(m.stability_to_pandas(args.units), out / "stability_map.csv", scenario, "map")
     print(f"coupled modes: {'included' if coupled else 'not available (paper formulas only)'}")
     print_written([fig, out / "design_map.csv", out / "stability_map.csv"])
     return 0
@@ -249,14 +249,15 @@ def _counted(model, shown: bool):
 
 def run_sweep(args):
     """``study sweep``: the linear analysis over a grid of config keys."""
-    from chutedyn.studies.output import check_table_path, write_table
+    from chutedyn.base.files import check_table_path
+    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.sweep import parse_sweep, sweep
 
     scenario = _scenario(args)
     path = output_file(check_table_path(args.out), "--out", create=False)
     result = sweep(scenario, [parse_sweep(s, "--sweep") for s in args.sweep])
     df = result.to_pandas(args.units)
-    write_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
+    write_study_table(df, path, scenario, "sweep", sweeps=list(args.sweep))
     print(f"{len(df)} rows x {len(df.columns)} columns")
     print_written([path])
     return 0
@@ -318,8 +319,9 @@ def run_clusters(args):
     """``study clusters``: the two- vs three-canopy mechanism study."""
     from tqdm import tqdm
 
+    from chutedyn.base.files import check_table_path
     from chutedyn.studies.clusters import cluster_study
-    from chutedyn.studies.output import check_table_path, write_table
+    from chutedyn.studies.output import write_study_table
 
     scenario = _scenario(args)
     grid = _clusters_grid(args, scenario)
@@ -344,7 +346,7 @@ def run_clusters(args):
     print(_clusters_summary(study))
     files = []
     if path is not None:
-        files.append(write_table(study.to_pandas(args.units), path, scenario, "clusters",
+        files.append(write_study_table(study.to_pandas(args.units), path, scenario, "clusters",
                                  runs=total, duration_s=grid.duration))
     if folder is not None:
         from chutedyn.studies.figures import plot_cluster_study
@@ -400,7 +402,7 @@ def run_apparent_mass(args):
         normal_coefficient_sweep,
     )
     from chutedyn.studies.figures import plot_apparent_mass_effect, plot_normal_coefficient_sweep
-    from chutedyn.studies.output import write_table
+    from chutedyn.studies.output import write_study_table
 
     scenarios = ([scenario_from_args(args)] if args.config or args.case
                  else [preset(c) for c in CASES])
@@ -416,7 +418,7 @@ def run_apparent_mass(args):
     sweep = normal_coefficient_sweep(scenarios, np.linspace(0.0, 1.0, 41))
     table = out / "apparent_mass.csv"
     df = effect.to_pandas(args.units)
-    write_table(df, table, scenarios[0], "apparent-mass")
+    write_study_table(df, table, scenarios[0], "apparent-mass")
     figures = [plot_apparent_mass_effect(effect, out / "apparent_mass.png", args.units),
                plot_normal_coefficient_sweep(sweep, out / "apparent_mass_sweep.png",
                                              args.units)]
