@@ -19,7 +19,13 @@ import numpy as np
 
 from chutedyn.base.errors import flag
 from chutedyn.base.files import check_table_path, written
-from chutedyn.base.units import DEFAULT_UNITS, SI_UNITS, display_unit, from_si, pretty_unit
+from chutedyn.base.units import (
+    DEFAULT_UNITS,
+    SI_UNITS,
+    display_unit,
+    from_si,
+    unit_label,
+)
 
 
 @runtime_checkable
@@ -110,7 +116,7 @@ class TimeSeries:
 
     def unit(self, name: str, units: str = "si") -> str:
         """Printable unit of column ``name`` in unit system ``units``."""
-        return pretty_unit(display_unit(self.kind(name), units))
+        return unit_label(self.kind(name), units)
 
     def value(self, name: str, units: str = "si") -> np.ndarray:
         """Column ``name`` converted to unit system ``units`` (display units:

@@ -136,6 +136,12 @@ def display_unit(kind: str, units: str) -> str:
     return DISPLAY_UNITS[check_unit_system(units)][kind]
 
 
+def unit_label(kind: str, units: str = DEFAULT_UNITS) -> str:
+    """The printable display unit of quantity kind ``kind`` in unit system ``units``
+    (``"ft^2"``): what every column name, axis label and ``{"value", "unit"}`` pair shows."""
+    return pretty_unit(display_unit(kind, units))
+
+
 def from_si(value, kind: str, units: str):
     """Convert ``value`` (float or array) of kind ``kind`` from SI to unit system ``units``."""
     target = display_unit(kind, units)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core import linear, pivot
 from chutedyn.core.aerodynamics import equilibrium_dynamic_pressure
 from chutedyn.core.dynamics import mass_centre_distances
@@ -104,7 +104,7 @@ class LinearAnalysis:
         for name, (kind, _) in QUANTITIES.items():
             v = float(self.value(name, units))
             out[name] = {"value": v if math.isfinite(v) else None,
-                         "unit": pretty_unit(display_unit(kind, units))}
+                         "unit": unit_label(kind, units)}
         out["regime"] = self.regime
         return out
 
@@ -116,7 +116,7 @@ class LinearAnalysis:
         n = int(np.prod(self.shape)) if self.shape else 1
         cols = {}
         for name, (kind, _) in QUANTITIES.items():
-            unit = pretty_unit(display_unit(kind, units))
+            unit = unit_label(kind, units)
             cols[f"{name} [{unit}]"] = np.broadcast_to(self.value(name, units), self.shape).ravel()
         cols["regime"] = np.broadcast_to(np.asarray(self.regime, dtype=object),
                                          self.shape).ravel()

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core import kinematics
 
 #: Point names and what they are.
@@ -237,6 +237,6 @@ class Landing:
                 value, unit = float(np.degrees(v)), "deg" if kind == "angle" else "deg/s"
             else:
                 value = float(from_si(v, kind, units))
-                unit = pretty_unit(display_unit(kind, units))
+                unit = unit_label(kind, units)
             out[name] = {"value": value if np.isfinite(value) else None, "unit": unit}
         return out

@@ -9,7 +9,7 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import display_unit, pretty_unit
+from chutedyn.base.units import unit_label
 from chutedyn.montecarlo.summary import Summary
 
 #: Outputs drawn against each other, if the runner has them (first of each list found).
@@ -45,7 +45,7 @@ def constant_value(v) -> float | None:
 
 
 def _unit(s: Summary, name: str, units: str) -> str:
-    return pretty_unit(display_unit(s.outputs[name]["kind"], units))
+    return unit_label(s.outputs[name]["kind"], units)
 
 
 def _say_constant(ax, value: float, unit: str, prefix: str = "") -> None:

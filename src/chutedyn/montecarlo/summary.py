@@ -19,7 +19,12 @@ import numpy as np
 from scipy.stats import beta, norm
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.units import QuantityError, display_unit, from_si, parse_quantity, pretty_unit
+from chutedyn.base.units import (
+    QuantityError,
+    from_si,
+    parse_quantity,
+    unit_label,
+)
 from chutedyn.montecarlo.sampling import column
 from chutedyn.montecarlo.store import ResultStore
 
@@ -144,7 +149,7 @@ class Summary:
             kind = self.outputs[name]["kind"]
             cols = [c for c in df.columns if c != "n"]
             df.loc[name, cols] = from_si(df.loc[name, cols].to_numpy(float), kind, units)
-            units_col.append(pretty_unit(display_unit(kind, units)))
+            units_col.append(unit_label(kind, units))
         df.insert(0, "unit", units_col)
         return df
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import display_unit, from_si, pretty_unit, unit_label
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.jacobian import jacobian, participation_factors
 from chutedyn.linear.analysis import LinearAnalysis, analyze
@@ -271,7 +271,7 @@ def _summary(b, omega_d, omega_n, units):
 def _q(value, kind, units):
     v = float(from_si(value, kind, units))
     return {"value": v if math.isfinite(v) else None,
-            "unit": pretty_unit(display_unit(kind, units))}
+            "unit": unit_label(kind, units)}
 
 
 def _complex(lam) -> dict:

@@ -34,7 +34,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 
 #: Columns of :class:`ApparentMassEffect`: ``name -> (kind, description)``.
 COLUMNS = {
@@ -108,7 +108,7 @@ class ApparentMassEffect:
 
         data = {"scenario": list(self.scenarios)}
         for name, (kind, _) in COLUMNS.items():
-            data[f"{name} [{pretty_unit(display_unit(kind, units))}]"] = from_si(
+            data[f"{name} [{unit_label(kind, units)}]"] = from_si(
                 self.values[name], kind, units)
         return pd.DataFrame(data)
 

@@ -49,7 +49,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError, ConfigError
 from chutedyn.base.limits import check_duration
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core import aerodynamics, cluster_contact, dynamics, pivot
 from chutedyn.core.cluster_aero import cluster_trims
 from chutedyn.core.signals import upward_crossings
@@ -809,7 +809,7 @@ class ClusterStudy:
             elif kind == "dimensionless":
                 cols[f"{name} [-]"] = values
             else:
-                unit = pretty_unit(display_unit(kind, units))
+                unit = unit_label(kind, units)
                 cols[f"{name} [{unit}]"] = from_si(values, kind, units)
         df = pd.DataFrame(cols)
         df["canopies [-]"] = df["canopies [-]"].astype(int)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from chutedyn.base.plotting import coincide, finish, legend_outside, new_figure
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.studies.clusters import BASE_CURVE
 from chutedyn.studies.pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
 
@@ -26,7 +26,7 @@ CAP = 5.0
 
 
 def _unit(kind, units):
-    return pretty_unit(display_unit(kind, units))
+    return unit_label(kind, units)
 
 
 #: Dash patterns of the curves other than the scenario's, so that coinciding curves show.

@@ -32,7 +32,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core.aerodynamics import total_damping, unsteady_derivative
 from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
 from chutedyn.model.keys import apply_values, get_value
@@ -134,7 +134,7 @@ class DesignMap:
         X, Y = np.meshgrid(self.x.display(units), self.y.display(units), indexing="ij")
         cols = {self.x.label(units): X.ravel(), self.y.label(units): Y.ravel()}
         for f in self.fields:
-            unit = pretty_unit(display_unit(f.kind, units))
+            unit = unit_label(f.kind, units)
             cols[f"{f.name} ({f.source}) [{unit}]"] = from_si(f.values, f.kind, units).ravel()
         return pd.DataFrame(cols)
 

@@ -34,7 +34,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.core.dynamics import mass_at_density
 from chutedyn.linear.analysis import linear_analysis
@@ -145,7 +145,7 @@ class Conclusion:
     holds: bool
 
     def x_label(self, units: str = "us") -> str:
-        return f"{self.variable} [{pretty_unit(display_unit(self.kind, units))}]"
+        return f"{self.variable} [{unit_label(self.kind, units)}]"
 
     def to_pandas(self, units: str = "us"):
         """Long table: the variable, the curve's C_N_alpha, and each quantity ``"name [unit]"``
@@ -159,7 +159,7 @@ class Conclusion:
                     "trend": c.trend}
             for name, v in c.values.items():
                 kind = CURVE_QUANTITIES[name][0]
-                cols[f"{name} [{pretty_unit(display_unit(kind, units))}]"] = from_si(v, kind,
+                cols[f"{name} [{unit_label(kind, units)}]"] = from_si(v, kind,
                                                                                      units)
             frames.append(pd.DataFrame(cols))
         return pd.concat(frames, ignore_index=True)

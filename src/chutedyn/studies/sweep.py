@@ -23,10 +23,10 @@ from chutedyn.base.limits import GRID_POINT_BYTES, check_size
 from chutedyn.base.units import (
     SI_UNITS,
     QuantityError,
-    display_unit,
     from_si,
     parse_quantity,
     pretty_unit,
+    unit_label,
 )
 from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
 from chutedyn.model.keys import ParameterKey, apply_values, parameter_key
@@ -56,7 +56,7 @@ class SweepAxis:
 
     def label(self, units: str = "us") -> str:
         """Column label ``"key [unit]"`` in unit system ``units``."""
-        return f"{self.key} [{pretty_unit(display_unit(self.parameter.kind, units))}]"
+        return f"{self.key} [{unit_label(self.parameter.kind, units)}]"
 
     def display(self, units: str = "us") -> np.ndarray:
         """The values in unit system ``units``."""

@@ -35,7 +35,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries, readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.flight.comparison.observations import Observation, ObservationTable, load_observations
 from chutedyn.flight.comparison.swingstats import (
     SwingStatistics,
@@ -242,7 +242,7 @@ class FlightTestComparison:
                 v, unit = 100.0 * value, "%"
             else:
                 v = float(from_si(value, kind, units))
-                unit = pretty_unit(display_unit(kind, units))
+                unit = unit_label(kind, units)
             out.append({"quantity": quantity, "by": by,
                         "value": v if math.isfinite(v) else None, "unit": unit,
                         "second_hand": second_hand, "note": note})
@@ -255,7 +255,7 @@ class FlightTestComparison:
         own = self.curves[-1]
         add("swing_period", f"linear, Eq. 34 ({own.label})", own.scenario_period, "time",
             note=f"at L = {float(from_si(own.scenario_riser_length, 'length', units)):.4g} "
-                 f"{pretty_unit(display_unit('length', units))}")
+                 f"{unit_label('length', units)}")
         for run in self.runs:
             add("swing_period", run.model, run.statistics.period, "time",
                 note=f"whole periods at {math.degrees(run.statistics.amplitude):.3g} deg")
@@ -275,7 +275,7 @@ class FlightTestComparison:
             one = float(from_si(s.vz_amplitude_1f, "velocity", units))
             add("vz_amplitude_2f", run.model, s.vz_amplitude_2f, "velocity",
                 note=f"at the swing frequency: {one:.3g} "
-                     f"{pretty_unit(display_unit('velocity', units))}")
+                     f"{unit_label('velocity', units)}")
         for group, swing, mean in self.observed_descent_rate_changes():
             second = swing.second_hand or mean.second_hand
             add("descent_rate_change", f"{swing.id} - {mean.id}", swing.value - mean.value,

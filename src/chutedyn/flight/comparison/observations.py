@@ -24,11 +24,10 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.files import read_toml
 from chutedyn.base.units import (
     QuantityError,
-    display_unit,
     from_si,
     parse_quantity,
-    pretty_unit,
     quantity,
+    unit_label,
 )
 
 #: Quantities an observation may give: name -> (kind of quantity, description).
@@ -133,7 +132,7 @@ class Observation:
             convert = _published_converter(self.published_unit, self.kind)
             return (*(convert(v) for v in (self.value, self.low, self.high)),
                     self.published_unit)
-        unit = pretty_unit(display_unit(self.kind, units))
+        unit = unit_label(self.kind, units)
         return (*(float(from_si(v, self.kind, units)) for v in (self.value, self.low,
                                                                   self.high)), unit)
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure, plt
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.flight.comparison.comparison import OBSERVED, FlightTestComparison
 
 #: Colour and marker of each model's runs.
@@ -29,7 +29,7 @@ CURVE_COLOURS = ("tab:blue", "tab:green", "tab:brown", "tab:orange", "tab:purple
 
 
 def _u(kind, units):
-    return pretty_unit(display_unit(kind, units))
+    return unit_label(kind, units)
 
 
 def _hand(second_hand: bool) -> str:

@@ -33,7 +33,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core.signals import upward_crossings
 from chutedyn.linear.sinusoid import dominant_frequency
 
@@ -116,7 +116,7 @@ class SwingStatistics:
             kind = QUANTITIES[f.name][0]
             value = float(from_si(getattr(self, f.name), kind, units))
             out[f.name] = {"value": value if math.isfinite(value) else None,
-                           "unit": pretty_unit(display_unit(kind, units))}
+                           "unit": unit_label(kind, units)}
         return out
 
     def to_pandas(self, units: str = "us"):

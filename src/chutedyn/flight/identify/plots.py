@@ -12,13 +12,13 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.flight.identify.result import IdentifyResult
 from chutedyn.flight.identify.smoothing import segments
 
 
 def _u(kind, units):
-    return pretty_unit(display_unit(kind, units))
+    return unit_label(kind, units)
 
 
 def plot_swing(result: IdentifyResult, path) -> Path:

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.flight.identify.inversion import ModelComparison
 from chutedyn.flight.identify.pivot_search import PivotSearch
 from chutedyn.linear.sinusoid import DampedSinusoidFit
@@ -185,7 +185,7 @@ class IdentifyResult:
 
 
 def _entry(value, sigma, kind, units) -> dict:
-    unit = pretty_unit(display_unit(kind, units))
+    unit = unit_label(kind, units)
     v = float(from_si(value, kind, units))
     entry = {"value": v if math.isfinite(v) else None, "unit": unit}
     if sigma is not None:

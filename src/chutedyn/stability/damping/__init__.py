@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.core import aerodynamics, linear
 from chutedyn.linear.analysis import analyze
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions
@@ -520,4 +520,4 @@ def dumbbell_vs_multibody(scenario: Scenario,
 def _q(value, kind, units):
     v = float(from_si(value, kind, units))
     return {"value": v if math.isfinite(v) else None,
-            "unit": pretty_unit(display_unit(kind, units))}
+            "unit": unit_label(kind, units)}

@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import display_unit, from_si, pretty_unit
+from chutedyn.base.units import from_si, unit_label
 from chutedyn.stability.limitcycle.family import PARAMETERS
 
 _OUTCOME_STYLE = {
@@ -54,7 +54,7 @@ def plot_diagrams(diagrams, cycles, path, units: str = "us", title: str = ""):
     colours = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown"]
     for ax, d in zip(axes, diagrams, strict=False):
         kind, symbol, _ = PARAMETERS[d.parameter]
-        unit = pretty_unit(display_unit(kind, units)) if kind != "dimensionless" else "-"
+        unit = unit_label(kind, units) if kind != "dimensionless" else "-"
 
         def x(v, kind=kind):
             return from_si(np.asarray(v, dtype=float), kind, units)

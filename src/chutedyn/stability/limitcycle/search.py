@@ -154,13 +154,13 @@ class LimitCycles:
     def to_dict(self, units: str = "us") -> dict:
         """JSON-ready summary: the trim, each cycle (values in ``units``, angles in deg)
         with its estimate, and the settling simulations."""
-        from chutedyn.base.units import display_unit, from_si, pretty_unit
+        from chutedyn.base.units import from_si, unit_label
 
         def q(value, kind):
             if value is None:
                 return None
             return {"value": float(from_si(value, kind, units)),
-                    "unit": pretty_unit(display_unit(kind, units))}
+                    "unit": unit_label(kind, units)}
 
         kinds = _KINDS
         return {
@@ -181,9 +181,9 @@ class LimitCycles:
 
     def table_text(self, units: str = "us") -> str:
         """The cycles as an aligned text table, one row per cycle (angles in deg)."""
-        from chutedyn.base.units import display_unit, from_si, pretty_unit
+        from chutedyn.base.units import from_si, unit_label
 
-        vel = pretty_unit(display_unit("velocity", units))
+        vel = unit_label("velocity", units)
         head = ("cycle", "swing [deg]", "centre [deg]", "alpha [deg]", "period [s]", "|mu|",
                 f"descent rate [{vel}]", f"v_z swing [{vel}]", "estimate: swing [deg]",
                 "estimate: period [s]")
@@ -211,7 +211,7 @@ class LimitCycles:
         units: docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd
 
-        from chutedyn.base.units import display_unit, from_si, pretty_unit
+        from chutedyn.base.units import from_si, unit_label
 
         kinds = _KINDS
         data = {}
@@ -219,7 +219,7 @@ class LimitCycles:
             for k, v in row.items():
                 kind = kinds.get(k)
                 if kind:
-                    unit = pretty_unit(display_unit(kind, units))
+                    unit = unit_label(kind, units)
                     label = f"{k} [{unit}]"
                     v = np.nan if v is None else from_si(v, kind, units)
                 else:
