@@ -37,6 +37,30 @@ def _console(command: str) -> tuple[list[str], list[str]]:
     raise AssertionError(f"no console block starts with $ {command}")
 
 
+NUMBER = re.compile(r"[-+]?\d+(?:\.(\d+))?(?:[eE][-+]?\d+)?")
+
+
+def assert_same_table(printed: list[str], shown: list[str]) -> None:
+    """The printed lines are the shown ones, their numbers equal to within one unit in the
+    last digit shown (a run on another processor may round the fifth digit the other way);
+    every word and column exactly."""
+    assert len(printed) == len(shown), (printed, shown)
+    for got, want in zip(printed, shown, strict=True):
+        assert NUMBER.sub("#", got).rstrip() == NUMBER.sub("#", want).rstrip(), (got, want)
+        for g, w in zip(NUMBER.finditer(got), NUMBER.finditer(want), strict=True):
+            digits = len(w.group(1) or "")
+            exponent = int(w.group(0).lower().split("e")[1]) if "e" in w.group(0).lower() else 0
+            unit = 10.0 ** (exponent - digits)
+            assert abs(float(g.group(0)) - float(w.group(0))) <= unit * 1.0001, (got, want)
+
+
+def test_the_table_check_allows_the_last_digit_and_nothing_more():
+    assert_same_table(["x  8.7126  9.5"], ["x  8.7125  9.5"])
+    for wrong in (["x  8.7128  9.5"], ["y  8.7125  9.5"], ["x  8.7125  9.7"], ["x  8.7125"]):
+        with pytest.raises(AssertionError):
+            assert_same_table(wrong, ["x  8.7125  9.5"])
+
+
 @pytest.fixture
 def files(tmp_path, monkeypatch):
     blocks = re.findall(r"```toml\n(.*?)```", TEXT, flags=re.S)
@@ -94,4 +118,4 @@ def test_the_monte_carlo_block(cli, files):
     argv, shown = _console("chutedyn montecarlo summarize landing.parquet")
     code, out, err = cli(*argv)
     assert code == 0, err
-    assert [ln.rstrip() for ln in out.splitlines()] == [ln.rstrip() for ln in shown]
+    assert_same_table(out.splitlines(), shown)
