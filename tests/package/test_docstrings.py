@@ -59,22 +59,66 @@ def test_a_citation_is_recognised_and_a_bare_year_is_not():
     assert not any(w in "a central difference" for w in PAPER_WORDS)
 
 
-def test_numpydoc_parameters_sections_name_real_arguments():
-    """Where a docstring has a numpydoc Parameters section, it names real arguments."""
-    wrong = []
+#: A numpydoc Parameters section: from its underlined header to the next header or the end.
+PARAMETERS = re.compile(r"^Parameters\n-{3,}\n(.*?)(?=^\S[^\n]*\n-{3,}\n|\Z)", re.M | re.S)
+
+
+def parameters_section(doc: str) -> set[str] | None:
+    """The names a docstring's whole Parameters section documents (``a, b : float`` names
+    two; ``**kwargs`` names ``kwargs``), or None without a section."""
+    m = PARAMETERS.search(doc)
+    if not m:
+        return None
+    names = set()
+    for line in m.group(1).splitlines():
+        if line and not line.startswith(" "):
+            names.update(p.strip().lstrip("*") for p in line.split(" : ")[0].split(","))
+    return names
+
+
+def _documented_callables():
+    """``(path, function)`` of every public function, and every public method (and
+    ``__init__``) of every public class, of the package."""
+    seen = set()
     for m in _modules(chutedyn):
         for n, o in _public(m):
-            doc = inspect.getdoc(o) or ""
-            if not inspect.isfunction(o) or "Parameters\n----------" not in doc:
-                continue
-            section = doc.split("Parameters\n----------")[1].split("\n\n")[0]
-            names = set(inspect.signature(o).parameters)
-            for line in section.splitlines():
-                if line and not line.startswith(" ") and " : " in line:
-                    for p in line.split(" : ")[0].split(","):
-                        if p.strip() not in names:
-                            wrong.append(f"{m.__name__}.{n}: {p.strip()}")
-    assert not wrong, wrong
+            found = [(f"{m.__name__}.{n}", o)] if inspect.isfunction(o) else []
+            if inspect.isclass(o):
+                for name, member in vars(o).items():
+                    f = getattr(member, "__func__", member)
+                    if inspect.isfunction(f) and (not name.startswith("_")
+                                                  or name == "__init__"):
+                        found.append((f"{m.__name__}.{n}.{name}", f))
+            for path, f in found:
+                if path not in seen:
+                    seen.add(path)
+                    yield path, f
+
+
+def test_numpydoc_parameters_sections_document_every_argument():
+    """Where a function or method has a numpydoc Parameters section, the whole section
+    names real arguments only, and every argument (less ``self``, ``cls``, ``*args``,
+    ``**kwargs`` and names with a leading underscore)."""
+    wrong, missing = [], []
+    for path, f in _documented_callables():
+        names = parameters_section(inspect.getdoc(f) or "")
+        if names is None:
+            continue
+        params = [p for p in inspect.signature(f).parameters.values()
+                  if p.name not in ("self", "cls")]
+        wrong += [f"{path}: {x}" for x in sorted(names - {p.name for p in params})]
+        missing += [f"{path}: {p.name}" for p in params
+                    if p.name not in names and not p.name.startswith("_")
+                    and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+    assert not wrong, f"documented but not arguments: {wrong}"
+    assert not missing, f"arguments missing from the Parameters section: {missing}"
+
+
+def test_the_section_reader_reads_past_blank_lines_and_stops_at_the_next_header():
+    doc = ("Summary.\n\nParameters\n----------\na, b : float\n    Two.\n\n"
+           "**kwargs\n    More.\n\nReturns\n-------\nc : float\n    Not a parameter.\n")
+    assert parameters_section(doc) == {"a", "b", "kwargs"}
+    assert parameters_section("Summary only.") is None
 
 
 def test_model_doc_lists_every_config_key():

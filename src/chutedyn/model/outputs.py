@@ -203,6 +203,8 @@ class Landing:
 
         Parameters
         ----------
+        time : float
+            Time of touchdown [s].
         velocity : sequence of float
             The capsule's velocity ``(v1, v3)`` or ``(v1, v2, v3)`` in N [m/s].
         angles : (float, float, float, float)

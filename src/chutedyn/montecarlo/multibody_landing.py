@@ -146,7 +146,9 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
                                  SOLVER.replace(rtol=1e-8, atol=1e-8))
 
     and ``runner = "mymodels:CONSTANT"`` in the config. The options and solver settings
-    are the runner's :attr:`~.runners.Runner.settings` (recorded with the results).
+    are the runner's :attr:`~.runners.Runner.settings` (recorded with the results). The
+    runner needs the scenario's :data:`SECTIONS` (and [capsule] for ``capsule="rigid"``): a
+    study without one is refused when it is loaded.
 
     Parameters
     ----------
@@ -157,9 +159,6 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
     solver : SolverOptions, optional
         Tolerances, output spacing [s], trim solver, step limit per sample; default
         :data:`SOLVER`, and the multibody model's defaults for what it leaves ``None``.
-
-    The runner needs the scenario's :data:`SECTIONS` (and [capsule] for
-    ``capsule="rigid"``): a study without one is refused when it is loaded.
     """
     solver = (SOLVER if solver is None else solver).for_model("multibody")
     rigid = options.capsule == "rigid"

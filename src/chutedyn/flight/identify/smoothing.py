@@ -84,6 +84,9 @@ def reject_outliers(t, values, segs, threshold: float, window: int = OUTLIER_WIN
         Rejection threshold in robust standard deviations.
     window : int
         Samples in each local fit.
+    max_passes : int
+        Most passes of fitting and rejecting; each pass refits without the samples the
+        last one rejected, and the passes stop when one keeps the same samples.
     """
     keep = np.zeros(len(t), dtype=bool)
     for seg in segs:

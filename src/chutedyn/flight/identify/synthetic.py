@@ -41,6 +41,8 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     canopies : int
         Number of canopies written; they sit at offsets across the pendulum plane, spread
         evenly over ``[-spread, spread]`` [m], so that their centroid is the cluster point.
+    spread : float
+        Half the span of the canopies' offsets across the plane [m] (with ``canopies > 1``).
     noise : float
         Standard deviation of white position noise per axis and body [m].
     velocity_noise : float
@@ -52,6 +54,8 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     outliers : float
         Fraction of samples of each body displaced by ``outlier_size`` [m] in a random
         direction.
+    outlier_size : float
+        How far an outlier is displaced [m].
     origin : (lat, lon, alt), optional
         Write WGS-84 latitude, longitude [deg] and altitude [m] about this origin
         instead of north, east, down.
