@@ -149,6 +149,7 @@ nav:
           - chutedyn.core.linear: api/core/linear.md
           - chutedyn.core.periodic: api/core/periodic.md
           - chutedyn.core.pivot: api/core/pivot.md
+          - chutedyn.core.signals: api/core/signals.md
       - Model layer:
           - chutedyn.model: api/model/index.md
           - chutedyn.model.aero_tables: api/model/aero_tables.md
