@@ -305,6 +305,40 @@ class AeroModel:
         return upward_crossings(self.table[:, 0], self.table[:, 1])
 
 
+#: Step [rad] of the central difference that gives a curve's slope at its trim
+#: (:func:`trim_coefficients`).
+TRIM_STEP = 1e-4
+
+
+def trim_coefficients(model: AeroModel, step: float = TRIM_STEP) -> tuple[float, float, float]:
+    """The paper's coefficients of a curve at its first stable trim (Eqs. 17-19).
+
+    Eq. 19 linearises the normal-force curve about its trim: ``alpha_0``, the first angle
+    ``>= 0`` where ``C_N = 0`` with a positive slope (:meth:`AeroModel.trims`); the slope
+    ``C_N_alpha`` there, the central difference ``(C_N(alpha_0 + h) - C_N(alpha_0 - h)) /
+    (2 h)`` with ``h = step`` [rad]; and the axial coefficient ``C_A(alpha_0)`` of
+    Eq. 17. A table is linear between its rows, so the step matters only where the trim
+    sits on a row (there the slope is the mean of the two rows' segments).
+
+    Returns
+    -------
+    (float, float, float)
+        ``alpha_0`` [rad], ``C_N_alpha`` [1/rad] and ``C_A``.
+
+    Raises
+    ------
+    ChutedynError
+        If the curve has no stable trim.
+    """
+    trims = model.trims()
+    if trims.size == 0:
+        raise ChutedynError(f"the {model.name or model.kind} curve has no stable trim "
+                            "(C_N = 0 with a positive slope)")
+    a0 = float(trims[0])
+    cn, ca = model(np.array([a0 - step, a0, a0 + step]))
+    return a0, float((cn[2] - cn[0]) / (2 * step)), float(ca[1])
+
+
 def _cubic_tail(alpha_0: float, slope: float, c_n_max: float) -> np.ndarray:
     """The cubic's tail row ``(alpha_b, C_N,max, c'(alpha_b))``: ``alpha_b > alpha_0``
     solves ``c(alpha_b) = C_N,max / 2`` (module docstring) by bisection in

@@ -28,6 +28,7 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.limits import sample_times
 from chutedyn.base.results import TimeSeries
 from chutedyn.core import aerodynamics, dumbbell_rhs, pivot
+from chutedyn.core.aero_models import trim_coefficients
 from chutedyn.core.atmosphere import us1976_density
 from chutedyn.core.dumbbell_rhs import DumbbellParams
 from chutedyn.linear.analysis import analyze
@@ -150,16 +151,13 @@ def apparent_mass_section(scenario: Scenario):
 
 def _table_trim(model, aero, name):
     """The [aero] section a coefficient table implies: its first stable trim angle, and
-    C_A and the slope C_N_alpha there (central difference over 1e-4 rad); the total
-    damping (C_N_alpha_dot)_tot is the scenario's (Eq. 25)."""
-    trims = model.trims()
-    if trims.size == 0:
-        raise ChutedynError(f"aero = {name!r}: the table has no stable trim "
-                            "(C_N = 0 with a positive slope)")
-    a0, h = float(trims[0]), 1e-4
-    cn, ca = model(np.array([a0 - h, a0, a0 + h]))
-    return aero.replace(trim_angle=a0, axial_force_coefficient=float(ca[1]),
-                        normal_force_slope=float((cn[2] - cn[0]) / (2 * h)))
+    C_A and the slope C_N_alpha there (:func:`chutedyn.core.aero_models.trim_coefficients`);
+    the total damping (C_N_alpha_dot)_tot is the scenario's (Eq. 25)."""
+    try:
+        a0, slope, c_a = trim_coefficients(model)
+    except ChutedynError as exc:
+        raise ChutedynError(f"aero = {name!r}: {exc}") from None
+    return aero.replace(trim_angle=a0, axial_force_coefficient=c_a, normal_force_slope=slope)
 
 
 def fly(scenario: Scenario, model: str, options: ModelOptions, solver: SolverOptions,
