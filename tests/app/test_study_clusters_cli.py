@@ -1,15 +1,22 @@
 """``chutedyn study clusters``: table, figures, summary, and refusals of bad input."""
 
+import dataclasses
+import math
+
 import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
+from chutedyn import preset
+from chutedyn.app.cli import build_parser
+from chutedyn.app.cli.study import _clusters_grid
+from chutedyn.studies import ClusterGrid
 from chutedyn.studies.figures import CLUSTER_FIGURES
 
 #: A small grid: two canopies across and three at clocking 0 (and their mirror layouts).
 SMALL = ["--case", "a", "--canopies", "2,3", "--unsteady", "0,1", "--kick", "0.01",
          "--base-kick", "0.01", "--flyout", "12deg", "--contact-range", "1",
-         "--curve", "linear", "--duration", "70", "--no-lumped", "-q"]
+         "--aero", "linear", "--duration", "70", "--no-lumped", "-q"]
 
 
 def test_writes_the_table_and_the_figures(cli, tmp_path):
@@ -43,7 +50,8 @@ def test_csv_in_si_units(cli, tmp_path):
 @pytest.mark.parametrize("args, words", [
     (["--canopies", "0"], "--canopies: 0 is not allowed"),
     (["--canopies", "2.5"], "--canopies"),
-    (["--curve", "bogus"], "--curve: 'bogus'"),
+    (["--aero", "bogus"], "--aero: 'bogus'"),
+    (["--base-kick", "0.01,0.02"], "--base-kick '0.01,0.02': give one value"),
     (["--kick", "-0.01"], "ClusterCase.kick"),
     (["--kick", "1 ft"], "--kick"),
     (["--flyout", "95deg"], "flyout"),
@@ -60,9 +68,9 @@ def test_bad_input_exits_2_with_one_line(cli, tmp_path, args, words):
 
 
 def test_ctrl_c_says_how_far_it_got_and_writes_nothing(cli, tmp_path, monkeypatch):
-    from chutedyn.studies import clusters
+    from chutedyn.studies.clusters import runner
 
-    real, calls = clusters.run_case, []
+    real, calls = runner.run_case, []
 
     def interrupted(*args, **kwargs):
         calls.append(1)
@@ -70,7 +78,7 @@ def test_ctrl_c_says_how_far_it_got_and_writes_nothing(cli, tmp_path, monkeypatc
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(clusters, "run_case", interrupted)
+    monkeypatch.setattr(runner, "run_case", interrupted)
     code, out, err = cli("study", "clusters", *SMALL, "--out", tmp_path / "c.csv")
     assert code == 130
     assert "interrupted after 1 of 8 runs; nothing written" in err
@@ -88,3 +96,39 @@ def test_a_realistic_preset_is_the_base(cli, tmp_path):
     # the preset's own 15 deg flyout is the base, the swept 12 deg beside it
     assert set(df["flyout [deg]"].round(6)) == {12.0, 15.0} and len(df) == 8
     assert (df["status"] == "ok").all()
+
+
+def test_without_flags_the_command_builds_the_apis_grid():
+    """The command's defaults are the grid's own: no flag gives ``ClusterGrid()``, and for a
+    scenario whose flyout is not the presets' 12 deg both fly the scenario's."""
+    args = build_parser().parse_args(["study", "clusters"])
+    grid = _clusters_grid(args)
+    assert grid == ClusterGrid()
+    three = preset("cpas-like-3")
+    assert grid.for_scenario(three) == ClusterGrid().for_scenario(three)
+    assert math.degrees(grid.for_scenario(three).base_flyout) == pytest.approx(15.0)
+    # each flag sets its own field and leaves the others at the grid's defaults
+    args = build_parser().parse_args(["study", "clusters", "--kick", "0.01,2deg/s",
+                                      "--base-flyout", "14deg", "--aero", "stable",
+                                      "--no-lumped"])
+    assert _clusters_grid(args) == dataclasses.replace(
+        ClusterGrid(), kicks=(0.01, math.radians(2.0)), base_flyout=math.radians(14.0),
+        aero=("stable",), lumped=False)
+
+
+def test_the_help_shows_the_grids_defaults(capsys):
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["study", "clusters", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for shown in ("(default 1,2,3,4)", "(default 0,0.5,0.75,0.9,1,1.1,1.25)",
+                  "(default 0.005,0.01,0.02,0.04)", "(default 8deg,11deg,12deg,14deg)",
+                  "(default the scenario's [cluster] flyout_angle)", "(default 1,1.25,1.5)",
+                  "(default unstable,stable,cubic,linear)", "(default 100)"):
+        assert shown in text
+
+
+def test_the_curve_flag_names_its_spelling(capsys):
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args(["study", "clusters", *SMALL, "--curve", "linear"])
+    err = capsys.readouterr().err
+    assert stop.value.code == 2 and "--curve: the canopy curve is chosen with --aero" in err

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,7 @@ from chutedyn.app.cli import main
 from chutedyn.stability.modes import modal_analysis
 from chutedyn.studies.apparent_mass import (
     COLUMNS,
+    NORMAL_COEFFICIENTS,
     apparent_mass_effect,
     normal_coefficient_sweep,
 )
@@ -84,3 +87,29 @@ def test_cli_study_refuses_a_bad_duration(tmp_path, capsys):
               "--duration", "-3"])
     assert exc.value.code == 2
     assert "--duration" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("units, length", [("si", "m"), ("us", "ft")])
+def test_the_results_convert_in_both_unit_systems(effect, units, length):
+    scale = 1.0 if units == "si" else 1 / 0.3048
+    data = json.loads(json.dumps(effect.to_dict(units)))
+    assert data["duration"] == {"value": 60.0, "unit": "s"} and data["notes"] == []
+    a, f = data["rows"]
+    assert (a["scenario"], f["scenario"]) == ("a", "f")
+    assert a["L_L_on"] == {"value": pytest.approx(effect["L_L_on"][0] * scale), "unit": length}
+    assert a["b_multibody_on"] == {"value": None, "unit": "1/s"}  # not flown
+    assert a["k_n"]["unit"] == "-"
+    sweep = normal_coefficient_sweep([preset("a"), preset("f")], [0.0, 0.5, 1.0])
+    df = sweep.to_pandas(units)
+    assert list(df["scenario"]) == ["a"] * 3 + ["f"] * 3
+    assert df["k_n [-]"].tolist() == [0.0, 0.5, 1.0] * 2
+    assert df["period [s]"].to_numpy() == pytest.approx(sweep.period.ravel())
+    assert df["k_n_scenario [-]"].iloc[-1] == sweep.reference[1]
+    rows = json.loads(json.dumps(sweep.to_dict(units)))["rows"]
+    assert rows[4]["b"] == {"value": pytest.approx(sweep.b[1, 1]), "unit": "1/s"}
+
+
+def test_the_sweep_runs_over_its_own_coefficients_unless_given_others():
+    sweep = normal_coefficient_sweep([preset("a")])
+    assert sweep.k_n == pytest.approx(NORMAL_COEFFICIENTS)
+    assert NORMAL_COEFFICIENTS[0] == 0.0 and NORMAL_COEFFICIENTS[-1] == 1.0

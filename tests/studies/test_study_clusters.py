@@ -1,6 +1,7 @@
 """The cluster mechanism study (chutedyn.studies.clusters): design, rows, predictions."""
 
 import dataclasses
+import json
 import math
 
 import numpy as np
@@ -36,7 +37,7 @@ def small():
 
 
 def test_the_design_has_every_layout_and_each_run_once():
-    grid = ClusterGrid()
+    grid = ClusterGrid().for_scenario(BASE)
     labels = [c.label for c in grid.layouts()]
     assert labels == ["1 canopy", "2 across", "2 along", "2 lumped", "3 at 0 deg",
                       "3 at 60 deg", "3 lumped", "4 at 0 deg", "4 at 45 deg", "4 lumped"]
@@ -56,7 +57,7 @@ def test_the_design_has_every_layout_and_each_run_once():
 
 @pytest.mark.parametrize("kwargs, match", [
     (dict(canopies=0), "canopies"), (dict(canopies=9), "canopies"),
-    (dict(canopies=2, flyout=0.0), "flyout"), (dict(canopies=2, curve="bogus"), "curve"),
+    (dict(canopies=2, flyout=0.0), "flyout"), (dict(canopies=2, aero="bogus"), "aero"),
     (dict(canopies=2, kick=0.0), "kick"), (dict(canopies=2, reach=-1.0), "reach"),
     (dict(canopies=2, unsteady=math.nan), "unsteady"), (dict(canopies=2, layout="x"), "layout"),
 ])
@@ -123,11 +124,17 @@ def test_rows_reproduce_a_direct_simulate_call(small):
 def test_the_effective_parachute_predicts_the_small_swing(small):
     # the linear prediction (cluster curve, unsteady share, spread damping, coupled modes)
     # against the multibody fit at the small kick (docs/clusters.md): lumped canopies
-    # within 0.01 1/s
+    # within 5 % and of the same sign. Measured: 2 lumped -0.0692 vs -0.0677 1/s at
+    # lambda = 0 and -0.00290 vs -0.00284 1/s at lambda = 1 (near neutral: 5 % is 1.5e-4
+    # 1/s, a twentieth of the rate); 3 lumped -0.0597 vs -0.0576 and -0.00158 vs -0.00155.
+    lumped = 0
     for c, m, p in zip(small.cases, small.measured, small.predictions, strict=True):
         assert m.status == "ok"
         if not c.is_cluster:
-            assert p.growth_rate == pytest.approx(m.growth_rate, abs=1e-2)
+            lumped += 1
+            assert m.growth_rate < 0 and p.growth_rate < 0  # every lumped run decays
+            assert p.growth_rate == pytest.approx(m.growth_rate, rel=0.05)
+    assert lumped == 4
     # quasi-steady: everything decays; the spread damping is there only for three canopies
     for c, m, p in zip(small.cases, small.measured, small.predictions, strict=True):
         if c.unsteady == 0.0:
@@ -141,12 +148,14 @@ def test_the_linearised_multibody_model_predicts_the_small_swing_of_a_flown_out_
     # against the damped sinusoid fitted to the run's first 60 s. Measured: 2 across
     # -0.0107 vs -0.0094 1/s, 3 at 0 deg -0.0534 vs -0.0489 (lambda = 0) and -0.0481 vs
     # -0.0502 1/s (lambda = 1); periods within 1.1 %. The single sinusoid fitted to a
-    # swing that also carries the cluster's other modes is what differs.
+    # swing that also carries the cluster's other modes is what differs: within 20 %, and
+    # both decay.
     clusters = 0
     for c, m, p in zip(small.cases, small.measured, small.predictions, strict=True):
         if c.is_cluster:
             clusters += 1
-            assert p.growth_rate == pytest.approx(m.growth_rate, abs=7e-3)
+            assert m.growth_rate < 0 and p.growth_rate < 0
+            assert p.growth_rate == pytest.approx(m.growth_rate, rel=0.2)
             assert p.period == pytest.approx(m.period, rel=0.02)
     assert clusters == 4
 
@@ -170,7 +179,7 @@ def test_a_failed_run_is_a_row_with_its_reason():
 def test_a_lumped_cluster_is_the_papers_dumbbell():
     # n canopies lumped into one: the multibody swing is the nonlinear dumbbell's; an
     # unsteady derivative 1.2 times the zero-total one (negative total damping) makes it swing
-    case = ClusterCase(2, "lumped", curve="unstable", kick=0.02, unsteady=1.2)
+    case = ClusterCase(2, "lumped", aero="unstable", kick=0.02, unsteady=1.2)
     scn = cluster_scenario(BASE, case)
     runs = [simulate(scn, model, initial=cluster_initial(case), until=100.0,
                      options=cluster_options(case), solver=SolverOptions(dt_out=0.1)).series
@@ -187,7 +196,7 @@ def test_a_flyout_inside_the_trim_cone_is_a_no_equilibrium_row():
     it either. Both are rows with their reason, not a crash."""
     from chutedyn.studies.clusters import NO_CONTACT, NO_EQUILIBRIUM
 
-    cases = [ClusterCase(2, curve="unstable"), ClusterCase(2, flyout=math.radians(30.0))]
+    cases = [ClusterCase(2, aero="unstable"), ClusterCase(2, flyout=math.radians(30.0))]
     study = cluster_study(BASE, ClusterGrid(canopies=(2,)), cases=cases)
     assert [m.status for m in study.measured] == [NO_EQUILIBRIUM, NO_CONTACT]
     assert all(c.key() not in study.histories for c in cases)
@@ -205,3 +214,72 @@ def test_the_contact_range_factor_scales_the_models_range():
     assert models[1].contact_range == pytest.approx(1.5 * models[0].contact_range)
     assert models[0].flyout == models[1].flyout == pytest.approx(math.radians(12.0))
     assert models[1].contact_strength != pytest.approx(models[0].contact_strength)
+
+
+def test_a_table_curve_flies_its_own_trim_slope_and_axial_coefficient():
+    """The ``unstable`` table trims at 20 deg, on a row of the table: its slope there is
+    the mean of the two rows' segments, its C_A the row's; the analytic curves keep the
+    scenario's [aero]."""
+    from chutedyn.model.aero_tables import read_table
+    from chutedyn.studies.clusters import curve_trim
+
+    table = read_table("unstable").table
+    k = int(np.argmin(np.abs(table[:, 0] - math.radians(20.0))))
+    (a0, n0, _), (a1, n1, c_a), (a2, n2, _) = table[k - 1], table[k], table[k + 1]
+    assert n1 == 0.0
+    trim, slope, axial = curve_trim("unstable", BASE.aero)
+    assert trim == pytest.approx(a1, abs=1e-15)
+    assert slope == pytest.approx(((n1 - n0) / (a1 - a0) + (n2 - n1) / (a2 - a1)) / 2,
+                                  rel=1e-9)
+    assert axial == pytest.approx(c_a, rel=1e-12)
+    scn = cluster_scenario(BASE, ClusterCase(2, "lumped", aero="unstable"))
+    assert (scn.aero.trim_angle, scn.aero.normal_force_slope) == (trim, slope)
+    assert curve_trim("cubic", BASE.aero) == (BASE.aero.trim_angle,
+                                              BASE.aero.normal_force_slope,
+                                              BASE.aero.axial_force_coefficient)
+
+
+def test_without_a_flyout_the_study_flies_the_scenarios_own():
+    """A case or a grid that sets no flyout takes the base scenario's [cluster] one: 12 deg
+    for preset a, 15 deg for cpas-like-3."""
+    three = preset("cpas-like-3")
+    assert math.degrees(ClusterGrid().for_scenario(three).base_flyout) == pytest.approx(15.0)
+    assert ClusterGrid().for_scenario(BASE).base_flyout == BASE.cluster.flyout_angle
+    assert math.degrees(cluster_scenario(three, ClusterCase(3)).cluster.flyout_angle) == \
+        pytest.approx(15.0)
+    # the grid set by the scenario flies a swept flyout equal to the scenario's once
+    assert len(ClusterGrid().for_scenario(BASE).cases()) == 280
+    explicit = ClusterGrid(base_flyout=BASE.cluster.flyout_angle)
+    assert [c.key() for c in explicit.cases()] == \
+        [c.key() for c in ClusterGrid().for_scenario(BASE).cases()]
+    with pytest.raises(ChutedynError, match=r"\[cluster\]"):
+        ClusterGrid().for_scenario(BASE.replace(cluster=None))
+
+
+@pytest.mark.parametrize("units", ["si", "us"])
+def test_the_result_converts_in_both_unit_systems(small, units):
+    """The study's table holds angles (deg), rates, times and s/rad, spelled alike in both
+    systems; the JSON gives each quantity with its unit, NaN as null."""
+    data = json.loads(json.dumps(small.to_dict(units)))
+    rows = data["rows"]
+    assert len(rows) == len(small.cases) and data["scenario"] == BASE.name
+    i = small.select(label="3 at 0 deg", unsteady=1.0)[0]
+    row, m = rows[i], small.measured[i]
+    assert row["layout"] == "3 at 0 deg" and row["aero"] == "linear" and row["canopies"] == {
+        "value": 3.0, "unit": "-"}
+    assert row["kick"] == {"value": pytest.approx(math.degrees(0.005)), "unit": "deg/s"}
+    assert row["growth_rate"] == {"value": pytest.approx(m.growth_rate), "unit": "1/s"}
+    assert row["C_N_alpha_dot"] == {"value": pytest.approx(m.unsteady_derivative),
+                                    "unit": "s/rad"}
+    assert row["swing_late"]["value"] == pytest.approx(math.degrees(m.swing_late))
+    assert row["stopped_at"] == {"value": None, "unit": "s"}  # NaN: it flew to the end
+    assert data["grid"]["base_flyout"] == {"value": pytest.approx(12.0), "unit": "deg"}
+    assert data["grid"]["aero"] == list(small.grid.aero)
+    assert data["grid"]["kicks"] == {"value": [pytest.approx(math.degrees(0.005))],
+                                     "unit": "deg/s"}
+    assert [c["layout"] for c in data["curves"]] == [c.case.label for c in small.curves]
+    df = small.to_pandas(units)
+    assert df.loc[i, "kick [deg/s]"] == pytest.approx(math.degrees(0.005))
+    assert df.loc[i, "swing_late [deg]"] == pytest.approx(row["swing_late"]["value"])
+    with pytest.raises(ChutedynError, match="unit system"):
+        small.to_dict("imperial")

@@ -1,5 +1,7 @@
 """Design maps: the b = 0 boundary, the hold choice, the coupled-model hook, the figure."""
 
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -13,7 +15,7 @@ from chutedyn.studies.maps import coupled_model
 @pytest.fixture(scope="module")
 def dmap():
     return design_map(preset("d"), unsteady=np.linspace(-8, 8, 33),
-                      slope=np.linspace(-1, 1.5, 26))
+                      slope=np.linspace(-1, 1.5, 26), hold="total")
 
 
 def test_the_boundary_is_where_b_vanishes(dmap):
@@ -79,13 +81,52 @@ def test_a_coupled_model_is_evaluated_on_both_grids():
 
 
 def test_coupled_model_hook_follows_the_modes_module():
-    try:
-        import chutedyn.stability.modes  # noqa: F401
-    except ImportError:
-        assert coupled_model() is None
-    else:
-        b, w = coupled_model()(preset("d"))
-        assert w > 0 and b < 0  # case d's swing grows
+    from chutedyn.stability.modes import modal_analysis
+
+    b, w = coupled_model()(preset("d"))
+    assert w > 0 and b < 0  # case d's swing grows
+    mode = modal_analysis(preset("d")).pendulum
+    assert (b, w) == (float(mode.b), float(mode.omega_d))
+
+
+def test_the_map_holds_the_canopys_unsteady_derivative_unless_told():
+    """The default (``DEFAULT_HOLD``, also the command's) keeps the canopy's C_N_alpha_dot:
+    away from the scenario the total damping, and with it zeta, follows Eq. 25."""
+    from chutedyn.studies.maps import DEFAULT_HOLD
+
+    x = parse_sweep("aero.normal_force_slope=0.5:1.2:8")
+    y = parse_sweep("aero.axial_force_coefficient=0.6:1.0:5")
+    default = design_map(preset("d"), x, y)
+    assert default.hold == DEFAULT_HOLD == "unsteady"
+    held = design_map(preset("d"), x, y, hold="unsteady")
+    assert np.array_equal(default.field("zeta").values, held.field("zeta").values)
+
+
+@pytest.mark.parametrize("units, length", [("si", "m"), ("us", "ft")])
+def test_the_map_converts_in_both_unit_systems(units, length):
+    x = parse_sweep("aero.normal_force_slope=0.2:1.2:4")
+    y = parse_sweep("system.capsule_weight=15000lbf:25000lbf:3")
+    m = design_map(preset("d"), x, y, unsteady=np.linspace(-4, 4, 5),
+                   slope=np.linspace(-1.0, 1.2, 3))
+    scale = 1.0 if units == "si" else 1 / 0.3048
+    df = m.to_pandas(units)
+    assert df[f"L_L (paper) [{length}]"].to_numpy() == pytest.approx(
+        m.field("L_L").values.ravel() * scale)
+    force = {"si": "N", "us": "lbf"}[units]
+    assert df[f"system.capsule_weight [{force}]"].iloc[0] == pytest.approx(
+        15000 * (4.4482216152605 if units == "si" else 1.0))
+    data = json.loads(json.dumps(m.to_dict(units)))
+    (L_L,) = [f for f in data["fields"] if f["name"] == "L_L"]
+    assert L_L["unit"] == length
+    assert np.array(L_L["value"]) == pytest.approx(m.field("L_L").values * scale)
+    assert data["y"]["unit"] == force and len(data["y"]["value"]) == 3
+    assert data["stability"]["b"]["unit"] == "1/s"
+    assert data["stability"]["b"]["value"][0][0] is None  # statically divergent: undefined
+    assert data["static_edge"]["value"] == pytest.approx(m.static_edge)
+    assert data["hold"] == "unsteady"
+    stab = m.stability_to_pandas(units)
+    assert list(stab.columns) == ["C_N_alpha_dot [s/rad]", "C_N_alpha [1/rad]",
+                                  "b (paper) [1/s]"]
 
 
 def test_map_errors():

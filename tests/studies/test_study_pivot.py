@@ -121,3 +121,30 @@ def test_pivot_command_with_an_altitude_and_bad_ranges(tmp_path, cli):
     assert code == 2 and "--altitude" in err
     code, _, err = cli("study", "pivot", "--range", "altitude=0:1:x", "--out", tmp_path)
     assert code == 2 and "count 'x'" in err
+
+
+@pytest.mark.parametrize("units, length, speed", [("si", "m", "m/s"), ("us", "ft", "ft/s")])
+def test_the_study_converts_in_both_unit_systems(study, units, length, speed):
+    scale = 1.0 if units == "si" else 1 / 0.3048
+    data = json.loads(json.dumps(study.to_dict(units)))
+    assert data["reference_altitude"] == {
+        "value": pytest.approx(study.reference_altitude * scale), "unit": length}
+    assert data["reference_density"]["unit"] == {"si": "kg/m^3", "us": "slug/ft^3"}[units]
+    c1, c2, c3, c4 = data["conclusions"]
+    assert [c["number"] for c in data["conclusions"]] == [1, 2, 3, 4]
+    assert c1["base_values"]["L_L"] == {
+        "value": pytest.approx(study.conclusions[0].base_values["L_L"] * scale), "unit": length}
+    assert c1["base_values"]["descent_rate"]["unit"] == speed
+    assert c1["edges"] == [{"label": "static divergence: omega_n^2 = 0",
+                            "value": pytest.approx(study.conclusions[0].edges[0].value),
+                            "unit": "1/rad"}]
+    assert c4["base_x"] == {"value": pytest.approx(study.reference_altitude * scale),
+                            "unit": length}
+    assert [cu["trend"] for cu in c2["curves"]] == ["as stated", "no effect", "reversed"]
+    assert c3["curves"][0]["C_N_alpha"] == {"value": 0.85, "unit": "1/rad"}
+    table = study.conclusions[3].to_pandas(units)
+    assert table[f"altitude [{length}]"].max() == pytest.approx(12000 * scale)
+    assert table[f"L_L [{length}]"].iloc[0] == pytest.approx(
+        study.conclusions[3].curves[0].values["L_L"][0] * scale)
+    summary = study.to_pandas(units)
+    assert list(summary["conclusion"]) == [1, 2, 3, 4] and summary["holds_at_scenario"].all()

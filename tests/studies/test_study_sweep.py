@@ -90,3 +90,23 @@ def test_sweep_command_errors(tmp_path, cli):
 
 def test_every_key_is_sweepable():
     assert set(KEYS) >= {"aero.normal_force_slope", "system.capsule_weight", "flight.airspeed"}
+
+
+@pytest.mark.parametrize("units, force", [("si", "N"), ("us", "lbf")])
+def test_the_sweep_converts_in_both_unit_systems(units, force):
+    import json
+
+    axes = [parse_sweep("system.capsule_weight=15000lbf:25000lbf:3")]
+    result = sweep(preset("a"), axes)
+    data = json.loads(json.dumps(result.to_dict(units)))
+    (axis,) = data["sweeps"]
+    assert axis["key"] == "system.capsule_weight" and axis["unit"] == force
+    assert axis["value"][0] == pytest.approx(15000 * (LBF if units == "si" else 1.0))
+    rows = data["rows"]
+    assert len(rows) == 3
+    length = {"si": "m", "us": "ft"}[units]
+    assert rows[2]["L_L"] == {"value": pytest.approx(float(
+        result.to_pandas(units)[f"L_L [{length}]"].iloc[2])), "unit": length}
+    assert rows[2]["L_L"]["value"] == pytest.approx(
+        float(result.analysis.L_L[2]) * (1.0 if units == "si" else 1 / 0.3048))
+    assert rows[0]["regime"] == result.analysis.regime.ravel()[0]

@@ -34,7 +34,8 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
+from chutedyn.studies.output import records, value_unit
 
 #: Columns of :class:`ApparentMassEffect`: ``name -> (kind, description)``.
 COLUMNS = {
@@ -70,6 +71,9 @@ FIT_START = 5.0
 #: Output spacing of the fitted runs [s].
 DT_OUT = 0.05
 
+#: The normal coefficients of :func:`normal_coefficient_sweep` unless it is given others [-].
+NORMAL_COEFFICIENTS = readonly(np.linspace(0.0, 1.0, 41))
+
 
 @dataclass(frozen=True, eq=False)
 class ApparentMassEffect:
@@ -101,7 +105,7 @@ class ApparentMassEffect:
         """Column ``name`` (SI)."""
         return self.values[name]
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """One row per scenario, columns ``"name [unit]"`` in unit system ``units`` (display
         units: docs/model.md, "Units")."""
         import pandas as pd
@@ -111,6 +115,13 @@ class ApparentMassEffect:
             data[f"{name} [{unit_label(kind, units)}]"] = from_si(
                 self.values[name], kind, units)
         return pd.DataFrame(data)
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units``: the span of the fitted runs, the rows of
+        :meth:`to_pandas` (each quantity ``{"value", "unit"}``, ``None`` where NaN) and the
+        notes."""
+        return {"duration": value_unit(self.duration, "time", units),
+                "rows": records(self.to_pandas(units)), "notes": list(self.notes)}
 
 
 def _linear(scenario, on: bool):
@@ -247,8 +258,29 @@ class NormalCoefficientSweep:
         for name in ("k_n", "axial", "reference", "period", "b"):
             object.__setattr__(self, name, readonly(getattr(self, name)))
 
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """One row per scenario and normal coefficient: the scenario, ``k_n``, the axial
+        coefficient held, the scenario's own ``k_n`` and the linearised period and damping
+        rate, columns ``"name [unit]"`` in unit system ``units``."""
+        import pandas as pd
 
-def normal_coefficient_sweep(scenarios, k_n, *, axial: float | None = None
+        m = self.k_n.size
+        time, rate = unit_label("time", units), unit_label("rate", units)
+        return pd.DataFrame({
+            "scenario": np.repeat(np.array(self.scenarios, dtype=object), m),
+            "k_n [-]": np.tile(self.k_n, len(self.scenarios)),
+            "k_a [-]": np.repeat(self.axial, m),
+            "k_n_scenario [-]": np.repeat(self.reference, m),
+            f"period [{time}]": np.ravel(from_si(self.period, "time", units)),
+            f"b [{rate}]": np.ravel(from_si(self.b, "rate", units))})
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready: the rows of :meth:`to_pandas` in unit system ``units``, each
+        quantity ``{"value", "unit"}``."""
+        return {"scenarios": list(self.scenarios), "rows": records(self.to_pandas(units))}
+
+
+def normal_coefficient_sweep(scenarios, k_n=NORMAL_COEFFICIENTS, *, axial: float | None = None
                              ) -> NormalCoefficientSweep:
     """Linearised pendulum period and damping rate over the normal coefficient ``k_n``.
 
@@ -257,7 +289,7 @@ def normal_coefficient_sweep(scenarios, k_n, *, axial: float | None = None
     scenarios : sequence of Scenario
         Each with [flight] and [apparent_mass] sections.
     k_n : array_like
-        Normal coefficients [-], each >= 0.
+        Normal coefficients [-], each >= 0 (default :data:`NORMAL_COEFFICIENTS`, 0 to 1).
     axial : float, optional
         The axial coefficient held [-]; default each scenario's own.
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from chutedyn.base.plotting import coincide, finish, legend_outside, new_figure
 from chutedyn.base.units import from_si, unit_label
-from chutedyn.studies.clusters import BASE_CURVE
+from chutedyn.studies.clusters import BASE_AERO
 from chutedyn.studies.pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
 
 #: Quantities drawn for each conclusion (descent rate where it changes and matters).
@@ -214,7 +214,7 @@ def _base_rows(study, **values):
     """Row indices at the study's base point for the factors not in ``values``; a factor
     given as ``None`` may take any value."""
     g = study.grid
-    want = dict(curve=BASE_CURVE, reach=1.0, unsteady=1.0, kick=float(g.base_kick),
+    want = dict(aero=BASE_AERO, reach=1.0, unsteady=1.0, kick=float(g.base_kick),
                 flyout=float(g.base_flyout))
     want.update(values)
     want = {k: v for k, v in want.items() if v is not None}
@@ -248,7 +248,7 @@ def plot_cluster_curves(study, path) -> Path:
         axes[0].plot(_deg(cu.alpha), cu.normal, lw=1.6, label=c.label, **st)
         at = np.interp(cu.trims, cu.alpha, cu.normal)
         axes[0].plot(_deg(cu.trims), at, "o", color=st["color"], ms=5)
-    axes[0].set_title(f"{BASE_CURVE} canopy, flyout {np.degrees(base):g} deg (dots: trims)",
+    axes[0].set_title(f"{BASE_AERO} canopy, flyout {np.degrees(base):g} deg (dots: trims)",
                       fontsize=9)
     flyouts = sorted({cu.case.flyout for cu in study.curves if cu.case.is_cluster})
     shades = dict(zip(flyouts, np.linspace(0.35, 1.0, len(flyouts)), strict=True))
@@ -320,7 +320,7 @@ def plot_cluster_swing(study, path) -> Path:
         ax.set_ylabel("theta [deg]")
     legend_outside(fig, axes, ncol=5)
     return finish(fig, path, f"Swing after a {np.degrees(study.grid.base_kick):.3g} deg/s "
-                             f"kick, {BASE_CURVE} canopies, flyout "
+                             f"kick, {BASE_AERO} canopies, flyout "
                              f"{np.degrees(study.grid.base_flyout):g} deg")
 
 
@@ -446,13 +446,13 @@ def plot_cluster_factors(study, path) -> Path:
                 if any(gone):
                     ax.plot(xs[gone], np.full(sum(gone), DIVERGED), "x", color=st["color"],
                             ms=7)
-        rows = [i for i in _base_rows(study, curve=None)
+        rows = [i for i in _base_rows(study, aero=None)
                 if study.cases[i].label == layout.label]
         # a run that stopped at DIVERGED; a case with no cluster equilibrium not at all
-        rows = [i for i in rows if study.cases[i].curve in g.curves and (
+        rows = [i for i in rows if study.cases[i].aero in g.aero and (
             np.isfinite(study.measured[i].swing_late)
             or np.isfinite(study.measured[i].stopped_at))]
-        xs = [g.curves.index(study.cases[i].curve) for i in rows]
+        xs = [g.aero.index(study.cases[i].aero) for i in rows]
         ys = _deg([study.measured[i].swing_late for i in rows])
         ys = np.where(np.isfinite(ys), ys, DIVERGED)
         axes[3].plot(np.array(xs) + 0.04 * layouts_index(study, layout), ys, "o", ms=5,
@@ -460,7 +460,7 @@ def plot_cluster_factors(study, path) -> Path:
     axes[0].set_xlabel("kick theta_dot_0 [deg/s] (lambda = 1)")
     axes[1].set_xlabel("flyout [deg] (circles lambda = 1, squares lambda = 0)")
     axes[2].set_xlabel("contact range / base [-] (circles lambda = 1, squares 0)")
-    axes[3].set_xticks(range(len(g.curves)), g.curves)
+    axes[3].set_xticks(range(len(g.aero)), g.aero)
     axes[3].set_xlabel("canopy curve (lambda = 1); layouts left to right in legend order")
     for ax in axes:
         ax.set_yscale("log")

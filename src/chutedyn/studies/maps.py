@@ -4,10 +4,12 @@ Two grids, both evaluated at once through :func:`chutedyn.linear.analysis.linear
 
 - the *design grid*, two swept keys (default C_N_alpha x C_A), giving L_L (Eq. 41), the
   period ``2 pi / omega_d`` (Eqs. 32, 34) and the damping ratio ``zeta = b / omega_n``
-  (Eqs. 31-32). The total damping is held at the scenario's (C_N_alpha_dot)_tot
-  (``hold="total"``, as in Table 3), or the canopy's unsteady derivative C_N_alpha_dot is
-  held and the total follows Eq. 25 at each point (``hold="unsteady"``: the induced part
-  ``C_N_alpha L_C / V_inf`` changes with C_N_alpha and L_C = L - L_L).
+  (Eqs. 31-32). The canopy's unsteady derivative C_N_alpha_dot is held and the total
+  follows Eq. 25 at each point (``hold="unsteady"``, :data:`DEFAULT_HOLD`: the induced part
+  ``C_N_alpha L_C / V_inf`` changes with C_N_alpha and L_C = L - L_L, so the damping
+  shows what the design does to it), or the total damping is held at the scenario's
+  (C_N_alpha_dot)_tot (``hold="total"``, as in Table 3; for cases a-c the damping is then
+  zero throughout).
 - the *stability grid*, C_N_alpha_dot x C_N_alpha: with ``(C_N_alpha_dot)_tot =
   C_N_alpha_dot + C_N_alpha L_C / V_inf`` (Eq. 25), ``b`` (Eq. 31) vanishes on the curve
   ``C_N_alpha_dot = -C_N_alpha L_C(C_N_alpha) / V_inf``; below it the swing grows
@@ -32,11 +34,12 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
 from chutedyn.base.results import readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import total_damping, unsteady_derivative
 from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
 from chutedyn.model.keys import apply_values, get_value
 from chutedyn.model.params import Scenario
+from chutedyn.studies.output import value_unit
 from chutedyn.studies.sweep import SweepAxis, check_grid, grid_values, parse_range, parse_sweep
 
 #: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
@@ -48,7 +51,9 @@ DEFAULT_Y = "aero.axial_force_coefficient=0.3:1.2:46"
 DEFAULT_UNSTEADY = "-8:8:41"    # C_N_alpha_dot [s/rad]
 DEFAULT_SLOPE = "-1:1.5:51"     # C_N_alpha [1/rad]
 
+#: What the design grid holds (module docstring), and what it holds unless told.
 HOLDS = ("total", "unsteady")
+DEFAULT_HOLD = "unsteady"
 
 
 def coupled_model() -> CoupledModel:
@@ -126,7 +131,7 @@ class DesignMap:
                 return f
         raise KeyError(f"no field {name!r} from {source!r}")
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """The design grid: one row per point, ``"key [unit]"`` and ``"name (source) [unit]"``
         (display units: docs/model.md, "Units")."""
         import pandas as pd
@@ -138,16 +143,45 @@ class DesignMap:
             cols[f"{f.name} ({f.source}) [{unit}]"] = from_si(f.values, f.kind, units).ravel()
         return pd.DataFrame(cols)
 
-    def stability_to_pandas(self, units: str = "us"):
-        """The stability grid: C_N_alpha_dot, C_N_alpha, b (paper and coupled)."""
+    def stability_to_pandas(self, units: str = DEFAULT_UNITS):
+        """The stability grid: one row per point, C_N_alpha_dot, C_N_alpha and b (paper and
+        coupled), ``"name [unit]"`` in unit system ``units``."""
         import pandas as pd
 
         U, S = np.meshgrid(self.unsteady, self.slope, indexing="ij")
-        cols = {"C_N_alpha_dot [s/rad]": U.ravel(), "C_N_alpha [1/rad]": S.ravel(),
-                "b (paper) [1/s]": self.b.ravel()}
+        columns = [("C_N_alpha_dot", "time_per_angle", U), ("C_N_alpha", "per_angle", S),
+                   ("b (paper)", "rate", self.b)]
         if self.b_coupled is not None:
-            cols["b (coupled) [1/s]"] = self.b_coupled.ravel()
-        return pd.DataFrame(cols)
+            columns.append(("b (coupled)", "rate", self.b_coupled))
+        return pd.DataFrame({f"{name} [{unit_label(kind, units)}]":
+                             np.ravel(from_si(values, kind, units))
+                             for name, kind, values in columns})
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units``: what is held, the axes of both grids,
+        every field on the design grid and b on the stability grid (nested lists indexed
+        as the arrays, ``None`` where undefined), the boundary, the static edge and the
+        scenario's place on both grids; each quantity ``{"value", "unit"}``."""
+        def axis(a):
+            return {"key": a.key, **value_unit(a.values, a.parameter.kind, units)}
+
+        stability = {"C_N_alpha_dot": value_unit(self.unsteady, "time_per_angle", units),
+                     "C_N_alpha": value_unit(self.slope, "per_angle", units),
+                     "b": value_unit(self.b, "rate", units),
+                     "b_coupled": None if self.b_coupled is None
+                     else value_unit(self.b_coupled, "rate", units),
+                     "boundary": value_unit(self.boundary, "time_per_angle", units)}
+        return {"hold": self.hold, "x": axis(self.x), "y": axis(self.y),
+                "fields": [{"name": f.name, "source": f.source,
+                            **value_unit(f.values, f.kind, units)} for f in self.fields],
+                "base": {a.key: value_unit(v, a.parameter.kind, units)
+                         for a, v in zip((self.x, self.y), self.base, strict=True)},
+                "stability": stability,
+                "static_edge": value_unit(self.static_edge, "per_angle", units),
+                "base_stability": {
+                    "C_N_alpha_dot": value_unit(self.base_stability[0], "time_per_angle",
+                                                units),
+                    "C_N_alpha": value_unit(self.base_stability[1], "per_angle", units)}}
 
 
 def _undefined_as_nan(la: LinearAnalysis):
@@ -178,7 +212,7 @@ def _airspeed(scenario: Scenario) -> float:
 
 
 def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | None = None, *,
-               unsteady=None, slope=None, hold: str = "total",
+               unsteady=None, slope=None, hold: str = DEFAULT_HOLD,
                coupled: CoupledModel | None = None) -> DesignMap:
     """L_L, period and damping over ``x`` x ``y``, and b = 0 over C_N_alpha_dot x C_N_alpha.
 
@@ -191,8 +225,9 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
     unsteady, slope : array_like, optional
         Stability grid: C_N_alpha_dot [s/rad] and C_N_alpha [1/rad] values
         (defaults :data:`DEFAULT_UNSTEADY`, :data:`DEFAULT_SLOPE`).
-    hold : {"total", "unsteady"}
-        What stays fixed on the design grid (see the module docstring).
+    hold : {"unsteady", "total"}
+        What stays fixed on the design grid (see the module docstring; default
+        :data:`DEFAULT_HOLD`).
     coupled : CoupledModel, optional
         Adds the coupled model's period, damping ratio and b.
 
@@ -202,7 +237,8 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
         On equal axes, a bad value, an unknown ``hold`` or a scenario without [flight].
     """
     if hold not in HOLDS:
-        raise ChutedynError(f"hold {hold!r} is not known; use one of {', '.join(HOLDS)}")
+        raise ChutedynError(f"{named('hold')} {hold!r} is not known; use one of "
+                            f"{', '.join(HOLDS)}")
     x = x or parse_sweep(DEFAULT_X)
     y = y or parse_sweep(DEFAULT_Y)
     if x.key == y.key:
@@ -217,7 +253,21 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
     la0 = linear_analysis(sysp, aero)
     C_Nad0 = float(unsteady_derivative(aero.damping_total, aero.normal_force_slope,
                                        float(la0.L_C), V))
+    fields = _design_fields(scenario, x, y, hold, C_Nad0, V, coupled)
+    b, boundary, b_c = _stability_grid(scenario, U, S, V, coupled)
+    W_tot = float(la0.W_tot)
+    static_edge = -(sysp.parachute_mass * sysp.gravity - sysp.parachute_dry_weight) * \
+        aero.axial_force_coefficient / W_tot
+    base = (float(get_value(scenario, x.key)), float(get_value(scenario, y.key)))
+    return DesignMap(x, y, tuple(fields), base, hold, U, S, b, boundary, float(static_edge),
+                     b_c, (C_Nad0, float(aero.normal_force_slope)))
 
+
+def _design_fields(scenario: Scenario, x: SweepAxis, y: SweepAxis, hold: str, C_Nad0: float,
+                   V: float, coupled: CoupledModel | None) -> list[Field2D]:
+    """L_L, period and zeta on the design grid (paper), then the coupled model's period and
+    zeta; with ``hold="unsteady"`` the total damping of each point is Eq. 25 with the
+    canopy's ``C_Nad0`` [s/rad] and ``V`` [m/s]."""
     values = grid_values((x, y))
     shape = (x.values.size, y.values.size)
     grid = apply_values(scenario, values)
@@ -239,7 +289,15 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
             zeta_c = bc / np.hypot(bc, wc)
         fields += [Field2D("period", "time", readonly(period_c), "coupled"),
                    Field2D("zeta", "dimensionless", readonly(zeta_c), "coupled")]
+    return fields
 
+
+def _stability_grid(scenario: Scenario, U: np.ndarray, S: np.ndarray, V: float,
+                    coupled: CoupledModel | None):
+    """b (Eq. 31) [1/s] over C_N_alpha_dot ``U`` [s/rad] x C_N_alpha ``S`` [1/rad], the b = 0
+    boundary [s/rad] (Eq. 25 = 0) and the coupled model's b (or None); NaN where
+    statically divergent."""
+    sysp, aero = scenario.system, scenario.aero
     la_s = linear_analysis(sysp, replace(aero, normal_force_slope=S))
     stable = la_s.omega_n2 > 0
     L_C = np.where(stable, la_s.L_C, np.nan)
@@ -256,9 +314,4 @@ def design_map(scenario: Scenario, x: SweepAxis | None = None, y: SweepAxis | No
                                         "aero.damping_total": total_s}, shape_s,
                              np.broadcast_to(stable[None, :], shape_s), coupled)
         b_c = readonly(b_c)
-    W_tot = float(la0.W_tot)
-    static_edge = -(sysp.parachute_mass * sysp.gravity - sysp.parachute_dry_weight) * \
-        aero.axial_force_coefficient / W_tot
-    base = (float(get_value(scenario, x.key)), float(get_value(scenario, y.key)))
-    return DesignMap(x, y, tuple(fields), base, hold, U, S, readonly(b), readonly(boundary),
-                     float(static_edge), b_c, (C_Nad0, float(aero.normal_force_slope)))
+    return readonly(b), readonly(boundary), b_c

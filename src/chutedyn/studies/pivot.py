@@ -34,12 +34,13 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
 from chutedyn.base.results import readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.core.dynamics import mass_at_density
 from chutedyn.linear.analysis import linear_analysis
 from chutedyn.model.params import Scenario
 from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
+from chutedyn.studies.output import value_unit
 from chutedyn.studies.sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
@@ -59,6 +60,25 @@ STUDY_AXES = {
 
 #: Trend names; ``"as stated"`` means the direction the paper states.
 TRENDS = ("as stated", "reversed", "no effect", "mixed")
+
+#: Each conclusion, numbered as after Eq. 46: its swept variable (a key of
+#: :data:`STUDY_AXES`), the direction of L_L along it that the paper states (+1 up, -1
+#: down), and what the paper says.
+CLAIMS = {
+    1: ("aero.normal_force_slope", -1,
+        "increasing C_N_alpha moves the pivot point towards the payload"),
+    2: ("aero.axial_force_coefficient", +1,
+        "decreasing C_A (more porosity) moves the pivot point towards the payload, at the "
+        "cost of a higher descent rate"),
+    3: ("system.capsule_weight", -1,
+        "decreasing the payload mass moves the pivot point towards the parachutes"),
+    # L_L grows with density, i.e. falls with altitude
+    4: ("altitude", -1, "a higher air density (lower altitude) adds entrapped-air mass and "
+                        "moves the pivot point towards the parachutes"),
+}
+
+#: Where conclusions 2 and 3 hold.
+_POSITIVE_SLOPE = "C_N_alpha > 0 only (no effect at 0, reversed below)"
 
 
 @dataclass(frozen=True, eq=False)
@@ -144,10 +164,11 @@ class Conclusion:
     edges: tuple
     holds: bool
 
-    def x_label(self, units: str = "us") -> str:
+    def x_label(self, units: str = DEFAULT_UNITS) -> str:
+        """The variable's column name ``"variable [unit]"`` in unit system ``units``."""
         return f"{self.variable} [{unit_label(self.kind, units)}]"
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """Long table: the variable, the curve's C_N_alpha, and each quantity ``"name [unit]"``
         (display units: docs/model.md, "Units")."""
         import pandas as pd
@@ -155,14 +176,30 @@ class Conclusion:
         frames = []
         for c in self.curves:
             cols = {self.x_label(units): from_si(self.x, self.kind, units),
-                    "C_N_alpha [1/rad]": np.full(self.x.shape, c.normal_force_slope),
+                    f"C_N_alpha [{unit_label('per_angle', units)}]":
+                        np.full(self.x.shape, from_si(c.normal_force_slope, "per_angle", units)),
                     "trend": c.trend}
             for name, v in c.values.items():
                 kind = CURVE_QUANTITIES[name][0]
-                cols[f"{name} [{unit_label(kind, units)}]"] = from_si(v, kind,
-                                                                                     units)
+                cols[f"{name} [{unit_label(kind, units)}]"] = from_si(v, kind, units)
             frames.append(pd.DataFrame(cols))
         return pd.concat(frames, ignore_index=True)
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready verdict in unit system ``units``: the claim, where it holds, whether
+        the scenario's curve shows it, the scenario's point, the edges and each curve's
+        C_N_alpha and trend (the curves' values are in :meth:`to_pandas`); each quantity
+        ``{"value", "unit"}``."""
+        return {"number": self.number, "statement": self.statement,
+                "holds_for": self.holds_for, "holds_at_scenario": bool(self.holds),
+                "variable": self.variable, "base_x": value_unit(self.base_x, self.kind, units),
+                "base_values": {name: value_unit(v, CURVE_QUANTITIES[name][0], units)
+                                for name, v in self.base_values.items()},
+                "edges": [{"label": e.label, **value_unit(e.value, self.kind, units)}
+                          for e in self.edges],
+                "curves": [{"label": c.label, "trend": c.trend, "base": c.base,
+                            "C_N_alpha": value_unit(c.normal_force_slope, "per_angle", units)}
+                           for c in self.curves]}
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,6 +221,26 @@ class PivotStudy:
     reference_density: float
     reference_altitude: float
     conclusions: tuple
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """One row per conclusion: its number, statement, variable, whether it holds at the
+        scenario, where it holds and the trend of each curve (``units`` has no effect on
+        these words; each conclusion's curves are its own :meth:`Conclusion.to_pandas`)."""
+        import pandas as pd
+
+        return pd.DataFrame([{"conclusion": c.number, "statement": c.statement,
+                              "variable": c.variable, "holds_at_scenario": bool(c.holds),
+                              "holds_for": c.holds_for,
+                              "trends": "; ".join(f"{cu.label}: {cu.trend}" for cu in c.curves)}
+                             for c in self.conclusions])
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units``: the scenario, the reference density and its
+        altitude (``{"value", "unit"}``) and each conclusion's :meth:`Conclusion.to_dict`."""
+        return {"scenario": self.scenario,
+                "reference_density": value_unit(self.reference_density, "density", units),
+                "reference_altitude": value_unit(self.reference_altitude, "length", units),
+                "conclusions": [c.to_dict(units) for c in self.conclusions]}
 
 
 def _curve_values(system, aero, rho, n_p):
@@ -277,79 +334,78 @@ def pivot_study(scenario: Scenario, *, ranges: dict | None = None,
     if unknown:
         raise ChutedynError(f"unknown study range {unknown[0]!r}; the pivot study varies "
                             f"{', '.join(STUDY_AXES)}")
-    sysp, aero = scenario.system, scenario.aero
-    base = linear_analysis(sysp, aero)
+    base = linear_analysis(scenario.system, scenario.aero)
     if not float(base.omega_n2) > 0:
         raise ChutedynError("the scenario is statically divergent (omega_n^2 <= 0): "
                             "Eq. 41 has no pivot point")
     rho_ref = flight_density(scenario) if reference_density is None else float(reference_density)
     h_ref = standard_altitude(rho_ref)
-    n_p = sysp.parachute_count
-    cna0, C_A = aero.normal_force_slope, aero.axial_force_coefficient
-    m_C, W_C, g = sysp.parachute_mass, sysp.parachute_dry_weight, sysp.gravity
+    x = {n: readonly(_axis(variable, ranges, scenario)) for n, (variable, _, _) in CLAIMS.items()}
+    sysp, aero = scenario.system, scenario.aero
+    cna0 = aero.normal_force_slope
     W_tot = float(base.W_tot)
-    base_values = {k: float(v[()]) for k, v in _curve_values(sysp, aero, rho_ref, n_p).items()}
-    static_edge = -(m_C * g - W_C) * C_A / W_tot
-    air_edge = C_A * W_C / W_tot
+    static_edge = -(sysp.parachute_mass * sysp.gravity - sysp.parachute_dry_weight) * \
+        aero.axial_force_coefficient / W_tot
+    air_edge = aero.axial_force_coefficient * sysp.parachute_dry_weight / W_tot
+    base_values = {k: float(v[()]) for k, v in
+                   _curve_values(sysp, aero, rho_ref, sysp.parachute_count).items()}
+    points = _points(scenario, x, rho_ref)
+    slopes = {1: [cna0], 2: _slopes(cna0, *contrast_slopes), 3: _slopes(cna0, *contrast_slopes),
+              4: _slopes(cna0, air_edge, 0.0)}
+    labels = {1: lambda cna, own: "scenario",
+              4: lambda cna, own: _label(cna, own, " (edge C_A W_C/W_tot)"
+                                         if np.isclose(cna, air_edge) else "")}
+    holds_for = {1: "every statically stable C_N_alpha, C_N_alpha > "
+                    f"-(m_C g - W_C) C_A / W_tot = {static_edge:.4g}/rad",
+                 2: _POSITIVE_SLOPE, 3: _POSITIVE_SLOPE,
+                 4: f"C_N_alpha > C_A W_C / W_tot = {air_edge:.4g}/rad only "
+                    "(L_L = L at equality, reversed below)"}
+    base_x = {1: cna0, 2: aero.axial_force_coefficient, 3: sysp.capsule_weight, 4: h_ref}
+    edges = {1: [Edge(static_edge, "static divergence: omega_n^2 = 0")]}
+    out = tuple(_conclusion(n, holds_for[n], x[n],
+                            _curves(n, x[n], slopes[n], cna0, points[n], sysp.parachute_count,
+                                    labels.get(n, _label)),
+                            base_x[n], base_values, edges.get(n, []))
+                for n in CLAIMS)
+    return PivotStudy(scenario.name, rho_ref, h_ref, out)
 
-    out = []
-    # 1: C_N_alpha
-    x = _axis("aero.normal_force_slope", ranges, scenario)
-    vals = _curve_values(sysp, replace(aero, normal_force_slope=x), rho_ref, n_p)
-    c = Curve(cna0, "scenario", vals, trend(x, vals["L_L"], -1), True)
-    edges = [Edge(static_edge, "static divergence: omega_n^2 = 0")]
-    out.append(_conclusion(1, "increasing C_N_alpha moves the pivot point towards the payload",
-                           "every statically stable C_N_alpha, C_N_alpha > "
-                           f"-(m_C g - W_C) C_A / W_tot = {static_edge:.4g}/rad",
-                           "aero.normal_force_slope", x, [c], cna0, base_values, edges))
-    # 2: C_A
-    x = _axis("aero.axial_force_coefficient", ranges, scenario)
-    curves = []
-    for cna in _slopes(cna0, *contrast_slopes):
-        vals = _curve_values(sysp, replace(aero, axial_force_coefficient=x,
-                                           normal_force_slope=cna), rho_ref, n_p)
-        curves.append(Curve(cna, _label(cna, cna == cna0), vals, trend(x, vals["L_L"], +1),
-                            cna == cna0))
-    out.append(_conclusion(2, "decreasing C_A (more porosity) moves the pivot point towards the "
-                              "payload, at the cost of a higher descent rate",
-                           "C_N_alpha > 0 only (no effect at 0, reversed below)",
-                           "aero.axial_force_coefficient", x, curves, C_A, base_values, []))
-    # 3: payload mass
-    x = _axis("system.capsule_weight", ranges, scenario)
-    curves = []
-    for cna in _slopes(cna0, *contrast_slopes):
-        vals = _curve_values(replace(sysp, capsule_weight=x),
-                             replace(aero, normal_force_slope=cna), rho_ref, n_p)
-        curves.append(Curve(cna, _label(cna, cna == cna0), vals, trend(x, vals["L_L"], -1),
-                            cna == cna0))
-    out.append(_conclusion(3, "decreasing the payload mass moves the pivot point towards the "
-                              "parachutes",
-                           "C_N_alpha > 0 only (no effect at 0, reversed below)",
-                           "system.capsule_weight", x, curves, sysp.capsule_weight, base_values,
-                           []))
-    # 4: altitude -> density -> entrapped-air mass
-    x = _axis("altitude", ranges, scenario)
-    rho = standard_density(x)
+
+def _points(scenario: Scenario, x: dict, rho_ref: float) -> dict:
+    """For each conclusion, ``point(cna) -> (system, aero, density [kg/m^3])``: the
+    scenario along the conclusion's variable ``x[number]`` at C_N_alpha ``cna`` (the first
+    conclusion sweeps C_N_alpha itself); along the altitude the entrapped-air mass scales
+    with the standard density (module docstring)."""
+    sysp, aero = scenario.system, scenario.aero
+    m_C, W_C, g = sysp.parachute_mass, sysp.parachute_dry_weight, sysp.gravity
+    rho = standard_density(x[4])
     m_C_h = mass_at_density(W_C / g, m_C - W_C / g, rho, rho_ref)
-    curves = []
-    for cna in _slopes(cna0, air_edge, 0.0):
-        vals = _curve_values(replace(sysp, parachute_mass=m_C_h),
-                             replace(aero, normal_force_slope=cna), rho, n_p)
-        note = " (edge C_A W_C/W_tot)" if np.isclose(cna, air_edge) else ""
-        # L_L grows with density, i.e. falls with altitude
-        curves.append(Curve(cna, _label(cna, cna == cna0, note), vals,
-                            trend(x, vals["L_L"], -1), cna == cna0))
-    out.append(_conclusion(4, "a higher air density (lower altitude) adds entrapped-air mass "
-                              "and moves the pivot point towards the parachutes",
-                           f"C_N_alpha > C_A W_C / W_tot = {air_edge:.4g}/rad only "
-                           "(L_L = L at equality, reversed below)",
-                           "altitude", x, curves, h_ref, base_values, []))
-    return PivotStudy(scenario.name, rho_ref, h_ref, tuple(out))
+    return {
+        1: lambda cna: (sysp, replace(aero, normal_force_slope=x[1]), rho_ref),
+        2: lambda cna: (sysp, replace(aero, axial_force_coefficient=x[2],
+                                      normal_force_slope=cna), rho_ref),
+        3: lambda cna: (replace(sysp, capsule_weight=x[3]),
+                        replace(aero, normal_force_slope=cna), rho_ref),
+        4: lambda cna: (replace(sysp, parachute_mass=m_C_h),
+                        replace(aero, normal_force_slope=cna), rho),
+    }
 
 
-def _conclusion(number, statement, holds_for, variable, x, curves, base_x, base_values, edges):
+def _curves(number: int, x, slopes, cna0: float, point, n_p, label) -> list[Curve]:
+    """The curves of conclusion ``number``: at each C_N_alpha of ``slopes`` (the scenario's
+    ``cna0`` first) the values at ``point(cna)`` along ``x``, with the trend of L_L against
+    the direction the paper states; ``label(cna, own)`` names each."""
+    direction = CLAIMS[number][1]
+    out = []
+    for cna in slopes:
+        vals = _curve_values(*point(cna), n_p)
+        own = cna == cna0
+        out.append(Curve(cna, label(cna, own), vals, trend(x, vals["L_L"], direction), own))
+    return out
+
+
+def _conclusion(number, holds_for, x, curves, base_x, base_values, edges):
+    variable, _, statement = CLAIMS[number]
     kind = STUDY_AXES[variable][0]
-    x = readonly(x)
     lo, hi = float(np.min(x)), float(np.max(x))
     inside = tuple(e for e in edges if lo <= e.value <= hi)
     return Conclusion(number, statement, holds_for, variable, kind, x, tuple(curves),

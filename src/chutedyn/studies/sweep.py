@@ -21,6 +21,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.limits import GRID_POINT_BYTES, check_size
 from chutedyn.base.units import (
+    DEFAULT_UNITS,
     SI_UNITS,
     QuantityError,
     from_si,
@@ -54,11 +55,11 @@ class SweepAxis:
     def key(self) -> str:
         return self.parameter.key
 
-    def label(self, units: str = "us") -> str:
+    def label(self, units: str = DEFAULT_UNITS) -> str:
         """Column label ``"key [unit]"`` in unit system ``units``."""
         return f"{self.key} [{unit_label(self.parameter.kind, units)}]"
 
-    def display(self, units: str = "us") -> np.ndarray:
+    def display(self, units: str = DEFAULT_UNITS) -> np.ndarray:
         """The values in unit system ``units``."""
         return from_si(self.values, self.parameter.kind, units)
 
@@ -140,7 +141,7 @@ class Sweep:
     scenario: Scenario
     analysis: LinearAnalysis
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """One row per grid point: the swept values, then every quantity, ``"name [unit]"``
         (display units: docs/model.md, "Units")."""
         import pandas as pd
@@ -149,6 +150,15 @@ class Sweep:
         cols = {a.label(units): g.ravel() for a, g in zip(self.axes, grids, strict=True)}
         table = self.analysis.to_pandas(units)
         return pd.concat([pd.DataFrame(cols, index=table.index), table], axis=1)
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units``: the swept keys with their values, and the
+        rows of :meth:`to_pandas` (each quantity ``{"value", "unit"}``)."""
+        from chutedyn.studies.output import records, value_unit
+
+        return {"sweeps": [{"key": a.key, **value_unit(a.values, a.parameter.kind, units)}
+                           for a in self.axes],
+                "rows": records(self.to_pandas(units))}
 
 
 def check_grid(sizes, names) -> int:

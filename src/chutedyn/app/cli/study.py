@@ -3,6 +3,9 @@ cluster mechanism study."""
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
+import math
 import sys
 
 from chutedyn.app.cli.common import (
@@ -20,6 +23,36 @@ from chutedyn.base.files import output_file, output_folder, write_text
 DEFAULT_CASE = "a"
 
 
+class _Defaults(argparse.HelpFormatter):
+    """Help that ends each flag's text with its default as the library holds it: ``shown``
+    maps a flag's ``dest`` to a function giving the text, called only when the help is
+    shown (building the parser imports no numerics)."""
+
+    shown: dict = {}
+
+    def _get_help_string(self, action):
+        show = self.shown.get(action.dest)
+        return action.help if show is None else f"{action.help} (default {show()})"
+
+
+def _showing(**shown) -> type:
+    """A help formatter for a subcommand whose flags ``shown`` take the library's defaults."""
+    return type("Defaults", (_Defaults,), {"shown": shown})
+
+
+def _shown(value, kind: str | None = None) -> str:
+    """A default as its flag takes it: comma-separated, angles in degrees."""
+    values = value if isinstance(value, tuple | list) else (value,)
+    if kind == "angle":
+        return ",".join(f"{math.degrees(v):g}deg" for v in values)
+    return ",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in values)
+
+
+def _field(cls, name: str):
+    """The default of the dataclass field ``name`` of ``cls``."""
+    return next(f.default for f in dataclasses.fields(cls) if f.name == name)
+
+
 def register(sub):
     p = sub.add_parser("study", help="pivot-point conclusions, design maps, parameter sweeps",
                        description="Studies on the linear analysis (Eqs. 31-34, 41). Without "
@@ -29,49 +62,77 @@ def register(sub):
                                title="studies", metavar="STUDY",
                                help="one of the studies below; 'chutedyn study STUDY --help' "
                                     "lists its options")
+    for add in (_register_pivot, _register_map, _register_sweep, _register_clusters,
+                _register_apparent_mass):
+        add(studies)
 
+
+def _pivot_ranges() -> str:
+    from chutedyn.studies.pivot import STUDY_AXES
+
+    return "each variable's own range: " + ", ".join(
+        f"{k}={spec}" if spec else f"{k} 0.25 to 2 times the scenario's"
+        for k, (_, spec) in STUDY_AXES.items())
+
+
+def _register_pivot(studies):
     pv = studies.add_parser("pivot", help="the paper's four conclusions on L_L as figures",
                             description="L_L and the period against C_N_alpha, C_A (with the "
                                         "descent rate), payload weight and altitude; "
-                                        "the Table 2 point and the edges of validity marked.")
+                                        "the Table 2 point and the edges of validity marked.",
+                            formatter_class=_showing(range=_pivot_ranges))
     add_scenario_options(pv, fmt=False)
     pv.add_argument("--out", required=True, metavar="DIR",
                     help="output folder for the figures and tables (required)")
-    pv.add_argument("--range", action="append", default=[], metavar="VAR=START:STOP:COUNT",
+    pv.add_argument("--range", action="append", metavar="VAR=START:STOP:COUNT",
                     help="range of a study variable (aero.normal_force_slope [1/rad], "
                          "aero.axial_force_coefficient [-], system.capsule_weight, altitude; "
-                         "values in SI or with a unit); repeatable (default: none, each "
-                         "variable's own range)")
+                         "values in SI or with a unit); repeatable")
     pv.add_argument("--altitude", metavar="H",
                     help="altitude of the Table 2 point, e.g. '5000 ft' (standard "
                          "atmosphere) (default: rho = 2 q_inf/V_inf^2 from [flight])")
     pv.set_defaults(func=run_pivot)
 
-    mp = studies.add_parser("map", help="contour maps of L_L, period, damping; b = 0 boundary",
-                            description="Contours of L_L, period and damping ratio over two "
-                                        "keys, and b (Eq. 31) over C_N_alpha_dot x C_N_alpha "
-                                        "with the b = 0 boundary, on one figure.")
+
+def _map_default(name: str):
+    def show() -> str:
+        from chutedyn.studies import maps
+
+        return getattr(maps, name)
+
+    return show
+
+
+def _register_map(studies):
+    mp = studies.add_parser(
+        "map", help="contour maps of L_L, period, damping; b = 0 boundary",
+        description="Contours of L_L, period and damping ratio over two keys, and b (Eq. 31) "
+                    "over C_N_alpha_dot x C_N_alpha with the b = 0 boundary, on one figure.",
+        formatter_class=_showing(x=_map_default("DEFAULT_X"), y=_map_default("DEFAULT_Y"),
+                                 unsteady=_map_default("DEFAULT_UNSTEADY"),
+                                 slope=_map_default("DEFAULT_SLOPE"),
+                                 hold=_map_default("DEFAULT_HOLD")))
     add_scenario_options(mp, fmt=False)
     mp.add_argument("--out", required=True, metavar="DIR",
                     help="output folder for the figure and tables (required)")
-    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT", help="horizontal axis, "
-                    "values in the key's SI unit or with a unit "
-                    "(default aero.normal_force_slope=0:1.2:49, in 1/rad)")
-    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis, "
-                    "as --x (default aero.axial_force_coefficient=0.3:1.2:46)")
+    mp.add_argument("--x", metavar="KEY=START:STOP:COUNT",
+                    help="horizontal axis, values in the key's SI unit or with a unit")
+    mp.add_argument("--y", metavar="KEY=START:STOP:COUNT", help="vertical axis, as --x")
     mp.add_argument("--unsteady", metavar="START:STOP:COUNT",
-                    help="C_N_alpha_dot of the stability panel [s/rad] (default -8:8:41)")
+                    help="C_N_alpha_dot of the stability panel [s/rad]")
     mp.add_argument("--slope", metavar="START:STOP:COUNT",
-                    help="C_N_alpha of the stability panel [1/rad] (default -1:1.5:51)")
-    mp.add_argument("--hold", choices=("total", "unsteady"), default="unsteady",
-                    help="damping held on the design grid: (C_N_alpha_dot)_tot or the "
-                         "canopy's C_N_alpha_dot (Eq. 25) (default: unsteady)")
+                    help="C_N_alpha of the stability panel [1/rad]")
+    mp.add_argument("--hold", metavar="total|unsteady",
+                    help="damping held on the design grid: total, (C_N_alpha_dot)_tot, or "
+                         "unsteady, the canopy's C_N_alpha_dot (Eq. 25)")
     mp.add_argument("--no-coupled", action="store_true",
                     help="leave out the coupled modes (chutedyn.stability.modes): the paper's "
                          "formulas only (faster)")
     add_quiet_option(mp)
     mp.set_defaults(func=run_map)
 
+
+def _register_sweep(studies):
     sw = studies.add_parser("sweep", help="sweep config keys; write a table",
                             description="Linear analysis over the outer product of the sweeps, "
                                         "vectorised; a table with units in the column names.")
@@ -84,44 +145,74 @@ def register(sub):
                     help="output .csv or .parquet, units in the column names (required)")
     sw.set_defaults(func=run_sweep)
 
+
+#: The flags of ``study clusters`` that set a :class:`~chutedyn.studies.ClusterGrid` field
+#: (their ``dest``): the kind of their values (``None``: plain numbers) and whether they
+#: take one value.
+GRID_FLAGS = {"canopies": (None, False), "unsteady": (None, False),
+              "kicks": ("angular_rate", False), "base_kick": ("angular_rate", True),
+              "flyouts": ("angle", False), "base_flyout": ("angle", True),
+              "reach": (None, False), "duration": ("time", True)}
+
+
+def _grid_default(name: str):
+    def show() -> str:
+        from chutedyn.studies import ClusterGrid
+
+        value = _field(ClusterGrid, name)
+        if value is None:  # the base flyout
+            return "the scenario's [cluster] flyout_angle"
+        return _shown(value, GRID_FLAGS.get(name, (None,))[0])
+
+    return show
+
+
+class _Renamed(argparse.Action):
+    """A flag that the command spells otherwise: refused, naming the flag to use."""
+
+    def __init__(self, option_strings, dest, spelled_as: str, **kwargs):
+        self.spelled_as = spelled_as
+        super().__init__(option_strings, dest, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(f"{option_string}: the canopy curve is chosen with {self.spelled_as}")
+
+
+def _register_clusters(studies):
+    shown = {name: _grid_default(name) for name in (*GRID_FLAGS, "aero")}
     cl = studies.add_parser(
         "clusters", help="why two main parachutes swing and three do not (multibody)",
         description="Fly the multibody model under 1 to N canopies in each symmetric layout "
                     "(and lumped into one canopy), over the unsteady derivative, the "
                     "disturbance, the flyout, the contact range and the canopy "
                     "curve; fit the growth of the swing, predict it from the cluster's "
-                    "effective curve, and write a table and figures (docs/clusters.md).")
+                    "effective curve, and write a table and figures (docs/clusters.md).",
+        formatter_class=_showing(**shown))
     add_scenario_options(cl, fmt=False)
-    cl.add_argument("--canopies", metavar="N,N,...", default="1,2,3,4",
-                    help="canopy counts, 1 to 8 (default 1,2,3,4)")
-    cl.add_argument("--unsteady", metavar="X,X,...", default="0,0.5,0.75,0.9,1,1.1,1.25",
+    cl.add_argument("--canopies", metavar="N,N,...", help="canopy counts, 1 to 8")
+    cl.add_argument("--unsteady", metavar="X,X,...",
                     help="the canopies' unsteady derivative as a fraction of the one that "
-                         "cancels the induced damping: 0 quasi-steady, 1 zero total "
-                         "damping (default 0,0.5,0.75,0.9,1,1.1,1.25)")
-    cl.add_argument("--kick", metavar="W,W,...", default="0.005,0.01,0.02,0.04",
+                         "cancels the induced damping: 0 quasi-steady, 1 zero total damping")
+    cl.add_argument("--kick", dest="kicks", metavar="W,W,...",
                     help="initial swing rates theta_dot_0, in rad/s or with a unit; the "
-                         "first is the small disturbance of the unsteady sweep "
-                         "(default 0.005,0.01,0.02,0.04)")
-    cl.add_argument("--base-kick", metavar="W", default="0.02",
-                    help="the swing rate of every other run, rad/s or with a unit "
-                         "(default 0.02, Sec. IV.B)")
-    cl.add_argument("--flyout", metavar="A,A,...", default="8deg,11deg,12deg,14deg",
-                    help="flyout angles, in rad or with a unit (default 8deg,11deg,12deg,14deg; "
-                         "a flyout inside the canopy curve's trim cone has no cluster "
-                         "equilibrium and is reported as such)")
+                         "first is the small disturbance of the unsteady sweep")
+    cl.add_argument("--base-kick", metavar="W",
+                    help="the swing rate of every other run, rad/s or with a unit")
+    cl.add_argument("--flyout", dest="flyouts", metavar="A,A,...",
+                    help="flyout angles, in rad or with a unit (a flyout inside the canopy "
+                         "curve's trim cone has no cluster equilibrium and is reported as "
+                         "such)")
     cl.add_argument("--base-flyout", metavar="A",
-                    help="the flyout of every other run, rad or with a unit (default: the "
-                         "scenario's [cluster] flyout_angle)")
-    cl.add_argument("--contact-range", "--proximity", dest="contact_range", metavar="F,F,...",
-                    default="1,1.25,1.5",
+                    help="the flyout of every other run, rad or with a unit")
+    cl.add_argument("--contact-range", "--proximity", dest="reach", metavar="F,F,...",
                     help="factors on the range of the canopies' contact repulsion "
-                         "(default 1,1.25,1.5; --proximity is a deprecated alias)")
-    cl.add_argument("--curve", metavar="NAME,...", default="unstable,stable,cubic,linear",
+                         "(--proximity is a deprecated alias)")
+    cl.add_argument("--aero", metavar="NAME,...",
                     help="canopy curves: unstable and stable (the shipped tables), cubic and "
-                         "linear (calibrated from [aero]) (default unstable,stable,cubic,linear)")
-    cl.add_argument("--duration", metavar="SECONDS", default="100",
-                    help="time flown by each run (default 100 s)")
-    cl.add_argument("--no-lumped", action="store_true",
+                         "linear (calibrated from [aero])")
+    cl.add_argument("--curve", action=_Renamed, spelled_as="--aero", help=argparse.SUPPRESS)
+    cl.add_argument("--duration", metavar="SECONDS", help="time flown by each run [s]")
+    cl.add_argument("--no-lumped", dest="lumped", action="store_false", default=None,
                     help="leave out the canopies lumped into one (the loading without the "
                          "cluster's geometry)")
     cl.add_argument("--out", metavar="TABLE",
@@ -129,18 +220,28 @@ def register(sub):
     cl.add_argument("--figures", metavar="DIR", help="write the five figures into DIR")
     add_quiet_option(cl)
     cl.set_defaults(func=run_clusters)
+
+
+def _apparent_mass_duration() -> str:
+    from chutedyn.studies.apparent_mass import DURATION
+
+    return f"{DURATION:g}"
+
+
+def _register_apparent_mass(studies):
     am = studies.add_parser(
         "apparent-mass", help="the canopies' apparent mass: period, damping, pivot point",
         description="Pendulum period and damping rate without and with the canopies' "
                     "apparent mass ([apparent_mass] section): the linearised nonlinear "
                     "dumbbell, a fit to a dumbbell run and multibody runs; a table and two "
-                    "figures (docs/apparent-mass.md). Without CONFIG or --case, the six "
-                    "presets a-f.")
+                    "figures (docs/apparent-mass.md). Without CONFIG, --case or --preset, the "
+                    "six presets a-f.",
+        formatter_class=_showing(duration=_apparent_mass_duration))
     add_scenario_options(am, fmt=False)
     am.add_argument("--out", required=True, metavar="DIR",
                     help="output folder for the table and figures (required)")
-    am.add_argument("--duration", type=positive_float, default=None, metavar="SECONDS",
-                    help="span of the fitted runs [s] (default 60)")
+    am.add_argument("--duration", type=positive_float, metavar="SECONDS",
+                    help="span of the fitted runs [s]")
     am.add_argument("--no-multibody", action="store_true",
                     help="leave out the multibody runs (faster)")
     add_quiet_option(am)
@@ -167,7 +268,7 @@ def run_pivot(args):
     scenario = _scenario(args)
     out = output_folder(args.out, "--out", create=False)
     ranges = {}
-    for spec in args.range:
+    for spec in args.range or ():
         var, _, rng = spec.partition("=")
         ranges[var.strip()] = rng
     rho = None
@@ -180,21 +281,13 @@ def run_pivot(args):
         study = pivot_study(scenario, ranges=ranges, reference_density=rho)
     figures = plot_pivot_study(study, out, args.units)
     tables = []
-    summary = {"scenario": study.scenario,
-               "reference_density [kg/m^3]": study.reference_density,
-               "reference_altitude [m]": study.reference_altitude, "conclusions": []}
     for c in study.conclusions:
         tables.append(out / f"{FILE_NAMES[c.number]}.csv")
         write_study_table(c.to_pandas(args.units), tables[-1], scenario, "pivot")
-        summary["conclusions"].append({
-            "number": c.number, "statement": c.statement, "holds_for": c.holds_for,
-            "holds_at_scenario": c.holds,
-            "curves": [{"C_N_alpha [1/rad]": cu.normal_force_slope, "trend": cu.trend}
-                       for cu in c.curves]})
         trends = ", ".join(f"{cu.label}: {cu.trend}" for cu in c.curves)
         print(f"{c.number}) {c.statement}: {'holds' if c.holds else 'DOES NOT hold'} "
               f"here [{trends}]; holds for {c.holds_for}")
-    write_text(out / "pivot_summary.json", dumps_json(summary))
+    write_text(out / "pivot_summary.json", dumps_json(study.to_dict(args.units)))
     print_written([*figures, *tables, out / "pivot_summary.json"])
     return 0
 
@@ -218,9 +311,9 @@ def run_map(args):
     bar = None
     if coupled is not None:
         coupled, bar = _counted(coupled, progress_shown(args))
+    held = {"hold": args.hold} if args.hold else {}  # else the map's own default
     try:
-        m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, hold=args.hold,
-                       coupled=coupled)
+        m = design_map(scenario, x, y, unsteady=unsteady, slope=slope, coupled=coupled, **held)
     finally:
         if bar is not None:
             bar.close()
@@ -283,36 +376,35 @@ def _list(flag: str, text: str, kind: str | None) -> tuple:
     return tuple(parse_bound(t, kind, flag) for t in items)
 
 
-def _clusters_grid(args, scenario):
-    """The :class:`~chutedyn.studies.clusters.ClusterGrid` of the options."""
-    from chutedyn.base.errors import ChutedynError
-    from chutedyn.studies.clusters import CURVES, MAX_CANOPIES, ClusterGrid
+def _clusters_grid(args):
+    """The :class:`~chutedyn.studies.ClusterGrid` of the options: a flag not given leaves
+    the grid's own default."""
+    from chutedyn.base.errors import ChutedynError, named
+    from chutedyn.studies.clusters import AERO_CHOICES, MAX_CANOPIES, ClusterGrid
 
-    canopies = []
-    for x in _list("--canopies", args.canopies, None):
+    given = {}
+    for name, (kind, single) in GRID_FLAGS.items():
+        text = getattr(args, name)
+        if text is not None:
+            values = _list(named(name), text, kind)
+            if single and len(values) > 1:
+                raise ChutedynError(f"{named(name)} {text!r}: give one value")
+            given[name] = values[0] if single else values
+    for x in given.get("canopies", ()):
         if not (x == int(x) and 1 <= x <= MAX_CANOPIES):
             raise ChutedynError(f"--canopies: {x:g} is not allowed: must be a whole number "
                                 f"from 1 to {MAX_CANOPIES}")
-        canopies.append(int(x))
-    curves = tuple(t.strip() for t in args.curve.split(",") if t.strip())
-    for c in curves:
-        if c not in CURVES:
-            raise ChutedynError(f"--curve: {c!r} is not allowed: must be one of "
-                                f"{', '.join(CURVES)}")
-    base_flyout = (_list("--base-flyout", args.base_flyout, "angle")[0] if args.base_flyout
-                   else scenario.cluster.flyout_angle if scenario.cluster is not None else None)
-    if base_flyout is None:
-        raise ChutedynError("the scenario has no [cluster] section; the cluster study needs the "
-                            "multibody sections (see chutedyn config --case a)")
-    duration = _list("--duration", args.duration, "time")
-    return ClusterGrid(
-        canopies=tuple(canopies), flyouts=_list("--flyout", args.flyout, "angle"),
-        curves=curves, unsteady=_list("--unsteady", args.unsteady, None),
-        reach=_list("--contact-range", args.contact_range, None),
-        kicks=_list("--kick", args.kick, "angular_rate"),
-        base_flyout=base_flyout, base_kick=_list("--base-kick", args.base_kick,
-                                                 "angular_rate")[0],
-        duration=duration[0], lumped=not args.no_lumped)
+    if "canopies" in given:
+        given["canopies"] = tuple(int(x) for x in given["canopies"])
+    if args.aero is not None:
+        given["aero"] = tuple(t.strip() for t in args.aero.split(",") if t.strip())
+        for c in given["aero"]:
+            if c not in AERO_CHOICES:
+                raise ChutedynError(f"--aero: {c!r} is not allowed: must be one of "
+                                    f"{', '.join(AERO_CHOICES)}")
+    if args.lumped is not None:
+        given["lumped"] = args.lumped
+    return ClusterGrid(**given)
 
 
 def run_clusters(args):
@@ -324,7 +416,7 @@ def run_clusters(args):
     from chutedyn.studies.output import write_study_table
 
     scenario = _scenario(args)
-    grid = _clusters_grid(args, scenario)
+    grid = _clusters_grid(args).for_scenario(scenario)
     path = output_file(check_table_path(args.out), "--out", create=False) if args.out else None
     folder = output_folder(args.figures, "--figures", create=False) if args.figures else None
     total = len(grid.cases())
@@ -360,12 +452,10 @@ def _clusters_summary(study) -> str:
     """The base point of each layout (base curve, flyout, kick and contact range):
     trim, and swing at the end and fitted growth rate quasi-steady and with zero total
     damping."""
-    import math
-
-    from chutedyn.studies.clusters import BASE_CURVE
+    from chutedyn.studies.clusters import BASE_AERO
 
     g = study.grid
-    lines = [f"{len(study.cases)} runs; per layout at the base point ({BASE_CURVE} curve, flyout "
+    lines = [f"{len(study.cases)} runs; per layout at the base point ({BASE_AERO} curve, flyout "
              f"{math.degrees(g.base_flyout):g} deg, kick {g.base_kick:g} rad/s):",
              f"{'':<13}{'trim':>8}{'quasi-steady (lambda = 0)':>32}"
              f"{'zero total damping (lambda = 1)':>34}",
@@ -373,7 +463,7 @@ def _clusters_summary(study) -> str:
     for layout in g.layouts():
         cells, trim = [], math.nan
         for lam in (0.0, 1.0):
-            rows = [i for i in study.select(label=layout.label, curve=BASE_CURVE,
+            rows = [i for i in study.select(label=layout.label, aero=BASE_AERO,
                                             unsteady=lam, kick=float(g.base_kick),
                                             reach=1.0)
                     if abs(study.cases[i].flyout - g.base_flyout) < 1e-12]
@@ -390,9 +480,10 @@ def _clusters_summary(study) -> str:
         lines.append(f"{layout.label:<13}{round(math.degrees(trim), 2) + 0.0:>8.2f}"
                      f"{''.join(cells)}")
     return "\n".join(lines)
+
+
 def run_apparent_mass(args):
     """``study apparent-mass``: the effect of the canopies' apparent mass."""
-    import numpy as np
     from tqdm import tqdm
 
     from chutedyn.model.presets import CASES, preset
@@ -404,7 +495,7 @@ def run_apparent_mass(args):
     from chutedyn.studies.figures import plot_apparent_mass_effect, plot_normal_coefficient_sweep
     from chutedyn.studies.output import write_study_table
 
-    scenarios = ([scenario_from_args(args)] if args.config or args.case
+    scenarios = ([scenario_from_args(args)] if args.config or args.case or args.preset
                  else [preset(c) for c in CASES])
     out = output_folder(args.out, "--out", create=False)
     bar = tqdm(total=len(scenarios), desc="apparent mass", unit="scenario",
@@ -415,7 +506,7 @@ def run_apparent_mass(args):
                                       progress=lambda name: bar.update())
     finally:
         bar.close()
-    sweep = normal_coefficient_sweep(scenarios, np.linspace(0.0, 1.0, 41))
+    sweep = normal_coefficient_sweep(scenarios)
     table = out / "apparent_mass.csv"
     df = effect.to_pandas(args.units)
     write_study_table(df, table, scenarios[0], "apparent-mass")

@@ -1,0 +1,294 @@
+"""The cluster study's design: one run (:class:`ClusterCase`), the grid of runs
+(:class:`ClusterGrid`), and the time flown and measured."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.limits import check_duration
+from chutedyn.base.units import DEFAULT_UNITS
+from chutedyn.model.options import SEC4B_THETA_DOT
+from chutedyn.model.params import Scenario
+from chutedyn.studies.output import plain, value_unit
+
+#: The canopy curves of the study (:attr:`chutedyn.model.options.ModelOptions.aero`): the
+#: shipped tables and the calibrated analytic models.
+AERO_CHOICES = ("unstable", "stable", "cubic", "linear")
+
+#: Layouts: the canopies flown out about the cluster axis, or lumped into one canopy.
+LAYOUTS = ("cluster", "lumped")
+
+#: Most canopies in a case.
+MAX_CANOPIES = 8
+
+#: The base point's curve: the ``linear`` model calibrated from the base scenario's
+#: [aero] trim and slope. A cluster holds its flyout only beyond its canopies' own trim
+#: cone (docs/multibody.md, "Contact and flyout"); the shipped ``unstable`` table (trim
+#: 20 deg) holds none at the presets' 12 deg, and such cases are reported as
+#: :data:`~chutedyn.studies.clusters.scenario.NO_EQUILIBRIUM` rows.
+BASE_AERO = "linear"
+
+#: Time flown [s], the window of the growth-rate fit [s], and the late and early windows
+#: of the amplitude [s].
+DURATION, FIT_WINDOW, LATE_WINDOW, EARLY_WINDOW = 100.0, 60.0, 20.0, 20.0
+
+
+def symmetric_clockings(n: int) -> tuple[float, ...]:
+    """The clockings [rad] at which ``n`` canopies are symmetric about the pendulum plane.
+
+    ``0`` and ``pi / n`` (:func:`chutedyn.simulation.multibody.model.canopy_azimuths`): two
+    canopies across the plane and along it; three with one canopy ahead of the glide and
+    with one behind it; four as a + and as an x. One canopy has the single layout ``0``.
+    """
+    return (0.0,) if n == 1 else (0.0, math.pi / n)
+
+
+def scenario_flyout(base: Scenario) -> float:
+    """The base scenario's [cluster] ``flyout_angle`` [rad]: the flyout of a case or a
+    grid that sets none.
+
+    Raises
+    ------
+    ChutedynError
+        If the scenario has no [cluster] section.
+    """
+    if base.cluster is None:
+        raise ChutedynError(f"{base.name or 'scenario'}: the cluster study needs a [cluster] "
+                            "section (the multibody model; see chutedyn config --case a)")
+    return base.cluster.flyout_angle
+
+
+def _finite(x) -> bool:
+    return not isinstance(x, bool) and isinstance(x, int | float | np.floating | np.integer) \
+        and math.isfinite(x)
+
+
+@dataclass(frozen=True)
+class ClusterCase:
+    """One run of the study (SI).
+
+    Parameters
+    ----------
+    canopies : int
+        ``n`` (1 to :data:`MAX_CANOPIES`).
+    layout : {"cluster", "lumped"}
+        ``n`` canopies around the axis, or one canopy of ``n`` times the area and mass.
+    clocking : float
+        [cluster] ``clocking_angle`` [rad] (0 for one canopy and a lumped one).
+    flyout : float or None
+        ``psi`` [rad], in (0, 90) deg for a cluster (ignored otherwise); ``None``: the base
+        scenario's [cluster] ``flyout_angle`` (:meth:`for_scenario`).
+    aero : str
+        The canopy curve, one of :data:`AERO_CHOICES` (as
+        :attr:`chutedyn.model.options.ModelOptions.aero`).
+    unsteady : float
+        ``lambda``: the unsteady derivative as a fraction of the zero-total one.
+    reach : float
+        Factor (> 0) on the contact's range (the base scenario's [cluster]
+        ``contact_range``, or :func:`chutedyn.core.cluster_contact.contact_range`).
+    kick : float
+        Initial swing rate ``theta_dot_0`` [rad/s] (> 0).
+    """
+
+    canopies: int
+    layout: str = "cluster"
+    clocking: float = 0.0
+    flyout: float | None = None
+    aero: str = BASE_AERO
+    unsteady: float = 1.0
+    reach: float = 1.0
+    kick: float = SEC4B_THETA_DOT
+
+    def __post_init__(self):
+        def refuse(name, allowed):
+            raise ChutedynError(f"ClusterCase.{name} = {getattr(self, name)!r} is not "
+                                f"allowed: must be {allowed}")
+
+        n = self.canopies
+        if isinstance(n, bool) or not isinstance(n, int | np.integer) or not (
+                1 <= n <= MAX_CANOPIES):
+            refuse("canopies", f"a whole number from 1 to {MAX_CANOPIES}")
+        if self.layout not in LAYOUTS:
+            refuse("layout", " or ".join(map(repr, LAYOUTS)))
+        if self.aero not in AERO_CHOICES:
+            refuse("aero", "one of " + ", ".join(map(repr, AERO_CHOICES)))
+        for name in ("clocking", "unsteady"):
+            if not _finite(getattr(self, name)):
+                refuse(name, "a finite number")
+        if self.is_cluster and self.flyout is not None and not (
+                _finite(self.flyout) and 0 < self.flyout < math.pi / 2):
+            refuse("flyout", "an angle in (0, 90) deg for a cluster of two or more canopies")
+        for name in ("reach", "kick"):
+            if not (_finite(getattr(self, name)) and getattr(self, name) > 0):
+                refuse(name, "a finite number > 0")
+
+    @property
+    def is_cluster(self) -> bool:
+        """Two or more canopies flown out around the axis."""
+        return self.layout == "cluster" and self.canopies > 1
+
+    @property
+    def lumped(self) -> bool:
+        """Two or more canopies lumped into one."""
+        return self.canopies > 1 and not self.is_cluster
+
+    @property
+    def label(self) -> str:
+        """The layout in words: ``"1 canopy"``, ``"2 across"``, ``"3 at 60 deg"``, ..."""
+        if self.canopies == 1:
+            return "1 canopy"
+        if not self.is_cluster:
+            return f"{self.canopies} lumped"
+        deg = math.degrees(self.clocking) % (360.0 / self.canopies)
+        if self.canopies == 2 and abs(deg) < 1e-9:
+            return "2 across"
+        if self.canopies == 2 and abs(deg - 90.0) < 1e-9:
+            return "2 along"
+        return f"{self.canopies} at {deg:g} deg"
+
+    def key(self) -> tuple:
+        """The values that make the run: equal keys give the same run."""
+        geometry = (self.clocking, self.flyout) if self.is_cluster else (0.0, 0.0)
+        return (self.canopies, self.layout if self.canopies > 1 else "cluster", *geometry,
+                self.aero, self.unsteady, self.reach if self.is_cluster else 1.0,
+                self.kick)
+
+    def for_scenario(self, base: Scenario) -> ClusterCase:
+        """The case with its flyout set: the base scenario's (:func:`scenario_flyout`)
+        where it sets none."""
+        return self if self.flyout is not None else replace(self,
+                                                            flyout=scenario_flyout(base))
+
+
+#: The kind of quantity of each field of :class:`ClusterGrid` (``None``: a plain value).
+GRID_KINDS = {"canopies": None, "flyouts": "angle", "aero": None, "unsteady": "dimensionless",
+              "reach": "dimensionless", "kicks": "angular_rate", "base_flyout": "angle",
+              "base_kick": "angular_rate", "duration": "time", "lumped": None}
+
+
+@dataclass(frozen=True)
+class ClusterGrid:
+    """The study's design: each factor swept around a base point, for every layout.
+
+    Every layout (for each canopy count, its :func:`symmetric_clockings` and the lumped
+    canopy) is flown
+
+    - at each ``unsteady`` value, with the base and the small disturbance (``kicks[0]``
+      and ``base_kick``): the growth against the unsteady derivative;
+    - at each ``kicks`` value with ``lambda = 1``: the growth against the amplitude;
+    - with each ``aero`` curve and ``lambda`` 0 and 1;
+
+    and every cluster (two or more canopies flown out) at each ``flyouts`` and
+    ``reach`` value with ``lambda`` 0 and 1. The other factors stay at the base:
+    ``base_flyout``, the :data:`BASE_AERO` curve, ``lambda = 1``, the base contact range,
+    ``base_kick``. Cases with no cluster equilibrium (a curve whose trim cone holds the
+    flyout, canopies beyond the contact range) are rows of status
+    :data:`~chutedyn.studies.clusters.scenario.NO_EQUILIBRIUM` or
+    :data:`~chutedyn.studies.clusters.scenario.NO_CONTACT`. Equal runs are flown once.
+
+    Parameters
+    ----------
+    canopies : tuple of int
+    flyouts : tuple of float
+        [rad].
+    aero : tuple of str
+        Canopy curves, each one of :data:`AERO_CHOICES`.
+    unsteady : tuple of float
+        ``lambda`` values.
+    reach : tuple of float
+        Factors on the contact range.
+    kicks : tuple of float
+        ``theta_dot_0`` [rad/s]; the first is the small disturbance of the unsteady sweep.
+    base_flyout : float or None
+        [rad]; ``None``: the base scenario's [cluster] ``flyout_angle``, set by
+        :meth:`for_scenario` (which :func:`~chutedyn.studies.clusters.runner.cluster_study`
+        calls), so that the study flies the scenario's own cluster.
+    base_kick : float
+        [rad/s].
+    duration : float
+        Time flown [s] (> the fit window and the late window).
+    lumped : bool
+        Fly the lumped canopies.
+    """
+
+    canopies: tuple = (1, 2, 3, 4)
+    flyouts: tuple = tuple(math.radians(d) for d in (8.0, 11.0, 12.0, 14.0))
+    aero: tuple = AERO_CHOICES
+    unsteady: tuple = (0.0, 0.5, 0.75, 0.9, 1.0, 1.1, 1.25)
+    reach: tuple = (1.0, 1.25, 1.5)
+    kicks: tuple = (0.005, 0.01, SEC4B_THETA_DOT, 0.04)
+    base_flyout: float | None = None
+    base_kick: float = SEC4B_THETA_DOT
+    duration: float = DURATION
+    lumped: bool = True
+
+    def __post_init__(self):
+        for name in ("canopies", "flyouts", "aero", "unsteady", "reach", "kicks"):
+            values = tuple(getattr(self, name))
+            if not values:
+                raise ChutedynError(f"ClusterGrid.{name} is empty: give at least one value")
+            object.__setattr__(self, name, values)
+        for n in self.canopies:  # each count is a valid case before its layouts are made
+            ClusterCase(n, flyout=self.base_flyout, kick=self.base_kick)
+        check_duration("duration", self.duration)
+        if self.duration <= max(FIT_WINDOW, LATE_WINDOW + EARLY_WINDOW):
+            raise ChutedynError(f"duration = {self.duration:g} s is not allowed: must be "
+                                f"longer than the {FIT_WINDOW:g} s fit window")
+        self.cases()  # every case validated now
+
+    def for_scenario(self, base: Scenario) -> ClusterGrid:
+        """The grid with its base flyout set: the base scenario's (:func:`scenario_flyout`)
+        where it sets none."""
+        if self.base_flyout is not None:
+            return self
+        return replace(self, base_flyout=scenario_flyout(base))
+
+    def layouts(self) -> list[ClusterCase]:
+        """One base case per layout, in canopy order."""
+        out = []
+        for n in self.canopies:
+            base = dict(flyout=self.base_flyout, kick=self.base_kick)
+            for clocking in symmetric_clockings(n):
+                out.append(ClusterCase(int(n), "cluster", clocking, **base))
+            if n > 1 and self.lumped:
+                out.append(ClusterCase(int(n), "lumped", **base))
+        return out
+
+    def cases(self) -> list[ClusterCase]:
+        """Every run of the design, each once, in design order (on a grid without a base
+        flyout the base cases leave it to the scenario: call :meth:`for_scenario` first
+        to fly a swept flyout equal to the scenario's once)."""
+        seen, out = set(), []
+
+        def add(case):
+            if case.key() not in seen:
+                seen.add(case.key())
+                out.append(case)
+
+        for c in self.layouts():
+            for lam in self.unsteady:
+                for kick in dict.fromkeys((self.kicks[0], self.base_kick)):
+                    add(replace(c, unsteady=float(lam), kick=float(kick)))
+            for kick in self.kicks:
+                add(replace(c, kick=float(kick)))
+            for aero in self.aero:
+                for lam in (0.0, 1.0):
+                    add(replace(c, aero=aero, unsteady=lam))
+            if c.is_cluster:
+                for lam in (0.0, 1.0):
+                    for psi in self.flyouts:
+                        add(replace(c, flyout=float(psi), unsteady=lam))
+                    for k in self.reach:
+                        add(replace(c, reach=float(k), unsteady=lam))
+        return out
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """The design, JSON-ready: each quantity as ``{"value", "unit"}`` in unit system
+        ``units`` (lists for the swept factors), the counts, curves and flags as they are."""
+        return {name: plain(getattr(self, name)) if kind is None or getattr(self, name) is None
+                else value_unit(getattr(self, name), kind, units)
+                for name, kind in GRID_KINDS.items()}
