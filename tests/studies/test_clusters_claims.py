@@ -172,7 +172,7 @@ def test_disturbance_flyout_contact_and_curve():
         cases += [ClusterCase(n, kick=k) for k in (0.005, 0.04)]
         cases += [ClusterCase(n, flyout=math.radians(d)) for d in (11.0, 14.0)]
         cases += [ClusterCase(n, reach=r) for r in (1.0, 1.5)]
-        cases += [ClusterCase(n, curve=c) for c in ("stable", "cubic", "unstable")]
+        cases += [ClusterCase(n, aero=c) for c in ("stable", "cubic", "unstable")]
     cases += [ClusterCase(2, flyout=math.radians(8.0)), ClusterCase(1, kick=0.04)]
     s = cluster_study(A, ClusterGrid(canopies=(1, 2, 3)), cases=cases)
     two, three = dict(label="2 across"), dict(label="3 at 0 deg")
@@ -189,9 +189,9 @@ def test_disturbance_flyout_contact_and_curve():
     assert rate(s, **three, reach=1.5) == pytest.approx(-0.045, abs=1e-3)
     for label, stable, cubic in [("2 across", -0.0053, -0.015), ("3 at 0 deg", -0.042,
                                                                    -0.073)]:
-        assert rate(s, label=label, curve="stable") == pytest.approx(stable, abs=1e-3)
-        assert rate(s, label=label, curve="cubic") == pytest.approx(cubic, abs=1e-3)
-    (i,) = s.select(label="2 across", curve="unstable")
+        assert rate(s, label=label, aero="stable") == pytest.approx(stable, abs=1e-3)
+        assert rate(s, label=label, aero="cubic") == pytest.approx(cubic, abs=1e-3)
+    (i,) = s.select(label="2 across", aero="unstable")
     assert s.measured[i].status == NO_EQUILIBRIUM
     (i,) = s.select(label="2 across", flyout=math.radians(8.0))
     assert s.measured[i].status == NO_EQUILIBRIUM
@@ -199,7 +199,7 @@ def test_disturbance_flyout_contact_and_curve():
 
 @pytest.mark.slow
 def test_the_cubic_at_zero_total_damping_for_one_canopy_decays():
-    s = cluster_study(A, ClusterGrid(canopies=(1,)), cases=[ClusterCase(1, curve="cubic")])
+    s = cluster_study(A, ClusterGrid(canopies=(1,)), cases=[ClusterCase(1, aero="cubic")])
     m = s.measured[0]
     assert m.status == "ok"
     assert m.growth_rate == pytest.approx(-0.0035, abs=FIT)
@@ -273,11 +273,11 @@ def test_the_default_grid():
              if c.is_cluster and m.status == "ok"]
     assert len(flown) == 168
     assert max(m.growth_rate for _, m, _ in flown) == pytest.approx(-0.0012, abs=5e-5)
-    small = [(m, p) for c, m, p in flown if c.curve == "linear" and c.kick == 0.005]
+    small = [(m, p) for c, m, p in flown if c.aero == "linear" and c.kick == 0.005]
     assert small and all(abs(m.growth_rate - p.growth_rate) < 5e-3 for m, p in small)
     # the only growing run on the linear curve at lambda <= 1: one canopy at 0.04 rad/s
     growing = [c for c, m in zip(s.cases, s.measured, strict=True)
-               if m.status == "ok" and c.curve == "linear" and c.unsteady <= 1
+               if m.status == "ok" and c.aero == "linear" and c.unsteady <= 1
                and m.growth_rate > 0]
     assert [(c.label, c.kick) for c in growing] == [("1 canopy", 0.04)]
     yaw = {}
@@ -289,7 +289,7 @@ def test_the_default_grid():
     assert max(yaw["4 at 0 deg"], yaw["4 at 45 deg"]) == pytest.approx(10.4, abs=0.05)
     # the cubic at lambda = 1: one canopy decays, the lumped canopies grow slowly
     rows = {c.label: m for c, m in zip(s.cases, s.measured, strict=True)
-            if c.curve == "cubic" and c.unsteady == 1.0 and not c.is_cluster}
+            if c.aero == "cubic" and c.unsteady == 1.0 and not c.is_cluster}
     assert sorted(rows) == ["1 canopy", "2 lumped", "3 lumped", "4 lumped"]
     assert all(m.status == "ok" for m in rows.values())
     assert rows["1 canopy"].growth_rate == pytest.approx(-0.0035, abs=FIT)
@@ -299,7 +299,7 @@ def test_the_default_grid():
     # only lambda > 1 on the linear curve stops: one canopy and the lumped ones, in 10-91 s
     stopped = [(c, m) for c, m in zip(s.cases, s.measured, strict=True)
                if m.status.startswith("multibody simulation stopped")]
-    assert stopped and all(c.curve == "linear" and c.unsteady > 1 and not c.is_cluster
+    assert stopped and all(c.aero == "linear" and c.unsteady > 1 and not c.is_cluster
                            for c, _ in stopped)
     assert 9.5 < min(m.stopped_at for _, m in stopped)
     assert max(m.stopped_at for _, m in stopped) < 91.0
@@ -309,9 +309,9 @@ def test_the_default_grid():
 @pytest.mark.parametrize("name, largest", [("cpas-like-2", -0.0092), ("cpas-like-3", -0.0113)])
 def test_no_flown_out_cluster_grows_on_the_realistic_presets(name, largest):
     """``study clusters --preset NAME --canopies 2,3``: the largest fitted growth of a
-    flown-out cluster is two across at 11 deg, and negative."""
-    base = preset(name)
-    s = cluster_study(base, ClusterGrid(canopies=(2, 3), base_flyout=base.cluster.flyout_angle))
+    flown-out cluster is two across at 11 deg, and negative (the base flyout the preset's
+    own, 12 and 15 deg, as the command flies it)."""
+    s = cluster_study(preset(name), ClusterGrid(canopies=(2, 3)))
     flown = [(c, m) for c, m in zip(s.cases, s.measured, strict=True)
              if c.is_cluster and m.status == "ok"]
     c, m = max(flown, key=lambda cm: cm[1].growth_rate)
