@@ -7,6 +7,8 @@ import argparse
 import dataclasses
 import math
 import sys
+from collections.abc import Mapping
+from types import MappingProxyType
 
 from chutedyn.app.cli.common import (
     add_quiet_option,
@@ -28,7 +30,7 @@ class _Defaults(argparse.HelpFormatter):
     maps a flag's ``dest`` to a function giving the text, called only when the help is
     shown (building the parser imports no numerics)."""
 
-    shown: dict = {}
+    shown: Mapping = MappingProxyType({})
 
     def _get_help_string(self, action):
         show = self.shown.get(action.dest)
