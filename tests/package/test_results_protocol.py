@@ -59,12 +59,6 @@ RESULTS = {
 
 #: Results that do not follow the protocol yet; each leaves this set when it does.
 PENDING = {
-    "chutedyn.base.results.TimeSeries",
-    "chutedyn.linear.sinusoid.DampedSinusoidFit",
-    "chutedyn.model.outputs.Landing",
-    "chutedyn.simulation.simulate.Simulation",
-    "chutedyn.simulation.multibody.simulate.MultibodyRun",
-    "chutedyn.simulation.multibody.trim.Trim",
     "chutedyn.simulation.multibody.linear.MultibodyLinearisation",
     "chutedyn.stability.modes.Mode",
     "chutedyn.stability.modes.ModalAnalysis",
@@ -80,14 +74,6 @@ PENDING = {
     "chutedyn.studies.sweep.Sweep",
     "chutedyn.studies.apparent_mass.ApparentMassEffect",
     "chutedyn.studies.apparent_mass.NormalCoefficientSweep",
-    "chutedyn.montecarlo.summary.Summary",
-    "chutedyn.montecarlo.engine.RunReport",
-    "chutedyn.flight.comparison.observations.ObservationTable",
-    "chutedyn.flight.identify.result.IdentifyResult",
-    "chutedyn.flight.identify.inversion.ModelComparison",
-    "chutedyn.flight.identify.modal.CoupledInversion",
-    "chutedyn.flight.identify.pivot_search.PivotSearch",
-    "chutedyn.flight.identify.swing.SwingAngle",
 }
 
 #: Parts of a result, written out by their parent's ``to_dict`` and ``to_pandas``.
@@ -179,7 +165,8 @@ def test_a_result_is_frozen_and_converts_in_both_unit_systems(path):
         assert callable(getattr(cls, method, None)), f"{path} has no {method}"
         units = inspect.signature(getattr(cls, method)).parameters.get("units")
         assert units is not None, f"{path}.{method} takes no units"
-        assert units.default == DEFAULT_UNITS, f"{path}.{method}(units={units.default!r})"
+        assert units.default == DEFAULT_UNITS or f"{path}.{method}" in OTHER_UNITS, \
+            f"{path}.{method}(units={units.default!r})"
     assert issubclass(cls, Result)
 
 
@@ -199,9 +186,6 @@ OTHER_UNITS = {"chutedyn.flight.comparison.observations.Observation.in_units",
 
 #: ``units`` defaults that are not the package's yet; each leaves this set when it is.
 PENDING_UNITS = {
-    "chutedyn.base.results.TimeSeries.label", "chutedyn.base.results.TimeSeries.unit",
-    "chutedyn.base.results.TimeSeries.value", "chutedyn.base.units.format_si",
-    "chutedyn.linear.analysis.LinearAnalysis.value",
     "chutedyn.stability.damping.DampingBudget.rows",
     "chutedyn.stability.damping.DampingBudget.to_dict",
     "chutedyn.stability.damping.DampingBudget.to_pandas",

@@ -9,6 +9,7 @@ and Parquet carry their unit: ``"theta [rad]"``, ``"r_PL_n1 [ft]"``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +46,86 @@ class Result(Protocol):
 
     def to_pandas(self, units: str = DEFAULT_UNITS):
         """A table whose column names carry their units."""
+
+
+def jsonable(obj):
+    """``obj`` as :func:`json.dumps` writes it: mappings as dicts, sequences and arrays as
+    lists, numpy scalars as Python numbers, NaN and infinities as ``None``, and any other
+    object (a path, a complex number) as its text."""
+    if isinstance(obj, Mapping):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, list | tuple):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if obj is None or isinstance(obj, bool | int | str):
+        return obj
+    return str(obj)
+
+
+def quantity_entry(value, kind: str, units: str = DEFAULT_UNITS, sigma=None) -> dict:
+    """One quantity of a result's ``to_dict``: ``{"value": float | None, "unit": str}``.
+
+    Parameters
+    ----------
+    value : float or array_like
+        The SI value (an array gives a list); NaN or infinite is ``None``.
+    kind : str
+        Its kind of quantity (:data:`chutedyn.base.units.SI_UNITS`).
+    units : {"us", "si"}
+        The unit system of ``"value"`` and ``"unit"`` (:func:`chutedyn.base.units.from_si`,
+        :func:`chutedyn.base.units.unit_label`).
+    sigma : float, optional
+        The value's standard error (SI), given as ``"sigma"`` in the same unit.
+    """
+    entry = {"value": jsonable(_number(from_si(value, kind, units))),
+             "unit": unit_label(kind, units)}
+    if sigma is not None:
+        entry["sigma"] = jsonable(_number(from_si(sigma, kind, units)))
+    return entry
+
+
+def quantity_entries(values: Mapping, quantities: Mapping, units: str = DEFAULT_UNITS) -> dict:
+    """:func:`quantity_entry` of each of ``values`` (``name -> (SI value, standard error or
+    None)``), whose kind is ``quantities[name][0]`` (``name -> (kind, description)``)."""
+    return {name: quantity_entry(v, quantities[name][0], units, s)
+            for name, (v, s) in values.items()}
+
+
+def _number(v):
+    return float(v) if np.ndim(v) == 0 else np.asarray(v, dtype=float)
+
+
+def table_row(entries: Mapping):
+    """A one-row :class:`pandas.DataFrame` of a result's ``to_dict``.
+
+    A quantity ``{"value", "unit"}`` is the column ``"name [unit]"`` (its ``"sigma"`` the
+    column ``"name_sigma [unit]"``), a nested mapping's entries are prefixed with
+    ``"name."``, a single value (text, number, ``None``) is the column ``name``; lists (the
+    samples of a profile) are left to the result's own tables.
+    """
+    import pandas as pd
+
+    return pd.DataFrame({k: [v] for k, v in _flat(entries, "").items()})
+
+
+def _flat(entries: Mapping, prefix: str) -> dict:
+    row = {}
+    for name, v in entries.items():
+        if isinstance(v, Mapping) and "unit" in v and "value" in v:
+            if not isinstance(v["value"], list):
+                row[f"{prefix}{name} [{v['unit']}]"] = v["value"]
+                if "sigma" in v:
+                    row[f"{prefix}{name}_sigma [{v['unit']}]"] = v["sigma"]
+        elif isinstance(v, Mapping):
+            row.update(_flat(v, f"{prefix}{name}."))
+        elif not isinstance(v, list):
+            row[f"{prefix}{name}"] = v
+    return row
 
 
 def readonly(a, dtype=float) -> np.ndarray:
@@ -114,17 +195,17 @@ class TimeSeries:
         """Kind of quantity of column ``name``."""
         return self.columns[name][0]
 
-    def unit(self, name: str, units: str = "si") -> str:
+    def unit(self, name: str, units: str = DEFAULT_UNITS) -> str:
         """Printable unit of column ``name`` in unit system ``units``."""
         return unit_label(self.kind(name), units)
 
-    def value(self, name: str, units: str = "si") -> np.ndarray:
+    def value(self, name: str, units: str = DEFAULT_UNITS) -> np.ndarray:
         """Column ``name`` converted to unit system ``units`` (display units:
         docs/model.md, "Units"; angles in degrees in both systems, while ``self[name]``
         is SI, radians)."""
         return from_si(self[name], self.kind(name), units)
 
-    def label(self, name: str, units: str = "si") -> str:
+    def label(self, name: str, units: str = DEFAULT_UNITS) -> str:
         """``"name [unit]"``, the column label used in tables and files."""
         return f"{name} [{self.unit(name, units)}]"
 
@@ -132,13 +213,13 @@ class TimeSeries:
         """A new result with ``columns`` added (or replaced)."""
         return TimeSeries(self.t, {**self.columns, **columns}, self.meta)
 
-    def labelled(self, units: str = "us") -> dict[str, np.ndarray]:
+    def labelled(self, units: str = DEFAULT_UNITS) -> dict[str, np.ndarray]:
         """``{"t [s]": t, label: values in units, ...}``: the columns of tables and files."""
         data = {"t [s]": self.t}
         data.update({self.label(n, units): self.value(n, units) for n in self.columns})
         return data
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """A :class:`pandas.DataFrame` with a ``"t [s]"`` column and unit-labelled columns
         (display units: docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd
@@ -147,7 +228,16 @@ class TimeSeries:
         df.attrs.update({k: v for k, v in self.meta.items()})
         return df
 
-    def to_xarray(self, units: str = "us"):
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units``: ``"t"`` (``{"value": [...], "unit":
+        "s"}``), ``"columns"`` (``name -> {"value": [...], "unit", "kind", "description"}``,
+        NaN as ``None``; display units: docs/model.md, "Units") and ``"meta"``."""
+        columns = {n: {**quantity_entry(v, kind, units), "kind": kind, "description": doc}
+                   for n, (kind, v, doc) in self.columns.items()}
+        return {"t": quantity_entry(self.t, "time", units), "columns": columns,
+                "meta": jsonable(self.meta)}
+
+    def to_xarray(self, units: str = DEFAULT_UNITS):
         """An :class:`xarray.Dataset` on dimension ``t``; units and descriptions as attrs."""
         import xarray as xr
 
@@ -157,7 +247,7 @@ class TimeSeries:
         return xr.Dataset(data, coords={"t": ("t", self.t, {"units": "s"})},
                           attrs={k: str(v) for k, v in self.meta.items()})
 
-    def write(self, path, units: str = "us") -> Path:
+    def write(self, path, units: str = DEFAULT_UNITS) -> Path:
         """Write CSV or Parquet, chosen by the suffix of ``path`` (:func:`write_table`);
         Parquet keeps :attr:`meta`."""
         return write_table(path, self.labelled(units),

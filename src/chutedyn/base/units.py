@@ -451,7 +451,7 @@ def _expected(kind: str) -> str:
     return _EXPECTED.get(kind, kind)
 
 
-def format_si(value_si: float, kind: str, units: str = "si", digits: int = 6) -> str:
+def format_si(value_si: float, kind: str, units: str = DEFAULT_UNITS, digits: int = 6) -> str:
     """Format an SI value as ``"<number> <unit>"`` in unit system ``units`` (for TOML output)."""
     v = float(from_si(value_si, kind, units))
     unit = display_unit(kind, units)

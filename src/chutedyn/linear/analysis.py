@@ -8,13 +8,12 @@ scenario or, when parameter fields hold NumPy arrays, for every parameter set at
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from chutedyn.base.results import readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.results import quantity_entry, readonly
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import linear, pivot
 from chutedyn.core.aerodynamics import equilibrium_dynamic_pressure
 from chutedyn.core.dynamics import mass_centre_distances
@@ -87,12 +86,12 @@ class LinearAnalysis:
         """Broadcast shape of the parameter sets (``()`` for one scenario)."""
         return np.shape(self.L_L)
 
-    def value(self, name: str, units: str = "si"):
+    def value(self, name: str, units: str = DEFAULT_UNITS):
         """Quantity ``name`` in unit system ``units`` (``"si"`` or ``"us"``; display units:
         docs/model.md, "Units", angles in degrees in both)."""
         return from_si(getattr(self, name), QUANTITIES[name][0], units)
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """Quantities as ``{name: {"value": float|None, "unit": str}}`` plus ``"regime"``.
 
         Only for a single scenario. Undefined values (``zeta`` when ``omega_n^2 <= 0``,
@@ -100,15 +99,12 @@ class LinearAnalysis:
         """
         if self.shape != ():
             raise ValueError("to_dict needs a single scenario; use to_pandas for a sweep")
-        out = {}
-        for name, (kind, _) in QUANTITIES.items():
-            v = float(self.value(name, units))
-            out[name] = {"value": v if math.isfinite(v) else None,
-                         "unit": unit_label(kind, units)}
+        out = {name: quantity_entry(getattr(self, name), kind, units)
+               for name, (kind, _) in QUANTITIES.items()}
         out["regime"] = self.regime
         return out
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """A :class:`pandas.DataFrame`, one row per parameter set, columns ``"name [unit]"``
         (display units: docs/model.md, "Units")."""
         import pandas as pd

@@ -25,6 +25,8 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import jsonable, quantity_entry, table_row
+from chutedyn.base.units import DEFAULT_UNITS, SI_UNITS
 
 #: Parameter order of :attr:`DampedSinusoidFit.params`.
 PARAMS = ("c0", "C1", "C2", "b", "omega_d")
@@ -65,6 +67,10 @@ class DampedSinusoidFit:
         Number of samples.
     inflation : float
         Factor applied to the covariance for correlated residuals (>= 1).
+    kind : str
+        Kind of quantity of the data (:data:`chutedyn.base.units.SI_UNITS`; ``"angle"``
+        for a swing angle in rad): the unit of ``c0``, ``C1``, ``C2`` and ``rms`` in
+        :meth:`to_dict`.
     """
 
     params: np.ndarray
@@ -74,12 +80,16 @@ class DampedSinusoidFit:
     span: float
     n: int
     inflation: float
+    kind: str = "dimensionless"
 
     def __post_init__(self):
         for name in ("params", "covariance"):
             arr = np.array(getattr(self, name), dtype=float)
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
+        if self.kind not in SI_UNITS:
+            raise ChutedynError(f"kind = {self.kind!r} is not allowed: must be one of "
+                                f"{', '.join(SI_UNITS)}")
 
     def model(self, t):
         """The fitted curve at times ``t`` (units of the data)."""
@@ -138,6 +148,38 @@ class DampedSinusoidFit:
         """Number of swing periods spanned by the data."""
         return self.span / self.period
 
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units`` (display units: docs/model.md,
+        "Units"; data of kind ``"angle"`` in degrees in both).
+
+        The parameters of :data:`PARAMS`, ``period`` and ``amplitude`` (at ``t_ref``) are
+        ``{"value", "unit", "sigma"}``; ``offset`` is ``c0``; ``t_ref``, ``span`` and ``rms``
+        are ``{"value", "unit"}``; ``correlation`` is the parameters' correlation matrix
+        (dimensionless, in the order of :data:`PARAMS`), with ``n``, ``inflation``,
+        ``cycles`` and ``kind``.
+        """
+        kinds = dict(zip(PARAMS, (self.kind,) * 3 + ("rate", "frequency"), strict=True))
+        out = {name: quantity_entry(self.params[i], kinds[name], units, self.sigma(name))
+               for i, name in enumerate(PARAMS)}
+        out["period"] = quantity_entry(self.period, "time", units, self.period_sigma)
+        out["amplitude"] = quantity_entry(self.amplitude, self.kind, units,
+                                          self.amplitude_sigma)
+        out["t_ref"] = quantity_entry(self.t_ref, "time", units)
+        out["span"] = quantity_entry(self.span, "time", units)
+        out["rms"] = quantity_entry(self.rms, self.kind, units)
+        sd = np.sqrt(np.diag(self.covariance))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out["correlation"] = jsonable(self.covariance / np.outer(sd, sd))
+        out.update(n=int(self.n), inflation=float(self.inflation), cycles=float(self.cycles),
+                   kind=self.kind)
+        return out
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` of :meth:`to_dict`: ``"name [unit]"`` and
+        ``"name_sigma [unit]"`` columns (:func:`chutedyn.base.results.table_row`; the
+        correlation matrix left out)."""
+        return table_row(self.to_dict(units))
+
 
 def dominant_frequency(t, y) -> float:
     """Angular frequency [rad/s] of the highest Lomb-Scargle peak of ``y(t)``.
@@ -165,7 +207,8 @@ def dominant_frequency(t, y) -> float:
     return float(fine[np.argmax(lombscargle(t, y, fine))])
 
 
-def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
+def fit_damped_sinusoid(t, y, omega0: float | None = None, *,
+                        kind: str = "dimensionless") -> DampedSinusoidFit:
     """Fit Eq. 33 with an offset to samples ``y(t)`` (module docstring).
 
     Parameters
@@ -176,6 +219,9 @@ def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
         Values: a swing angle [rad], a speed [m/s], ...
     omega0 : float, optional
         Starting frequency [rad/s]; default :func:`dominant_frequency`.
+    kind : str
+        Kind of quantity of ``y`` in SI (``"angle"`` for a swing angle in rad; see
+        :attr:`DampedSinusoidFit.kind`); the fit itself does not depend on it.
 
     Returns
     -------
@@ -223,7 +269,7 @@ def fit_damped_sinusoid(t, y, omega0: float | None = None) -> DampedSinusoidFit:
         cov = flip @ cov @ flip
     return DampedSinusoidFit(params=params, covariance=cov, t_ref=t_ref,
                              rms=float(np.sqrt(np.mean(r * r))), span=float(t[-1] - t[0]),
-                             n=len(t), inflation=inflation)
+                             n=len(t), inflation=inflation, kind=kind)
 
 
 def check_oscillation(fit: DampedSinusoidFit) -> None:

@@ -31,7 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.results import quantity_entry
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import kinematics
 
 #: Point names and what they are.
@@ -225,18 +226,20 @@ class Landing:
                    peak_tension=float(peak_tension),
                    trim_descent_rate=float(trim_descent_rate))
 
-    def to_dict(self, units: str = "us") -> dict:
-        """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg).
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """``{name: {"value", "unit"}}`` in unit system ``units`` (display units:
+        docs/model.md, "Units"; angles in degrees in both).
 
         An undefined value (the tilt of a particle capsule) is ``None``.
         """
-        out = {}
-        for name, (kind, _doc) in LANDING_FIELDS.items():
-            v = getattr(self, name)
-            if kind in ("angle", "angular_rate"):
-                value, unit = float(np.degrees(v)), "deg" if kind == "angle" else "deg/s"
-            else:
-                value = float(from_si(v, kind, units))
-                unit = unit_label(kind, units)
-            out[name] = {"value": value if np.isfinite(value) else None, "unit": unit}
-        return out
+        return {name: quantity_entry(getattr(self, name), kind, units)
+                for name, (kind, _doc) in LANDING_FIELDS.items()}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` columns (NaN for an
+        undefined value)."""
+        import pandas as pd
+
+        return pd.DataFrame({f"{name} [{unit_label(kind, units)}]":
+                             [float(from_si(getattr(self, name), kind, units))]
+                             for name, (kind, _doc) in LANDING_FIELDS.items()})

@@ -23,6 +23,7 @@ from chutedyn.montecarlo.registry import register_runner, resolve_runner, runner
 from chutedyn.montecarlo.runners import Quantity, Runner
 from chutedyn.montecarlo.spec import MonteCarloSpec, Study, load_study
 from chutedyn.montecarlo.store import ResultStore
+from chutedyn.montecarlo.summary import Summary, summarize
 
 __all__ = [
     "MonteCarloSpec",
@@ -31,9 +32,11 @@ __all__ = [
     "RunReport",
     "Runner",
     "Study",
+    "Summary",
     "load_study",
     "register_runner",
     "resolve_runner",
     "run_montecarlo",
     "runner_names",
+    "summarize",
 ]

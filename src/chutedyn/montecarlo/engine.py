@@ -29,6 +29,8 @@ from chutedyn import __version__
 from chutedyn.base.errors import ChutedynError, named, setting
 from chutedyn.base.extras import require
 from chutedyn.base.limits import check_size
+from chutedyn.base.results import quantity_entry, table_row
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.montecarlo.sampling import columns, evaluate_chunk
 from chutedyn.montecarlo.spec import Study
 from chutedyn.montecarlo.store import ResultStore, pending_chunks
@@ -74,6 +76,23 @@ class RunReport:
     scheduler: str
     workers: int
     damaged: tuple = ()
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready ``path``, sample and chunk counts, ``elapsed`` and ``compute_time``
+        (``{"value", "unit"}``), ``scheduler``, ``workers`` and ``damaged`` (each part and
+        its reason); ``units`` names the unit system, as for every result (times are in s
+        in both)."""
+        return {"path": self.path, "samples": self.samples, "done_before": self.done_before,
+                "computed": self.computed, "chunks": self.chunks,
+                "elapsed": quantity_entry(self.elapsed, "time", units),
+                "compute_time": quantity_entry(self.compute_time, "time", units),
+                "scheduler": self.scheduler, "workers": self.workers,
+                "damaged": [{"part": str(d.path), "reason": d.reason} for d in self.damaged]}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` of :meth:`to_dict` (``"elapsed [s]"``, ...;
+        the damaged parts left out)."""
+        return table_row(self.to_dict(units))
 
 
 def manifest_for(study: Study, seed: int, samples: int) -> dict:

@@ -16,10 +16,11 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import beta, norm
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import jsonable
 from chutedyn.base.units import (
+    DEFAULT_UNITS,
     QuantityError,
     from_si,
     parse_quantity,
@@ -78,6 +79,8 @@ def interval(k: int, n: int, confidence: float = 0.95, method: str = "clopper-pe
     -------
     (low, high) : tuple of float
     """
+    from scipy.stats import beta, norm  # 0.4 s to import: not with chutedyn.montecarlo
+
     if method not in INTERVALS:
         raise ChutedynError(f"interval {method!r} is not known; use one of {INTERVALS}")
     if not 0 < confidence < 1:
@@ -135,9 +138,44 @@ class Summary:
 
     @property
     def outputs(self) -> dict:
+        """``name -> {"kind", "doc"}`` of the runner's outputs (the store's manifest)."""
         return self.manifest["outputs"]
 
-    def percentiles_in(self, units: str = "us"):
+    def setting(self, key: str) -> str:
+        """The runner setting ``key`` the samples were flown with (``"aero"``,
+        ``"unsteady_form"``; ``"-"`` where the runner has none)."""
+        return str(self.manifest.get("study", {}).get("runner_settings", {}).get(key, "-"))
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready counts, percentiles and exceedance probabilities in unit system
+        ``units``: ``samples``, ``failed``, ``failures``, ``missing``, ``damaged`` (each
+        part and its reason), the run's ``seed``, ``runner``, ``aero``, ``unsteady_form``
+        and ``package``, ``percentiles`` (one record per output: ``output``, ``unit`` and
+        the columns of :meth:`percentiles_in`) and ``exceedance`` (:attr:`exceedance`)."""
+        table = self.percentiles_in(units).reset_index(names="output")
+        return jsonable({
+            "samples": self.samples, "failed": self.failed, "failures": self.failures,
+            "missing": self.missing,
+            "damaged": [{"part": str(d.path), "reason": d.reason} for d in self.damaged],
+            "seed": self.manifest["seed"], "runner": self.manifest["runner"],
+            "aero": self.setting("aero"), "unsteady_form": self.setting("unsteady_form"),
+            "package": self.manifest["package"],
+            "percentiles": table.to_dict(orient="records"), "exceedance": self.exceedance})
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """The successful samples in unit system ``units``: ``sample``, ``seed``, then each
+        varied input and each output as a ``"name [unit]"`` column (display units:
+        docs/model.md, "Units"; :attr:`data` holds them in SI)."""
+        import pandas as pd
+
+        cols = {"sample": self.data["sample"].to_numpy(), "seed": self.data["seed"].to_numpy()}
+        for group in ("inputs", "outputs"):
+            for name, q in self.manifest[group].items():
+                cols[f"{name} [{unit_label(q['kind'], units)}]"] = from_si(
+                    self.data[column(name, q["kind"])].to_numpy(float), q["kind"], units)
+        return pd.DataFrame(cols)
+
+    def percentiles_in(self, units: str = DEFAULT_UNITS):
         """:attr:`percentiles` converted to ``units``, with a ``unit`` column.
 
         The display unit of each kind of quantity in each unit system is the table of
@@ -153,7 +191,7 @@ class Summary:
         df.insert(0, "unit", units_col)
         return df
 
-    def values(self, name: str, units: str = "us") -> np.ndarray:
+    def values(self, name: str, units: str = DEFAULT_UNITS) -> np.ndarray:
         """Output ``name`` of the successful samples in unit system ``units``.
 
         ``"si"`` and ``"us"`` give the display units of docs/model.md, "Units": angles in

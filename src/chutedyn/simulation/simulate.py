@@ -44,7 +44,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.results import TimeSeries
+from chutedyn.base.results import TimeSeries, jsonable
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.model.options import MODELS, InitialCondition, ModelOptions, SolverOptions
 from chutedyn.model.outputs import Landing
 from chutedyn.model.params import Scenario
@@ -78,6 +79,22 @@ class Simulation:
     def series(self) -> TimeSeries:
         """The time history, built once on first access."""
         return self.build()
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready ``{"model", "landing", "meta"}`` in unit system ``units``: the
+        landing as :meth:`Landing.to_dict` (``None`` if the run ended in the air). The time
+        history is :meth:`to_pandas` (or ``series.to_dict(units)``), not repeated here."""
+        return {"model": self.model,
+                "landing": self.landing.to_dict(units) if self.landing is not None else None,
+                "meta": jsonable(self.meta)}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """The time history as a :class:`pandas.DataFrame` (:meth:`TimeSeries.to_pandas`)."""
+        return self.series.to_pandas(units)
+
+    def to_xarray(self, units: str = DEFAULT_UNITS):
+        """The time history as an :class:`xarray.Dataset` (:meth:`TimeSeries.to_xarray`)."""
+        return self.series.to_xarray(units)
 
 
 def simulate(scenario: Scenario, model: str = "dumbbell", *,

@@ -76,9 +76,10 @@ def column_map(args):
 def run(args):
     from chutedyn.base.files import output_folder
     from chutedyn.flight.identify import identify
+    from chutedyn.flight.identify.inversion import COUPLED_QUANTITIES, MODEL_QUANTITIES
     from chutedyn.flight.identify.plots import write_plots
     from chutedyn.flight.identify.reading import read_trajectory
-    from chutedyn.flight.identify.result import COUPLED_QUANTITIES, MODEL_QUANTITIES, QUANTITIES
+    from chutedyn.flight.identify.result import QUANTITIES
     from chutedyn.model.config import load_scenario
 
     say = progress_printer(args)

@@ -130,12 +130,6 @@ def _run(args):
     return 0
 
 
-def _aero(manifest: dict, key: str = "aero") -> str:
-    """The canopy model (or, with ``key="unsteady"``, the form of its unsteady term) the
-    results were flown with (the runner's recorded settings)."""
-    return str(manifest.get("study", {}).get("runner_settings", {}).get(key, "-"))
-
-
 def _summarize(args):
     from chutedyn.base.files import output_folder, write_text, written
     from chutedyn.montecarlo.plots import plot_summary
@@ -152,15 +146,8 @@ def _summarize(args):
     with written(out / "percentiles.csv") as tmp:
         table.to_csv(tmp, index_label="output")
     figures = plot_summary(s, out, args.units)
-    result = {"results": str(args.results), "samples": s.samples, "failed": s.failed,
-              "failures": s.failures, "missing": s.missing,
-              "damaged": [{"part": str(d.path), "reason": d.reason} for d in s.damaged],
-              "seed": s.manifest["seed"],
-              "runner": s.manifest["runner"], "aero": _aero(s.manifest),
-              "unsteady_form": _aero(s.manifest, "unsteady_form"),
-              "package": s.manifest["package"],
-              "percentiles": table.reset_index(names="output").to_dict(orient="records"),
-              "exceedance": s.exceedance, "figures": [str(f) for f in figures],
+    result = {"results": str(args.results), **s.to_dict(args.units),
+              "figures": [str(f) for f in figures],
               "written": [str(out / "percentiles.csv"), str(out / "summary.json"),
                           *(str(f) for f in figures)]}
     write_text(out / "summary.json", dumps_json(result))
@@ -169,7 +156,7 @@ def _summarize(args):
         return 0
     print(f"{args.results}: {s.samples} samples, {s.failed} failed, {s.missing} missing "
           f"(seed {s.manifest['seed']}, runner {s.manifest['runner']}, "
-          f"aero {_aero(s.manifest)}, unsteady {_aero(s.manifest, 'unsteady_form')}, "
+          f"aero {s.setting('aero')}, unsteady {s.setting('unsteady_form')}, "
           f"{s.manifest['package']})")
     for msg, n in s.failures.items():
         print(f"  failed x{n}: {msg}")

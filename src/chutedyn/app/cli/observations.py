@@ -87,7 +87,7 @@ def run(args):
     table = load_observations(args.observations)
     if args.list:
         if args.format == "json":
-            print(dumps_json({"observations": table.to_records(args.units)}))
+            print(dumps_json(table.to_dict(args.units)))
         else:
             print(_observation_text(table, args.units))
         return 0

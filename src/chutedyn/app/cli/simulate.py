@@ -156,8 +156,9 @@ def run(args):
         plot_run(series, args.plot, args.units, title=f"{scenario.name} ({args.model})")
     if args.format == "json":
         written = [str(out)] + ([str(args.plot)] if args.plot else [])
-        print(dumps_json({"out": str(out), "aero": series.meta["aero"], "landing": summary,
-                          "written": written}))
+        d = result.to_dict(args.units)
+        print(dumps_json({"out": str(out), "aero": d["meta"]["aero"],
+                          "landing": d["landing"] or {}, "written": written}))
     else:
         print(f"scenario: {scenario.name or '-'}  model: {args.model}  "
               f"aero: {series.meta['aero']}  rows: {len(series)}")

@@ -23,6 +23,7 @@ from importlib import resources
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.files import read_toml
 from chutedyn.base.units import (
+    DEFAULT_UNITS,
     QuantityError,
     from_si,
     parse_quantity,
@@ -196,6 +197,12 @@ class ObservationTable:
             rec.update(value=_none(value), low=_none(low), high=_none(high), unit=unit)
             out.append({name: rec[name] for name in COLUMNS})
         return out
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready ``{"path", "observations"}``: the table's file and one record per row
+        (:meth:`to_records`) with its numbers in unit system ``units`` (``"us"``, ``"si"``,
+        or ``"published"``: each row in its source's unit)."""
+        return {"path": self.path, "observations": self.to_records(units)}
 
     def to_pandas(self, units: str = "published"):
         """A :class:`pandas.DataFrame`, one row per observation, columns :data:`COLUMNS`

@@ -22,9 +22,34 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.results import quantity_entries, table_row
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core import linear, pivot
 from chutedyn.linear.analysis import analyze
 from chutedyn.model.params import Scenario
+
+#: Quantities of the comparison with a scenario (:class:`ModelComparison`): name -> (kind,
+#: description).
+MODEL_QUANTITIES: dict[str, tuple[str, str]] = {
+    "L_L_eq41": ("length", "Eq. 41 with the scenario's C_N_alpha"),
+    "L_L_inferred": ("length", "Eq. 41 with the inferred C_N_alpha (= g / omega_n^2)"),
+    "C_N_alpha": ("per_angle", "normal-force slope inferred from omega_n, Eqs. 32, 34"),
+    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot inferred from b, Eq. 31"),
+    "L": ("length", "the scenario's L"),
+    "nominal_C_N_alpha": ("per_angle", "the scenario's C_N_alpha"),
+    "nominal_damping_total": ("time_per_angle", "the scenario's (C_N_alpha_dot)_tot"),
+    "nominal_period": ("time", "the scenario's period, Eqs. 32, 34"),
+    "nominal_b": ("rate", "the scenario's damping rate, Eq. 31"),
+}
+
+#: Quantities of the coupled-mode inversion (:class:`chutedyn.flight.identify.modal.
+#: CoupledInversion`): name -> (kind, description).
+COUPLED_QUANTITIES: dict[str, tuple[str, str]] = {
+    "C_N_alpha": ("per_angle", "normal-force slope whose coupled pendulum mode is the swing"),
+    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot of that mode"),
+    "L_L": ("length", "the coupled model's pivot distance with them"),
+}
+
 
 
 @dataclass(frozen=True)
@@ -63,6 +88,22 @@ class ModelComparison:
     nominal_damping_total: float
     nominal_period: float
     nominal_b: float
+
+    def values(self) -> dict[str, tuple[float, float | None]]:
+        """``name -> (SI value, standard error or None)`` of :data:`MODEL_QUANTITIES`."""
+        sig = {"L_L_inferred": self.L_L_inferred_sigma, "C_N_alpha": self.C_N_alpha_sigma,
+               "damping_total": self.damping_total_sigma}
+        return {name: (getattr(self, name), sig.get(name)) for name in MODEL_QUANTITIES}
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """``{name: {"value", "unit"}}`` of :data:`MODEL_QUANTITIES` in unit system
+        ``units``, with ``"sigma"`` where a standard error is estimated."""
+        return quantity_entries(self.values(), MODEL_QUANTITIES, units)
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` and
+        ``"name_sigma [unit]"`` columns."""
+        return table_row(self.to_dict(units))
 
 
 def invert_linear_model(scenario: Scenario, b: float, omega_d: float,

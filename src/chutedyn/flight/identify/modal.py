@@ -21,6 +21,9 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import quantity_entries, table_row
+from chutedyn.base.units import DEFAULT_UNITS
+from chutedyn.flight.identify.inversion import COUPLED_QUANTITIES
 from chutedyn.model.params import Scenario
 from chutedyn.stability.modes import modal_analysis
 
@@ -48,6 +51,26 @@ class CoupledInversion:
     damping_total_sigma: float
     L_L: float
     residual: float
+
+    def values(self) -> dict[str, tuple[float, float | None]]:
+        """``name -> (SI value, standard error or None)`` of
+        :data:`~chutedyn.flight.identify.inversion.COUPLED_QUANTITIES`."""
+        return {"C_N_alpha": (self.C_N_alpha, self.C_N_alpha_sigma),
+                "damping_total": (self.damping_total, self.damping_total_sigma),
+                "L_L": (self.L_L, None)}
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """``{name: {"value", "unit"}}`` of
+        :data:`~chutedyn.flight.identify.inversion.COUPLED_QUANTITIES` in unit system
+        ``units``, with ``"sigma"`` where a standard error is estimated."""
+        return quantity_entries(self.values(), COUPLED_QUANTITIES, units)
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` and
+        ``"name_sigma [unit]"`` columns (and ``"residual"``, SI)."""
+        df = table_row(self.to_dict(units))
+        df["residual"] = self.residual
+        return df
 
 
 def _with(scenario: Scenario, x) -> Scenario:

@@ -96,7 +96,7 @@ def identify(trajectory: Trajectory, scenario: Scenario | None = None, *,
     _check_geometry(t, values[:, 0:3] - values[:, 3:6])
 
     swing = swing_angle(values[:, 0:3], values[:, 3:6])
-    fit = fit_damped_sinusoid(t, swing.theta)
+    fit = fit_damped_sinusoid(t, swing.theta, kind="angle")
     check_oscillation(fit)
 
     cutoff = cutoff_factor * fit.omega_d

@@ -34,6 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import quantity_entry
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 
 #: Bootstrap resamples.
 BOOTSTRAP = 400
@@ -88,6 +90,30 @@ class PivotSearch:
     def rms_min(self) -> float:
         """Least RMS acceleration on the line (at L_L) [m/s^2]."""
         return float(np.min(self.rms))
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units``: ``L``, ``L_L`` (with ``"sigma"``),
+        ``rms_min``, ``noise`` (``capsule``, ``cluster``) as ``{"value", "unit"}``,
+        ``samples``, ``transverse``, and ``profile`` (``s``, ``rms``, ``rms_raw`` as lists)."""
+        return {"L": quantity_entry(self.L, "length", units),
+                "L_L": quantity_entry(self.L_L, "length", units, self.L_L_sigma),
+                "rms_min": quantity_entry(self.rms_min, "acceleration", units),
+                "noise": {body: quantity_entry(v, "acceleration", units)
+                          for body, v in zip(("capsule", "cluster"), self.noise, strict=True)},
+                "samples": int(self.samples), "transverse": bool(self.transverse),
+                "profile": {"s": quantity_entry(self.s, "length", units),
+                            "rms": quantity_entry(self.rms, "acceleration", units),
+                            "rms_raw": quantity_entry(self.rms_raw, "acceleration", units)}}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """The profile along the line, one row per position: ``"s [unit]"``,
+        ``"rms [unit]"``, ``"rms_raw [unit]"`` (the single values are :meth:`to_dict`)."""
+        import pandas as pd
+
+        return pd.DataFrame({
+            f"{name} [{unit_label(kind, units)}]": from_si(getattr(self, name), kind, units)
+            for name, kind in (("s", "length"), ("rms", "acceleration"),
+                               ("rms_raw", "acceleration"))})
 
 
 def _moments(a_L, D, n_L, n_C):

@@ -8,8 +8,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from chutedyn.base.results import readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.results import quantity_entries, quantity_entry, readonly, table_row
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.flight.identify.inversion import ModelComparison
 from chutedyn.flight.identify.pivot_search import PivotSearch
 from chutedyn.linear.sinusoid import DampedSinusoidFit
@@ -36,27 +36,6 @@ QUANTITIES: dict[str, tuple[str, str]] = {
     "acceleration_min": ("acceleration", "RMS acceleration across the line at L_L, "
                                          "noise removed"),
 }
-
-#: Quantities of the comparison with a scenario: name -> (kind, description).
-MODEL_QUANTITIES: dict[str, tuple[str, str]] = {
-    "L_L_eq41": ("length", "Eq. 41 with the scenario's C_N_alpha"),
-    "L_L_inferred": ("length", "Eq. 41 with the inferred C_N_alpha (= g / omega_n^2)"),
-    "C_N_alpha": ("per_angle", "normal-force slope inferred from omega_n, Eqs. 32, 34"),
-    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot inferred from b, Eq. 31"),
-    "L": ("length", "the scenario's L"),
-    "nominal_C_N_alpha": ("per_angle", "the scenario's C_N_alpha"),
-    "nominal_damping_total": ("time_per_angle", "the scenario's (C_N_alpha_dot)_tot"),
-    "nominal_period": ("time", "the scenario's period, Eqs. 32, 34"),
-    "nominal_b": ("rate", "the scenario's damping rate, Eq. 31"),
-}
-
-#: Quantities of the coupled-mode inversion: name -> (kind, description).
-COUPLED_QUANTITIES: dict[str, tuple[str, str]] = {
-    "C_N_alpha": ("per_angle", "normal-force slope whose coupled pendulum mode is the swing"),
-    "damping_total": ("time_per_angle", "(C_N_alpha_dot)_tot of that mode"),
-    "L_L": ("length", "the coupled model's pivot distance with them"),
-}
-
 
 @dataclass(frozen=True, eq=False)
 class IdentifyResult:
@@ -141,23 +120,16 @@ class IdentifyResult:
         }
 
     def model_values(self) -> dict[str, tuple[float, float | None]]:
-        """The comparison with the scenario in SI (empty without one)."""
-        m = self.model
-        if m is None:
-            return {}
-        sig = {"L_L_inferred": m.L_L_inferred_sigma, "C_N_alpha": m.C_N_alpha_sigma,
-               "damping_total": m.damping_total_sigma}
-        return {name: (getattr(m, name), sig.get(name)) for name in MODEL_QUANTITIES}
+        """The comparison with the scenario in SI (empty without one;
+        :meth:`ModelComparison.values`)."""
+        return {} if self.model is None else self.model.values()
 
     def coupled_values(self) -> dict[str, tuple[float, float | None]]:
-        """The coupled-mode inversion in SI (empty without one)."""
-        c = self.coupled
-        if c is None:
-            return {}
-        return {"C_N_alpha": (c.C_N_alpha, c.C_N_alpha_sigma),
-                "damping_total": (c.damping_total, c.damping_total_sigma), "L_L": (c.L_L, None)}
+        """The coupled-mode inversion in SI (empty without one;
+        :meth:`CoupledInversion.values`)."""
+        return {} if self.coupled is None else self.coupled.values()
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """JSON-ready dictionary in unit system ``units`` (``"us"`` or ``"si"``).
 
         Every quantity is ``{"value", "unit"}``, plus ``"sigma"`` (its standard error, in
@@ -165,30 +137,24 @@ class IdentifyResult:
         scenario (or ``None``), ``"coupled"`` the coupled-mode inversion (or ``None``),
         ``"data"`` the sample counts and options.
         """
-        out = {name: _entry(v, s, QUANTITIES[name][0], units)
-               for name, (v, s) in self.values().items()}
+        out = quantity_entries(self.values(), QUANTITIES, units)
         out["in_plane_fraction"] = self.in_plane_fraction
-        out["model"] = ({name: _entry(v, s, MODEL_QUANTITIES[name][0], units)
-                         for name, (v, s) in self.model_values().items()}
-                        if self.model is not None else None)
-        out["coupled"] = ({name: _entry(v, s, COUPLED_QUANTITIES[name][0], units)
-                           for name, (v, s) in self.coupled_values().items()}
-                          if self.coupled is not None else None)
+        out["model"] = self.model.to_dict(units) if self.model is not None else None
+        out["coupled"] = self.coupled.to_dict(units) if self.coupled is not None else None
         out["data"] = {"source": self.source, "samples": self.samples,
                        "outliers": self.outliers, "missing": self.missing,
                        "segments": self.segments, "canopies": self.canopy_count,
                        "acceleration_samples": self.pivot.samples,
                        "acceleration_from": self.acceleration_from,
                        "cycles": self.fit.cycles,
-                       "cutoff": _entry(self.cutoff, None, "frequency", units)}
+                       "cutoff": quantity_entry(self.cutoff, "frequency", units)}
         return out
 
-
-def _entry(value, sigma, kind, units) -> dict:
-    unit = unit_label(kind, units)
-    v = float(from_si(value, kind, units))
-    entry = {"value": v if math.isfinite(v) else None, "unit": unit}
-    if sigma is not None:
-        s = float(from_si(sigma, kind, units))
-        entry["sigma"] = s if math.isfinite(s) else None
-    return entry
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` of :meth:`to_dict`: ``"name [unit]"`` and
+        ``"name_sigma [unit]"`` columns, those of the comparison with a scenario prefixed
+        ``"model."``, of the coupled inversion ``"coupled."``, the data's ``"data."``
+        (:func:`chutedyn.base.results.table_row`). The samples are :attr:`t`,
+        :attr:`theta`, :attr:`theta_fit` and :attr:`phi`; the profile of the pivot search
+        is :meth:`PivotSearch.to_pandas`."""
+        return table_row(self.to_dict(units))

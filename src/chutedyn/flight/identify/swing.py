@@ -17,6 +17,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.results import quantity_entry
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
+
+#: The per-sample arrays of :class:`SwingAngle` and their kinds.
+_SAMPLES = (("theta", "angle"), ("phi", "angle"), ("length", "length"))
+
 
 @dataclass(frozen=True, eq=False)
 class SwingAngle:
@@ -41,6 +47,24 @@ class SwingAngle:
     length: np.ndarray
     azimuth: float
     in_plane_fraction: float
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units`` (angles in degrees in both):
+        ``theta``, ``phi``, ``length`` (lists) and ``azimuth`` as ``{"value", "unit"}``,
+        and ``in_plane_fraction``."""
+        out = {name: quantity_entry(getattr(self, name), kind, units) for name, kind in _SAMPLES}
+        out["azimuth"] = quantity_entry(self.azimuth, "angle", units)
+        out["in_plane_fraction"] = float(self.in_plane_fraction)
+        return out
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """One row per sample: ``"theta [deg]"``, ``"phi [deg]"``, ``"length [unit]"``
+        (the azimuth and in-plane fraction are :meth:`to_dict`)."""
+        import pandas as pd
+
+        return pd.DataFrame({f"{name} [{unit_label(kind, units)}]":
+                             from_si(getattr(self, name), kind, units)
+                             for name, kind in _SAMPLES})
 
 
 def swing_angle(capsule, canopy) -> SwingAngle:

@@ -16,7 +16,8 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, ChutedynWarning
 from chutedyn.base.limits import check_output_grid
-from chutedyn.base.results import TimeSeries
+from chutedyn.base.results import TimeSeries, jsonable
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.model.options import (
     InitialCondition,
     ModelOptions,
@@ -79,6 +80,22 @@ class MultibodyRun:
         """States and derived outputs (:func:`.results.build_series`), built once, on first
         access."""
         return build_series(self.model, self.t, self.states, self.meta)
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready ``{"model", "landing", "trim", "meta"}`` in unit system ``units``
+        (:meth:`Landing.to_dict`, ``None`` if the run ended in the air;
+        :meth:`.trim.Trim.to_dict`). The time history is :meth:`to_pandas`."""
+        return {"model": "multibody",
+                "landing": self.landing.to_dict(units) if self.landing is not None else None,
+                "trim": self.trim.to_dict(units), "meta": jsonable(self.meta)}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """The time history as a :class:`pandas.DataFrame` (:meth:`TimeSeries.to_pandas`)."""
+        return self.series.to_pandas(units)
+
+    def to_xarray(self, units: str = DEFAULT_UNITS):
+        """The time history as an :class:`xarray.Dataset` (:meth:`TimeSeries.to_xarray`)."""
+        return self.series.to_xarray(units)
 
 
 def prepare(scenario: Scenario, options: ModelOptions | None, initial: InitialCondition, *,

@@ -29,6 +29,8 @@ import numpy as np
 
 from chutedyn.base.compiled import kernel
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import quantity_entry
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.model import MultibodyModel
@@ -114,6 +116,38 @@ class Trim:
         Every steady force is ``~ rho V^2``, so ``V3 ~ rho^-1/2``.
         """
         return (self.velocity[2] - self.wind[2]) * math.sqrt(self.density / rho)
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready values in unit system ``units`` (display units: docs/model.md,
+        "Units"; angles in degrees in both): each quantity ``{"value", "unit"}``, the vectors
+        (``velocity``, ``wind``: n1, n2, n3) and the per-canopy values (``offsets``, N rows of
+        n1, n2, n3; ``tension``, ``alpha``, ``flyout``) as lists, and ``canopies``."""
+        return {"altitude": quantity_entry(self.altitude, "length", units),
+                **{name: quantity_entry(getattr(self, name), "velocity", units)
+                   for name in ("velocity", "wind", "descent_rate", "airspeed")},
+                "glide_angle": quantity_entry(self.glide_angle, "angle", units),
+                "offsets": quantity_entry(self.offsets, "length", units),
+                "tension": quantity_entry(self.tension, "force", units),
+                "alpha": quantity_entry(self.alpha, "angle", units),
+                "flyout": quantity_entry(self.flyout, "angle", units),
+                "residual": quantity_entry(self.residual, "acceleration", units),
+                "density": quantity_entry(self.density, "density", units),
+                "canopies": len(self.offsets)}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """One row per canopy: its offset from the attachment point along n1, n2, n3, its
+        riser's tension and flyout and its angle of attack, in ``"name [unit]"`` columns
+        (the steady velocity and the other single values are in :meth:`to_dict`)."""
+        import pandas as pd
+
+        cols = {f"offset_{axis} [{unit_label('length', units)}]":
+                from_si(self.offsets[:, k], "length", units)
+                for k, axis in enumerate(("n1", "n2", "n3"))}
+        for name, kind in (("tension", "force"), ("alpha", "angle"), ("flyout", "angle")):
+            cols[f"{name} [{unit_label(kind, units)}]"] = from_si(getattr(self, name), kind,
+                                                                  units)
+        return pd.DataFrame(cols, index=pd.RangeIndex(1, len(self.offsets) + 1,
+                                                      name="canopy"))
 
 
 @kernel()
