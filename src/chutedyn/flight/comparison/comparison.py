@@ -428,25 +428,11 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
         a run that does not swing through a whole period.
     """
     say = progress or (lambda message: None)
-    models = tuple(models)
-    for m in models:
-        if m not in MODELS:
-            raise ChutedynError(f"model = {m!r} is not allowed: must be one of "
-                                f"{', '.join(map(repr, MODELS))}")
-    if len(set(models)) != len(models):
-        raise ChutedynError(f"models = {models!r}: a model is named twice")
+    models = _check_models(models)
     obs = observations if observations is not None else load_observations()
     observed_amp = _row(obs, OBSERVED["amplitude"])
     observed_period = _row(obs, OBSERVED["period"])
-    if amplitude is None:
-        if observed_amp is None:
-            raise ChutedynError(f"the observations have no {OBSERVED['amplitude']!r}; give "
-                                f"the start amplitude")
-        amplitude = observed_amp.value
-    if isinstance(amplitude, bool) or not isinstance(amplitude, int | float) or not (
-            0.0 < amplitude < math.pi / 2):
-        raise ChutedynError(f"amplitude = {amplitude!r} rad is not allowed: must be an "
-                            f"angle in (0, 90) deg")
+    amplitude = _start_amplitude(amplitude, observed_amp)
     if scenario is None:
         scenario = preset(DEFAULT_CASE)
     name = scenario.name or "scenario"
@@ -463,7 +449,43 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
     for m in models:
         say(f"{m}: a swing of {math.degrees(amplitude):.3g} deg and a run without one")
         runs.append(fly_swing(scenario, m, float(amplitude), options=options))
+    amps = _amplitudes(obs, observed_amp, T_obs, runs, amplitude, cycles)
+    return FlightTestComparison(name, obs, float(amplitude), tuple(curves), tuple(runs),
+                                tuple(amps))
 
+
+def _check_models(models: Sequence[str]) -> tuple[str, ...]:
+    """``models`` as a tuple, each one of :data:`chutedyn.model.options.MODELS`, none twice."""
+    models = tuple(models)
+    for m in models:
+        if m not in MODELS:
+            raise ChutedynError(f"model = {m!r} is not allowed: must be one of "
+                                f"{', '.join(map(repr, MODELS))}")
+    if len(set(models)) != len(models):
+        raise ChutedynError(f"models = {models!r}: a model is named twice")
+    return models
+
+
+def _start_amplitude(amplitude, observed: Observation | None):
+    """The start swing angle [rad]: ``amplitude``, or the observed one if ``None``; in
+    (0, 90) deg."""
+    if amplitude is None:
+        if observed is None:
+            raise ChutedynError(f"the observations have no {OBSERVED['amplitude']!r}; give "
+                                f"the start amplitude")
+        amplitude = observed.value
+    if isinstance(amplitude, bool) or not isinstance(amplitude, int | float) or not (
+            0.0 < amplitude < math.pi / 2):
+        raise ChutedynError(f"amplitude = {amplitude!r} rad is not allowed: must be an "
+                            f"angle in (0, 90) deg")
+    return amplitude
+
+
+def _amplitudes(obs: ObservationTable, observed_amp: Observation | None, T_obs: float,
+                runs, amplitude: float, cycles) -> list[AmplitudeEntry]:
+    """The swing amplitudes side by side: observed (the system's, each single canopy's),
+    simulated (each run started at ``amplitude`` [rad]) and predicted (each stable limit
+    cycle of ``cycles``)."""
     amps = []
     if observed_amp is not None:
         amps.append(AmplitudeEntry(f"observed, two Mains ({observed_amp.id})", "observed",
@@ -487,8 +509,7 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
                 f"limit cycle, {cycles.scenario or 'scenario'} ({cycles.aero} curve, "
                 f"unsteady {cycles.unsteady_form})",
                 "predicted", c.swing_amplitude, period=c.period))
-    return FlightTestComparison(name, obs, float(amplitude), tuple(curves), tuple(runs),
-                                tuple(amps))
+    return amps
 
 
 def _row(table: ObservationTable, id_: str) -> Observation | None:

@@ -71,14 +71,9 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     if not 0 <= jitter < 1:
         raise ChutedynError(f"jitter = {jitter!r} is not allowed: must be in [0, 1)")
     rng = np.random.default_rng(seed)
-    step = 1.0 / rate
-    t = np.arange(ts.t[0], ts.t[-1] - step, step)
-    t = t + jitter * step * rng.uniform(-0.5, 0.5, len(t)) + 0.5 * jitter * step
-    for a, b in gaps:
-        t = t[(t < a) | (t >= b)]
-    n1 = np.array([np.cos(azimuth), np.sin(azimuth), 0.0])
-    n2 = np.array([-np.sin(azimuth), np.cos(azimuth), 0.0])
-    n3 = np.array([0.0, 0.0, 1.0])
+    t = _sample_times(ts.t, 1.0 / rate, jitter, gaps, rng)
+    axes = (np.array([np.cos(azimuth), np.sin(azimuth), 0.0]),  # n1, n2, n3 in the file
+            np.array([-np.sin(azimuth), np.cos(azimuth), 0.0]), np.array([0.0, 0.0, 1.0]))
     offsets = np.linspace(-spread, spread, canopies) if canopies > 1 else np.zeros(1)
     bodies = {"capsule": (capsule, 0.0)}
     bodies.update({(f"canopy{i + 1}" if canopies > 1 else "canopy"): (canopy, off)
@@ -86,28 +81,55 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     data = {"t [s]": t}
     for name, (point, offset) in bodies.items():
         spline = CubicSpline(ts.t, np.column_stack([ts[f"r_{point}_n1"], ts[f"r_{point}_n3"]]))
-        xz = spline(t)
-        pos = np.outer(xz[:, 0], n1) + np.outer(xz[:, 1], n3) + offset * n2
+        pos = _in_frame(spline(t), axes) + offset * axes[1]
         pos += noise * rng.standard_normal(pos.shape)
-        hit = rng.random(len(t)) < outliers
-        jump = rng.standard_normal((int(hit.sum()), 3))
-        pos[hit] += outlier_size * jump / np.linalg.norm(jump, axis=1, keepdims=True)
-        if origin is None:
-            cols = dict(zip(("n", "e", "d"), pos.T, strict=True))
-            data.update({f"{name}_{k} [m]": v for k, v in cols.items()})
-        else:
-            lat, lon, alt = ned_to_geodetic(pos, origin)
-            data.update({f"{name}_lat [deg]": lat, f"{name}_lon [deg]": lon,
-                         f"{name}_alt [m]": alt})
+        data.update(_position_columns(name, _with_outliers(pos, outliers, outlier_size, rng),
+                                      origin))
         if velocity:
-            dxz = spline(t, 1)
-            vel = np.outer(dxz[:, 0], n1) + np.outer(dxz[:, 1], n3)
+            vel = _in_frame(spline(t, 1), axes)
             vel += velocity_noise * rng.standard_normal(vel.shape)
-            data.update({f"{name}_v{k} [m/s]": v
-                         for k, v in zip(("n", "e", "d"), vel.T, strict=True)})
+            data.update(_ned_columns(f"{name}_v", vel, "m/s"))
     df = pd.DataFrame(data)
     if dropout > 0:
         first = "canopy1" if canopies > 1 else "canopy"
         rows = rng.random(len(df)) < dropout
         df.loc[rows, [c for c in df.columns if c.startswith(first + "_")]] = np.nan
     return df
+
+
+def _sample_times(t_sim, step: float, jitter: float, gaps, rng) -> np.ndarray:
+    """Sample times every ``step`` [s] over the simulation, jittered, without the gaps."""
+    t = np.arange(t_sim[0], t_sim[-1] - step, step)
+    t = t + jitter * step * rng.uniform(-0.5, 0.5, len(t)) + 0.5 * jitter * step
+    for a, b in gaps:
+        t = t[(t < a) | (t >= b)]
+    return t
+
+
+def _with_outliers(pos, fraction: float, size: float, rng) -> np.ndarray:
+    """``pos`` with a ``fraction`` of its rows displaced by ``size`` [m] in random
+    directions."""
+    hit = rng.random(len(pos)) < fraction
+    jump = rng.standard_normal((int(hit.sum()), 3))
+    pos[hit] += size * jump / np.linalg.norm(jump, axis=1, keepdims=True)
+    return pos
+
+
+def _in_frame(xz, axes) -> np.ndarray:
+    """Components ``(n1, n3)`` of the pendulum plane, shape ``(m, 2)``, as north, east, down
+    vectors, shape ``(m, 3)``, with ``axes`` the file-frame directions of n1, n2, n3."""
+    return np.outer(xz[:, 0], axes[0]) + np.outer(xz[:, 1], axes[2])
+
+
+def _position_columns(name: str, pos, origin) -> dict:
+    """The columns of a body's positions ``pos`` (north, east, down [m]): NED, or WGS-84
+    about ``origin``."""
+    if origin is None:
+        return _ned_columns(f"{name}_", pos, "m")
+    lat, lon, alt = ned_to_geodetic(pos, origin)
+    return {f"{name}_lat [deg]": lat, f"{name}_lon [deg]": lon, f"{name}_alt [m]": alt}
+
+
+def _ned_columns(prefix: str, vectors, unit: str) -> dict:
+    """``{"<prefix>n [unit]": ..., "<prefix>e ...", "<prefix>d ..."}`` of ``(m, 3)`` vectors."""
+    return {f"{prefix}{k} [{unit}]": v for k, v in zip(("n", "e", "d"), vectors.T, strict=True)}
