@@ -190,12 +190,7 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
     # summarize holds every sample's row in memory
     check_size(setting("samples", samples), samples, 8 * (len(columns(study)) + 1))
     t0 = time.perf_counter()
-    store = ResultStore.open(out, manifest_for(study, seed, samples), named("out"))
-    found = store.scan()
-    for d in found.damaged:
-        moved = store.set_aside(d.path)
-        print(f"damaged part {d}; set aside as {moved.name}, its samples are computed again",
-              file=sys.stderr)
+    store, found = _open_store(study, out, seed, samples)
     saved = done_before = found.count
     chunks = pending_chunks(found.ranges, samples, chunk_size)
     bar = _progress_bar(samples, min(done_before, samples), progress)
@@ -224,6 +219,18 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
     computed = sum(b - a for a, b in chunks)
     return RunReport(str(out), samples, done_before, computed, len(chunks), t2 - t0, t2 - t1,
                      scheduler, threads, tuple(found.damaged))
+
+
+def _open_store(study: Study, out, seed: int, samples: int):
+    """The store ``out`` of this run and its scan, each damaged part set aside (and said on
+    standard error) so that its samples are computed again."""
+    store = ResultStore.open(out, manifest_for(study, seed, samples), named("out"))
+    found = store.scan()
+    for d in found.damaged:
+        moved = store.set_aside(d.path)
+        print(f"damaged part {d}; set aside as {moved.name}, its samples are computed again",
+              file=sys.stderr)
+    return store, found
 
 
 def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):

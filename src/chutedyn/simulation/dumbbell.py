@@ -92,23 +92,11 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear
         [apparent_mass] section), holds parameter arrays, is statically divergent (Eq. 41
         has no pivot point) or ``wind`` is not a pair of finite numbers.
     """
-    if not isinstance(scenario, Scenario):
-        raise ChutedynError(f"scenario = {scenario!r} is not allowed: must be a "
-                            "chutedyn.Scenario (e.g. chutedyn.preset('a'))")
-    if scenario.flight is None:
-        raise ChutedynError(f"scenario {scenario.name or '<unnamed>'!r} has no [flight] section: "
-                            "the dumbbell needs flight.airspeed (V_inf, the steady speed of the "
-                            "pivot point, Eq. 20), e.g. airspeed = \"34.19 ft/s\"")
+    _check_scenario(scenario, apparent_mass)
     coefficients = {}
     if apparent_mass:
-        am = apparent_mass_section(scenario)
+        am = scenario.apparent_mass
         coefficients = {"k_a": am.axial_coefficient, "k_n": am.normal_coefficient}
-    for section in (scenario.system, scenario.aero, scenario.flight,
-                    *([scenario.apparent_mass] if apparent_mass else [])):
-        for name, value in vars(section).items():
-            if np.ndim(value) != 0:
-                raise ChutedynError(f"{section.SECTION}.{name} holds an array of "
-                                    f"{np.size(value)} values: a simulation needs one scenario")
     wx, wz = _pair("wind", wind)
     model = None
     if aero != "linear":
@@ -136,6 +124,26 @@ def dumbbell_parameters(scenario: Scenario, wind=(0.0, 0.0), aero: str = "linear
         V_inf=V, wind_x=wx, wind_z=wz, aero=model, **coefficients,
         capsule_drag_area=scenario.capsule.drag_area if scenario.capsule is not None else 0.0,
         lag=bool(lag))
+
+
+def _check_scenario(scenario: Scenario, apparent_mass: bool) -> None:
+    """Refuse what :func:`dumbbell_parameters` cannot fly: not a Scenario, no [flight]
+    section (no [apparent_mass] section with ``apparent_mass``), or parameter arrays."""
+    if not isinstance(scenario, Scenario):
+        raise ChutedynError(f"scenario = {scenario!r} is not allowed: must be a "
+                            "chutedyn.Scenario (e.g. chutedyn.preset('a'))")
+    if scenario.flight is None:
+        raise ChutedynError(f"scenario {scenario.name or '<unnamed>'!r} has no [flight] section: "
+                            "the dumbbell needs flight.airspeed (V_inf, the steady speed of the "
+                            "pivot point, Eq. 20), e.g. airspeed = \"34.19 ft/s\"")
+    sections = [scenario.system, scenario.aero, scenario.flight]
+    if apparent_mass:
+        sections.append(apparent_mass_section(scenario))
+    for section in sections:
+        for name, value in vars(section).items():
+            if np.ndim(value) != 0:
+                raise ChutedynError(f"{section.SECTION}.{name} holds an array of "
+                                    f"{np.size(value)} values: a simulation needs one scenario")
 
 
 def apparent_mass_section(scenario: Scenario):
@@ -209,17 +217,8 @@ def fly(scenario: Scenario, model: str, options: ModelOptions, solver: SolverOpt
     fun, forces = RIGHT_HAND_SIDES[model]
     args = (p,) if model == "reduced" else (p, density)
     trim = dumbbell_rhs.trim_velocity(p)
-    velocity = trim if initial.velocity is None else (initial.velocity[0] + p.wind_x,
-                                                      initial.velocity[1] + p.wind_z)
-    y0 = np.array([0.0, -initial.altitude, *velocity, initial.theta, initial.theta_dot])
-    events = {}
-    if model == "dumbbell":
-        if not dumbbell_rhs.canopy_air_velocity_b(y0, p)[0] > 0:
-            raise ChutedynError(f"the start (B* velocity ({y0[2]:.6g}, {y0[3]:.6g}) m/s, "
-                                f"theta = {math.degrees(y0[4]):.6g} deg) is not allowed: the "
-                                "canopy's air-relative velocity must have a positive component "
-                                "along b1 (|alpha| < 90 deg, Eq. 22)")
-        events["backflow"] = _backflow_event(p)
+    y0 = _start(model, p, initial, trim)
+    events = {"backflow": _backflow_event(p)} if model == "dumbbell" else {}
     t_end, ground = end_time(until, initial.altitude, trim[1])
     if ground:
         events["ground"] = _ground_event(p, density)
@@ -244,13 +243,32 @@ def fly(scenario: Scenario, model: str, options: ModelOptions, solver: SolverOpt
             "apparent_mass": f"k_a = {p.k_a:g}, k_n = {p.k_n:g}" if options.apparent_mass
             else "off", "nfev": int(sol.nfev)}
     series = TimeSeries(t, _columns(y, args, forces), meta)
-    if not landed:
-        return series, None
+    return series, _landing(series, p, density, trim) if landed else None
+
+
+def _start(model: str, p: DumbbellParams, initial: InitialCondition, trim) -> np.ndarray:
+    """The state at ``t = 0``: B* at ``(0, -altitude)``, the initial velocity relative to
+    the air plus the wind (or the trim velocity ``trim``), the initial swing; the nonlinear
+    dumbbell's canopy must meet the air from ahead (Eq. 22)."""
+    velocity = trim if initial.velocity is None else (initial.velocity[0] + p.wind_x,
+                                                      initial.velocity[1] + p.wind_z)
+    y0 = np.array([0.0, -initial.altitude, *velocity, initial.theta, initial.theta_dot])
+    if model == "dumbbell" and not dumbbell_rhs.canopy_air_velocity_b(y0, p)[0] > 0:
+        raise ChutedynError(f"the start (B* velocity ({y0[2]:.6g}, {y0[3]:.6g}) m/s, "
+                            f"theta = {math.degrees(y0[4]):.6g} deg) is not allowed: the "
+                            "canopy's air-relative velocity must have a positive component "
+                            "along b1 (|alpha| < 90 deg, Eq. 22)")
+    return y0
+
+
+def _landing(series: TimeSeries, p: DumbbellParams, density, trim) -> Landing:
+    """The touchdown of a run that reached the ground: its last row, and the descent rate of
+    the trim ``trim`` (through the air) scaled to the density at the ground."""
     rho_ground = p.rho if density is None else float(density(0.0))
     last = {name: series[name][-1] for name in ("v_PL_n1", "v_PL_n3", "theta", "theta_dot",
                                                   "swing", "swing_rate")}
-    return series, Landing.at(
-        t[-1], (last["v_PL_n1"], last["v_PL_n3"]),
+    return Landing.at(
+        series.t[-1], (last["v_PL_n1"], last["v_PL_n3"]),
         (last["theta"], last["theta_dot"], last["swing"], last["swing_rate"]),
         trim_descent_rate=(trim[1] - p.wind_z) * math.sqrt(p.rho / rho_ground))
 

@@ -227,49 +227,20 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
     """
     options = (options or ModelOptions()).resolved(scenario)
     sysp = scenario.system
-    flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
-    riser = _need(scenario, "riser", "the multibody model")
-    cluster = _need(scenario, "cluster", "the multibody model")
-    if isinstance(sysp.riser_length, np.ndarray) or isinstance(riser.stiffness, np.ndarray):
-        raise ConfigError("the multibody model takes one parameter set, not arrays")
+    flight, riser, cluster = _sections(scenario)
     n = int(sysp.parachute_count)
-    if n > 1 and cluster.proximity_stiffness is not None:
-        warnings.warn("cluster.proximity_stiffness is no longer used: the canopies push "
-                      "each other apart by contact, its strength set so that the steady "
-                      "flyout is cluster.flyout_angle (docs/multibody.md, 'Contact and "
-                      "flyout'); remove the key", ChutedynWarning, stacklevel=2)
     psi = cluster.flyout_angle if n > 1 else 0.0
     clocking = cluster.clocking_angle if n > 1 else 0.0
     g = sysp.gravity
-    w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
-    c_a = scenario.aero.axial_force_coefficient
-    q_inf = aerodynamics.equilibrium_dynamic_pressure(w_tot, sysp.reference_area, c_a, n)
-    rho_ref = aerodynamics.flight_density(q_inf, flight.airspeed)
+    w_tot, rho_ref, l_l, unsteady_plane = _dumbbell_terms(scenario, flight.airspeed, n)
     m_l = sysp.capsule_weight / g
-    l_l = pivot.pivot_distance(sysp.parachute_mass, g, sysp.parachute_dry_weight, w_tot, c_a,
-                               scenario.aero.normal_force_slope, sysp.riser_length)
-    unsteady_plane = aerodynamics.unsteady_derivative(
-        scenario.aero.damping_total, scenario.aero.normal_force_slope,
-        sysp.riser_length - l_l, flight.airspeed)
     # each canopy flies the [aero] curve itself (no flyout calibration: kappa = 1)
     aero, kappa = canopy_model(options.aero, scenario.aero.trim_angle,
                                scenario.aero.normal_force_slope,
                                scenario.aero.axial_force_coefficient, 0.0)
     unsteady = kappa * unsteady_plane
     env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max)
-    if options.capsule == "rigid":
-        cap = _need(scenario, "capsule", "the rigid capsule")
-        inertia = np.array(cap.inertia, dtype=float)
-        inertia_inv = np.linalg.inv(inertia)
-        r_att = np.array(cap.attachment, dtype=float)
-        r_mrp = np.array(cap.moment_reference, dtype=float)
-        cds = cap.drag_area
-    else:  # a particle has no inertia tensor
-        cap = scenario.capsule
-        inertia = inertia_inv = None
-        r_att = np.zeros(3)
-        r_mrp = np.zeros(3)
-        cds = cap.drag_area if cap is not None else 0.0
+    inertia, inertia_inv, r_att, r_mrp, cds = _capsule(scenario, options.capsule)
     table = capsule_table()
     P = np.zeros(ph.NP)
     P[ph.P_N] = n
@@ -293,21 +264,16 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
     P[ph.P_CDS] = cds
     if options.capsule == "rigid" and cds > 0.0:
         P[ph.P_CAP_S], P[ph.P_CAP_D] = capsule_aero.reference_geometry(cds, table)
-    P[ph.P_H0] = env.h0
-    P[ph.P_DH] = env.dh
+    P[ph.P_H0], P[ph.P_DH] = env.h0, env.dh
     if options.apparent_mass:
         am = _need(scenario, "apparent_mass",
                    "the apparent-mass model (ModelOptions(apparent_mass=True), --apparent-mass)")
-        P[ph.P_KA] = am.axial_coefficient
-        P[ph.P_KN] = am.normal_coefficient
+        P[ph.P_KA], P[ph.P_KN] = am.axial_coefficient, am.normal_coefficient
     length = sysp.riser_length / math.cos(psi)
     az, _ = cluster_geometry(n, float(psi), float(length), float(clocking))
-    strength, reach, eta = 0.0, 0.0, 1.0
-    if n > 1:
-        strength, reach, eta = _contact(scenario, aero, psi, az, length, cds, w_tot)
-    P[ph.P_FC] = strength
-    P[ph.P_RC] = reach
-    P[ph.P_ETA] = eta
+    strength, reach, eta = (_contact(scenario, aero, psi, az, length, cds, w_tot) if n > 1
+                            else (0.0, 0.0, 1.0))
+    P[ph.P_FC], P[ph.P_RC], P[ph.P_ETA] = strength, reach, eta
     return MultibodyModel(scenario=scenario, options=options, n=n,
                           rigid=options.capsule == "rigid", P=P, l0=np.array([length] * n),
                           inertia=inertia, inertia_inv=inertia_inv, r_att=r_att,
@@ -316,6 +282,51 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
                           kappa=kappa, pivot_distance=l_l, clocking=clocking,
                           capsule_table=np.array(table), r_mrp=r_mrp,
                           contact_strength=strength, contact_range=reach, efficiency=eta)
+
+
+def _sections(scenario: Scenario):
+    """The [flight], [riser] and [cluster] sections the model needs, of one parameter set
+    (with a warning for the cluster's proximity stiffness, no longer used)."""
+    sysp = scenario.system
+    flight = _need(scenario, "flight", "the multibody model (airspeed V_inf, Eq. 25)")
+    riser = _need(scenario, "riser", "the multibody model")
+    cluster = _need(scenario, "cluster", "the multibody model")
+    if isinstance(sysp.riser_length, np.ndarray) or isinstance(riser.stiffness, np.ndarray):
+        raise ConfigError("the multibody model takes one parameter set, not arrays")
+    if int(sysp.parachute_count) > 1 and cluster.proximity_stiffness is not None:
+        warnings.warn("cluster.proximity_stiffness is no longer used: the canopies push "
+                      "each other apart by contact, its strength set so that the steady "
+                      "flyout is cluster.flyout_angle (docs/multibody.md, 'Contact and "
+                      "flyout'); remove the key", ChutedynWarning, stacklevel=3)
+    return flight, riser, cluster
+
+
+def _dumbbell_terms(scenario: Scenario, airspeed: float, n: int):
+    """``(W_tot, rho_ref, L_L, C_N_alpha_dot)`` of the scenario's dumbbell: the total weight
+    [N], the equilibrium density at V_inf (Eq. 17) [kg/m^3], the pivot distance (Eq. 41) [m]
+    and the unsteady derivative that gives its total damping (Eq. 25) [s/rad]."""
+    sysp, aero = scenario.system, scenario.aero
+    w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
+    c_a = aero.axial_force_coefficient
+    q_inf = aerodynamics.equilibrium_dynamic_pressure(w_tot, sysp.reference_area, c_a, n)
+    l_l = pivot.pivot_distance(sysp.parachute_mass, sysp.gravity, sysp.parachute_dry_weight,
+                               w_tot, c_a, aero.normal_force_slope, sysp.riser_length)
+    unsteady = aerodynamics.unsteady_derivative(aero.damping_total, aero.normal_force_slope,
+                                                sysp.riser_length - l_l, airspeed)
+    return w_tot, aerodynamics.flight_density(q_inf, airspeed), l_l, unsteady
+
+
+def _capsule(scenario: Scenario, capsule: str):
+    """``(inertia, its inverse, attachment point, moment reference point, drag area)`` of
+    the ``"rigid"`` capsule from [capsule] [kg m^2, 1/(kg m^2), m, m, m^2]; a particle has
+    no inertia tensor (``None``) and its points at its centre."""
+    if capsule == "rigid":
+        cap = _need(scenario, "capsule", "the rigid capsule")
+        inertia = np.array(cap.inertia, dtype=float)
+        return (inertia, np.linalg.inv(inertia), np.array(cap.attachment, dtype=float),
+                np.array(cap.moment_reference, dtype=float), cap.drag_area)
+    cap = scenario.capsule
+    return None, None, np.zeros(3), np.zeros(3), cap.drag_area if cap is not None else 0.0
 
 
 def _contact(scenario: Scenario, aero: AeroModel, psi: float, azimuth, length: float,
