@@ -188,3 +188,60 @@ def test_parquet_equals_csv(tmp_path, good_frame):
     a["data"].pop("source"), b["data"].pop("source")
     assert a["L_L"]["value"] == pytest.approx(b["L_L"]["value"], rel=1e-9)
     assert isinstance(pd.read_parquet(tmp_path / "g.parquet"), pd.DataFrame)
+
+
+@pytest.mark.parametrize("units, ft", [("us", 0.3048), ("si", 1.0)])
+def test_every_part_of_the_result_converts_in_both_unit_systems(drop_test, units, ft):
+    r, length = drop_test, "ft" if units == "us" else "m"
+    d = r.to_dict(units)
+    json.dumps(d, allow_nan=False)
+    assert d["L_L"]["value"] * ft == pytest.approx(r.pivot.L_L)
+    assert d["L_L"]["sigma"] * ft == pytest.approx(r.pivot.L_L_sigma)
+    assert d["model"] == r.model.to_dict(units) and d["coupled"] == r.coupled.to_dict(units)
+    assert d["model"]["L_L_eq41"]["value"] * ft == pytest.approx(r.model.L_L_eq41)
+    assert d["coupled"]["C_N_alpha"] == {"value": pytest.approx(r.coupled.C_N_alpha),
+                                         "unit": "1/rad",
+                                         "sigma": pytest.approx(r.coupled.C_N_alpha_sigma)}
+    row = r.to_pandas(units)
+    assert len(row) == 1 and row[f"L_L [{length}]"].iloc[0] * ft == pytest.approx(r.pivot.L_L)
+    assert row[f"model.L_L_inferred_sigma [{length}]"].iloc[0] * ft == pytest.approx(
+        r.model.L_L_inferred_sigma)
+    assert row["data.samples"].iloc[0] == r.samples
+    assert r.model.to_pandas(units)["damping_total [s/rad]"].iloc[0] == pytest.approx(
+        r.model.damping_total)
+    assert r.coupled.to_pandas(units)["residual"].iloc[0] == r.coupled.residual
+    pivot = r.pivot.to_dict(units)
+    assert pivot["transverse"] and pivot["samples"] == r.pivot.samples
+    assert pivot["profile"]["s"]["value"][-1] * ft == pytest.approx(r.pivot.s[-1])
+    profile = r.pivot.to_pandas(units)
+    np.testing.assert_allclose(profile[f"s [{length}]"] * ft, r.pivot.s)
+    np.testing.assert_allclose(profile[f"rms [{length}/s^2]"] * ft, r.pivot.rms)
+    fit = r.fit.to_dict(units)
+    assert fit["kind"] == "angle" and fit["amplitude"]["unit"] == "deg"
+    assert fit["amplitude"]["value"] == pytest.approx(np.degrees(r.fit.amplitude))
+    assert fit["b"] == {"value": pytest.approx(r.fit.b), "unit": "1/s",
+                        "sigma": pytest.approx(r.fit.sigma("b"))}
+    assert fit["period"]["value"] == pytest.approx(r.fit.period)
+    assert np.diag(fit["correlation"]) == pytest.approx(np.ones(5))
+    assert r.fit.to_pandas(units)["C1_sigma [deg]"].iloc[0] == pytest.approx(
+        np.degrees(r.fit.sigma("C1")))
+
+
+def test_the_swing_angle_converts_in_both_unit_systems():
+    from chutedyn.flight.identify.swing import swing_angle
+
+    t = np.linspace(0.0, 20.0, 50)
+    canopy = np.zeros((50, 3))
+    capsule = np.column_stack([10 * np.sin(0.3 * np.sin(t)), np.zeros(50),
+                               10 * np.cos(0.3 * np.sin(t))])
+    swing = swing_angle(capsule, canopy)
+    for units, ft in (("us", 0.3048), ("si", 1.0)):
+        d = swing.to_dict(units)
+        json.dumps(d, allow_nan=False)
+        np.testing.assert_allclose(d["theta"]["value"], np.degrees(swing.theta))
+        assert d["length"]["value"][0] * ft == pytest.approx(10.0)
+        assert d["in_plane_fraction"] == swing.in_plane_fraction
+        df = swing.to_pandas(units)
+        np.testing.assert_allclose(df[f"length [{'ft' if units == 'us' else 'm'}]"] * ft,
+                                   swing.length)
+        np.testing.assert_allclose(df["phi [deg]"], np.degrees(swing.phi))

@@ -120,3 +120,22 @@ def test_conical_motion_has_no_preferred_plane():
     sw = swing_angle(*planar(0.1 * np.sin(0.5 * t), 0.3, phi=0.1 * np.cos(0.5 * t)))
     assert sw.in_plane_fraction == pytest.approx(0.5, abs=0.01)
     assert np.sqrt(np.mean(sw.phi**2)) == pytest.approx(0.1 / np.sqrt(2), rel=0.05)
+
+
+def test_the_fit_names_the_kind_of_its_data(irregular):
+    import json
+
+    t, _ = irregular
+    speed = fit_damped_sinusoid(t, 3.0 + signal(t), kind="velocity")
+    d = speed.to_dict("us")
+    json.dumps(d, allow_nan=False)
+    assert d["c0"]["unit"] == d["amplitude"]["unit"] == d["rms"]["unit"] == "ft/s"
+    assert d["c0"]["value"] * 0.3048 == pytest.approx(speed.offset)
+    assert d["omega_d"] == {"value": pytest.approx(0.43), "unit": "rad/s",
+                            "sigma": pytest.approx(speed.sigma("omega_d"))}
+    assert speed.to_dict("si")["amplitude"]["value"] == pytest.approx(speed.amplitude)
+    plain = fit_damped_sinusoid(t, signal(t))
+    assert plain.kind == "dimensionless" and plain.to_dict()["C1"]["unit"] == "-"
+    assert plain.to_dict()["C1"]["value"] == pytest.approx(plain.params[1])
+    with pytest.raises(ChutedynError, match="kind = 'speed' is not allowed"):
+        fit_damped_sinusoid(t, signal(t), kind="speed")

@@ -141,3 +141,18 @@ def test_files_that_are_not_a_table_are_refused(tmp_path):
         load_observations(path)
     with pytest.raises(ChutedynError, match="cannot read"):
         load_observations(tmp_path / "missing.toml")
+
+
+def test_to_dict_gives_the_records_in_a_unit_system():
+    import json
+
+    table = load_observations()
+    for units, ft in (("us", 0.3048), ("si", 1.0)):
+        d = table.to_dict(units)
+        json.dumps(d, allow_nan=False)
+        assert d["path"] == table.path and len(d["observations"]) == len(table)
+        rate = next(r for r in d["observations"] if r["id"] == "apollo-2main-descent-rate")
+        assert rate["unit"] == ("ft/s" if units == "us" else "m/s")
+        assert rate["value"] * ft == pytest.approx(table["apollo-2main-descent-rate"].value)
+    assert table.to_dict() == table.to_dict("us")
+    assert table.to_dict("published")["observations"] == table.to_records()

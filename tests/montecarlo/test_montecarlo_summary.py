@@ -77,6 +77,45 @@ def test_summary_counts_and_percentiles_match_the_data(results):
     assert us.loc["horizontal_speed", "p50"] == pytest.approx(np.median(v) / 0.3048)
 
 
+@pytest.mark.parametrize("units, ft", [("us", 0.3048), ("si", 1.0)])
+def test_a_summary_converts_to_plain_data_in_both_unit_systems(results, units, ft):
+    s = summarize(results, ["horizontal_speed>10ft/s"])
+    d = s.to_dict(units)
+    json.dumps(d, allow_nan=False)
+    row = next(r for r in d["percentiles"] if r["output"] == "horizontal_speed")
+    assert row["unit"] == ("ft/s" if units == "us" else "m/s") and row["n"] == s.samples
+    assert row["p50"] * ft == pytest.approx(s.percentiles.loc["horizontal_speed", "p50"])
+    swing = next(r for r in d["percentiles"] if r["output"] == "max_swing_final")
+    assert swing["unit"] == "deg"
+    assert swing["max"] == pytest.approx(np.degrees(s.percentiles.loc["max_swing_final", "max"]))
+    assert (d["samples"], d["failed"], d["seed"], d["exceedance"]) == (
+        120, s.failed, 5, s.exceedance)
+    assert d["aero"] == s.setting("aero") != "-"
+    df = s.to_pandas(units)
+    speed = f"horizontal_speed [{row['unit']}]"
+    assert len(df) == s.samples - s.failed and speed in df and "max_swing_final [deg]" in df
+    np.testing.assert_allclose(df[speed] * ft, s.data["horizontal_speed [m/s]"], rtol=1e-12)
+    np.testing.assert_array_equal(df["seed"], s.data["seed"])
+
+
+def test_a_run_report_converts_to_plain_data(tmp_path):
+    report = run_montecarlo(load_study(write_config(tmp_path)), tmp_path / "r.parquet", 10, 1,
+                            chunk_size=5, scheduler="serial", progress=False)
+    d = report.to_dict("si")
+    json.dumps(d, allow_nan=False)
+    assert (d["samples"], d["computed"], d["chunks"], d["damaged"]) == (10, 10, 2, [])
+    assert d["elapsed"] == {"value": report.elapsed, "unit": "s"}
+    df = report.to_pandas()
+    assert df["elapsed [s]"].iloc[0] == report.elapsed and df["scheduler"].iloc[0] == "serial"
+
+
+def test_summaries_are_exported():
+    import chutedyn.montecarlo as mc
+
+    assert {"summarize", "Summary"} <= set(mc.__all__)
+    assert mc.summarize is summarize and mc.Summary.__module__ == "chutedyn.montecarlo.summary"
+
+
 def test_summarize_command_writes_figures_and_tables(results, tmp_path, cli):
     code, out, _ = cli("montecarlo", "summarize", results, "--limit", "horizontal_speed>10ft/s",
                        "--limit", "max_swing_final>5deg", "--interval", "wilson", "--plots",

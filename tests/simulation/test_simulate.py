@@ -182,3 +182,53 @@ def test_python_objects_say_they_hold_si():
     assert "SI: r_Bstar_n1 [m]" in repr(series) and "t = 0 .. 2 s" in repr(series)
     la = chutedyn.analyze(chutedyn.preset("a"))
     assert repr(la).startswith("LinearAnalysis(SI: L_L = 34.8767 m")
+
+
+@pytest.fixture(scope="module")
+def landed():
+    """Case a to the ground: the reduced dumbbell, and the multibody run with its trim."""
+    from chutedyn.simulation.multibody.simulate import fly
+
+    mb = fly(preset("a"), ModelOptions(), SolverOptions().for_model("multibody"),
+             InitialCondition.sec4b("a"), "ground")
+    return simulate(preset("a"), "reduced", options=PAPER), mb
+
+
+@pytest.mark.parametrize("units, ft", [("us", 0.3048), ("si", 1.0)])
+def test_a_run_converts_to_plain_data_in_both_unit_systems(landed, units, ft):
+    import json
+
+    reduced, mb = landed
+    for run in (reduced, mb):
+        d = run.to_dict(units)
+        json.dumps(d, allow_nan=False)
+        speed = d["landing"]["vertical_speed"]
+        assert speed["unit"] == ("ft/s" if units == "us" else "m/s")
+        assert speed["value"] * ft == pytest.approx(run.landing.vertical_speed, rel=1e-12)
+        swing = d["landing"]["swing_angle"]
+        assert (swing["unit"], swing["value"]) == ("deg", pytest.approx(
+            math.degrees(run.landing.swing_angle)))
+        assert d["landing"]["tilt"]["value"] is None  # a particle capsule has none
+        df = run.to_pandas(units)
+        column = "v_PL_n3 [ft/s]" if units == "us" else "v_PL_n3 [m/s]"
+        np.testing.assert_allclose(df[column] * ft, run.series["v_PL_n3"], rtol=1e-12)
+    assert reduced.to_dict(units)["meta"]["model"] == "reduced"
+    landing = reduced.landing.to_pandas(units)
+    assert landing["time [s]"].iloc[0] == reduced.landing.time
+    assert landing[column.replace("v_PL_n3", "vertical_speed")].iloc[0] * ft == pytest.approx(
+        reduced.landing.vertical_speed)
+    trim = mb.to_dict(units)["trim"]
+    assert trim["canopies"] == 2 and len(trim["offsets"]["value"]) == 2
+    assert trim["descent_rate"]["value"] * ft == pytest.approx(mb.trim.descent_rate)
+    assert trim["tension"]["unit"] == ("lbf" if units == "us" else "N")
+    np.testing.assert_allclose(trim["flyout"]["value"], np.degrees(mb.trim.flyout))
+    table = mb.trim.to_pandas(units)
+    assert list(table.index) == [1, 2]
+    np.testing.assert_allclose(table[f"offset_n2 [{'ft' if units == 'us' else 'm'}]"] * ft,
+                               mb.trim.offsets[:, 1])
+
+
+def test_a_run_in_the_air_has_no_landing(runs):
+    for run in runs.values():
+        assert run.to_dict()["landing"] is None
+    assert run.to_xarray("si")["v_PL_n3"].attrs["units"] == "m/s"
