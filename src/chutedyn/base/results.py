@@ -1,4 +1,10 @@
-"""Immutable, labelled time-series results (SI inside) and their writers.
+"""The result protocol, immutable labelled time series (SI inside) and their writers.
+
+:class:`Result` is what every public result offers (``to_dict(units)``,
+``to_pandas(units)``); :func:`quantity_entry`, :func:`quantity_entries`, :func:`jsonable`
+and :func:`table_row` are the pieces each result's ``to_dict`` and ``to_pandas`` are
+made of, so that every quantity reads ``{"value", "unit"}`` and every column
+``"name [unit]"``.
 
 Every simulation and closed-form response of chutedyn returns a :class:`TimeSeries`:
 named columns of equal length, each with a *kind* of quantity (see
