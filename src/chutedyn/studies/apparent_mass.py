@@ -33,9 +33,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.results import readonly
+from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
-from chutedyn.studies.output import records, value_unit
+from chutedyn.studies.output import records
 
 #: Columns of :class:`ApparentMassEffect`: ``name -> (kind, description)``.
 COLUMNS = {
@@ -120,7 +120,7 @@ class ApparentMassEffect:
         """JSON-ready, in unit system ``units``: the span of the fitted runs, the rows of
         :meth:`to_pandas` (each quantity ``{"value", "unit"}``, ``None`` where NaN) and the
         notes."""
-        return {"duration": value_unit(self.duration, "time", units),
+        return {"duration": quantity_entry(self.duration, "time", units),
                 "rows": records(self.to_pandas(units)), "notes": list(self.notes)}
 
 

@@ -33,13 +33,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
-from chutedyn.base.results import readonly
+from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import total_damping, unsteady_derivative
 from chutedyn.linear.analysis import LinearAnalysis, linear_analysis
 from chutedyn.model.keys import apply_values, get_value
 from chutedyn.model.params import Scenario
-from chutedyn.studies.output import value_unit
 from chutedyn.studies.sweep import SweepAxis, check_grid, grid_values, parse_range, parse_sweep
 
 #: ``model(scenario) -> (b [1/s], omega_d [rad/s])`` of the pendulum mode.
@@ -163,25 +162,25 @@ class DesignMap:
         as the arrays, ``None`` where undefined), the boundary, the static edge and the
         scenario's place on both grids; each quantity ``{"value", "unit"}``."""
         def axis(a):
-            return {"key": a.key, **value_unit(a.values, a.parameter.kind, units)}
+            return {"key": a.key, **quantity_entry(a.values, a.parameter.kind, units)}
 
-        stability = {"C_N_alpha_dot": value_unit(self.unsteady, "time_per_angle", units),
-                     "C_N_alpha": value_unit(self.slope, "per_angle", units),
-                     "b": value_unit(self.b, "rate", units),
+        stability = {"C_N_alpha_dot": quantity_entry(self.unsteady, "time_per_angle", units),
+                     "C_N_alpha": quantity_entry(self.slope, "per_angle", units),
+                     "b": quantity_entry(self.b, "rate", units),
                      "b_coupled": None if self.b_coupled is None
-                     else value_unit(self.b_coupled, "rate", units),
-                     "boundary": value_unit(self.boundary, "time_per_angle", units)}
+                     else quantity_entry(self.b_coupled, "rate", units),
+                     "boundary": quantity_entry(self.boundary, "time_per_angle", units)}
         return {"hold": self.hold, "x": axis(self.x), "y": axis(self.y),
                 "fields": [{"name": f.name, "source": f.source,
-                            **value_unit(f.values, f.kind, units)} for f in self.fields],
-                "base": {a.key: value_unit(v, a.parameter.kind, units)
+                            **quantity_entry(f.values, f.kind, units)} for f in self.fields],
+                "base": {a.key: quantity_entry(v, a.parameter.kind, units)
                          for a, v in zip((self.x, self.y), self.base, strict=True)},
                 "stability": stability,
-                "static_edge": value_unit(self.static_edge, "per_angle", units),
+                "static_edge": quantity_entry(self.static_edge, "per_angle", units),
                 "base_stability": {
-                    "C_N_alpha_dot": value_unit(self.base_stability[0], "time_per_angle",
+                    "C_N_alpha_dot": quantity_entry(self.base_stability[0], "time_per_angle",
                                                 units),
-                    "C_N_alpha": value_unit(self.base_stability[1], "per_angle", units)}}
+                    "C_N_alpha": quantity_entry(self.base_stability[1], "per_angle", units)}}
 
 
 def _undefined_as_nan(la: LinearAnalysis):

@@ -1,17 +1,13 @@
 """Writing study tables (CSV or Parquet, units in column names, the study in the metadata)
-and the JSON-ready values of the studies' results."""
+and the records of a study table."""
 
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
 
-import numpy as np
-
 from chutedyn import __version__
-from chutedyn.base.results import write_table
-from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
+from chutedyn.base.results import jsonable, write_table
 from chutedyn.model.config import scenario_to_toml
 from chutedyn.model.params import Scenario
 
@@ -41,28 +37,9 @@ def write_study_table(df, path, scenario: Scenario, study: str, **meta) -> Path:
     return write_table(path, df, info)
 
 
-def plain(value):
-    """``value`` as JSON has it: a NumPy scalar as its Python number, a NaN as ``None``,
-    a sequence or an array as a list of such values."""
-    if isinstance(value, np.ndarray | list | tuple):
-        return [plain(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
-def value_unit(value, kind: str, units: str = DEFAULT_UNITS) -> dict:
-    """``{"value": ..., "unit": ...}`` of an SI ``value`` (a number, or an array as a
-    list) of quantity kind ``kind`` in unit system ``units``; NaN as ``None``."""
-    shown = np.asarray(from_si(np.asarray(value, dtype=float), kind, units))
-    return {"value": plain(shown if shown.ndim else shown[()]), "unit": unit_label(kind, units)}
-
-
 def records(table) -> list[dict]:
     """The rows of a study table as JSON-ready dicts: a column ``"name [unit]"`` gives
-    ``name: {"value": float | None, "unit": unit}``, any other column its plain value.
+    ``name: {"value": float | None, "unit": unit}``, any other column its jsonable value.
 
     Parameters
     ----------
@@ -78,6 +55,7 @@ def records(table) -> list[dict]:
     for row in table.itertuples(index=False):
         entry = {}
         for (name, unit), v in zip(columns, row, strict=True):
-            entry[name] = plain(v) if unit is None else {"value": plain(float(v)), "unit": unit}
+            entry[name] = (jsonable(v) if unit is None
+                           else {"value": jsonable(float(v)), "unit": unit})
         out.append(entry)
     return out

@@ -33,14 +33,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError, named
-from chutedyn.base.results import readonly
+from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.core.dynamics import mass_at_density
 from chutedyn.linear.analysis import linear_analysis
 from chutedyn.model.params import Scenario
 from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
-from chutedyn.studies.output import value_unit
 from chutedyn.studies.sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
@@ -192,13 +191,13 @@ class Conclusion:
         ``{"value", "unit"}``."""
         return {"number": self.number, "statement": self.statement,
                 "holds_for": self.holds_for, "holds_at_scenario": bool(self.holds),
-                "variable": self.variable, "base_x": value_unit(self.base_x, self.kind, units),
-                "base_values": {name: value_unit(v, CURVE_QUANTITIES[name][0], units)
+                "variable": self.variable, "base_x": quantity_entry(self.base_x, self.kind, units),
+                "base_values": {name: quantity_entry(v, CURVE_QUANTITIES[name][0], units)
                                 for name, v in self.base_values.items()},
-                "edges": [{"label": e.label, **value_unit(e.value, self.kind, units)}
+                "edges": [{"label": e.label, **quantity_entry(e.value, self.kind, units)}
                           for e in self.edges],
                 "curves": [{"label": c.label, "trend": c.trend, "base": c.base,
-                            "C_N_alpha": value_unit(c.normal_force_slope, "per_angle", units)}
+                            "C_N_alpha": quantity_entry(c.normal_force_slope, "per_angle", units)}
                            for c in self.curves]}
 
 
@@ -238,8 +237,8 @@ class PivotStudy:
         """JSON-ready, in unit system ``units``: the scenario, the reference density and its
         altitude (``{"value", "unit"}``) and each conclusion's :meth:`Conclusion.to_dict`."""
         return {"scenario": self.scenario,
-                "reference_density": value_unit(self.reference_density, "density", units),
-                "reference_altitude": value_unit(self.reference_altitude, "length", units),
+                "reference_density": quantity_entry(self.reference_density, "density", units),
+                "reference_altitude": quantity_entry(self.reference_altitude, "length", units),
                 "conclusions": [c.to_dict(units) for c in self.conclusions]}
 
 

@@ -154,9 +154,10 @@ class Sweep:
     def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """JSON-ready, in unit system ``units``: the swept keys with their values, and the
         rows of :meth:`to_pandas` (each quantity ``{"value", "unit"}``)."""
-        from chutedyn.studies.output import records, value_unit
+        from chutedyn.base.results import quantity_entry
+        from chutedyn.studies.output import records
 
-        return {"sweeps": [{"key": a.key, **value_unit(a.values, a.parameter.kind, units)}
+        return {"sweeps": [{"key": a.key, **quantity_entry(a.values, a.parameter.kind, units)}
                            for a in self.axes],
                 "rows": records(self.to_pandas(units))}
 

@@ -10,10 +10,10 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.limits import check_duration
+from chutedyn.base.results import jsonable, quantity_entry
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.model.options import SEC4B_THETA_DOT
 from chutedyn.model.params import Scenario
-from chutedyn.studies.output import plain, value_unit
 
 #: The canopy curves of the study (:attr:`chutedyn.model.options.ModelOptions.aero`): the
 #: shipped tables and the calibrated analytic models.
@@ -164,7 +164,7 @@ class ClusterCase:
                                                             flyout=scenario_flyout(base))
 
 
-#: The kind of quantity of each field of :class:`ClusterGrid` (``None``: a plain value).
+#: The kind of quantity of each field of :class:`ClusterGrid` (``None``: a jsonable value).
 GRID_KINDS = {"canopies": None, "flyouts": "angle", "aero": None, "unsteady": "dimensionless",
               "reach": "dimensionless", "kicks": "angular_rate", "base_flyout": "angle",
               "base_kick": "angular_rate", "duration": "time", "lumped": None}
@@ -289,6 +289,6 @@ class ClusterGrid:
     def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """The design, JSON-ready: each quantity as ``{"value", "unit"}`` in unit system
         ``units`` (lists for the swept factors), the counts, curves and flags as they are."""
-        return {name: plain(getattr(self, name)) if kind is None or getattr(self, name) is None
-                else value_unit(getattr(self, name), kind, units)
+        return {name: jsonable(getattr(self, name)) if kind is None or getattr(self, name) is None
+                else quantity_entry(getattr(self, name), kind, units)
                 for name, kind in GRID_KINDS.items()}

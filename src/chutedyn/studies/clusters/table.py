@@ -8,14 +8,14 @@ from types import MappingProxyType
 
 import numpy as np
 
-from chutedyn.base.results import readonly
+from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.model.params import Scenario
 from chutedyn.studies.clusters.design import ClusterGrid
-from chutedyn.studies.output import records, value_unit
+from chutedyn.studies.output import records
 
 #: The columns of the study's table: (name, kind, source, attribute); kind ``None`` for
-#: text, ``"dimensionless"`` for plain numbers.
+#: text, ``"dimensionless"`` for jsonable numbers.
 COLUMNS = (
     ("canopies", "dimensionless", "case", "canopies"),
     ("layout", None, "case", "label"),
@@ -130,6 +130,6 @@ class ClusterStudy:
         return {"scenario": self.scenario.name, "grid": self.grid.to_dict(units),
                 "rows": records(self.to_pandas(units)),
                 "curves": [{"layout": cu.case.label, "aero": cu.case.aero,
-                            "flyout": value_unit(cu.case.flyout, "angle", units),
-                            "trims": value_unit(cu.trims, "angle", units)}
+                            "flyout": quantity_entry(cu.case.flyout, "angle", units),
+                            "trims": quantity_entry(cu.trims, "angle", units)}
                            for cu in self.curves]}
