@@ -177,7 +177,7 @@ def test_slack_riser_in_flight_recovers():
     y0[6:9] += 5.0 * (y0[0:3] - y0[6:9]) / np.linalg.norm(y0[0:3] - y0[6:9])
     t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.compiled, 20.0, 0.05, 1e-7, 1e-7,
                                                    False, 0.01, 10**6)
-    from chutedyn.simulation.multibody.results import diagnostics
+    from chutedyn.simulation.multibody.outputs import diagnostics
 
     tension = diagnostics(Y, trim.model.compiled)[:, 0, D_TENSION]
     assert status == 0 and tension[0] == 0.0

@@ -109,7 +109,7 @@ def test_the_former_proximity_stiffness_reads_and_warns():
 
 def _series_spin(s):
     """Mean turn rate of canopy 1 about the centroid over the run, from the series [deg/s]
-    (the definition of :func:`chutedyn.simulation.multibody.results.spin_rate`, from the output
+    (the definition of :func:`chutedyn.simulation.multibody.outputs.spin_rate`, from the output
     columns)."""
     az = np.unwrap(np.arctan2(s["r_PC1_n2"] - s["r_PC_n2"], s["r_PC1_n1"] - s["r_PC_n1"]))
     return math.degrees(abs(az[-1] - az[0]) / (s.t[-1] - s.t[0]))

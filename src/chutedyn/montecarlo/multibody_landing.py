@@ -14,7 +14,7 @@ inputs into the model's frame and its results into landing quantities.
   is the plane h = 0 (sea level of the US Standard Atmosphere 1976). The steady wind of
   ``wind_speed`` from ``wind_direction`` is the constant air velocity
   ``(w . n1, w . n2, 0)`` in N.
-- **Landing** (:class:`~chutedyn.simulation.multibody.results.Landing`): the capsule's mass centre
+- **Landing** (:class:`~chutedyn.model.outputs.Landing`): the capsule's mass centre
   reaches the ground. ``swing_angle`` and ``swing_rate`` are the 3-D angle of the
   canopy-centroid-to-capsule line from the vertical (>= 0) and its rate;
   ``max_swing_final`` is the largest of that angle on the output rows (every ``dt_out``
@@ -41,7 +41,7 @@ from chutedyn.model.options import InitialCondition, ModelOptions, SolverOptions
 from chutedyn.montecarlo.landing_frame import SHARED_INPUTS, plane_axes, wind_velocity
 from chutedyn.montecarlo.runners import Quantity, Runner
 from chutedyn.simulation.multibody.model import build_model
-from chutedyn.simulation.multibody.results import swing_angle
+from chutedyn.simulation.multibody.outputs import swing_angle
 from chutedyn.simulation.multibody.simulate import fly
 
 INPUTS = {

@@ -35,7 +35,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
-from chutedyn.studies.output import records
+from chutedyn.studies.tables import records
 
 #: Columns of :class:`ApparentMassEffect`: ``name -> (kind, description)``.
 COLUMNS = {

@@ -155,7 +155,7 @@ class Sweep:
         """JSON-ready, in unit system ``units``: the swept keys with their values, and the
         rows of :meth:`to_pandas` (each quantity ``{"value", "unit"}``)."""
         from chutedyn.base.results import quantity_entry
-        from chutedyn.studies.output import records
+        from chutedyn.studies.tables import records
 
         return {"sweeps": [{"key": a.key, **quantity_entry(a.values, a.parameter.kind, units)}
                            for a in self.axes],

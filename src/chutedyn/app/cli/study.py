@@ -264,8 +264,8 @@ def run_pivot(args):
     from chutedyn.base.units import QuantityError, parse_quantity
     from chutedyn.studies.atmosphere import standard_density
     from chutedyn.studies.figures import FILE_NAMES, plot_pivot_study
-    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.pivot import pivot_study
+    from chutedyn.studies.tables import write_study_table
 
     scenario = _scenario(args)
     out = output_folder(args.out, "--out", create=False)
@@ -298,8 +298,8 @@ def run_map(args):
     """``study map``: contour maps and the b = 0 stability boundary."""
     from chutedyn.studies.figures import plot_design_map
     from chutedyn.studies.maps import coupled_model, design_map
-    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.sweep import parse_range, parse_sweep
+    from chutedyn.studies.tables import write_study_table
 
     scenario = _scenario(args)
     out = output_folder(args.out, "--out", create=False)
@@ -345,8 +345,8 @@ def _counted(model, shown: bool):
 def run_sweep(args):
     """``study sweep``: the linear analysis over a grid of config keys."""
     from chutedyn.base.files import check_table_path
-    from chutedyn.studies.output import write_study_table
     from chutedyn.studies.sweep import parse_sweep, sweep
+    from chutedyn.studies.tables import write_study_table
 
     scenario = _scenario(args)
     path = output_file(check_table_path(args.out), "--out", create=False)
@@ -415,7 +415,7 @@ def run_clusters(args):
 
     from chutedyn.base.files import check_table_path
     from chutedyn.studies.clusters import cluster_study
-    from chutedyn.studies.output import write_study_table
+    from chutedyn.studies.tables import write_study_table
 
     scenario = _scenario(args)
     grid = _clusters_grid(args).for_scenario(scenario)
@@ -495,7 +495,7 @@ def run_apparent_mass(args):
         normal_coefficient_sweep,
     )
     from chutedyn.studies.figures import plot_apparent_mass_effect, plot_normal_coefficient_sweep
-    from chutedyn.studies.output import write_study_table
+    from chutedyn.studies.tables import write_study_table
 
     scenarios = ([scenario_from_args(args)] if args.config or args.case or args.preset
                  else [preset(c) for c in CASES])

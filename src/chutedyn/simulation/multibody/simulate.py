@@ -30,8 +30,7 @@ from chutedyn.model.params import Scenario
 from chutedyn.simulation.multibody import integrator
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.model import MultibodyModel, build_model
-from chutedyn.simulation.multibody.physics import D_TENSION, integrate
-from chutedyn.simulation.multibody.results import (
+from chutedyn.simulation.multibody.outputs import (
     SPIN_WARNING_RATE,
     build_series,
     diagnostics,
@@ -39,6 +38,7 @@ from chutedyn.simulation.multibody.results import (
     series_width,
     spin_rate,
 )
+from chutedyn.simulation.multibody.physics import D_TENSION, integrate
 from chutedyn.simulation.multibody.trim import Trim, initial_state, solve_trim
 
 #: The integrator's status codes (:data:`.integrator.STATUS`), its event the ground contact.

@@ -12,7 +12,7 @@ from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.model.params import Scenario
 from chutedyn.studies.clusters.design import ClusterGrid
-from chutedyn.studies.output import records
+from chutedyn.studies.tables import records
 
 #: The columns of the study's table: (name, kind, source, attribute); kind ``None`` for
 #: text, ``"dimensionless"`` for jsonable numbers.
