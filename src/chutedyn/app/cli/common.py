@@ -89,6 +89,42 @@ def print_written(paths) -> None:
         print(f"wrote {p}")
 
 
+def choice_list(flag: str, text: str, allowed, *, none: bool = False) -> tuple[str, ...]:
+    """The comma-separated names of option ``flag``, each one of ``allowed``.
+
+    Parameters
+    ----------
+    flag : str
+        The option, as the message names it (``"--models"``).
+    text : str
+        What was typed (``"dumbbell,multibody"``); spaces around a name are ignored.
+    allowed : sequence of str
+        The names allowed, in the order the message lists them.
+    none : bool
+        Whether the word ``none`` is allowed and names no choice (an empty tuple).
+
+    Returns
+    -------
+    tuple of str
+        The names in the order given.
+
+    Raises
+    ------
+    ChutedynError
+        Naming ``flag`` and the name not allowed (and what is), or when no name is given.
+    """
+    if none and text.strip() == "none":
+        return ()
+    listed = ", ".join(allowed) + (" (comma-separated)" + (" or none" if none else ""))
+    names = tuple(t.strip() for t in text.split(",") if t.strip())
+    for name in names:
+        if name not in allowed:
+            raise ChutedynError(f"{flag}: {name!r} is not allowed: must be one of {listed}")
+    if not names:
+        raise ChutedynError(f"{flag}: name at least one of {listed}")
+    return names
+
+
 def scenario_from_args(args) -> Scenario:
     """The scenario named by ``CONFIG``, ``--case`` or ``--preset`` (exactly one of them)."""
     named = getattr(args, "preset", None)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 
+from chutedyn.app.cli.common import print_written
 from chutedyn.base.errors import ChutedynError
 
 
@@ -36,7 +37,7 @@ def run(args):
         return 0
     if args.out:
         path = write_example(args.name, args.out, force=args.force, flag="--out")
-        print(f"wrote {path}")
+        print_written([path])
         return 0
     if args.force:
         raise ChutedynError("--force applies only with --out FILE")

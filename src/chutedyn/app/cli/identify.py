@@ -8,6 +8,7 @@ from chutedyn.app.cli.common import (
     add_units_option,
     dumps_json,
     format_quantity_table,
+    print_written,
     progress_printer,
 )
 from chutedyn.base.errors import ChutedynError
@@ -113,8 +114,7 @@ def run(args):
     if d["coupled"] is not None:
         print("\ncoupled pendulum mode (chutedyn.stability.modes):")
         print(format_quantity_table(_rows(d["coupled"], COUPLED_QUANTITIES)))
-    for p in paths:
-        print(f"wrote {p}")
+    print_written(paths)
     return 0
 
 

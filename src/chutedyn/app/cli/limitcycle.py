@@ -6,7 +6,9 @@ from __future__ import annotations
 from chutedyn.app.cli.common import (
     add_quiet_option,
     add_scenario_options,
+    choice_list,
     dumps_json,
+    print_written,
     progress_printer,
     scenario_from_args,
 )
@@ -71,17 +73,6 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def _parameters(text: str) -> tuple[str, ...]:
-    names = tuple(t.strip() for t in text.split(",") if t.strip())
-    for n in names:
-        if n not in DIAGRAM_PARAMETERS:
-            raise ChutedynError(f"--parameters: {n!r} is not allowed: use "
-                                f"{', '.join(DIAGRAM_PARAMETERS)} (comma-separated)")
-    if not names:
-        raise ChutedynError("--parameters: name at least one parameter")
-    return names
-
-
 def _starts(text: str) -> tuple[float, ...]:
     import math
 
@@ -109,7 +100,7 @@ def run(args):
     from chutedyn.model.options import ModelOptions
 
     ModelOptions(aero=args.aero)  # the model's name, checked like every other command's
-    parameters = _parameters(args.parameters)
+    parameters = choice_list("--parameters", args.parameters, DIAGRAM_PARAMETERS)
     starts = None if args.starts is None else _starts(args.starts)
     if args.out:
         check_table_path(args.out)
@@ -193,8 +184,7 @@ def run(args):
     if args.multibody and not checks:
         print(f"multibody not flown: no stable cycle to start it on ({args.multibody} not "
               "written)")
-    for p in paths:
-        print(f"wrote {p}")
+    print_written(paths)
     return 0
 
 

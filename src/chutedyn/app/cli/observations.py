@@ -5,7 +5,9 @@ from __future__ import annotations
 from chutedyn.app.cli.common import (
     add_quiet_option,
     add_scenario_options,
+    choice_list,
     dumps_json,
+    print_written,
     progress_printer,
     scenario_from_args,
 )
@@ -50,32 +52,18 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def _models(text: str) -> tuple[str, ...]:
-    from chutedyn.model.options import MODELS
-
-    if text.strip() == "none":
-        return ()
-    names = tuple(m.strip() for m in text.split(",") if m.strip())
-    for m in names:
-        if m not in MODELS:
-            raise ChutedynError(f"--models: {m!r} is not a model; use dumbbell, reduced, "
-                                f"multibody (comma-separated) or none")
-    if not names:
-        raise ChutedynError("--models: name at least one model, or none")
-    return names
-
-
 def run(args):
     import math
 
     from chutedyn.base.files import output_folder
     from chutedyn.flight.comparison import compare, load_observations
+    from chutedyn.model.options import MODELS
 
     if args.list and (args.figures or args.config or args.case or args.amplitude is not None
                       or args.models != "dumbbell,multibody" or args.limit_cycle):
         raise ChutedynError("--list prints the observations only: it takes no scenario, "
                             "--models, --amplitude, --limit-cycle or --figures")
-    models = _models(args.models)
+    models = choice_list("--models", args.models, MODELS, none=True)
     amplitude = None
     if args.amplitude is not None:
         if not (math.isfinite(args.amplitude) and 0.0 < args.amplitude < 90.0):
@@ -124,8 +112,7 @@ def run(args):
         (r["quantity"], r["by"] + (" *" if r["second_hand"] else ""),
          "-" if r["value"] is None else f"{r['value']:.5g}", r["unit"], r["note"])
         for r in result.rows(args.units)]))
-    for p in paths:
-        print(f"wrote {p}")
+    print_written(paths)
     return 0
 
 

@@ -8,6 +8,7 @@ import sys
 from chutedyn.app.cli.common import (
     add_quiet_option,
     add_scenario_options,
+    choice_list,
     dumps_json,
     positive_float,
     print_written,
@@ -294,11 +295,7 @@ def _clusters_grid(args, scenario):
             raise ChutedynError(f"--canopies: {x:g} is not allowed: must be a whole number "
                                 f"from 1 to {MAX_CANOPIES}")
         canopies.append(int(x))
-    curves = tuple(t.strip() for t in args.curve.split(",") if t.strip())
-    for c in curves:
-        if c not in CURVES:
-            raise ChutedynError(f"--curve: {c!r} is not allowed: must be one of "
-                                f"{', '.join(CURVES)}")
+    curves = choice_list("--curve", args.curve, CURVES)
     base_flyout = (_list("--base-flyout", args.base_flyout, "angle")[0] if args.base_flyout
                    else scenario.cluster.flyout_angle if scenario.cluster is not None else None)
     if base_flyout is None:
