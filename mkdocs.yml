@@ -130,6 +130,7 @@ nav:
           - chutedyn.base.extras: api/base/extras.md
           - chutedyn.base.files: api/base/files.md
           - chutedyn.base.limits: api/base/limits.md
+          - chutedyn.base.progress: api/base/progress.md
           - chutedyn.base.results: api/base/results.md
           - chutedyn.base.units: api/base/units.md
       - Numeric core:

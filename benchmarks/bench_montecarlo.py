@@ -118,7 +118,7 @@ def main(argv=None):
 
         out = Path(tmp) / "results.parquet"
         report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,
-                                scheduler="local", workers=args.workers, progress=False)
+                                scheduler="local", workers=args.workers)
         W, N, chunks = report.workers, report.computed, report.chunks
         startup = report.elapsed - report.compute_time
         print(f"local cluster, {W} workers, {N} samples in {chunks} chunks of "

@@ -74,8 +74,7 @@ def results(tmp_path_factory):
     cfg = d / "mc.toml"
     cfg.write_text(config_text())
     out = d / "r.parquet"
-    run_montecarlo(load_study(cfg), out, 20, 1, chunk_size=10, scheduler="serial",
-                   progress=False)
+    run_montecarlo(load_study(cfg), out, 20, 1, chunk_size=10, scheduler="serial")
     return out
 
 

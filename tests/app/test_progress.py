@@ -1,12 +1,16 @@
 """Progress bars and messages go to standard error only when it is a terminal.
 
 Each long command runs with standard error piped, as in a log or CI job: no bar, no
-progress line. With a terminal (a pseudo-terminal here) the bar shows.
+progress line. With a terminal (a pseudo-terminal here) the bar shows. The library reports
+progress by one protocol, ``progress(done, total, message)`` (:mod:`chutedyn.base.progress`),
+which the command line prints as lines or draws as a bar.
 """
 
 from __future__ import annotations
 
+import argparse
 import fcntl
+import io
 import os
 import pty
 import struct
@@ -16,10 +20,48 @@ import termios
 
 import pytest
 
+import chutedyn
+from chutedyn.app.cli.common import progress_printer
+from chutedyn.base.progress import no_progress
 from mc_helpers import env, write_config
 
 #: What a tqdm bar or a progress line leaves on standard error.
 BAR_MARKS = ("%|", "it/s", "sample/s", "point/s", "\r")
+
+
+def test_the_library_reports_done_of_total(tmp_path):
+    from chutedyn.flight.comparison import compare
+    from chutedyn.montecarlo import load_study, run_montecarlo
+    from chutedyn.studies.apparent_mass import apparent_mass_effect
+
+    calls = []
+    apparent_mass_effect([chutedyn.preset("a"), chutedyn.preset("b")], multibody=False,
+                         progress=lambda *report: calls.append(report))
+    assert calls == [(1, 2, "a"), (2, 2, "b")]
+    calls.clear()
+    compare(models=(), progress=lambda *report: calls.append(report))
+    assert calls == [(0, 1, "linear periods over the riser length")]
+    calls.clear()
+    run_montecarlo(load_study(write_config(tmp_path)), tmp_path / "r.parquet", 12, 1,
+                   chunk_size=5, scheduler="serial",
+                   progress=lambda done, total, message: calls.append((done, total)))
+    assert calls == [(0, 12), (5, 12), (10, 12), (12, 12)]
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_the_command_line_prints_the_messages_on_a_terminal_only(monkeypatch):
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    say = progress_printer(argparse.Namespace(quiet=False))
+    say(0, 3, "stage 1/3: reading")
+    say(1, 3)  # no message: no line
+    assert sys.stderr.getvalue() == "  stage 1/3: reading\n"
+    assert progress_printer(argparse.Namespace(quiet=True)) is no_progress
+    monkeypatch.setattr(sys, "stderr", io.StringIO())  # not a terminal
+    assert progress_printer(argparse.Namespace(quiet=False)) is no_progress
 
 
 def _commands(tmp_path):

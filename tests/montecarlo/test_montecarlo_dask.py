@@ -38,7 +38,7 @@ def serial(tmp_path):
     """The uninterrupted serial run of the fast runner: the reference."""
     study = load_study(write_config(tmp_path, name="fast.toml"))
     run_montecarlo(study, tmp_path / "serial.parquet", N, SEED, chunk_size=33,
-                   scheduler="serial", progress=False)
+                   scheduler="serial")
     return ResultStore(tmp_path / "serial.parquet").read()
 
 
@@ -57,7 +57,7 @@ def test_two_dask_workers_give_the_serial_results(tmp_path, serial, capfd):
     study = load_study(write_config(tmp_path))
     with DaskProcesses(2) as cluster:
         report = run_montecarlo(study, tmp_path / "dask.parquet", N, SEED, chunk_size=CHUNK,
-                                scheduler=cluster.address, progress=False)
+                                scheduler=cluster.address)
     assert report.workers == 2 and report.computed == N
     _assert_complete_and_equal(ResultStore(tmp_path / "dask.parquet").read(), serial)
     _assert_quiet(capfd.readouterr().err)
@@ -103,8 +103,7 @@ def test_any_worker_may_die_at_any_moment(tmp_path, serial, signed_in, capfd, ki
         if moment == "start":
             killer.start()
         report = run_montecarlo(study, tmp_path / "killed.parquet", N, SEED, chunk_size=CHUNK,
-                                scheduler=scheduler, workers=2, progress=False,
-                                on_chunk=on_chunk)
+                                scheduler=scheduler, workers=2, on_chunk=on_chunk)
     assert len(killed) == 1 and killed[0] in started(signed_in)
     assert report.computed == N and len(written) == N // CHUNK
     _assert_complete_and_equal(ResultStore(tmp_path / "killed.parquet").read(), serial)
@@ -125,7 +124,7 @@ def test_the_first_worker_lost_after_another_joined(tmp_path, serial, signed_in,
                 first.wait(timeout=10)
 
         report = run_montecarlo(study, tmp_path / "joined.parquet", N, SEED, chunk_size=CHUNK,
-                                scheduler=cluster.address, progress=False, on_chunk=on_chunk)
+                                scheduler=cluster.address, on_chunk=on_chunk)
         assert cluster.workers[0].returncode == -signal.SIGKILL
     assert report.computed == N and len(started(signed_in)) == 2
     _assert_complete_and_equal(ResultStore(tmp_path / "joined.parquet").read(), serial)
@@ -156,7 +155,7 @@ def test_a_worker_lost_as_the_local_cluster_starts(tmp_path, serial, capfd, monk
     monkeypatch.setattr(cluster, "Client", KillingClient)
     study = load_study(write_config(tmp_path, runner="mc_helpers:SLOW"))
     report = run_montecarlo(study, tmp_path / "lost.parquet", N, SEED, chunk_size=CHUNK,
-                            scheduler="local", workers=2, progress=False)
+                            scheduler="local", workers=2)
     assert len(killed) == 1
     assert report.computed == N
     _assert_complete_and_equal(ResultStore(tmp_path / "lost.parquet").read(), serial)
@@ -222,7 +221,7 @@ def test_local_cluster_workers_run_without_profiler_and_trim_threshold(tmp_path)
     """The engine's own local cluster applies cluster.LOCAL_WORKERS in its workers."""
     out = tmp_path / "probe.parquet"
     run_montecarlo(load_study(write_config(tmp_path, runner="mc_helpers:PROBE")), out, 2, 1,
-                   scheduler="local", workers=1, progress=False)
+                   scheduler="local", workers=1)
     df = ResultStore(out).read()
     assert (df["status"] == "ok").all()
     assert (df["profiler [-]"] == 0.0).all() and (df["trim_threshold_set [-]"] == 0.0).all()
@@ -257,7 +256,7 @@ def test_the_local_cluster_serves_http_only_with_a_dashboard(tmp_path, capfd, da
 
     run_montecarlo(load_study(write_config(tmp_path)), tmp_path / "r.parquet", 20, 1,
                    chunk_size=10, scheduler="local", workers=2, dashboard=dashboard,
-                   progress=False, on_chunk=on_chunk)
+                   on_chunk=on_chunk)
     err = capfd.readouterr().err
     assert len(sockets) >= 5 and {ip for ip, _ in sockets} == {"127.0.0.1"}
     http = [port for (_, port), answers in sockets.items() if answers]

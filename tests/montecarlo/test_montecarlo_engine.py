@@ -20,7 +20,7 @@ def study(tmp_path):
 
 def _run(study, out, n=60, seed=11, **kw):
     kw.setdefault("chunk_size", 16)
-    return run_montecarlo(study, out, n, seed, scheduler="serial", progress=False, **kw)
+    return run_montecarlo(study, out, n, seed, scheduler="serial", **kw)
 
 
 def test_results_do_not_depend_on_the_chunk_size(tmp_path, study):
@@ -140,12 +140,12 @@ def test_bad_run_arguments(tmp_path, study, args, match):
     kw = {"samples": 10, "seed": 1, "chunk_size": 5, **args}
     with pytest.raises(ChutedynError, match=match):
         run_montecarlo(study, tmp_path / "a", kw.pop("samples"), kw.pop("seed"),
-                       scheduler="serial", progress=False, **kw)
+                       scheduler="serial", **kw)
 
 
 def test_unknown_scheduler(tmp_path, study):
     with pytest.raises(ChutedynError, match="scheduler"):
-        run_montecarlo(study, tmp_path / "a", 10, 1, scheduler="nowhere", progress=False)
+        run_montecarlo(study, tmp_path / "a", 10, 1, scheduler="nowhere")
 
 
 def test_pending_chunks_cover_the_gaps_exactly():

@@ -111,8 +111,7 @@ def test_drawn_input_out_of_range_is_a_sample_status_naming_it(tmp_path):
     below = 'altitude = { distribution = "uniform", low = "-50 ft", high = "-5 ft" }'
     cfg = tmp_path / "mc.toml"
     cfg.write_text(EXAMPLE.read_text().replace('altitude = "4500 ft"', below))
-    run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial",
-                   progress=False)
+    run_montecarlo(load_study(cfg), tmp_path / "r.parquet", 2, 1, scheduler="serial")
     status = ResultStore(tmp_path / "r.parquet").read()["status"]
     assert status.str.match(r"montecarlo.inputs.altitude = -[\d.]+ is not allowed: must be a "
                             r"finite number > 0").all()
@@ -146,9 +145,9 @@ def test_local_cluster_gives_the_serial_results(tmp_path):
     study = load_study(EXAMPLE)
     n = 8
     run_montecarlo(study, tmp_path / "serial.parquet", n, 7, chunk_size=3,
-                   scheduler="serial", progress=False)
+                   scheduler="serial")
     report = run_montecarlo(study, tmp_path / "local.parquet", n, 7, chunk_size=2,
-                            scheduler="local", workers=2, progress=False)
+                            scheduler="local", workers=2)
     assert report.workers == 2
     serial = ResultStore(tmp_path / "serial.parquet").read()
     local = ResultStore(tmp_path / "local.parquet").read()
@@ -274,7 +273,6 @@ def test_with_the_unsteady_term_added_45_of_the_first_100_samples_stop(tmp_path)
     added = multibody_runner("multibody-landing-added", OPTIONS.replace(unsteady_form="additive"),
                              SOLVER)
     study = _with_runner(load_study(EXAMPLE), added)
-    run_montecarlo(study, tmp_path / "added.parquet", 100, 1, scheduler="serial",
-                   progress=False)
+    run_montecarlo(study, tmp_path / "added.parquet", 100, 1, scheduler="serial")
     rows = ResultStore(tmp_path / "added.parquet").read()
     assert int((rows["status"] != "ok").sum()) == 45

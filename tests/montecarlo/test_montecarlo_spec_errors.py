@@ -123,8 +123,7 @@ def test_missing_section_names_the_scenario_file_not_the_distributions_file(tmp_
 def results(tmp_path_factory):
     d = tmp_path_factory.mktemp("mc")
     (d / "mc.toml").write_text(LINEAR)
-    run_montecarlo(load_study(d / "mc.toml"), d / "r.parquet", 20, 3, scheduler="serial",
-                   progress=False)
+    run_montecarlo(load_study(d / "mc.toml"), d / "r.parquet", 20, 3, scheduler="serial")
     return d / "r.parquet"
 
 

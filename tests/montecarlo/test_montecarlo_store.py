@@ -28,7 +28,7 @@ def runs(tmp_path_factory):
     for name, cfg, seed in (("clean", config, SEED), ("seed", config, SEED + 1),
                             ("study", other, SEED)):
         run_montecarlo(load_study(cfg), d / name, N, seed, chunk_size=CHUNK,
-                       scheduler="serial", progress=False)
+                       scheduler="serial")
     return d
 
 
@@ -153,7 +153,7 @@ def test_summarize_counts_the_samples_a_run_still_has_to_compute(runs, tmp_path)
 
     with pytest.raises(KeyboardInterrupt, match=f"16 of {N} samples saved"):
         run_montecarlo(study, tmp_path / "r", N, SEED, chunk_size=CHUNK, scheduler="serial",
-                       progress=False, on_chunk=stop)
+                       on_chunk=stop)
     assert summarize(tmp_path / "r").missing == N - 16
 
 

@@ -18,7 +18,7 @@ OUTPUTS = {"horizontal_speed": {"kind": "velocity"}, "max_swing_final": {"kind":
 def results(tmp_path_factory):
     d = tmp_path_factory.mktemp("mc")
     run_montecarlo(load_study(write_config(d)), d / "r.parquet", 120, 5, chunk_size=40,
-                   scheduler="serial", progress=False)
+                   scheduler="serial")
     return d / "r.parquet"
 
 
@@ -122,7 +122,7 @@ def test_a_constant_output_is_written_as_its_value_not_drawn(tmp_path, monkeypat
     (tmp_path / "calm.toml").write_text(text)
     out = tmp_path / "calm.parquet"
     run_montecarlo(load_study(tmp_path / "calm.toml"), out, 20, 1, chunk_size=20,
-                   scheduler="serial", progress=False)
+                   scheduler="serial")
     said = []
     real = plots._say_constant
 

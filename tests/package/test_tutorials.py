@@ -207,7 +207,7 @@ def check_your_own_cluster(text: str, tmp_path) -> None:
     (samples, failed), = grab(text, r"(\d+) samples, (\d+) failed")
     write_example("montecarlo", tmp_path / "study.toml")
     run_montecarlo(load_study(tmp_path / "study.toml"), tmp_path / "landing.parquet",
-                   samples=100, seed=1, scheduler="serial", progress=False)
+                   samples=100, seed=1, scheduler="serial")
     summary = summarize(tmp_path / "landing.parquet",
                         ["horizontal_speed>10ft/s", "max_swing_final>15deg"])
     assert (int(computed), int(samples), int(failed)) == (100, summary.samples, summary.failed)

@@ -1,4 +1,4 @@
 """The foundations every layer stands on: the exceptions, units, files, request limits,
-optional extras, the time-series results, numba's options and the plot style.
+optional extras, progress reports, the time-series results, numba's options and the plot style.
 Imports nothing else of chutedyn; the numeric core may import :mod:`.errors` and :mod:`.compiled`.
 """

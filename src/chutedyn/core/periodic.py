@@ -330,7 +330,8 @@ def continue_in_amplitude(f, start, phase: int, index: int, centre: float, ampli
         ``accept(orbit) -> str``: an empty string to go on, else the reason to stop there
         (e.g. the orbit leaves the model's range).
     progress : callable, optional
-        Called once per amplitude done.
+        ``progress(done, total, message)`` once per amplitude done (the protocol of
+        :mod:`chutedyn.base.progress`; a halved step adds one to ``total``).
     max_halvings : int
         How often a failed step is halved towards the last orbit before the continuation
         stops.
@@ -378,5 +379,5 @@ def continue_in_amplitude(f, start, phase: int, index: int, centre: float, ampli
         done.append(a)
         targets.pop(0)
         if progress is not None:
-            progress()
+            progress(len(orbits), len(orbits) + len(targets), f"amplitude {a:.6g}")
     return Branch(tuple(orbits), np.array(done), stop)

@@ -29,6 +29,7 @@ from chutedyn import __version__
 from chutedyn.base.errors import ChutedynError, named, setting
 from chutedyn.base.extras import require
 from chutedyn.base.limits import check_size
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.montecarlo.sampling import columns, evaluate_chunk
 from chutedyn.montecarlo.spec import Study
 from chutedyn.montecarlo.store import ResultStore, pending_chunks
@@ -115,16 +116,10 @@ def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
                             "cluster; a cluster started by hand serves its own")
 
 
-def _progress_bar(total, initial, enabled):
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, unit="sample", unit_scale=True, smoothing=0.05,
-                disable=not enabled, file=sys.stderr, dynamic_ncols=True)
-
-
 def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: int = 200,
                    scheduler: str = "local", workers: int | None = None,
-                   dashboard: bool = False, progress: bool = True, on_chunk=None) -> RunReport:
+                   dashboard: bool = False, progress: Progress = no_progress,
+                   on_chunk=None) -> RunReport:
     """Run (or continue) ``samples`` samples of ``study`` into the store ``out``.
 
     The parts already in ``out`` are checked first (:meth:`ResultStore.scan`): a damaged
@@ -150,8 +145,9 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
     dashboard : bool
         Open the local cluster's dashboard on 127.0.0.1 (its address is printed on
         standard error).
-    progress : bool
-        Show a progress bar (rate and ETA) on standard error.
+    progress : Progress, optional
+        ``progress(done, samples, "")`` as the run starts and after each part is written
+        (:mod:`chutedyn.base.progress`; the command line draws it as a bar).
     on_chunk : callable, optional
         ``on_chunk(start, stop)`` after each part is written (monitoring, tests).
 
@@ -179,13 +175,13 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
               file=sys.stderr)
     saved = done_before = found.count
     chunks = pending_chunks(found.ranges, samples, chunk_size)
-    bar = _progress_bar(samples, min(done_before, samples), progress)
+    progress(min(done_before, samples), samples, "")
 
     def write(start, stop, table):
         nonlocal saved
         store.write_part(table, start, stop)
         saved += stop - start
-        bar.update(stop - start)
+        progress(min(saved, samples), samples, "")
         if on_chunk is not None:
             on_chunk(start, stop)
 
@@ -199,8 +195,6 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *, chunk_size: in
             t1, threads = _run_dask(study, seed, chunks, scheduler, workers, dashboard, write)
     except KeyboardInterrupt:
         raise KeyboardInterrupt(f"{saved} of {samples} samples saved in {out}") from None
-    finally:
-        bar.close()
     t2 = time.perf_counter()
     computed = sum(b - a for a, b in chunks)
     return RunReport(str(out), samples, done_before, computed, len(chunks), t2 - t0, t2 - t1,

@@ -27,12 +27,12 @@ range of ``k_n``, the coefficient the swing feels most.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import readonly
 from chutedyn.base.units import from_si, unit_label
 
@@ -161,7 +161,7 @@ def _fit(scenario, model: str, on: bool, duration: float, notes: list):
 
 
 def apparent_mass_effect(scenarios, *, multibody: bool = True, duration: float = DURATION,
-                         progress: Callable[[str], None] | None = None) -> ApparentMassEffect:
+                         progress: Progress = no_progress) -> ApparentMassEffect:
     """The pendulum of each scenario without and with the canopies' apparent mass.
 
     Parameters
@@ -174,8 +174,8 @@ def apparent_mass_effect(scenarios, *, multibody: bool = True, duration: float =
         a run once compiled).
     duration : float
         Span of the fitted runs [s] (at least 3 pendulum periods are needed).
-    progress : callable, optional
-        Called with a label after each scenario's runs (a progress bar).
+    progress : Progress, optional
+        ``progress(done, total, name)`` after each scenario's runs (:mod:`chutedyn.base.progress`).
 
     Returns
     -------
@@ -197,7 +197,7 @@ def apparent_mass_effect(scenarios, *, multibody: bool = True, duration: float =
         raise ChutedynError("apparent_mass_effect needs at least one scenario")
     rows = {name: [] for name in COLUMNS}
     notes = []
-    for scenario in scenarios:
+    for done, scenario in enumerate(scenarios, 1):
         p = dumbbell_parameters(scenario, apparent_mass=True)
         m_axial, m_normal = apparent_masses(p)
         row = {"k_a": p.k_a, "k_n": p.k_n, "m_axial": m_axial, "m_normal": m_normal}
@@ -212,8 +212,7 @@ def apparent_mass_effect(scenarios, *, multibody: bool = True, duration: float =
                 else (math.nan, math.nan))
         for name in COLUMNS:
             rows[name].append(row[name])
-        if progress is not None:
-            progress(scenario.name or "scenario")
+        progress(done, len(scenarios), scenario.name or "scenario")
     return ApparentMassEffect(tuple(s.name for s in scenarios),
                               {k: np.array(v, dtype=float) for k, v in rows.items()},
                               float(duration), tuple(notes))

@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
@@ -48,6 +48,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError, ConfigError
 from chutedyn.base.limits import check_duration
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import readonly
 from chutedyn.base.units import from_si, unit_label
 from chutedyn.core import aerodynamics, cluster_contact, dynamics, pivot
@@ -817,7 +818,7 @@ class ClusterStudy:
 
 
 def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
-                  progress: Callable[[ClusterCase], None] | None = None,
+                  progress: Progress = no_progress,
                   cases: Iterable[ClusterCase] | None = None) -> ClusterStudy:
     """Run the study: every case of ``grid`` (or ``cases``) flown, measured and predicted.
 
@@ -827,8 +828,8 @@ def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
         Its capsule and canopies (per canopy), [flight], [riser], [cluster].
     grid : ClusterGrid, optional
         The design (default :class:`ClusterGrid`).
-    progress : callable, optional
-        Called with each case after it has run.
+    progress : Progress, optional
+        ``progress(done, total, case)`` after each case has run (:mod:`chutedyn.base.progress`).
     cases : iterable of ClusterCase, optional
         Instead of the grid's cases.
 
@@ -845,7 +846,6 @@ def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
         predicted.append(p)
         if h is not None:
             histories[case.key()] = h
-        if progress is not None:
-            progress(case)
+        progress(len(measured), len(todo), case.label)
     return ClusterStudy(base, grid, todo, tuple(measured), tuple(predicted),
                         MappingProxyType(histories), study_curves(base, grid))

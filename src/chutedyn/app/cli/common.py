@@ -9,6 +9,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, TqdmProgress, no_progress
 from chutedyn.model.presets import CASES, REALISTIC, preset
 
 if TYPE_CHECKING:
@@ -61,8 +62,9 @@ def progress_shown(args) -> bool:
         return False
 
 
-def progress_printer(args):
-    """A ``say(message)`` that prints a progress line on standard error, or does nothing.
+def progress_printer(args) -> Progress:
+    """A :class:`~chutedyn.base.progress.Progress` that prints each message as a line on
+    standard error, or does nothing (:func:`progress_shown`).
 
     Parameters
     ----------
@@ -71,16 +73,37 @@ def progress_printer(args):
 
     Returns
     -------
-    callable
-        ``say(message: str) -> None``; never writes to standard output.
+    Progress
+        ``say(done, total, message)``; prints ``message`` (when not empty), never on
+        standard output.
     """
     if not progress_shown(args):
-        return lambda message: None
+        return no_progress
 
-    def say(message: str) -> None:
-        print(f"  {message}", file=sys.stderr, flush=True)
+    def say(done: int, total: int, message: str = "") -> None:
+        if message:
+            print(f"  {message}", file=sys.stderr, flush=True)
 
     return say
+
+
+def progress_bar(args, **options) -> TqdmProgress:
+    """A :class:`~chutedyn.base.progress.TqdmProgress` on standard error, drawn only when
+    :func:`progress_shown`; close it with ``with``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``--quiet``).
+    **options
+        Further options of the bar (``desc``, ``unit``, ...; :class:`tqdm.tqdm`).
+
+    Returns
+    -------
+    TqdmProgress
+    """
+    return TqdmProgress(disable=not progress_shown(args), file=sys.stderr, dynamic_ncols=True,
+                        **options)
 
 
 def print_written(paths) -> None:

@@ -87,14 +87,14 @@ def run(args):
     if args.plot:
         output_folder(args.plot, "--plot", create=False)
     stages = 3 if args.plot else 2
-    say(f"stage 1/{stages}: reading {args.data}")
+    say(0, stages, f"stage 1/{stages}: reading {args.data}")
     trajectory = read_trajectory(args.data, column_map(args))
-    say(f"stage 2/{stages}: swing fit, pivot search"
+    say(1, stages, f"stage 2/{stages}: swing fit, pivot search"
         + (", model inversion" if scenario is not None else ""))
     result = identify(trajectory, scenario)
     d = result.to_dict(args.units)
     if args.plot:
-        say(f"stage 3/{stages}: figures")
+        say(2, stages, f"stage 3/{stages}: figures")
     paths = write_plots(result, args.plot, args.units) if args.plot else []
     if args.format == "json":
         if paths:

@@ -149,8 +149,8 @@ def run(args):
         for cycle in (c for c in result.cycles if c.stable):
             runs = []
             for layout in LAYOUTS:
-                say(f"multibody ({layout}) on the {math.degrees(cycle.swing_amplitude):.2f} "
-                    "deg cycle")
+                say(LAYOUTS.index(layout), len(LAYOUTS), f"multibody ({layout}) on the "
+                    f"{math.degrees(cycle.swing_amplitude):.2f} deg cycle")
                 try:
                     runs.append(multibody_on_cycle(scenario, args.aero, cycle, layout=layout,
                                                    unsteady_form=args.unsteady_form))

@@ -18,7 +18,7 @@ from chutedyn.app.cli.common import (
     add_units_option,
     dumps_json,
     print_written,
-    progress_shown,
+    progress_bar,
     whole_number,
 )
 from chutedyn.base.errors import ChutedynError
@@ -111,10 +111,11 @@ def _run(args):
         raise ChutedynError(f"--limit is an option of '{SUMMARIZE}'")
     study = load_study(args.config, args.distributions)
     try:
-        report = run_montecarlo(study, args.out, args.samples, args.seed,
-                                chunk_size=args.chunk_size, scheduler=args.scheduler,
-                                workers=args.workers, dashboard=args.dashboard,
-                                progress=progress_shown(args))
+        with progress_bar(args, unit="sample", unit_scale=True, smoothing=0.05) as bar:
+            report = run_montecarlo(study, args.out, args.samples, args.seed,
+                                    chunk_size=args.chunk_size, scheduler=args.scheduler,
+                                    workers=args.workers, dashboard=args.dashboard,
+                                    progress=bar)
     except KeyboardInterrupt as exc:
         saved = f", {exc}" if str(exc) else ""
         again = shlex.join(["chutedyn", *args.argv])

@@ -89,7 +89,7 @@ def run(args):
 
         ModelOptions(aero=args.limit_cycle_aero)
         lc_scenario = load_scenario(args.limit_cycle)
-        say(f"limit cycles of {args.limit_cycle}")
+        say(0, 1, f"limit cycles of {args.limit_cycle}")
         cycles = limit_cycles(lc_scenario, args.limit_cycle_aero, follow=False,
                               unsteady_form=args.limit_cycle_unsteady_form)
     result = compare(scenario, models=models, amplitude=amplitude, observations=table,
@@ -98,7 +98,7 @@ def run(args):
     if args.figures:
         from chutedyn.flight.comparison.plots import write_figures
 
-        say("figures")
+        say(0, 1, "figures")
         paths = write_figures(result, args.figures, args.units, flag="--figures")
     if args.format == "json":
         print(dumps_json({**result.to_dict(args.units),

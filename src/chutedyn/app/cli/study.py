@@ -12,6 +12,7 @@ from chutedyn.app.cli.common import (
     dumps_json,
     positive_float,
     print_written,
+    progress_bar,
     progress_shown,
     scenario_from_args,
 )
@@ -314,8 +315,6 @@ def _clusters_grid(args, scenario):
 
 def run_clusters(args):
     """``study clusters``: the two- vs three-canopy mechanism study."""
-    from tqdm import tqdm
-
     from chutedyn.base.files import check_table_path
     from chutedyn.studies.clusters import cluster_study
     from chutedyn.studies.output import write_study_table
@@ -325,18 +324,12 @@ def run_clusters(args):
     path = output_file(check_table_path(args.out), "--out", create=False) if args.out else None
     folder = output_folder(args.figures, "--figures", create=False) if args.figures else None
     total = len(grid.cases())
-    bar = tqdm(total=total, desc="cluster runs", unit="run", file=sys.stderr,
-               disable=not progress_shown(args), dynamic_ncols=True)
-    done = []
-
-    def progress(case):
-        done.append(case)
-        bar.update()
-
+    bar = progress_bar(args, desc="cluster runs", unit="run")
+    bar(0, total)
     try:
-        study = cluster_study(scenario, grid, progress=progress)
+        study = cluster_study(scenario, grid, progress=bar)
     except KeyboardInterrupt:
-        raise KeyboardInterrupt(f"interrupted after {len(done)} of {total} runs; nothing "
+        raise KeyboardInterrupt(f"interrupted after {bar.done} of {total} runs; nothing "
                                 "written") from None
     finally:
         bar.close()
@@ -390,7 +383,6 @@ def _clusters_summary(study) -> str:
 def run_apparent_mass(args):
     """``study apparent-mass``: the effect of the canopies' apparent mass."""
     import numpy as np
-    from tqdm import tqdm
 
     from chutedyn.model.presets import CASES, preset
     from chutedyn.studies.apparent_mass import (
@@ -404,12 +396,12 @@ def run_apparent_mass(args):
     scenarios = ([scenario_from_args(args)] if args.config or args.case
                  else [preset(c) for c in CASES])
     out = output_folder(args.out, "--out", create=False)
-    bar = tqdm(total=len(scenarios), desc="apparent mass", unit="scenario",
-               disable=not progress_shown(args), file=sys.stderr, dynamic_ncols=True)
+    bar = progress_bar(args, desc="apparent mass", unit="scenario")
+    bar(0, len(scenarios))
     try:
         effect = apparent_mass_effect(scenarios, multibody=not args.no_multibody,
                                       duration=args.duration or DURATION,
-                                      progress=lambda name: bar.update())
+                                      progress=bar)
     finally:
         bar.close()
     sweep = normal_coefficient_sweep(scenarios, np.linspace(0.0, 1.0, 41))

@@ -18,6 +18,7 @@ from chutedyn.app.reproduce.sec4a import sec4a_responses
 from chutedyn.app.reproduce.sec4b import sec4b_runs
 from chutedyn.app.reproduce.table3 import table3_frame, table3_markdown
 from chutedyn.base.files import output_folder, write_text, written
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.units import ureg
 from chutedyn.linear.analysis import analyze
 from chutedyn.model.presets import preset
@@ -47,7 +48,7 @@ NOTES = [
 ]
 
 
-def reproduce(out_dir, *, t_end: float = 60.0, progress=None) -> dict:
+def reproduce(out_dir, *, t_end: float = 60.0, progress: Progress = no_progress) -> dict:
     """Write Table 3, Figs. 4-10 and the report into ``out_dir``; return the paths.
 
     Parameters
@@ -56,9 +57,10 @@ def reproduce(out_dir, *, t_end: float = 60.0, progress=None) -> dict:
         Output folder (created if needed).
     t_end : float
         Time span of Figs. 4-10 [s].
-    progress : callable, optional
-        ``progress(message)`` is called before each stage and each figure
-        (``"fig 7/9: Fig. 10"``); the command line prints it on standard error.
+    progress : Progress, optional
+        ``progress(done, total, message)`` before each stage and each figure
+        (:mod:`chutedyn.base.progress`), the message as ``"fig 7/9: Fig. 10"``; the command
+        line prints it on standard error.
 
     Returns
     -------
@@ -66,9 +68,12 @@ def reproduce(out_dir, *, t_end: float = 60.0, progress=None) -> dict:
         ``{"table3_csv", "table3_md", "figures": {num: path}, "report_md", "report_html",
         "findings"}``.
     """
-    say = progress or (lambda message: None)
     total = len(FIGURES) + len(FIGURES_SEC4B)
     count = iter(range(1, total + 1))
+    steps = iter(range(total + 3))  # the figures, Sec. IV.A, Sec. IV.B and the report
+
+    def say(message):
+        progress(next(steps), total + 3, message)
 
     def draw_one(num, draw, data):
         say(f"fig {next(count)}/{total}: Fig. {num}")

@@ -28,12 +28,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import TimeSeries, readonly
 from chutedyn.base.units import from_si, unit_label
 from chutedyn.flight.comparison.observations import Observation, ObservationTable, load_observations
@@ -395,7 +396,7 @@ def fly_swing(scenario: Scenario, model: str, amplitude: float, *,
 def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT_MODELS,
             amplitude: float | None = None, observations: ObservationTable | None = None,
             options: ModelOptions | None = None, cycles=None,
-            progress: Callable[[str], None] | None = None) -> FlightTestComparison:
+            progress: Progress = no_progress) -> FlightTestComparison:
     """chutedyn's predictions beside the published observations (module docstring).
 
     Parameters
@@ -414,8 +415,8 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
     cycles : LimitCycles, optional
         :func:`chutedyn.stability.limitcycle.limit_cycles` of a scenario: each stable cycle's swing
         amplitude and period are added as a predicted amplitude.
-    progress : callable, optional
-        Called with a short message before each step.
+    progress : Progress, optional
+        ``progress(done, total, message)`` before each step (:mod:`chutedyn.base.progress`).
 
     Returns
     -------
@@ -427,7 +428,6 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
         On an unknown model, an amplitude not allowed, a scenario a model cannot fly, or
         a run that does not swing through a whole period.
     """
-    say = progress or (lambda message: None)
     models = tuple(models)
     for m in models:
         if m not in MODELS:
@@ -452,7 +452,7 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
     name = scenario.name or "scenario"
     T_obs = observed_period.value if observed_period is not None else math.nan
 
-    say("linear periods over the riser length")
+    progress(0, 1 + len(models), "linear periods over the riser length")
     L = scenario.system.riser_length * np.linspace(*RISER_RANGE, RISER_POINTS)
     curves = [period_curve(preset(c), f"case {c}", L, T_obs) for c in PERIOD_CASES
               if c != name]
@@ -460,8 +460,9 @@ def compare(scenario: Scenario | None = None, *, models: Sequence[str] = DEFAULT
                                L, T_obs))
 
     runs = []
-    for m in models:
-        say(f"{m}: a swing of {math.degrees(amplitude):.3g} deg and a run without one")
+    for done, m in enumerate(models, 1):
+        progress(done, 1 + len(models),
+                 f"{m}: a swing of {math.degrees(amplitude):.3g} deg and a run without one")
         runs.append(fly_swing(scenario, m, float(amplitude), options=options))
 
     amps = []

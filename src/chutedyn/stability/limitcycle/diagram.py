@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.model.params import Scenario
 from chutedyn.stability.limitcycle.family import PARAMETERS, Family
 from chutedyn.stability.limitcycle.search import (
@@ -93,7 +94,8 @@ def _range(family: Family, branches: dict, parameter: str):
 
 
 def bifurcation(scenario: Scenario, aero: str, parameter: str, cycles: LimitCycles, *,
-                apparent_mass: bool = False, simulate: bool = True, progress=None) -> Diagram:
+                apparent_mass: bool = False, simulate: bool = True,
+                progress: Progress = no_progress) -> Diagram:
     """The bifurcation diagram of one parameter (module docstring).
 
     Parameters
@@ -110,49 +112,51 @@ def bifurcation(scenario: Scenario, aero: str, parameter: str, cycles: LimitCycl
         As ``cycles`` was computed.
     simulate : bool
         Whether to run the simulation points.
-    progress : callable, optional
-        ``progress(message)`` after each family and simulation.
+    progress : Progress, optional
+        ``progress(done, total, message)`` after each family and simulation
+        (:mod:`chutedyn.base.progress`).
 
     Returns
     -------
     Diagram
     """
-    say = progress or (lambda message: None)
+    families = 0 if parameter == "damping_total" else len(cycles.cycles)
     family = Family(scenario, aero, parameter, apparent_mass, cycles.unsteady_form)
     if parameter == "damping_total":
         branches = dict(cycles.branches)
     else:
         branches = {}
-        for cycle in cycles.cycles:
+        for done, cycle in enumerate(cycles.cycles, 1):
             start = (np.array(cycle.start), cycle.period, family.value)
             a = math.degrees(cycle.swing_amplitude)
             _, down = family_branch(family, start, _grid(a, FIRST))
             _, up = family_branch(family, start, _grid(a, LARGEST))
             branches[family_label(cycle)] = tuple(reversed(down)) + up
-            say(f"{parameter}: family through the {a:.1f} deg cycle, {len(down) + len(up)} "
-                "cycles")
+            progress(done, families, f"{parameter}: family through the {a:.1f} deg cycle, "
+                     f"{len(down) + len(up)} cycles")
     points = []
     if simulate:
-        for v in _range(family, branches, parameter):
+        values = _range(family, branches, parameter)
+        for done, v in enumerate(values, families + 1):
             for theta_0 in np.radians(SIMULATION_STARTS):
                 s = settle(family, float(v), float(theta_0), cycles.trim_period, rtol=1e-8)
                 points.append(SimulationPoint(float(v), float(theta_0), s.outcome,
                                               s.swing_amplitude, s.period))
-            say(f"{parameter}: simulations at {v:.4g}")
+            progress(done, families + len(values), f"{parameter}: simulations at {v:.4g}")
     return Diagram(parameter, family.value, branches, tuple(points))
 
 
 def bifurcations(scenario: Scenario, aero: str, parameters, cycles: LimitCycles, *,
                  apparent_mass: bool = False, simulate: bool = True, workers: int | None = None,
-                 progress=None) -> list[Diagram]:
+                 progress: Progress = no_progress) -> list[Diagram]:
     """:func:`bifurcation` of each of ``parameters``, in that order, computed in up to
     ``workers`` processes (default: one per parameter, at most the machine's cores); the
-    diagrams are independent of one another."""
+    diagrams are independent of one another; ``progress`` (:mod:`chutedyn.base.progress`)
+    counts each diagram's steps in one process, the diagrams done in several."""
     import os
     from concurrent.futures import ProcessPoolExecutor, as_completed
     from multiprocessing import get_context
 
-    say = progress or (lambda message: None)
     parameters = list(parameters)
     n = min(len(parameters), workers or os.cpu_count() or 1)
     if n <= 1:
@@ -165,5 +169,5 @@ def bifurcations(scenario: Scenario, aero: str, parameters, cycles: LimitCycles,
                 for name in parameters}
         for job in as_completed(jobs):
             out[jobs[job]] = job.result()
-            say(f"diagram of {jobs[job]} done ({len(out)} of {len(parameters)})")
+            progress(len(out), len(parameters), f"diagram of {jobs[job]} done")
     return [out[name] for name in parameters]

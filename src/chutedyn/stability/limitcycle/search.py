@@ -29,6 +29,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.core import dumbbell_rhs, harmonic_balance, periodic
 from chutedyn.model.aero_tables import DEFAULT_AERO
 from chutedyn.model.options import DEFAULT_UNSTEADY_FORM
@@ -360,7 +361,8 @@ def _estimate(family: Family, cycle: Cycle, value: float) -> Estimate:
 
 def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass: bool = False,
                  starts=STARTS, periods: float = 30.0, follow: bool = True,
-                 progress=None, unsteady_form: str = DEFAULT_UNSTEADY_FORM) -> LimitCycles:
+                 progress: Progress = no_progress,
+                 unsteady_form: str = DEFAULT_UNSTEADY_FORM) -> LimitCycles:
     """The limit cycles of a scenario's nonlinear dumbbell (module docstring).
 
     Parameters
@@ -381,8 +383,8 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
     follow : bool
         Follow the family of each cycle found by settling (step 3: its unstable partner,
         the folds, the diagram in the damping); most of the time of a run.
-    progress : callable, optional
-        ``progress(message)`` after each step.
+    progress : Progress, optional
+        ``progress(done, total, message)`` after each step (:mod:`chutedyn.base.progress`).
     unsteady_form : {"lag", "additive"}
         Form of the canopy's unsteady term (:class:`chutedyn.model.options.ModelOptions`).
 
@@ -397,7 +399,6 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
         :func:`chutedyn.simulation.dumbbell.dumbbell_parameters`) or its trim has no oscillatory
         mode.
     """
-    say = progress or (lambda message: None)
     family = Family(scenario, aero, "damping_total", apparent_mass, unsteady_form)
     value = family.value
     trim = family.trim
@@ -413,7 +414,7 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
     branches[ABOUT_TRIM] = hopf_cycles
     from_trim = crossings(family, hopf, value)
     cycles += from_trim
-    say(f"family from the trim: {len(hopf.orbits)} cycles ({hopf.stop})")
+    progress(1, 1 + len(starts), f"family from the trim: {len(hopf.orbits)} cycles ({hopf.stop})")
     settling = []
     for theta_0 in np.radians(np.asarray(starts, dtype=float)):
         s = settle(family, value, float(theta_0), trim_period, periods)
@@ -435,7 +436,8 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
                         for d in crossings(family, b, value):
                             if not any(_same(d, e) for e in cycles):
                                 cycles.append(d)
-        say(f"settling from {math.degrees(theta_0):g} deg: {s.outcome}")
+        progress(1 + len(settling), 1 + len(starts),
+                 f"settling from {math.degrees(theta_0):g} deg: {s.outcome}")
     cycles.sort(key=lambda c: c.swing_amplitude)
     basin = None
     if mode.growth < 0:
