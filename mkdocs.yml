@@ -189,4 +189,5 @@ nav:
           - chutedyn.app: api/app/index.md
           - chutedyn.app.examples: api/app/examples.md
           - chutedyn.app.explorer: api/app/explorer.md
+          - chutedyn.app.explorer_model: api/app/explorer_model.md
           - chutedyn.app.reproduce: api/app/reproduce/index.md

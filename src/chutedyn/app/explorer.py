@@ -5,85 +5,56 @@ A Panel application: the scenario's inputs as fields with units, the linear anal
 and the paper's Table 3 beside it, the closed-form response of Sec. IV.A
 (:func:`chutedyn.linear.response.closed_form_response`) with a swinging sketch of the system, a
 multibody run against the dumbbell on demand (:func:`chutedyn.simulate`) and downloads of
-the scenario (TOML) and the plotted data (CSV). Every number comes from those functions; a
-field's input is checked by :func:`chutedyn.model.config.scenario_from_dict`, whose message is
-shown beside it. Needs the ``explore`` extra (Panel).
+the scenario (TOML) and the plotted data (CSV). What the page shows, and every check of a
+field, comes from its view-model, :class:`chutedyn.app.explorer_model.ExplorerModel`; this
+module builds the widgets and plots and binds them to it. Needs the ``explore`` extra
+(Panel).
 """
 
 from __future__ import annotations
 
 import asyncio
+import functools
 import html
 import io
-import math
 import time
-import tomllib
-import warnings
+from contextlib import contextmanager
 
-import numpy as np
-
-from chutedyn.base.errors import ChutedynError, ChutedynWarning
-from chutedyn.base.limits import check_duration
-from chutedyn.base.units import format_si, from_si, parse_quantity
-from chutedyn.linear.analysis import analyze
-from chutedyn.linear.response import closed_form_response
-from chutedyn.model.config import scenario_from_dict, scenario_to_toml
-from chutedyn.model.options import InitialCondition
-from chutedyn.model.presets import CASES, TABLE3, preset
-from chutedyn.simulation.simulate import simulate
-from chutedyn.stability.modes import modal_analysis
-
-#: The fields of the page: ``(section, key, label)``; the unit is the scenario file's.
-FIELDS = (
-    ("system", "parachute_count", "N_p, parachute count"),
-    ("system", "reference_area", "S_ref, reference area"),
-    ("system", "riser_length", "L, riser length"),
-    ("system", "capsule_weight", "W_L, capsule weight"),
-    ("system", "parachute_dry_weight", "W_C, parachute weight"),
-    ("system", "parachute_mass", "m_C, parachute mass"),
-    ("aero", "axial_force_coefficient", "C_A"),
-    ("aero", "normal_force_slope", "C_N_alpha"),
-    ("aero", "damping_total", "(C_N_alpha_dot)_tot"),
-    ("aero", "trim_angle", "alpha_0, trim angle"),
-    ("flight", "airspeed", "V_inf, airspeed"),
-    ("cluster", "flyout_angle", "psi, flyout angle"),
+from chutedyn.app.explorer_model import (
+    ACCELERATIONS,
+    FIELDS,
+    POINTS,
+    SLOPE_RANGE,
+    ExplorerModel,
+    in_units,
 )
-
-#: Rows of the analysis table (keys of ``LinearAnalysis.to_dict``).
-ROWS = ("L_L", "R_L", "R_C", "omega_n", "b", "zeta", "omega_d", "period", "q_inf")
-
-#: Acceleration columns of Figs. 4-9.
-ACCELERATIONS = ("a_Q_b1", "a_Q_b3", "a_PL_b1", "a_PL_b3", "a_PC_b1", "a_PC_b3")
-
-#: Points whose trajectories Fig. 10 draws.
-POINTS = ("PL", "Q", "PC")
+from chutedyn.base.errors import ChutedynError
+from chutedyn.base.units import DEFAULT_UNITS
+from chutedyn.model.presets import CASES
 
 #: Line colours: Okabe and Ito's colour-blind-safe set (blue, vermillion, bluish green,
 #: orange, reddish purple, black), no two alike.
 COLORS = ("#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#000000")
 
-#: The multibody run's status once the inputs have changed since the run.
-EARLIER = ("<span class='mb-earlier'>the plots are of a run of earlier inputs: run again for "
-           "these</span>")
+#: How the sketch draws its points, by name: (size, colour).
+SKETCH_STYLE = {"capsule P_L": (22, "#444"), "pivot Q": (12, "#d62728"),
+                "canopy": (30, "#ff7f0e")}
 
-#: The multibody run's status while an input is invalid.
-NOT_RUN = "<span class='mb-invalid'>an input is invalid: not run</span>"
+#: Colour of a message that refuses a value, and of a warning.
+ERROR_COLOR, WARNING_COLOR = "#b00020", "#8a5a00"
 
-#: Start altitude of the multibody run [m] (4500 ft, the shipped Monte Carlo example's).
-START_ALTITUDE = 1371.6
-
-
-def _split(raw):
-    """``"235 ft"`` -> ``("235", "ft")``; a bare number -> ``(str(number), "")``."""
-    text = str(raw).strip()
-    number, _, unit = text.partition(" ")
-    return number, unit.strip()
+#: The multibody runs' lines: source name -> (legend, colour, dash).
+RUN_LINES = {"swing_mb": ("multibody", COLORS[0], "solid"),
+             "swing_db": ("dumbbell", COLORS[1], "dashed"),
+             "v1_mb": ("v_PL_n1 multibody", COLORS[0], "solid"),
+             "v3_mb": ("v_PL_n3 multibody", COLORS[2], "solid"),
+             "v1_db": ("v_PL_n1 dumbbell", COLORS[0], "dashed"),
+             "v3_db": ("v_PL_n3 dumbbell", COLORS[2], "dashed")}
 
 
 def _batched(method):
     """Run a callback with the page's document unlocked and its changes sent together (the
     plots' Bokeh data sources are changed from Panel callbacks)."""
-    import functools
 
     @functools.wraps(method)
     def wrapper(self, *args, **kwargs):
@@ -94,17 +65,21 @@ def _batched(method):
     return wrapper
 
 
-def _fmt(value) -> str:
-    """A number to five significant digits, or a dash where there is none."""
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        return "\u2014"
-    return f"{value:.5g}" if math.isfinite(value) else "\u2014"
+def _figure(title, x, y, **kw):
+    """A Bokeh figure of the page's size with its tools."""
+    from bokeh.plotting import figure
+
+    return figure(title=title, x_axis_label=x, y_axis_label=y, height=260, width=460,
+                  tools="pan,wheel_zoom,box_zoom,reset,save", **kw)
+
+
+def _escape(text: str) -> str:
+    return html.escape(text, quote=False)
 
 
 class Explorer:
-    """One open page (a browser tab) of ``chutedyn explore``.
+    """One open page (a browser tab) of ``chutedyn explore``: the widgets of an
+    :class:`~chutedyn.app.explorer_model.ExplorerModel`.
 
     Parameters
     ----------
@@ -114,138 +89,57 @@ class Explorer:
         The preset it is, for the Table 3 column and the preset picker.
     units : {"us", "si"}
         The starting unit system.
+
+    Attributes
+    ----------
+    model : ExplorerModel
+        What the page shows.
+    page : panel.Row
+        The page's layout.
     """
 
-    def __init__(self, scenario, case=None, units="us"):
+    def __init__(self, scenario, case=None, units=DEFAULT_UNITS):
         import panel as pn
 
         self.pn = pn
-        self.start, self.start_case = scenario, case
-        self.units = units
-        self.scenario, self.case = scenario, case
-        self.doc = self._document(scenario)
-        self.multibody = None
-        self.valid = True
-        self._build()
-        self._load(scenario, case)
+        self.model = ExplorerModel(scenario, case, units)
+        self._muted = False
+        controls = self._build_controls()
+        results = self._build_response()
+        runs = self._build_runs()
+        self.page = pn.Row(controls, pn.Column(*results, runs), css_classes=["explorer"])
+        self._show_fields(time.perf_counter())
 
-    # --- the scenario ------------------------------------------------------------------
-    def _document(self, scenario) -> dict:
-        return tomllib.loads(scenario_to_toml(scenario, self.units))
-
-    def _read_fields(self):
-        """The scenario of the fields (validated), or ``None`` with the message shown beside
-        the field and the results cleared (:meth:`_show_invalid`). Plausibility warnings
-        (:class:`~chutedyn.base.errors.ChutedynWarning`) are shown beside their fields."""
-        doc = {sec: dict(table) for sec, table in self.doc.items()}
-        empty = None
-        for (sec, key, _), (inp, unit, _) in zip(FIELDS, self.widgets, strict=True):
-            if sec in doc:
-                text = inp.value.strip()
-                doc[sec][key] = f"{text} {unit}" if unit else text
-                if not text and empty is None:
-                    empty = (f"explore: {sec}.{key} = {text!r} ({self._label(sec, key, unit)}) "
-                             f"is empty: enter a number" + (f" in {unit}" if unit else ""))
-        for _, _, err in self.widgets:
-            err.object = ""
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always", ChutedynWarning)
-            try:
-                if empty:
-                    raise ChutedynError(empty)
-                scenario = scenario_from_dict(doc, source="explore", name=self.scenario.name)
-            except ChutedynError as exc:
-                message = str(exc)
-                shown = html.escape(message, quote=False)
-                self.status.object = (
-                    "<span class='invalid-status' style='color: #b00020'>an input is invalid"
-                    " (its message is beside it)</span>" if self._beside_field(message, shown)
-                    else shown)
-                self._show_invalid(message)
-                return None
-        for w in caught:
-            if issubclass(w.category, ChutedynWarning):
-                text = str(w.message)
-                self._beside_field(text, f"<span class='field-warning' style='color: #8a5a00'>"
-                                         f"warning: {html.escape(text, quote=False)}</span>")
-        return scenario
-
-    def _beside_field(self, message: str, shown: str) -> bool:
-        """Show ``shown`` beside the field(s) that ``message`` names; whether one did."""
-        found = False
-        for (sec, key, _), (_, _, err) in zip(FIELDS, self.widgets, strict=True):
-            if message.startswith(f"{sec}.{key} ") or f": {sec}.{key} " in message:
-                err.object = shown if not err.object else f"{err.object}<br>{shown}"
-                found = True
-        return found
-
-    def _show_invalid(self, message: str):
-        """Clear every result: none is for the fields as they stand (``message`` says why),
-        until a valid value is entered (:meth:`_redraw` draws them again)."""
-        self.valid = False
-        self.analysis.object = (
-            "<div class='invalid' style='color: #b00020'><b>No results</b> for these inputs: "
-            f"{html.escape(message, quote=False)}.<br>Correct the field to see the results "
-            "again.</div>")
-        self.src_theta.data = {"t": [], "theta": []}
-        self.src_acc.data = {"t": [], **{c: [] for c in ACCELERATIONS}}
-        self.src_traj.data = {k: [] for k in self.src_traj.data}
-        self.src_sketch.data = {"x": [], "z": []}
-        self.src_points.data = {k: [] for k in self.src_points.data}
-        self.time_text.object = ""
-        for w in (self.download_toml, self.download_csv, self.mb_button):
-            w.disabled = True
-        self.mb_status.object = NOT_RUN
-
-    def _load(self, scenario, case):
-        """Show ``scenario`` in the fields and redraw everything."""
-        self.scenario, self.case = scenario, case
-        if case:
-            self._preset_case, self._preset_toml = case, scenario_to_toml(preset(case), "si")
-        elif not hasattr(self, "_preset_case"):
-            self._preset_case, self._preset_toml = None, ""
-        self.doc = self._document(scenario)
-        self._quiet = True
-        widgets = []
-        for (sec, key, _), (inp, _, err) in zip(FIELDS, self.widgets, strict=True):
-            present = sec in self.doc
-            number, unit = _split(self.doc[sec][key]) if present else ("", "")
-            inp.value = number
-            inp.disabled = not present
-            inp.label = self._label(sec, key, unit)
-            err.object = ""
-            widgets.append((inp, unit, err))
-        self.widgets = widgets
-        self.cna_slider.value = min(max(float(scenario.aero.normal_force_slope), 0.0), 2.0)
-        self.preset_select.value = case or "custom"
-        self._quiet = False
-        self._redraw()
-
-    def _label(self, sec, key, unit):
-        label = dict(((s, k), lab) for s, k, lab in FIELDS)[(sec, key)]
-        return f"{label} [{unit}]" if unit else label
+    @contextmanager
+    def _quiet(self):
+        """Set widgets from the model without their callbacks acting on it."""
+        self._muted = True
+        try:
+            yield
+        finally:
+            self._muted = False
 
     # --- the page ------------------------------------------------------------------------
-    def _build(self):
+    def _build_controls(self):
+        """The scenario's column: preset, Reset, units, the fields, the slider, downloads."""
         pn = self.pn
-        self.widgets = []
-        rows = []
+        self.inputs, self.errors, rows = {}, {}, []
         for _sec, key, label in FIELDS:
             inp = pn.widgets.TextInput(label=label, width=170,
                                        css_classes=["field", f"field-{key}"])
             err = pn.pane.HTML("", css_classes=["field-error", f"error-{key}"],
-                               styles={"color": "#b00020", "font-size": "12px"},
+                               styles={"color": ERROR_COLOR, "font-size": "12px"},
                                sizing_mode="stretch_width")
             inp.param.watch(self._on_field, "value")
-            self.widgets.append((inp, "", err))
+            self.inputs[key], self.errors[key] = inp, err
             rows.append(pn.Row(inp, err, sizing_mode="stretch_width"))
         self.cna_slider = pn.widgets.FloatSlider(
-            label="C_N_alpha [1/rad]", start=0.0, end=2.0, step=0.01, value=0.3, width=330,
-            css_classes=["cna-slider"])
+            label="C_N_alpha [1/rad]", start=SLOPE_RANGE[0], end=SLOPE_RANGE[1], step=0.01,
+            value=self.model.slope, width=330, css_classes=["cna-slider"])
         self.cna_slider.param.watch(self._on_slider, "value")
         self.units_switch = pn.widgets.RadioButtonGroup(
-            options={"US (ft, lbf, slug)": "us", "SI (m, N, kg)": "si"}, value=self.units,
-            color="primary", variant="outline", css_classes=["units"])
+            options={"US (ft, lbf, slug)": "us", "SI (m, N, kg)": "si"},
+            value=self.model.units, color="primary", variant="outline", css_classes=["units"])
         self.units_switch.param.watch(self._on_units, "value")
         self.preset_select = pn.widgets.Select(
             label="Preset (Table 3 case)", options=["custom", *CASES], value="custom",
@@ -253,43 +147,48 @@ class Explorer:
         self.preset_select.param.watch(self._on_preset, "value")
         self.reset_button = pn.widgets.Button(label="Reset", css_classes=["reset"], width=80)
         self.reset_button.on_click(self._on_reset)
+        download = pn.widgets.FileDownload
+        self.download_toml = download(
+            callback=lambda: io.StringIO(self.model.scenario_file()), filename="scenario.toml",
+            label="Scenario (TOML)", css_classes=["download-toml"], color="light")
+        self.download_csv = download(
+            callback=lambda: io.StringIO(self.model.response_file()), filename="response.csv",
+            label="Plotted data (CSV)", css_classes=["download-csv"], color="light")
+        return pn.Column(
+            pn.pane.Markdown("### Scenario"), pn.Row(self.preset_select, self.reset_button),
+            self.units_switch, *rows, self.cna_slider,
+            pn.Row(self.download_toml, self.download_csv), width=560)
+
+    def _build_response(self):
+        """The analysis table, the closed-form response's plots and the sketch."""
+        pn = self.pn
+        from bokeh.models import ColumnDataSource, Range1d
+
         # fixed sizes: new text in them does not lay the page out again
         self.status = pn.pane.HTML("", css_classes=["status"], width=520, height=40)
         self.analysis = pn.pane.HTML("", css_classes=["analysis"], width=520, height=275)
-
-        from bokeh.models import ColumnDataSource, Range1d
-        from bokeh.plotting import figure
-
-        def fig(title, x, y, **kw):
-            f = figure(title=title, x_axis_label=x, y_axis_label=y, height=260, width=460,
-                       tools="pan,wheel_zoom,box_zoom,reset,save", **kw)
-            return f
-
         self.src_theta = ColumnDataSource({"t": [], "theta": []})
-        self.fig_theta = fig("theta(t), Sec. IV.A", "t [s]", "theta [deg]")
+        self.fig_theta = _figure("theta(t), Sec. IV.A", "t [s]", "theta [deg]")
         self.fig_theta.line("t", "theta", source=self.src_theta, line_width=2)
         self.src_acc = ColumnDataSource({"t": [], **{c: [] for c in ACCELERATIONS}})
-        self.fig_acc = fig("Point accelerations (Figs. 4-9)", "t [s]", "acceleration")
-        for c, color in zip(ACCELERATIONS, COLORS, strict=False):  # b3 also dashed
+        self.fig_acc = _figure("Point accelerations (Figs. 4-9)", "t [s]", "acceleration")
+        for c, color in zip(ACCELERATIONS, COLORS, strict=True):  # b3 also dashed
             self.fig_acc.line("t", c, source=self.src_acc, color=color, legend_label=c,
                               line_dash="dashed" if c.endswith("b3") else "solid")
-        self.fig_acc.legend.label_text_font_size = "9px"
-        self.fig_acc.legend.click_policy = "hide"
         self.src_traj = ColumnDataSource({f"{p}_{a}": [] for p in POINTS for a in "xz"})
-        self.fig_traj = fig("Trajectories (Fig. 10)", "r_n1", "r_n3 (down)")
+        self.fig_traj = _figure("Trajectories (Fig. 10)", "r_n1", "r_n3 (down)")
         self.fig_traj.y_range.flipped = True
         for p, color in zip(POINTS, COLORS, strict=False):
             self.fig_traj.line(f"{p}_x", f"{p}_z", source=self.src_traj, color=color,
                                legend_label=p)
         self.src_sketch = ColumnDataSource({"x": [], "z": []})
-        self.src_points = ColumnDataSource({"x": [], "z": [], "name": [], "size": []})
-        self.fig_sketch = fig("The system about Q", "x", "z (down)")
-        self.fig_sketch.height = 320
-        self.fig_sketch.width = 320
+        self.src_points = ColumnDataSource({"x": [], "z": [], "name": [], "size": [],
+                                            "color": []})
+        self.fig_sketch = _figure("The system about Q", "x", "z (down)")
+        self.fig_sketch.height = self.fig_sketch.width = 320
         self.fig_sketch.line("x", "z", source=self.src_sketch, line_width=2, color="#555")
         self.fig_sketch.scatter("x", "z", source=self.src_points, size="size", color="color",
                                 legend_field="name")
-        self.fig_sketch.legend.label_text_font_size = "9px"
         self.fig_sketch.y_range = Range1d(1, -1)  # start > end: z down
         self.fig_sketch.x_range = Range1d(-1, 1)
         self.player = pn.widgets.Player(label="time", start=0, end=1, value=0, step=1,
@@ -297,311 +196,251 @@ class Explorer:
                                         css_classes=["player"])
         self.player.param.watch(self._on_time, "value")
         self.time_text = pn.pane.HTML("", css_classes=["time"], width=200, height=24)
+        for f in (self.fig_acc, self.fig_sketch):
+            f.legend.label_text_font_size = "9px"
+        # legends beside the plots (below the sketch), never over the data
+        for f in (self.fig_acc, self.fig_traj):
+            f.add_layout(f.legend[0], "right")
+        self.fig_sketch.legend.orientation = "horizontal"
+        self.fig_sketch.add_layout(self.fig_sketch.legend[0], "below")
+        return (pn.pane.Markdown("### Linear analysis"), self.status, self.analysis,
+                pn.Row(pn.Column(pn.pane.Bokeh(self.fig_sketch), self.player, self.time_text),
+                       pn.Column(pn.pane.Bokeh(self.fig_theta))),
+                pn.Row(pn.pane.Bokeh(self.fig_acc), pn.pane.Bokeh(self.fig_traj)))
 
-        # multibody on demand
+    def _build_runs(self):
+        """The multibody run's column: its inputs, button, status, plots and download."""
+        pn = self.pn
+        from bokeh.models import ColumnDataSource
+
         self.mb_until = pn.widgets.TextInput(label="until [s] or ground", value="30",
                                              width=140, css_classes=["mb-until"])
-        self.mb_altitude = pn.widgets.TextInput(
-            label="start altitude", value=format_si(START_ALTITUDE, "length", self.units),
-            width=140, css_classes=["mb-altitude"])
+        self.mb_altitude = pn.widgets.TextInput(label="start altitude",
+                                                value=self.model.start_altitude, width=140,
+                                                css_classes=["mb-altitude"])
         self.mb_button = pn.widgets.Button(label="Run multibody", color="primary",
                                            css_classes=["run-multibody"])
         self.mb_button.on_click(self._on_run)
         self.mb_busy = pn.indicators.LoadingSpinner(value=False, width=28, height=28,
                                                     css_classes=["busy"])
-        self.mb_status = pn.pane.HTML("not run yet", css_classes=["mb-status"], width=420,
-                                      height=50)
+        self.mb_status = pn.pane.HTML("", css_classes=["mb-status"], width=420, height=50)
         self.src_mb = {name: ColumnDataSource({"t": [], "y": []}, name=f"src-{name}")
-                       for name in
-                       ("swing_mb", "swing_db", "v1_mb", "v3_mb", "v1_db", "v3_db")}
-        self.fig_swing = fig("Swing angle: multibody and dumbbell", "t [s]", "swing [deg]")
-        self.fig_swing.line("t", "y", source=self.src_mb["swing_mb"], legend_label="multibody")
-        self.fig_swing.line("t", "y", source=self.src_mb["swing_db"], color=COLORS[1],
-                            line_dash="dashed", legend_label="dumbbell")
-        self.fig_speed = fig("Capsule velocity P_L in N", "t [s]", "velocity")
-        for name, color, dash in (("v1_mb", COLORS[0], "solid"), ("v3_mb", COLORS[2], "solid"),
-                                  ("v1_db", COLORS[0], "dashed"),
-                                  ("v3_db", COLORS[2], "dashed")):
-            label = ("v_PL_n1" if "v1" in name else "v_PL_n3") + (
-                " multibody" if "mb" in name else " dumbbell")
-            self.fig_speed.line("t", "y", source=self.src_mb[name], color=color,
-                                line_dash=dash, legend_label=label)
+                       for name in RUN_LINES}
+        self.fig_swing = _figure("Swing angle: multibody and dumbbell", "t [s]",
+                                 "swing [deg]")
+        self.fig_speed = _figure("Capsule velocity P_L in N", "t [s]", "velocity")
+        for name, (label, color, dash) in RUN_LINES.items():
+            fig = self.fig_swing if name.startswith("swing") else self.fig_speed
+            fig.line("t", "y", source=self.src_mb[name], color=color, line_dash=dash,
+                     legend_label=label)
         self.src_tension = ColumnDataSource({"t": [], "T_1": []}, name="src-tension")
-        self.fig_tension = fig("Riser tensions (multibody)", "t [s]", "tension")
+        self.fig_tension = _figure("Riser tensions (multibody)", "t [s]", "tension")
         self.fig_tension.line("t", "T_1", source=self.src_tension, legend_label="T_1")
         self._tension_lines = {"T_1"}
         for f in (self.fig_swing, self.fig_speed):
             f.legend.label_text_font_size = "9px"
-        # legends beside the plots (below the sketch), never over the data
-        for f in (self.fig_acc, self.fig_traj, self.fig_swing, self.fig_speed,
-                  self.fig_tension):
+        for f in (self.fig_swing, self.fig_speed, self.fig_tension):
             f.add_layout(f.legend[0], "right")
-        self.fig_sketch.legend.orientation = "horizontal"
-        self.fig_sketch.add_layout(self.fig_sketch.legend[0], "below")
-
-        download = pn.widgets.FileDownload
-        self.download_toml = download(
-            callback=self._toml_file, filename="scenario.toml",
-            label="Scenario (TOML)", css_classes=["download-toml"], color="light")
-        self.download_csv = download(
-            callback=self._csv_file, filename="response.csv",
-            label="Plotted data (CSV)", css_classes=["download-csv"], color="light")
-        self.download_mb = download(
-            callback=self._mb_csv_file, filename="multibody.csv",
+        self.download_mb = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(self.model.runs_file()), filename="multibody.csv",
             label="Multibody run (CSV)", css_classes=["download-multibody"], color="light",
             disabled=True)
-
-        controls = pn.Column(
-            pn.pane.Markdown("### Scenario"),
-            pn.Row(self.preset_select, self.reset_button),
-            self.units_switch, *rows, self.cna_slider,
-            pn.Row(self.download_toml, self.download_csv), width=560)
-        mb = pn.Column(
-            pn.pane.Markdown("### Multibody run"),
-            pn.Row(self.mb_until, self.mb_altitude),
-            pn.Row(self.mb_button, self.mb_busy, self.mb_status),
-            self.download_mb,
+        return pn.Column(
+            pn.pane.Markdown("### Multibody run"), pn.Row(self.mb_until, self.mb_altitude),
+            pn.Row(self.mb_button, self.mb_busy, self.mb_status), self.download_mb,
             pn.Row(pn.pane.Bokeh(self.fig_swing), pn.pane.Bokeh(self.fig_speed)),
             pn.pane.Bokeh(self.fig_tension), css_classes=["multibody"])
-        results = pn.Column(
-            pn.pane.Markdown("### Linear analysis"), self.status, self.analysis,
-            pn.Row(pn.Column(pn.pane.Bokeh(self.fig_sketch), self.player, self.time_text),
-                   pn.Column(pn.pane.Bokeh(self.fig_theta))),
-            pn.Row(pn.pane.Bokeh(self.fig_acc), pn.pane.Bokeh(self.fig_traj)),
-            mb)
-        self.page = pn.Row(controls, results, css_classes=["explorer"])
 
     # --- callbacks -----------------------------------------------------------------------
     @_batched
     def _on_field(self, _event):
-        if self._quiet:
+        if self._muted:
             return
-        scenario = self._read_fields()
-        if scenario is None:
-            return
-        if self.multibody is not None and not self.mb_busy.value:
-            self.mb_status.object = EARLIER
-        same = scenario_to_toml(scenario, "si") == self._preset_toml
-        self.case = self._preset_case if same else None
-        self.scenario = scenario
-        self.doc = self._document(scenario)
-        self._quiet = True
-        self.cna_slider.value = min(max(float(scenario.aero.normal_force_slope), 0.0), 2.0)
-        self.preset_select.value = self.case or "custom"
-        self._quiet = False
-        self._redraw()
+        tic = time.perf_counter()
+        entry = self.model.enter({key: inp.value for key, inp in self.inputs.items()})
+        for key, err in self.errors.items():
+            shown = [_escape(m) for m in entry.errors.get(key, ())] + [
+                f"<span class='field-warning' style='color: {WARNING_COLOR}'>"
+                f"warning: {_escape(m)}</span>" for m in entry.warnings.get(key, ())]
+            err.object = "<br>".join(shown)
+        if entry.valid:
+            with self._quiet():
+                self.cna_slider.value = self.model.slope
+                self.preset_select.value = self.model.case or "custom"
+        self._show_results(tic)
 
     @_batched
     def _on_slider(self, event):
-        if self._quiet:
-            return
-        inp = self.widgets[[k for _, k, _ in FIELDS].index("normal_force_slope")][0]
-        inp.value = f"{event.new:g}"
+        if not self._muted:
+            self.inputs["normal_force_slope"].value = f"{event.new:g}"
 
     @_batched
     def _on_units(self, event):
-        self.units = event.new
-        try:  # the start altitude in the new units
-            altitude = parse_quantity(self.mb_altitude.value, "length")
-            self.mb_altitude.value = format_si(altitude, "length", self.units)
-        except (ChutedynError, ValueError):
-            pass  # left as typed: the run says what is wrong with it
-        self._load(self.scenario, self.case)
+        tic = time.perf_counter()
+        self.model.set_units(event.new)
+        self.mb_altitude.value = in_units(self.mb_altitude.value, "length", event.new)
+        self._show_fields(tic)
+        self._show_runs()
 
     @_batched
     def _on_reset(self, _event):
-        self._load(self.start, self.start_case)
+        tic = time.perf_counter()
+        self.model.reset()
+        self._show_fields(tic)
 
     @_batched
     def _on_preset(self, event):
-        if self._quiet or event.new == "custom":
+        if self._muted or event.new == "custom":
             return
-        self._load(preset(event.new), event.new)
+        tic = time.perf_counter()
+        self.model.choose(event.new)
+        self._show_fields(tic)
 
     @_batched
     def _on_time(self, event):
-        if self.valid:
-            self._draw_sketch(event.new)
+        self._draw_sketch(event.new)
 
     # --- drawing -------------------------------------------------------------------------
-    def _redraw(self):
-        tic = time.perf_counter()
-        units = self.units
-        la = analyze(self.scenario).to_dict(units)
-        try:
-            mode = modal_analysis(self.scenario).pendulum
-        except ChutedynError:
-            mode = None
-        self.analysis.object = self._table(la, mode)
-        period = la["period"]["value"]
-        span = 60.0 if not (period and math.isfinite(period)) else max(60.0, 4 * period)
-        t = np.linspace(0.0, span, 301)
-        self.response = r = closed_form_response(self.scenario, t)
-        self.src_theta.data = {"t": t, "theta": r.value("theta", units)}
-        self.fig_theta.yaxis.axis_label = f"theta [{r.unit('theta', units)}]"
-        self.src_acc.data = {"t": t, **{c: r.value(c, units) for c in ACCELERATIONS}}
-        self.fig_acc.yaxis.axis_label = f"acceleration [{r.unit('a_Q_b3', units)}]"
-        unit = r.unit("r_PL_n1", units)
-        self.src_traj.data = {f"{p}_{a}": r.value(f"r_{p}_n{1 if a == 'x' else 3}", units)
-                              for p in POINTS for a in "xz"}
-        self.fig_traj.xaxis.axis_label = f"r_n1 [{unit}]"
-        self.fig_traj.yaxis.axis_label = f"r_n3 (down) [{unit}]"
-        self.fig_sketch.xaxis.axis_label = f"x [{unit}]"
-        self.fig_sketch.yaxis.axis_label = f"z (down) [{unit}]"
-        self.player.end = len(t) - 1
-        self.player.value = min(self.player.value, len(t) - 1)
+    def _show_fields(self, tic):
+        """The model's scenario in the fields, then every result."""
+        with self._quiet():
+            for f in self.model.fields():
+                inp = self.inputs[f.key]
+                inp.value, inp.disabled, inp.label = f.text, not f.enabled, f.label
+                self.errors[f.key].object = ""
+            self.cna_slider.value = self.model.slope
+            self.preset_select.value = self.model.case or "custom"
+        self._show_results(tic)
+
+    def _show_results(self, tic):
+        """The analysis, plots and sketch of the model, or their absence while a field is
+        invalid; the status lines."""
+        model = self.model
+        self._show_table()
+        curves = model.curves()
+        if curves is None:
+            self.src_theta.data = {"t": [], "theta": []}
+            self.src_acc.data = {"t": [], **{c: [] for c in ACCELERATIONS}}
+            self.src_traj.data = {k: [] for k in self.src_traj.data}
+            placed = any(self.errors[k].object for k in self.inputs)
+            self.status.object = (
+                f"<span class='invalid-status' style='color: {ERROR_COLOR}'>an input is "
+                "invalid (its message is beside it)</span>" if placed
+                else _escape(model.message))
+        else:
+            self.src_theta.data = {"t": curves.t, "theta": curves.theta}
+            self.fig_theta.yaxis.axis_label = f"theta [{curves.units['theta']}]"
+            self.src_acc.data = {"t": curves.t, **curves.accelerations}
+            self.fig_acc.yaxis.axis_label = f"acceleration [{curves.units['acceleration']}]"
+            self.src_traj.data = {f"{p}_{a}": xz[i] for p, xz in curves.trajectories.items()
+                                  for i, a in enumerate("xz")}
+            unit = curves.units["length"]
+            for fig, x, z in ((self.fig_traj, "r_n1", "r_n3"), (self.fig_sketch, "x", "z")):
+                fig.xaxis.axis_label = f"{x} [{unit}]"
+                fig.yaxis.axis_label = f"{z} (down) [{unit}]"
+            self.player.end = len(curves.t) - 1
+            self.player.value = min(self.player.value, len(curves.t) - 1)
+            self.status.object = (f"<span class='redraw'>updated in "
+                                  f"{1e3 * (time.perf_counter() - tic):.0f} ms</span>")
         self._draw_sketch(self.player.value)
-        self.valid = True
         for w in (self.download_toml, self.download_csv):
-            w.disabled = False
-        if not self.mb_busy.value:
-            self.mb_button.disabled = False
-            if "mb-invalid" in self.mb_status.object:
-                self.mb_status.object = "not run yet" if self.multibody is None else EARLIER
-        self.status.object = (f"<span class='redraw'>updated in "
-                              f"{1e3 * (time.perf_counter() - tic):.0f} ms</span>")
+            w.disabled = curves is None
+        if not self.mb_busy.value or curves is None:
+            self.mb_button.disabled = curves is None
+            self._show_run_note()
+
+    def _show_table(self):
+        """The analysis table of the model's rows, or why there is none."""
+        model = self.model
+        rows = model.rows()
+        if not rows:
+            self.analysis.object = (
+                f"<div class='invalid' style='color: {ERROR_COLOR}'><b>No results</b> for these "
+                f"inputs: {_escape(model.message)}.<br>Correct the field to see the results "
+                "again.</div>")
+            return
+        case = model.paper_case
+        head = ("<tr><th>quantity</th><th>linear</th><th>unit</th><th>coupled mode</th>"
+                f"<th>Table 3{f' ({case})' if case else ''}</th></tr>")
+        body = [f"<tr class='row-{r.name}'><td>{r.name}</td>"
+                f"<td class='value value-{r.name}'>{r.value}</td>"
+                f"<td class='unit unit-{r.name}'>{r.unit}</td>"
+                f"<td class='coupled coupled-{r.name}'>{r.coupled}</td>"
+                f"<td class='paper paper-{r.name}'>{r.paper}</td></tr>" for r in rows]
+        body.append(f"<tr class='row-regime'><td>regime</td>"
+                    f"<td class='value value-regime' colspan='4'>{model.regime}</td></tr>")
+        self.analysis.object = (
+            "<style>.analysis-table td, .analysis-table th {padding: 1px 10px 1px 0; "
+            "text-align: left}</style><table class='analysis-table'>"
+            + head + "".join(body) + "</table>")
 
     def _draw_sketch(self, i):
-        r, units = self.response, self.units
-        q = (r.value("r_Q_n1", units)[i], r.value("r_Q_n3", units)[i])
-        pl = (r.value("r_PL_n1", units)[i] - q[0], r.value("r_PL_n3", units)[i] - q[1])
-        pc = (r.value("r_PC_n1", units)[i] - q[0], r.value("r_PC_n3", units)[i] - q[1])
-        n = int(self.scenario.system.parachute_count)
-        # the canopies drawn side by side across the riser's end, the size of a canopy
-        ux, uz = pc[0] - pl[0], pc[1] - pl[1]
-        length = math.hypot(ux, uz) or 1.0
-        px, pz = -uz / length, ux / length
-        spread = 0.25 * length
-        offsets = np.linspace(-spread, spread, n) if n > 1 else np.zeros(1)
-        xs, zs = [], []
-        for k, o in enumerate(offsets):
-            if k:
-                xs.append(np.nan)
-                zs.append(np.nan)
-            xs += [pl[0], pc[0] + o * px]
-            zs += [pl[1], pc[1] + o * pz]
-        self.src_sketch.data = {"x": xs, "z": zs}
-        self.src_points.data = {
-            "x": [pl[0], 0.0, *(pc[0] + offsets * px)],
-            "z": [pl[1], 0.0, *(pc[1] + offsets * pz)],
-            "name": ["capsule P_L", "pivot Q", *(["canopy"] * n)],
-            "size": [22, 12, *([30] * n)],
-            "color": ["#444", "#d62728", *(["#ff7f0e"] * n)]}
-        reach = 1.3 * max(math.hypot(*pl), math.hypot(*pc), 1e-6)
+        """The sketch at the ``i``-th time, or an empty one while a field is invalid."""
+        sketch = self.model.sketch(i)
+        if sketch is None:
+            self.src_sketch.data = {"x": [], "z": []}
+            self.src_points.data = {k: [] for k in self.src_points.data}
+            self.time_text.object = ""
+            return
+        self.src_sketch.data = {"x": sketch.x, "z": sketch.z}
+        styles = [SKETCH_STYLE[name] for name in sketch.names]
+        self.src_points.data = {"x": sketch.point_x, "z": sketch.point_z, "name": sketch.names,
+                                "size": [s for s, _ in styles], "color": [c for _, c in styles]}
+        reach = sketch.reach
         if not 0.8 < reach / self.fig_sketch.x_range.end < 1.25:  # a new scenario's size
             self.fig_sketch.x_range.update(start=-reach, end=reach)
             self.fig_sketch.y_range.update(start=reach, end=-reach)
-        self.time_text.object = f"t = {r.t[i]:.2f} s"
-
-    def _table(self, la, mode) -> str:
-        paper = {}
-        if self.case in TABLE3:
-            L_L = parse_quantity(f"{TABLE3[self.case]['L_L']} ft", "length")
-            paper["L_L"] = from_si(L_L, "length", self.units)
-            q_inf = parse_quantity(f"{TABLE3[self.case]['q_inf']} lbf/ft^2", "pressure")
-            paper["q_inf"] = from_si(q_inf, "pressure", self.units)
-        head = ("<tr><th>quantity</th><th>linear</th><th>unit</th><th>coupled mode</th>"
-                f"<th>Table 3{f' ({self.case})' if paper else ''}</th></tr>")
-        body = []
-        for name in ROWS:
-            q = la[name]
-            coupled = ""
-            if mode is not None and name in ("b", "omega_d"):
-                coupled = _fmt(mode.b if name == "b" else mode.omega_d)
-            body.append(f"<tr class='row-{name}'><td>{name}</td>"
-                        f"<td class='value value-{name}'>{_fmt(q['value'])}</td>"
-                        f"<td class='unit unit-{name}'>{q['unit']}</td>"
-                        f"<td class='coupled coupled-{name}'>{coupled}</td>"
-                        f"<td class='paper paper-{name}'>"
-                        f"{_fmt(paper[name]) if name in paper else ''}</td></tr>")
-        body.append(f"<tr class='row-regime'><td>regime</td>"
-                    f"<td class='value value-regime' colspan='4'>{la['regime']}</td></tr>")
-        return ("<style>.analysis-table td, .analysis-table th {padding: 1px 10px 1px 0; "
-                "text-align: left}</style><table class='analysis-table'>"
-                + head + "".join(body) + "</table>")
+        self.time_text.object = f"t = {sketch.t:.2f} s"
 
     # --- the multibody run ---------------------------------------------------------------
+    def _show_run_note(self):
+        state, text = self.model.run_note()
+        self.mb_status.object = f"<span class='mb-{state}'>{_escape(text)}</span>"
+
     async def _on_run(self, _event):
-        scenario, units = self.scenario, self.units
-        until_text = self.mb_until.value.strip()
         try:
-            until = "ground" if until_text == "ground" else \
-                check_duration("until", float(until_text))
-        except ValueError:
-            self.mb_status.object = (f"until = {until_text!r} is not allowed: must be a "
-                                     f"number of seconds > 0 or 'ground'")
-            return
+            work = self.model.multibody_work(self.mb_until.value, self.mb_altitude.value)
         except ChutedynError as exc:
-            self.mb_status.object = str(exc)
-            return
-        if not self.valid:
-            self.mb_status.object = NOT_RUN
-            return
-        text = self.mb_altitude.value
-        try:
-            altitude = parse_quantity(text, "length")
-            initial = InitialCondition(altitude=altitude)
-        except (ChutedynError, ValueError) as exc:
-            self.mb_status.object = html.escape(f"start altitude = {text!r}: {exc}", quote=False)
+            self.mb_status.object = _escape(str(exc))
             return
         self.mb_button.disabled = True
         self.mb_busy.value = True
         self.mb_status.object = "running the multibody model and the dumbbell ..."
-        tic = time.perf_counter()
-
-        def work():
-            mb = simulate(scenario, "multibody", until=until, initial=initial).series
-            db = simulate(scenario, "dumbbell", until=until, initial=initial).series
-            return mb, db
-
         try:
-            mb, db = await asyncio.get_running_loop().run_in_executor(None, work)
+            runs = await asyncio.get_running_loop().run_in_executor(None, work)
         except ChutedynError as exc:
-            self.mb_status.object = f"multibody run failed: {exc}"
+            self.mb_status.object = _escape(f"multibody run failed: {exc}")
             return
         finally:
-            self.mb_button.disabled = not self.valid
+            self.mb_button.disabled = not self.model.valid
             self.mb_busy.value = False
-        self.multibody = mb
-        self._show_runs(mb, db, units, tic)
+        self.model.runs = runs
+        self._show_runs()
 
     @_batched
-    def _show_runs(self, mb, db, units, tic):
-        for key, series in (("mb", mb), ("db", db)):
-            self.src_mb[f"swing_{key}"].data = {"t": series.t,
-                                                "y": series.value("swing", units)}
-            self.src_mb[f"v1_{key}"].data = {"t": series.t, "y": series.value("v_PL_n1", units)}
-            self.src_mb[f"v3_{key}"].data = {"t": series.t, "y": series.value("v_PL_n3", units)}
-        self.fig_swing.yaxis.axis_label = f"swing [{mb.unit('swing', units)}]"
-        self.fig_speed.yaxis.axis_label = f"velocity [{mb.unit('v_PL_n1', units)}]"
-        tensions = [n for n in mb.names if n.startswith("T_")]
-        self.src_tension.data = {"t": mb.t, **{n: mb.value(n, units) for n in tensions}}
-        for k, n in enumerate(tensions):
+    def _show_runs(self):
+        """The model's last runs in the plots (nothing before the first)."""
+        curves = self.model.run_curves()
+        if curves is None:
+            return
+        for name, (t, y) in curves.lines.items():
+            self.src_mb[name].data = {"t": t, "y": y}
+        self.fig_swing.yaxis.axis_label = f"swing [{curves.units['swing']}]"
+        self.fig_speed.yaxis.axis_label = f"velocity [{curves.units['velocity']}]"
+        self.src_tension.data = {"t": curves.t, **curves.tensions}
+        for k, n in enumerate(curves.tensions):
             if n not in self._tension_lines:
                 self.fig_tension.line("t", n, source=self.src_tension,
                                       color=COLORS[k % len(COLORS)], legend_label=n)
                 self._tension_lines.add(n)
-        if tensions:
-            self.fig_tension.yaxis.axis_label = f"tension [{mb.unit(tensions[0], units)}]"
+        if curves.tensions:
+            self.fig_tension.yaxis.axis_label = f"tension [{curves.units['tension']}]"
         self.download_mb.disabled = False
-        self.mb_status.object = (f"<span class='mb-done'>multibody run done in "
-                                 f"{time.perf_counter() - tic:.1f} s: {mb.t[-1]:.1f} s of "
-                                 f"flight</span>")
-
-    # --- downloads -----------------------------------------------------------------------
-    def _toml_file(self):
-        return io.StringIO(scenario_to_toml(self.scenario, self.units))
-
-    def _csv_file(self):
-        return io.StringIO(self.response.to_pandas(self.units).to_csv(index=False))
-
-    def _mb_csv_file(self):
-        if self.multibody is None:
-            return io.StringIO("")
-        return io.StringIO(self.multibody.to_pandas(self.units).to_csv(index=False))
+        if not self.mb_busy.value:
+            self._show_run_note()
 
 
-def app(scenario, case=None, units="us"):
+def app(scenario, case=None, units=DEFAULT_UNITS):
     """The page of one browser tab: a Panel layout.
 
     Parameters
@@ -625,7 +464,7 @@ def app(scenario, case=None, units="us"):
         theme_toggle=False)
 
 
-def serve(scenario, case=None, *, units="us", port=5006, host="127.0.0.1", show=True,
+def serve(scenario, case=None, *, units=DEFAULT_UNITS, port=5006, host="127.0.0.1", show=True,
           allow_websocket_origin=()):
     """Serve the page on ``host:port`` until interrupted.
 
