@@ -454,8 +454,9 @@ class ExplorerModel:
             if issubclass(w.category, ChutedynWarning):
                 for key in _named(str(w.message)):
                     warned[key] = (*warned.get(key, ()), str(w.message))
-        case, toml = self._preset
-        self.load(scenario, case if scenario_to_toml(scenario, "si") == toml else None)
+        self.load(scenario)
+        if self._toml == self._preset[1]:  # the preset's values again: the preset again
+            self.case = self._preset[0]
         return Entry(scenario, "", {}, warned)
 
     @property
