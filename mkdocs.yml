@@ -130,6 +130,7 @@ nav:
           - chutedyn.base.extras: api/base/extras.md
           - chutedyn.base.files: api/base/files.md
           - chutedyn.base.limits: api/base/limits.md
+          - chutedyn.base.progress: api/base/progress.md
           - chutedyn.base.results: api/base/results.md
           - chutedyn.base.units: api/base/units.md
       - Numeric core:
@@ -189,4 +190,5 @@ nav:
           - chutedyn.app: api/app/index.md
           - chutedyn.app.examples: api/app/examples.md
           - chutedyn.app.explorer: api/app/explorer.md
+          - chutedyn.app.explorer_model: api/app/explorer_model.md
           - chutedyn.app.reproduce: api/app/reproduce/index.md

@@ -9,6 +9,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, TqdmProgress, no_progress
 from chutedyn.model.presets import CASES, REALISTIC, preset
 
 if TYPE_CHECKING:
@@ -61,8 +62,9 @@ def progress_shown(args) -> bool:
         return False
 
 
-def progress_printer(args):
-    """A ``say(message)`` that prints a progress line on standard error, or does nothing.
+def progress_printer(args) -> Progress:
+    """A :class:`~chutedyn.base.progress.Progress` that prints each message as a line on
+    standard error, or does nothing (:func:`progress_shown`).
 
     Parameters
     ----------
@@ -71,22 +73,79 @@ def progress_printer(args):
 
     Returns
     -------
-    callable
-        ``say(message: str) -> None``; never writes to standard output.
+    Progress
+        ``say(done, total, message)``; prints ``message`` (when not empty), never on
+        standard output.
     """
     if not progress_shown(args):
-        return lambda message: None
+        return no_progress
 
-    def say(message: str) -> None:
-        print(f"  {message}", file=sys.stderr, flush=True)
+    def say(done: int, total: int, message: str = "") -> None:
+        if message:
+            print(f"  {message}", file=sys.stderr, flush=True)
 
     return say
+
+
+def progress_bar(args, **options) -> TqdmProgress:
+    """A :class:`~chutedyn.base.progress.TqdmProgress` on standard error, drawn only when
+    :func:`progress_shown`; close it with ``with``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``--quiet``).
+    **options
+        Further options of the bar (``desc``, ``unit``, ...; :class:`tqdm.tqdm`).
+
+    Returns
+    -------
+    TqdmProgress
+    """
+    return TqdmProgress(disable=not progress_shown(args), file=sys.stderr, dynamic_ncols=True,
+                        **options)
 
 
 def print_written(paths) -> None:
     """One ``wrote PATH`` line on standard output per file written."""
     for p in paths:
         print(f"wrote {p}")
+
+
+def choice_list(flag: str, text: str, allowed, *, none: bool = False) -> tuple[str, ...]:
+    """The comma-separated names of option ``flag``, each one of ``allowed``.
+
+    Parameters
+    ----------
+    flag : str
+        The option, as the message names it (``"--models"``).
+    text : str
+        What was typed (``"dumbbell,multibody"``); spaces around a name are ignored.
+    allowed : sequence of str
+        The names allowed, in the order the message lists them.
+    none : bool
+        Whether the word ``none`` is allowed and names no choice (an empty tuple).
+
+    Returns
+    -------
+    tuple of str
+        The names in the order given.
+
+    Raises
+    ------
+    ChutedynError
+        Naming ``flag`` and the name not allowed (and what is), or when no name is given.
+    """
+    if none and text.strip() == "none":
+        return ()
+    listed = ", ".join(allowed) + (" (comma-separated)" + (" or none" if none else ""))
+    names = tuple(t.strip() for t in text.split(",") if t.strip())
+    for name in names:
+        if name not in allowed:
+            raise ChutedynError(f"{flag}: {name!r} is not allowed: must be one of {listed}")
+    if not names:
+        raise ChutedynError(f"{flag}: name at least one of {listed}")
+    return names
 
 
 def scenario_from_args(args) -> Scenario:

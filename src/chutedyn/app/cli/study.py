@@ -13,9 +13,11 @@ from types import MappingProxyType
 from chutedyn.app.cli.common import (
     add_quiet_option,
     add_scenario_options,
+    choice_list,
     dumps_json,
     positive_float,
     print_written,
+    progress_bar,
     progress_shown,
     scenario_from_args,
 )
@@ -399,11 +401,7 @@ def _clusters_grid(args):
     if "canopies" in given:
         given["canopies"] = tuple(int(x) for x in given["canopies"])
     if args.aero is not None:
-        given["aero"] = tuple(t.strip() for t in args.aero.split(",") if t.strip())
-        for c in given["aero"]:
-            if c not in AERO_CHOICES:
-                raise ChutedynError(f"--aero: {c!r} is not allowed: must be one of "
-                                    f"{', '.join(AERO_CHOICES)}")
+        given["aero"] = choice_list("--aero", args.aero, AERO_CHOICES)
     if args.lumped is not None:
         given["lumped"] = args.lumped
     return ClusterGrid(**given)
@@ -411,8 +409,6 @@ def _clusters_grid(args):
 
 def run_clusters(args):
     """``study clusters``: the two- vs three-canopy mechanism study."""
-    from tqdm import tqdm
-
     from chutedyn.base.files import check_table_path
     from chutedyn.studies.clusters import cluster_study
     from chutedyn.studies.tables import write_study_table
@@ -422,18 +418,12 @@ def run_clusters(args):
     path = output_file(check_table_path(args.out), "--out", create=False) if args.out else None
     folder = output_folder(args.figures, "--figures", create=False) if args.figures else None
     total = len(grid.cases())
-    bar = tqdm(total=total, desc="cluster runs", unit="run", file=sys.stderr,
-               disable=not progress_shown(args), dynamic_ncols=True)
-    done = []
-
-    def progress(case):
-        done.append(case)
-        bar.update()
-
+    bar = progress_bar(args, desc="cluster runs", unit="run")
+    bar(0, total)
     try:
-        study = cluster_study(scenario, grid, progress=progress)
+        study = cluster_study(scenario, grid, progress=bar)
     except KeyboardInterrupt:
-        raise KeyboardInterrupt(f"interrupted after {len(done)} of {total} runs; nothing "
+        raise KeyboardInterrupt(f"interrupted after {bar.done} of {total} runs; nothing "
                                 "written") from None
     finally:
         bar.close()
@@ -486,7 +476,6 @@ def _clusters_summary(study) -> str:
 
 def run_apparent_mass(args):
     """``study apparent-mass``: the effect of the canopies' apparent mass."""
-    from tqdm import tqdm
 
     from chutedyn.model.presets import CASES, preset
     from chutedyn.studies.apparent_mass import (
@@ -500,12 +489,12 @@ def run_apparent_mass(args):
     scenarios = ([scenario_from_args(args)] if args.config or args.case or args.preset
                  else [preset(c) for c in CASES])
     out = output_folder(args.out, "--out", create=False)
-    bar = tqdm(total=len(scenarios), desc="apparent mass", unit="scenario",
-               disable=not progress_shown(args), file=sys.stderr, dynamic_ncols=True)
+    bar = progress_bar(args, desc="apparent mass", unit="scenario")
+    bar(0, len(scenarios))
     try:
         effect = apparent_mass_effect(scenarios, multibody=not args.no_multibody,
                                       duration=args.duration or DURATION,
-                                      progress=lambda name: bar.update())
+                                      progress=bar)
     finally:
         bar.close()
     sweep = normal_coefficient_sweep(scenarios)

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from types import MappingProxyType
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import readonly
 from chutedyn.model.options import SolverOptions
 from chutedyn.model.params import Scenario
@@ -73,7 +74,7 @@ def run_case(base: Scenario, case: ClusterCase, duration: float = DURATION):
 
 
 def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
-                  progress: Callable[[ClusterCase], None] | None = None,
+                  progress: Progress = no_progress,
                   cases: Iterable[ClusterCase] | None = None) -> ClusterStudy:
     """Run the study: every case of ``grid`` (or ``cases``) flown, measured and predicted.
 
@@ -84,8 +85,8 @@ def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
     grid : ClusterGrid, optional
         The design (default :class:`ClusterGrid`); a grid without a base flyout flies the
         scenario's (:meth:`ClusterGrid.for_scenario`).
-    progress : callable, optional
-        Called with each case after it has run.
+    progress : Progress, optional
+        ``progress(done, total, case)`` after each case has run (:mod:`chutedyn.base.progress`).
     cases : iterable of ClusterCase, optional
         Instead of the grid's cases (a case without a flyout flies the scenario's).
 
@@ -102,7 +103,6 @@ def cluster_study(base: Scenario, grid: ClusterGrid | None = None, *,
         predicted.append(p)
         if h is not None:
             histories[case.key()] = h
-        if progress is not None:
-            progress(case)
+        progress(len(measured), len(todo), case.label)
     return ClusterStudy(base, grid, todo, tuple(measured), tuple(predicted),
                         MappingProxyType(histories), study_curves(base, grid))
