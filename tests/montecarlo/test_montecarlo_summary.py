@@ -100,7 +100,7 @@ def test_a_summary_converts_to_plain_data_in_both_unit_systems(results, units, f
 
 def test_a_run_report_converts_to_plain_data(tmp_path):
     report = run_montecarlo(load_study(write_config(tmp_path)), tmp_path / "r.parquet", 10, 1,
-                            chunk_size=5, scheduler="serial", progress=False)
+                            chunk_size=5, scheduler="serial")
     d = report.to_dict("si")
     json.dumps(d, allow_nan=False)
     assert (d["samples"], d["computed"], d["chunks"], d["damaged"]) == (10, 10, 2, [])

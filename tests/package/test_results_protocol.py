@@ -89,6 +89,10 @@ PARTS = {
     "chutedyn.app.reproduce.sec4b.Sec4bRun",
 }
 
+#: What the explorer shows: its view-model's plain data, drawn by its Panel layer.
+VIEWS = {f"chutedyn.app.explorer_model.{name}"
+         for name in ("Curves", "Entry", "Field", "Row", "RunCurves", "Runs", "Sketch")}
+
 #: Inputs: parameters, options, specifications, models to fly and data read from files.
 INPUTS = {
     "chutedyn.model.params.SystemParameters", "chutedyn.model.params.AeroParameters",
@@ -141,10 +145,10 @@ def _resolve(path: str):
 
 
 def test_every_public_dataclass_is_a_result_a_part_or_an_input():
-    placed = RESULTS | PARTS | INPUTS
+    placed = RESULTS | PARTS | VIEWS | INPUTS
     loose = sorted(path for path, cls in _public_classes()
                    if dataclasses.is_dataclass(cls) and path not in placed)
-    assert not loose, f"place these in RESULTS, PARTS or INPUTS: {loose}"
+    assert not loose, f"place these in RESULTS, PARTS, VIEWS or INPUTS: {loose}"
     gone = sorted(p for p in placed if p not in dict(_public_classes()))
     assert not gone, f"no longer public classes: {gone}"
     assert PENDING <= RESULTS
