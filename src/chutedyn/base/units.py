@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
 import pickle
 import re
 import tokenize
@@ -339,16 +340,17 @@ def parse_quantity(raw, kind: str) -> float:
 
     Parameters
     ----------
-    raw : str, int or float
+    raw : str, pint.Quantity, int or float
         A string holding a number and a unit (``"235 ft"``, ``"71.63 m"``,
-        ``"0.85 1/rad"``), or a bare number for dimensionless kinds.
+        ``"0.85 1/rad"``), a pint quantity (of any registry; an array is converted
+        element-wise), or a bare number for dimensionless kinds.
     kind : str
         A key of :data:`SI_UNITS`.
 
     Returns
     -------
-    float
-        The value in the SI unit of ``kind``.
+    float or numpy.ndarray
+        The value in the SI unit of ``kind`` (an array for a pint quantity of an array).
 
     Raises
     ------
@@ -359,15 +361,63 @@ def parse_quantity(raw, kind: str) -> float:
     si_unit = SI_UNITS[kind]
     if isinstance(raw, bool):
         raise QuantityError("a boolean is not a quantity")
-    if isinstance(raw, int | float):
+    if isinstance(raw, numbers.Real):
         if kind == "dimensionless":
             return float(raw)
         raise QuantityError(f"a bare number has no unit; write it with a unit of {_expected(kind)}")
+    if isinstance(raw, pint.Quantity):
+        return _in_si(raw, kind)
     if not isinstance(raw, str):
         example = "a number" if kind == "dimensionless" else \
             f"a string such as '1.0 {pretty_unit(si_unit)}'"
         raise QuantityError(f"expected {example}")
     return _text_in_si(raw, kind)
+
+
+def checked_quantity(raw, kind: str, where: str, *, finite: bool = False, forms: str = "",
+                     error: type[ChutedynError] = ChutedynError):
+    """The SI value of an input value (:func:`parse_quantity`), or a refusal naming it.
+
+    The one reader of a dimensional value for the scenario files, the Monte Carlo
+    distributions, the flight-test observations and the start and options of a run.
+
+    Parameters
+    ----------
+    raw : str, pint.Quantity, int or float
+        The value as given (``"235 ft"``; a bare number for dimensionless kinds).
+    kind : str
+        A key of :data:`SI_UNITS`.
+    where : str
+        What names the value in a refusal: the file and the key
+        (``"s.toml: system.riser_length"``) or the argument (``"InitialCondition.altitude"``).
+    finite : bool
+        Refuse a value that is not finite (nan, inf).
+    forms : str
+        The forms the value may take, added to a refusal of its text or unit
+        (``"text such as '4500 ft' or a pint quantity"``).
+    error : type
+        The :class:`~chutedyn.base.errors.ChutedynError` raised
+        (:class:`~chutedyn.base.errors.ConfigError` for a file).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value in the SI unit of ``kind``.
+
+    Raises
+    ------
+    ChutedynError
+        ``"{where} = {raw!r}: {why}"`` (and ``"; give {forms}"``) if the value is not a
+        quantity of ``kind``; ``"{where} = {raw!r} is not allowed: must be a finite
+        number"`` if ``finite`` and it is not.
+    """
+    try:
+        value = parse_quantity(raw, kind)
+    except QuantityError as exc:
+        raise error(f"{where} = {raw!r}: {exc}" + (f"; give {forms}" if forms else "")) from None
+    if finite and not np.all(np.isfinite(value)):
+        raise error(f"{where} = {raw!r} is not allowed: must be a finite number")
+    return value
 
 
 @functools.lru_cache(maxsize=8192)
@@ -404,13 +454,13 @@ def parse_unit(text: str, kind: str) -> float:
     return _in_si(unit(text), kind)
 
 
-def _in_si(q, kind: str) -> float:
+def _in_si(q, kind: str):
     """The magnitude of pint quantity ``q`` in the SI unit of ``kind``, its unit checked."""
     si_unit = SI_UNITS[kind]
     if kind == "dimensionless":
         if not q.dimensionless or "radian" in str(q.units) or "degree" in str(q.units):
             raise QuantityError("expected a plain number")
-        return float(q.to("").magnitude)
+        return _magnitude(q.to(""))
     if q.unitless and si_unit:
         raise QuantityError(f"it has no unit; write it with a unit of {_expected(kind)}")
     if not q.is_compatible_with(si_unit):
@@ -421,7 +471,17 @@ def _in_si(q, kind: str) -> float:
         if not any(a in text for a in ("radian", "degree", "arcminute", "arcsecond",
                                         "revolution", "turn", "gradian")):
             raise QuantityError(f"it needs an angle unit, e.g. {pretty_unit(si_unit)}")
-    return float(q.to(si_unit).magnitude)
+    return _magnitude(q.to(si_unit))
+
+
+def _magnitude(q):
+    """The magnitude of pint quantity ``q``: a float, or a read-only float array."""
+    m = q.magnitude
+    if np.ndim(m) == 0:
+        return float(m)
+    arr = np.array(m, dtype=float)
+    arr.setflags(write=False)
+    return arr
 
 
 _EXPECTED = {

@@ -25,8 +25,8 @@ from chutedyn.base.files import read_text, read_toml
 from chutedyn.base.units import (
     SI_UNITS,
     QuantityError,
+    checked_quantity,
     format_si,
-    parse_quantity,
     parse_unit,
     pretty_unit,
 )
@@ -130,11 +130,7 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
                 hint = f"'<number> {unit}'" if unit != "-" else "a number"
                 raise ConfigError(f"{source}: missing key {key} ({f.metadata['doc']}); "
                                   f"give it as {hint}")
-            raw = table[f.name]
-            try:
-                values[f.name] = parse_quantity(raw, f.metadata["kind"])
-            except QuantityError as exc:
-                raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+            values[f.name] = _quantity(source, key, table[f.name], f.metadata["kind"])
         try:
             sections[sec] = cls(**values)
         except ParameterError as exc:
@@ -212,10 +208,7 @@ def environment_from_dict(table, source: str, base_dir: Path) -> EnvironmentPara
 
 
 def _quantity(source, key, raw, kind) -> float:
-    try:
-        return parse_quantity(raw, kind)
-    except QuantityError as exc:
-        raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
+    return checked_quantity(raw, kind, f"{source}: {key}", error=ConfigError)
 
 
 def _profile_rows(source, key, rows):

@@ -28,7 +28,7 @@ import numpy as np
 from scipy.special import log_ndtr, ndtr, ndtri, ndtri_exp
 
 from chutedyn.base.errors import ConfigError
-from chutedyn.base.units import QuantityError, parse_quantity
+from chutedyn.base.units import checked_quantity
 
 
 @dataclass(frozen=True)
@@ -197,10 +197,4 @@ def parse_distribution(key: str, raw, kind: str, source: str):
 
 
 def _quantity(source, key, raw, kind) -> float:
-    try:
-        value = parse_quantity(raw, kind)
-    except QuantityError as exc:
-        raise ConfigError(f"{source}: {key} = {raw!r}: {exc}") from None
-    if not np.isfinite(value):
-        raise ConfigError(f"{source}: {key} = {raw!r}: must be finite")
-    return value
+    return checked_quantity(raw, kind, f"{source}: {key}", finite=True, error=ConfigError)

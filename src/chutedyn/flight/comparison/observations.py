@@ -23,9 +23,8 @@ from importlib import resources
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.files import read_toml
 from chutedyn.base.units import (
-    QuantityError,
+    checked_quantity,
     from_si,
-    parse_quantity,
     quantity,
     unit_label,
 )
@@ -319,12 +318,7 @@ def _observation(entry: dict, where: str) -> Observation:
 
 def _number(where: str, key: str, raw, kind: str) -> tuple[float, str]:
     """``(SI value, published unit)`` of one number of an entry."""
-    try:
-        value = parse_quantity(raw, kind)
-    except QuantityError as exc:
-        raise ChutedynError(f"{where}: {key} = {raw!r} is not allowed: {exc}") from None
-    if not math.isfinite(value):
-        _refuse(where, key, raw, "a finite number")
+    value = checked_quantity(raw, kind, f"{where}: {key}", finite=True)
     if isinstance(raw, str):
         q = quantity(raw)
         unit = f"{q.units:~}" if hasattr(q, "units") and not q.unitless else "-"
