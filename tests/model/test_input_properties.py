@@ -1,19 +1,22 @@
-"""Property tests: whatever bytes or TOML values arrive, the readers answer with a result or
-a :class:`~chutedyn.base.errors.ChutedynError`, never another exception."""
+"""Property tests: whatever bytes or TOML values arrive, the readers answer with a valid
+result or a :class:`~chutedyn.base.errors.ChutedynError` with a message; any other exception
+(a TypeError, a pint error, a NaN slipping through) fails the test."""
 
 from __future__ import annotations
 
+import dataclasses
 import tomllib
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.flight.identify.reading import read_trajectory
-from chutedyn.model.config import load_scenario, scenario_from_dict
-from chutedyn.model.params import Scenario
+from chutedyn.model.config import load_scenario, scenario_from_dict, scenario_to_toml
+from chutedyn.model.params import SECTIONS, Scenario
 
 DATA = Path(__file__).resolve().parents[2] / "src" / "chutedyn" / "data"
 BASE = tomllib.loads((DATA / "drop_test.toml").read_text())
@@ -36,13 +39,44 @@ values = st.recursive(scalars, lambda inner: st.one_of(
     max_leaves=6)
 
 
-def _answers(call):
-    """Call; a result or a ChutedynError is an answer, anything else fails the test."""
+def _refused(call) -> bool:
+    """Call; True if it raised a ChutedynError with a message, False if it returned. Any
+    other exception is not caught: it fails the test."""
     try:
-        return call()
+        call()
     except ChutedynError as exc:
-        assert str(exc)
-        return exc
+        assert str(exc).strip()
+        return True
+    return False
+
+
+def _scenario_or_refusal(call):
+    """Call a scenario reader: None if it refused with a ChutedynError, else the scenario
+    it returned, which must be valid (:func:`_assert_valid`)."""
+    out = []
+    if _refused(lambda: out.append(call())):
+        return None
+    _assert_valid(out[0])
+    return out[0]
+
+
+def _assert_valid(scenario):
+    """A scenario as a reader may give it: each section passes its checks again when built
+    anew from its values, and the scenario written as TOML reads back to the same values."""
+    assert isinstance(scenario, Scenario)
+    sections = [f.name for f in dataclasses.fields(Scenario) if f.name != "name"]
+    for name in sections:
+        section = getattr(scenario, name)
+        if section is not None:
+            dataclasses.replace(section)  # __post_init__: every field's check, again
+    back = scenario_from_dict(tomllib.loads(scenario_to_toml(scenario, "si")))
+    for name in SECTIONS:
+        a, b = getattr(scenario, name), getattr(back, name)
+        assert (a is None) == (b is None), name
+        for f in dataclasses.fields(a) if a is not None else ():
+            x, y = getattr(a, f.name), getattr(b, f.name)
+            assert (x is None and y is None) or np.isclose(x, y, rtol=1e-9, atol=0), (
+                f"{name}.{f.name}: {x!r} reads back as {y!r}")
 
 
 @SETTINGS
@@ -51,8 +85,7 @@ def test_any_value_of_a_scenario_key(section, data, value):
     key = data.draw(st.sampled_from([*sorted(BASE[section]), "unknown_key"]))
     doc = {s: dict(t) for s, t in BASE.items()}
     doc[section][key] = value
-    out = _answers(lambda: scenario_from_dict(doc, source="random.toml"))
-    assert isinstance(out, Scenario | ChutedynError)
+    _scenario_or_refusal(lambda: scenario_from_dict(doc, source="random.toml"))
 
 
 @SETTINGS
@@ -60,8 +93,7 @@ def test_any_value_of_a_scenario_key(section, data, value):
 def test_any_value_of_a_section(value, name):
     doc = {s: dict(t) for s, t in BASE.items()}
     doc[name] = value
-    out = _answers(lambda: scenario_from_dict(doc, source="random.toml"))
-    assert isinstance(out, Scenario | ChutedynError)
+    _scenario_or_refusal(lambda: scenario_from_dict(doc, source="random.toml"))
 
 
 @SETTINGS
@@ -70,8 +102,23 @@ def test_any_bytes_as_a_scenario_file(tmp_path, blob, keep):
     text = (DATA / "drop_test.toml").read_bytes()
     path = tmp_path / "random.toml"
     path.write_bytes(text[:keep] + blob)
-    out = _answers(lambda: load_scenario(path))
-    assert isinstance(out, Scenario | ChutedynError)
+    _scenario_or_refusal(lambda: load_scenario(path))
+
+
+def test_the_checks_fail_on_what_they_must_catch():
+    """Neither an exception other than a ChutedynError nor an invalid scenario passes."""
+    def type_error():
+        raise TypeError("not an answer")
+
+    with pytest.raises(TypeError):
+        _scenario_or_refusal(type_error)
+    good = scenario_from_dict(BASE)
+    bad = good.replace(system=dataclasses.replace(good.system))
+    object.__setattr__(bad.system, "riser_length", float("nan"))
+    with pytest.raises(ChutedynError):
+        _scenario_or_refusal(lambda: bad)
+    assert _scenario_or_refusal(lambda: good) is good
+    assert _scenario_or_refusal(lambda: scenario_from_dict({})) is None
 
 
 @SETTINGS
@@ -80,6 +127,6 @@ def test_any_bytes_as_a_scenario_file(tmp_path, blob, keep):
 def test_any_bytes_as_a_trajectory_file(tmp_path, blob, keep, suffix):
     path = tmp_path / f"random{suffix}"
     path.write_bytes(DROP[:keep] + blob)
-    out = _answers(lambda: read_trajectory(path))
-    if not isinstance(out, ChutedynError):
-        assert np.all(np.isfinite(out.t)) and np.all(np.diff(out.t) > 0)
+    out = []
+    if not _refused(lambda: out.append(read_trajectory(path))):
+        assert np.all(np.isfinite(out[0].t)) and np.all(np.diff(out[0].t) > 0)

@@ -108,35 +108,7 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
             continue
         if table is None:
             raise ConfigError(f"{source}: missing section [{sec}]")
-        if not isinstance(table, dict):
-            raise ConfigError(f"{source}: {sec} must be a table [{sec}], not {table!r}")
-        flds = _section_fields(cls)
-        names = [f.name for f in flds]
-        extra = sorted(set(table) - set(names))
-        if extra:
-            raise ConfigError(f"{source}: unknown key {sec}.{extra[0]}; "
-                              f"allowed keys in [{sec}] are {', '.join(names)}")
-        values = {}
-        derived = _derived_keys(source, sec, table)
-        for f in flds:
-            key = f"{sec}.{f.name}"
-            if f.name in derived:
-                values[f.name] = derived[f.name]
-                continue
-            if f.name not in table and f.default is not MISSING:
-                continue  # an optional key: the field's default
-            if f.name not in table:
-                unit = pretty_unit(SI_UNITS[f.metadata['kind']])
-                hint = f"'<number> {unit}'" if unit != "-" else "a number"
-                raise ConfigError(f"{source}: missing key {key} ({f.metadata['doc']}); "
-                                  f"give it as {hint}")
-            values[f.name] = _quantity(source, key, table[f.name], f.metadata["kind"])
-        try:
-            sections[sec] = cls(**values)
-        except ParameterError as exc:
-            raw = table.get(exc.key, exc.value)
-            raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
-                              f"must be {exc.allowed}") from None
+        sections[sec] = _section_from_table(source, sec, cls, table)
     if EnvironmentParameters.SECTION in data:
         sections["environment"] = environment_from_dict(
             data[EnvironmentParameters.SECTION], source,
@@ -150,6 +122,41 @@ def scenario_from_dict(data: dict, source: str = "<config>", name: str = "",
                           f"{exc.allowed}") from None
     check_plausibility(scenario, written=data)
     return scenario
+
+
+def _section_from_table(source: str, sec: str, cls, table):
+    """The validated section ``sec`` (dataclass ``cls``) of the TOML table ``table``.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key, the value and what is allowed.
+    """
+    if not isinstance(table, dict):
+        raise ConfigError(f"{source}: {sec} must be a table [{sec}], not {table!r}")
+    flds = _section_fields(cls)
+    names = [f.name for f in flds]
+    extra = sorted(set(table) - set(names))
+    if extra:
+        raise ConfigError(f"{source}: unknown key {sec}.{extra[0]}; "
+                          f"allowed keys in [{sec}] are {', '.join(names)}")
+    values = _derived_keys(source, sec, table)
+    for f in flds:
+        key = f"{sec}.{f.name}"
+        if f.name in values or (f.name not in table and f.default is not MISSING):
+            continue  # given by another key, or an optional key: the field's default
+        if f.name not in table:
+            unit = pretty_unit(SI_UNITS[f.metadata['kind']])
+            hint = f"'<number> {unit}'" if unit != "-" else "a number"
+            raise ConfigError(f"{source}: missing key {key} ({f.metadata['doc']}); "
+                              f"give it as {hint}")
+        values[f.name] = _quantity(source, key, table[f.name], f.metadata["kind"])
+    try:
+        return cls(**values)
+    except ParameterError as exc:
+        raw = table.get(exc.key, exc.value)
+        raise ConfigError(f"{source}: {sec}.{exc.key} = {raw!r} is not allowed: "
+                          f"must be {exc.allowed}") from None
 
 
 def _derived_keys(source: str, sec: str, table: dict) -> dict:

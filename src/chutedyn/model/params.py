@@ -13,6 +13,7 @@ Values are SI: m, kg, N, s, rad.
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass, field, fields, replace
@@ -580,65 +581,96 @@ def check_plausibility(scenario: Scenario, written: dict | None = None,
     list of str
         One message per suspicious value, naming the key, its value and why.
     """
-    from chutedyn.base.units import format_si
-    from chutedyn.core.aerodynamics import (
-        equilibrium_dynamic_pressure,
-        flight_density,
-        nominal_diameter,
-    )
-    from chutedyn.core.atmosphere import SEA_LEVEL_DENSITY
-
-    written = written if isinstance(written, dict) else {}
-
-    def scalar(x):
-        return x is not None and np.ndim(x) == 0
-
-    def value(section, key, si, kind):
-        table = written.get(section)
-        raw = table.get(key) if isinstance(table, dict) else None
-        text = format_si(si, kind, "si", digits=4)
-        if raw is None:
-            return f"{section}.{key} = {text}"
-        return f"{section}.{key} = {raw!r}" + ("" if str(raw) == text else f" ({text})")
-
-    sysp, aero, flight = scenario.system, scenario.aero, scenario.flight
-    out = []
-    if flight is not None and all(scalar(x) for x in (
-            flight.airspeed, sysp.capsule_weight, sysp.parachute_dry_weight,
-            sysp.reference_area, aero.axial_force_coefficient, sysp.parachute_count)):
-        q_inf = equilibrium_dynamic_pressure(sysp.capsule_weight + sysp.parachute_dry_weight,
-                                             sysp.reference_area, aero.axial_force_coefficient,
-                                             sysp.parachute_count)
-        rho = float(flight_density(q_inf, flight.airspeed))
-        if rho > SEA_LEVEL_DENSITY * (1 + PLAUSIBLE["density_margin"]):
-            out.append(f"{value('flight', 'airspeed', flight.airspeed, 'velocity')} implies an "
-                       f"air density of {rho:.4g} kg/m^3 (rho = 2 q_inf / V_inf^2, W_tot = n_p "
-                       f"q_inf S_ref C_A), denser than sea level ({SEA_LEVEL_DENSITY} kg/m^3): "
-                       "is the airspeed too low for the weights, reference_area and "
-                       "axial_force_coefficient?")
-    slope = aero.normal_force_slope
-    if scalar(slope) and abs(slope) > PLAUSIBLE["normal_force_slope"]:
-        out.append(f"{value('aero', 'normal_force_slope', slope, 'per_angle')} is above "
-                   f"{PLAUSIBLE['normal_force_slope']:g} 1/rad in size: a slope per degree "
-                   "written per radian? (0.1 1/deg is 5.7 1/rad)")
-    if scalar(sysp.riser_length) and scalar(sysp.reference_area):
-        d0 = float(nominal_diameter(sysp.reference_area))
-        if sysp.riser_length < d0:
-            out.append(f"{value('system', 'riser_length', sysp.riser_length, 'length')} is "
-                       f"shorter than the canopy's nominal diameter D0 = sqrt(4 S_ref / pi) = "
-                       f"{format_si(d0, 'length', 'si', digits=4)} (from "
-                       f"{value('system', 'reference_area', sysp.reference_area, 'area')}): "
-                       "risers are normally longer than the canopy is wide")
-    trim = aero.trim_angle
-    if scalar(trim) and trim > PLAUSIBLE["trim_angle"]:
-        out.append(f"{value('aero', 'trim_angle', trim, 'angle')} is above "
-                   f"{math.degrees(PLAUSIBLE['trim_angle']):g} deg: "
-                   "parachutes trim at much smaller angles of attack (the paper's: 10 deg); "
-                   "is it the angle of attack at trim, in the right unit?")
+    value = functools.partial(_quoted, written if isinstance(written, dict) else {})
+    out = [message for check in _PLAUSIBILITY if (message := check(scenario, value)) is not None]
     if warn:
         for message in out:
             warnings.warn(message, ChutedynWarning, stacklevel=2)
     return out
+
+
+def _scalar(x) -> bool:
+    return x is not None and np.ndim(x) == 0
+
+
+def _quoted(written: dict, section: str, key: str, si, kind: str) -> str:
+    """``section.key = value`` as written in the document ``written`` (with its SI value
+    where that reads otherwise), else as the SI value."""
+    from chutedyn.base.units import format_si
+
+    table = written.get(section)
+    raw = table.get(key) if isinstance(table, dict) else None
+    text = format_si(si, kind, "si", digits=4)
+    if raw is None:
+        return f"{section}.{key} = {text}"
+    return f"{section}.{key} = {raw!r}" + ("" if str(raw) == text else f" ({text})")
+
+
+def _dense_air(scenario: Scenario, value) -> str | None:
+    """``flight.airspeed`` implies a reference density above sea level's."""
+    from chutedyn.core.aerodynamics import equilibrium_dynamic_pressure, flight_density
+    from chutedyn.core.atmosphere import SEA_LEVEL_DENSITY
+
+    sysp, aero, flight = scenario.system, scenario.aero, scenario.flight
+    if flight is None or not all(_scalar(x) for x in (
+            flight.airspeed, sysp.capsule_weight, sysp.parachute_dry_weight,
+            sysp.reference_area, aero.axial_force_coefficient, sysp.parachute_count)):
+        return None
+    q_inf = equilibrium_dynamic_pressure(sysp.capsule_weight + sysp.parachute_dry_weight,
+                                         sysp.reference_area, aero.axial_force_coefficient,
+                                         sysp.parachute_count)
+    rho = float(flight_density(q_inf, flight.airspeed))
+    if rho <= SEA_LEVEL_DENSITY * (1 + PLAUSIBLE["density_margin"]):
+        return None
+    return (f"{value('flight', 'airspeed', flight.airspeed, 'velocity')} implies an "
+            f"air density of {rho:.4g} kg/m^3 (rho = 2 q_inf / V_inf^2, W_tot = n_p "
+            f"q_inf S_ref C_A), denser than sea level ({SEA_LEVEL_DENSITY} kg/m^3): "
+            "is the airspeed too low for the weights, reference_area and "
+            "axial_force_coefficient?")
+
+
+def _slope_per_degree(scenario: Scenario, value) -> str | None:
+    """``|C_N_alpha|`` above :data:`PLAUSIBLE`'s bound."""
+    slope = scenario.aero.normal_force_slope
+    if not (_scalar(slope) and abs(slope) > PLAUSIBLE["normal_force_slope"]):
+        return None
+    return (f"{value('aero', 'normal_force_slope', slope, 'per_angle')} is above "
+            f"{PLAUSIBLE['normal_force_slope']:g} 1/rad in size: a slope per degree "
+            "written per radian? (0.1 1/deg is 5.7 1/rad)")
+
+
+def _short_risers(scenario: Scenario, value) -> str | None:
+    """Risers shorter than the canopy's nominal diameter."""
+    from chutedyn.base.units import format_si
+    from chutedyn.core.aerodynamics import nominal_diameter
+
+    sysp = scenario.system
+    if not (_scalar(sysp.riser_length) and _scalar(sysp.reference_area)):
+        return None
+    d0 = float(nominal_diameter(sysp.reference_area))
+    if sysp.riser_length >= d0:
+        return None
+    return (f"{value('system', 'riser_length', sysp.riser_length, 'length')} is "
+            f"shorter than the canopy's nominal diameter D0 = sqrt(4 S_ref / pi) = "
+            f"{format_si(d0, 'length', 'si', digits=4)} (from "
+            f"{value('system', 'reference_area', sysp.reference_area, 'area')}): "
+            "risers are normally longer than the canopy is wide")
+
+
+def _steep_trim(scenario: Scenario, value) -> str | None:
+    """A trim angle above :data:`PLAUSIBLE`'s bound."""
+    trim = scenario.aero.trim_angle
+    if not (_scalar(trim) and trim > PLAUSIBLE["trim_angle"]):
+        return None
+    return (f"{value('aero', 'trim_angle', trim, 'angle')} is above "
+            f"{math.degrees(PLAUSIBLE['trim_angle']):g} deg: "
+            "parachutes trim at much smaller angles of attack (the paper's: 10 deg); "
+            "is it the angle of attack at trim, in the right unit?")
+
+
+#: The checks of :func:`check_plausibility`, in the order of its messages: each takes the
+#: scenario and the quoting of a value (:func:`_quoted`), and gives a message or None.
+_PLAUSIBILITY = (_dense_air, _slope_per_degree, _short_risers, _steep_trim)
 
 
 def resolve_unsteady_derivative(scenario: Scenario) -> Scenario:
