@@ -15,8 +15,9 @@ import time
 
 import numpy as np
 
-from chutedyn import analyze, preset
+from chutedyn import InitialCondition, analyze, preset
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.units import ureg
 from chutedyn.flight.identify import identify, read_trajectory, synthetic_flight_data
 from chutedyn.linear.response import closed_form_response
 
@@ -31,7 +32,8 @@ BASE = dict(jitter=0.6, azimuth=np.radians(30.0), gaps=((70.0, 74.0),), outliers
 def run(case, theta_dot0, noise, rate, tmp):
     la = analyze(preset(case))
     ts = closed_form_response(preset(case), np.arange(0.0, 150.0 + 1e-9, 0.01),
-                              theta_dot0=theta_dot0)
+                              InitialCondition.sec4a().replace(
+                                  theta_dot=ureg.Quantity(theta_dot0, "rad/s")))
     rows = []
     for seed in SEEDS:
         df = synthetic_flight_data(ts, rate=rate, noise=noise, seed=seed, **BASE)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from chutedyn import preset, scenario_to_toml
+from chutedyn import InitialCondition, preset, scenario_to_toml
 from chutedyn.flight.identify import DROP_TEST, DROP_TEST_SCENARIO, synthetic_flight_data
 from chutedyn.linear.response import closed_form_response
 
@@ -36,7 +36,7 @@ def build():
     """The drop-test table (a DataFrame) and the scenario of its test article."""
     scenario = drop_test_scenario()
     t = np.arange(0.0, 150.0 + 1e-9, 0.01)
-    ts = closed_form_response(scenario, t, theta0=0.0, theta_dot0=0.06)
+    ts = closed_form_response(scenario, t, InitialCondition.sec4a().replace(theta_dot="0.06 rad/s"))
     return synthetic_flight_data(ts, **OPTIONS), scenario
 
 

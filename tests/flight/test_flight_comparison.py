@@ -78,7 +78,7 @@ def test_the_dumbbells_v_z_oscillation_is_near_a_rigid_pendulum_about_its_pivot(
 def test_the_rate_without_a_swing_is_the_steady_descent(dumbbell):
     (run,) = dumbbell.runs
     still = chutedyn.simulate(chutedyn.preset(DEFAULT_CASE), "dumbbell",
-                              initial=chutedyn.InitialCondition(theta=0.0, theta_dot=0.0),
+                              initial=chutedyn.InitialCondition.si(theta=0.0, theta_dot=0.0),
                               options=PAPER)
     assert run.no_swing_descent_rate == pytest.approx(still.landing.trim_descent_rate,
                                                       rel=1e-6)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chutedyn import analyze, load_scenario, preset
+from chutedyn import InitialCondition, analyze, load_scenario, preset
 from chutedyn.base.errors import ChutedynError
 from chutedyn.flight.identify import (
     DROP_TEST,
@@ -96,7 +96,8 @@ def test_plots(cli, tmp_path):
 
 
 def test_inline_and_file_column_maps(cli, tmp_path):
-    ts = closed_form_response(preset("b"), np.arange(0.0, 100.0, 0.02), theta_dot0=0.05)
+    ts = closed_form_response(preset("b"), np.arange(0.0, 100.0, 0.02),
+                              InitialCondition.sec4a().replace(theta_dot="0.05 rad/s"))
     df = synthetic_flight_data(ts, rate=5.0, noise=0.05, seed=2)
     df = df.rename(columns=lambda c: c.split(" [")[0].replace("capsule_", "L_")
                    .replace("canopy_", "C_"))

@@ -6,7 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chutedyn import analyze, preset
+from chutedyn import InitialCondition, analyze, preset
+from chutedyn.base.units import ureg
 from chutedyn.flight.identify import identify, read_trajectory, synthetic_flight_data
 from chutedyn.linear.response import closed_form_response
 
@@ -16,7 +17,8 @@ ROUGH = dict(rate=10.0, jitter=0.6, azimuth=np.radians(-50.0), gaps=((60.0, 64.0
 
 
 def trajectory(tmp_path, case, theta_dot0, seed=3, **options):
-    ts = closed_form_response(preset(case), T, theta0=0.0, theta_dot0=theta_dot0)
+    ts = closed_form_response(preset(case), T, InitialCondition.sec4a().replace(
+        theta_dot=ureg.Quantity(theta_dot0, "rad/s")))
     df = synthetic_flight_data(ts, seed=seed, **{**ROUGH, **options})
     path = tmp_path / f"{case}.csv"
     df.to_csv(path, index=False)
@@ -67,7 +69,7 @@ def test_moderate_swing_pivot_within_two_percent(case, noise, tmp_path):
 
 def test_plane_and_angle_are_recovered(tmp_path):
     """theta(t) in the identified plane equals the simulation's theta (Table 1 sign)."""
-    ts = closed_form_response(preset("b"), T, theta0=0.0, theta_dot0=0.0873)
+    ts = closed_form_response(preset("b"), T, InitialCondition.sec4a())
     r = identify(trajectory(tmp_path, "b", 0.0873, noise=0.0, outliers=0.0, gaps=()))
     assert r.azimuth == pytest.approx(np.radians(-50.0), abs=1e-6)
     assert r.in_plane_fraction > 1 - 1e-9
@@ -100,7 +102,7 @@ def _dumbbell_frame(case, theta_dot0, seed=1):
     from chutedyn import InitialCondition, ModelOptions, SolverOptions, simulate
 
     # the paper's model (Eq. 19), whose coefficients the identification recovers
-    ts = simulate(preset(case), until=150.0, initial=InitialCondition(theta_dot=theta_dot0),
+    ts = simulate(preset(case), until=150.0, initial=InitialCondition.si(theta_dot=theta_dot0),
                   options=ModelOptions(aero="linear"), solver=SolverOptions(dt_out=0.02)).series
     names = ("PL", "PC")
     return synthetic_flight_data(ts, capsule=names[0], canopy=names[1], noise=0.05, seed=seed,
@@ -156,7 +158,7 @@ def test_multibody_simulation(case, layout, tmp_path):
                                                                          stiff=False)
     options = ModelOptions(aero="linear")
     res = simulate(scenario, "multibody", until=150.0,
-                   initial=InitialCondition(altitude=1300.0, theta_dot=0.02),
+                   initial=InitialCondition.si(altitude=1300.0, theta_dot=0.02),
                    options=options, solver=SolverOptions(dt_out=0.05))
     ts = res.series
     rng = np.random.default_rng(0)

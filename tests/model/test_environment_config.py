@@ -43,7 +43,7 @@ def test_constant_wind_and_density_reach_the_model(tmp_path):
 def test_options_override_the_file(tmp_path):
     scenario = load_scenario(write_config(tmp_path, 'density = "us1976"\n'
                                                     'wind_speed = "5 m/s"\nwind_from = "0 deg"\n'))
-    model = build_model(scenario, ModelOptions(density="constant", wind=(0.0, 0.0, 0.0)))
+    model = build_model(scenario, ModelOptions(density="constant", wind=("0 m/s",) * 3))
     assert model.options.density == "constant"
     assert model.environment.at(100.0)[1:] == pytest.approx((0.0, 0.0, 0.0))
     assert build_model(preset("a")).options.density == "constant"  # no [environment]

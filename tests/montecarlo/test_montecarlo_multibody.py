@@ -45,8 +45,8 @@ def test_outputs_are_those_of_simulate_called_directly():
     # n1 north, n2 east: the wind from 30 deg blows towards -(sin 30, cos 30) (east, north)
     wind = (-w * math.cos(INPUTS["wind_direction"]), -w * math.sin(INPUTS["wind_direction"]),
             0.0)
-    run = simulate(s, "multibody", initial=InitialCondition(250.0, 0.05, 0.03),
-                   options=OPTIONS.replace(wind=wind), solver=SOLVER)
+    run = simulate(s, "multibody", initial=InitialCondition.si(250.0, 0.05, 0.03),
+                   options=OPTIONS.with_wind_si(wind), solver=SOLVER)
     land, ser = run.landing, run.series
     window = ser.t >= land.time - INPUTS["final_window"]
     assert got == {
@@ -99,8 +99,8 @@ def test_calm_cluster_descends_vertically_and_wind_carries_it():
 @pytest.mark.slow
 def test_rigid_capsule_reports_its_tilt():
     got = MULTIBODY_LANDING_RIGID(preset("a"), INPUTS, 0)
-    run = simulate(preset("a"), "multibody", initial=InitialCondition(250.0, 0.05, 0.03),
-                   options=OPTIONS.replace(capsule="rigid", wind=(
+    run = simulate(preset("a"), "multibody", initial=InitialCondition.si(250.0, 0.05, 0.03),
+                   options=OPTIONS.replace(capsule="rigid").with_wind_si((
                        -4.0 * math.cos(math.radians(30)), -4.0 * math.sin(math.radians(30)),
                        0.0)), solver=SOLVER)
     assert got["tilt"] == run.landing.tilt
@@ -226,8 +226,8 @@ def test_the_records_descent_rate_is_the_capsules_at_touchdown():
               "initial_swing_angle": math.radians(10.0)}  # a swing still there at touchdown
     out = MULTIBODY_LANDING.function(scenario, inputs, 0, options=options,
                                      solver=SOLVER.for_model("multibody"))
-    run = fly(scenario, options.replace(wind=(0.0, 0.0, 0.0)), SOLVER.for_model("multibody"),
-              InitialCondition(600.0, inputs["initial_swing_angle"], 0.0), "ground")
+    run = fly(scenario, options.with_wind_si((0.0, 0.0, 0.0)), SOLVER.for_model("multibody"),
+              InitialCondition.si(600.0, inputs["initial_swing_angle"], 0.0), "ground")
     assert out["vertical_speed"] == run.landing.vertical_speed == run.states[-1, 5]
     assert abs(out["vertical_speed"] - run.landing.trim_descent_rate) > 0.1
 

@@ -195,8 +195,9 @@ def check_your_own_cluster(text: str, tmp_path) -> None:
     swings = grab(text, r"(\d) canopies: largest swing in 80-100 s = (\S+) deg")
     assert [n for n, _ in swings] == ["2", "3"]
     for n, shown in swings:
+        start = InitialCondition(altitude="4500 ft", theta_dot="0.02 rad/s")
         series = chutedyn.simulate(chutedyn.preset(f"cpas-like-{n}"), "multibody", until=100.0,
-                                   initial=InitialCondition(altitude=1371.6, theta_dot=0.02),
+                                   initial=start,
                                    options=ModelOptions(aero="linear", apparent_mass=True)
                                    ).series
         swing = series["swing"][series.t >= 80.0]  # SI: rad

@@ -4,7 +4,6 @@ and bad coefficients refused."""
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -23,6 +22,7 @@ from chutedyn import (
     simulate,
 )
 from chutedyn.app.cli import main
+from chutedyn.base.units import ureg
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.apparent_mass import fluid_kinetic_energy
 from chutedyn.core.atmosphere import environment_at
@@ -169,7 +169,7 @@ def test_normal_apparent_mass_leaves_a_non_swinging_descent_alone():
     # too fast a vertical descent decelerates along the line: nothing moves across it
     s = vertical_scenario()
     trim_speed = dumbbell_rhs.trim_velocity(dumbbell_parameters(s))[1]
-    start = InitialCondition(theta=0.0, theta_dot=0.0, velocity=(0.0, 1.3 * trim_speed))
+    start = InitialCondition.si(theta=0.0, theta_dot=0.0, velocity=(0.0, 1.3 * trim_speed))
     solver = SolverOptions(dt_out=0.1)
     off = simulate(s, "dumbbell", initial=start, until=20.0, solver=solver, options=PAPER).series
     normal = simulate(with_coefficients(s, 0.0, 0.9), "dumbbell", initial=start, until=20.0,
@@ -201,7 +201,7 @@ def test_axial_apparent_mass_scales_the_descent_deceleration():
 
 def test_one_canopy_multibody_descent_feels_only_the_axial_coefficient():
     s = vertical_scenario(count=1)
-    start = InitialCondition(theta=0.0, theta_dot=0.0, velocity=(0.0, 14.0))
+    start = InitialCondition.si(theta=0.0, theta_dot=0.0, velocity=(0.0, 14.0))
     solver = SolverOptions(dt_out=0.5, rtol=1e-9, atol=1e-9)
     off = simulate(s, "multibody", initial=start, until=20.0, solver=solver, options=PAPER).series
     normal = simulate(with_coefficients(s, 0.0, 0.9), "multibody", initial=start, until=20.0,
@@ -226,7 +226,7 @@ def test_a_sphere_accelerates_as_f_over_m_plus_half_its_displaced_air():
     # constant density the canopy's acceleration is F / (m + rho V / 2), exactly
     assert spheroid_added_mass_coefficients(1.0) == pytest.approx((0.5, 0.5), abs=1e-15)
     s = with_coefficients(preset("b"), 0.5, 0.5)
-    trim, y0 = prepare(s, ON, InitialCondition(theta=0.1, theta_dot=0.03))
+    trim, y0 = prepare(s, ON, InitialCondition.si(theta=0.1, theta_dot=0.03))
     M = trim.model.compiled
     assert np.ptp(M.env[:, 0]) == 0.0  # the presets fly at constant density
     off = M._replace(P=M.P.copy())
@@ -277,7 +277,7 @@ def test_ideal_flow_conserves_the_energy_with_the_air_it_moves(capsule, gradient
     # whose energy is constant; 100 s at tight tolerances, to 1e-9 relative
     s = preset("b")
     options = ModelOptions(apparent_mass=True, capsule=capsule)
-    trim, y0 = prepare(s, options, InitialCondition(theta=0.2, theta_dot=0.05))
+    trim, y0 = prepare(s, options, InitialCondition.si(theta=0.2, theta_dot=0.05))
     M = trim.model.compiled
     P, env = M.P.copy(), M.env.copy()
     P[P_G] = P[P_S] = P[P_C] = P[P_CDS] = P[P_FC] = 0.0
@@ -406,7 +406,8 @@ def test_multibody_runs_agree_with_the_dumbbell_with_apparent_mass(case):
     # theta is the line's own angle, so it starts at its trim angle
     scen, start = lumped(case), InitialCondition.sec4b(case)
     theta_trim = dumbbell_rhs.trim_state(dumbbell_parameters(scen, apparent_mass=True))[4]
-    ref = simulate(scen, "dumbbell", initial=dataclasses.replace(start, theta=theta_trim),
+    ref = simulate(scen, "dumbbell",
+                   initial=start.replace(theta=ureg.Quantity(theta_trim, "rad")),
                    until=40.0, options=ON,
                    solver=SolverOptions(rtol=1e-10, atol=1e-10, dt_out=0.02)).series
     mb = simulate(scen, "multibody", initial=start, until=40.0, options=ON,

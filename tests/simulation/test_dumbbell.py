@@ -16,7 +16,7 @@ from chutedyn import (
     preset,
     simulate,
 )
-from chutedyn.base.units import from_si
+from chutedyn.base.units import from_si, ureg
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.linear import closed_form
 from chutedyn.model.options import PAPER_OPTIONS
@@ -101,7 +101,7 @@ def test_density_function_of_altitude_is_used(monkeypatch):
 def test_reduced_theta_is_the_closed_form_of_eq33(case):
     s = preset(case)
     la = analyze(s)
-    ts = simulate(s, "reduced", initial=InitialCondition(theta=0.01, theta_dot=0.0873),
+    ts = simulate(s, "reduced", initial=InitialCondition.si(theta=0.01, theta_dot=0.0873),
                   until=60.0, solver=SolverOptions(rtol=1e-12, atol=1e-12), options=PAPER).series
     theta, theta_dot, _ = closed_form(ts.t, 0.01, 0.0873, la.omega_n2, la.b)
     np.testing.assert_allclose(ts["theta"], theta, rtol=0, atol=1e-8)
@@ -146,7 +146,7 @@ def test_results_converge_as_tolerances_tighten():
 
 def test_output_columns_are_consistent():
     s = preset("b")
-    ts = simulate(s, until=20.0, initial=InitialCondition(theta_dot=0.05),
+    ts = simulate(s, until=20.0, initial=InitialCondition.si(theta_dot=0.05),
                   solver=SolverOptions(dt_out=0.005), options=PAPER).series
     t = ts.t
     L = s.system.riser_length
@@ -173,7 +173,8 @@ def test_wind_only_translates_the_air_relative_motion():
     solver = SolverOptions(dt_out=1.0)
     calm = simulate(s, until=30.0, solver=solver, options=PAPER).series
     windy = simulate(s, until=30.0, solver=solver,
-                     options=ModelOptions(aero="linear", wind=(5.0, 0.0, -0.5))).series
+                     options=ModelOptions(aero="linear",
+                                          wind=ureg.Quantity((5.0, 0.0, -0.5), "m/s"))).series
     t = calm.t
     np.testing.assert_allclose(windy["theta"], calm["theta"], atol=1e-9)
     np.testing.assert_allclose(windy["r_PL_n1"] - 5.0 * t, calm["r_PL_n1"], atol=1e-6)
@@ -193,9 +194,9 @@ def test_non_finite_state_stops_with_time_and_cause(monkeypatch):
 def test_large_swing_past_90_deg_angle_of_attack_stops_with_time_and_cause():
     with pytest.raises(ChutedynError, match=r"stopped at t = \d+\.\d+ s: the angle of attack "
                                             r"at P_C reached \+/-90 deg"):
-        simulate(preset("a"), until=60.0, initial=InitialCondition(theta=0.6), options=PAPER)
+        simulate(preset("a"), until=60.0, initial=InitialCondition.si(theta=0.6), options=PAPER)
     with pytest.raises(ChutedynError, match=r"the start .* is not allowed: .*positive component"):
-        simulate(preset("a"), until=1.0, initial=InitialCondition(velocity=(0.0, -10.0)),
+        simulate(preset("a"), until=1.0, initial=InitialCondition.si(velocity=(0.0, -10.0)),
                  options=PAPER)
 
 
@@ -213,14 +214,14 @@ def test_solver_failure_stops_with_time_and_cause(monkeypatch):
     (lambda: SolverOptions(method="RK45"), r"SolverOptions.method = 'RK45' is not allowed"),
     (lambda: simulate(preset("a"), solver=SolverOptions(method="DOPRI5")),
      r"SolverOptions.method = 'DOPRI5' is not allowed: must be one of 'DOP853', 'LSODA'"),
-    (lambda: InitialCondition(velocity=(1.0,)),
+    (lambda: InitialCondition.si(velocity=(1.0,)),
      r"InitialCondition.velocity = \(1.0,\) is not allowed: must be \(v1, v3\)"),
-    (lambda: InitialCondition(velocity=(1.0, math.inf)),
+    (lambda: InitialCondition.si(velocity=(1.0, math.inf)),
      r"InitialCondition.velocity\[1\] = inf is not allowed"),
     (lambda: ModelOptions(wind="calm"), r"ModelOptions.wind = 'calm' is not allowed"),
-    (lambda: simulate(preset("a"), options=ModelOptions(wind=(1.0, 2.0, 0.0))),
+    (lambda: simulate(preset("a"), options=ModelOptions(wind=("1 m/s", "2 m/s", "0 m/s"))),
      r"wind = \(1.0, 2.0, 0.0\) .* not allowed with model 'dumbbell': .*\(w1, 0, w3\)"),
-    (lambda: InitialCondition(theta="x"),
+    (lambda: InitialCondition.si(theta="x"),
      r"InitialCondition.theta = 'x' is not allowed: must be a finite number"),
     (lambda: SolverOptions(rtol=0.0), r"SolverOptions.rtol = 0.0 is not allowed"),
     (lambda: SolverOptions(dt_out=0), r"SolverOptions.dt_out = 0 is not allowed"),

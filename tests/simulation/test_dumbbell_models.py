@@ -14,7 +14,7 @@ from chutedyn.simulation.dumbbell import dumbbell_parameters
 
 def run(case, until, aero="linear", density=None, theta_dot=0.02, unsteady_form="lag"):
     """The nonlinear dumbbell's time history, every 0.1 s."""
-    return simulate(preset(case), until=until, initial=InitialCondition(theta_dot=theta_dot),
+    return simulate(preset(case), until=until, initial=InitialCondition.si(theta_dot=theta_dot),
                     options=ModelOptions(aero=aero, density=density,
                                          unsteady_form=unsteady_form)).series
 

@@ -15,6 +15,7 @@ from chutedyn import (
     simulate,
 )
 from chutedyn.app.cli import main
+from chutedyn.base.units import ureg
 from chutedyn.core.atmosphere import us1976_density
 from chutedyn.model.options import PAPER_OPTIONS
 from chutedyn.simulation.multibody import build_model, solve_trim
@@ -73,7 +74,7 @@ def test_steady_descent_rate_at_local_density(n):
     aero = "linear" if n < 3 else "stable"
     res = fly(scen, ModelOptions(density="us1976", aero=aero),
               SolverOptions().for_model("multibody"),
-              InitialCondition(altitude=4500 * FT, theta_dot=0.0), "ground")
+              InitialCondition.si(altitude=4500 * FT, theta_dot=0.0), "ground")
     s, model = res.series, res.model
     sysp = scen.system
     w_tot = sysp.capsule_weight + sysp.parachute_dry_weight
@@ -143,8 +144,9 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
     scen = preset("b")
     scen = scen.replace(system=scen.system.replace(parachute_count=n),
                         capsule=scen.capsule.replace(drag_area=20.0))
-    opts = ModelOptions(capsule=capsule, aero=aero, density="us1976", wind=(3.0, -1.0, 0.0))
-    trim, y0 = prepare(scen, opts, InitialCondition(altitude=1000.0, theta=0.1, theta_dot=0.05))
+    opts = ModelOptions(capsule=capsule, aero=aero, density="us1976",
+                        wind=ureg.Quantity((3.0, -1.0, 0.0), "m/s"))
+    trim, y0 = prepare(scen, opts, InitialCondition.si(altitude=1000.0, theta=0.1, theta_dot=0.05))
     rng = np.random.default_rng(1)
     M = trim.model.compiled
     for _ in range(5):
@@ -158,7 +160,7 @@ def test_interpreted_twin_is_the_same_physics(n, aero, capsule):
 
 
 def test_riser_is_tension_only():
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
+    trim, y0 = prepare(preset("a"), None, InitialCondition.si(altitude=1000.0, theta_dot=0.0))
     M = trim.model.compiled
     dy = np.empty_like(y0)
     diag = np.empty((2, ND))
@@ -173,7 +175,7 @@ def test_riser_is_tension_only():
 
 def test_slack_riser_in_flight_recovers():
     """A canopy started 5 m inside its riser length flies slack, then snaps taut."""
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
+    trim, y0 = prepare(preset("a"), None, InitialCondition.si(altitude=1000.0, theta_dot=0.0))
     y0[6:9] += 5.0 * (y0[0:3] - y0[6:9]) / np.linalg.norm(y0[0:3] - y0[6:9])
     t, Y, status, t_stop, peak, counts = integrate(y0, trim.model.compiled, 20.0, 0.05, 1e-7, 1e-7,
                                                    False, 0.01, 10**6)
@@ -199,7 +201,7 @@ def test_six_dof_capsule_attached_at_mass_centre_moves_as_particle():
     """Validation 6."""
     scen = preset("b")
     scen = scen.replace(capsule=scen.capsule.replace(attachment_z=0.0, inertia_xy=300.0))
-    init = InitialCondition(altitude=2000.0, theta=0.05, theta_dot=0.02)
+    init = InitialCondition.si(altitude=2000.0, theta=0.05, theta_dot=0.02)
     part = simulate(scen, "multibody", initial=init, until=60.0,
                     solver=SolverOptions(rtol=1e-9, atol=1e-9), options=PAPER).series
     trim, y0 = prepare(scen, ModelOptions(aero="linear", capsule="rigid"), init)
@@ -240,13 +242,13 @@ def test_solver_failure_reports_time_and_cause():
     with pytest.raises(ChutedynError, match=r"stopped at t = .* maximum number of steps"):
         simulate(preset("a"), "multibody", initial=InitialCondition.sec4b("a"),
                  solver=SolverOptions(max_steps=50), options=PAPER)
-    trim, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
+    trim, y0 = prepare(preset("a"), None, InitialCondition.si(altitude=1000.0, theta_dot=0.0))
     y0[7] = np.nan
     assert integrate(y0, trim.model.compiled, 10.0, 0.1, 1e-6, 1e-6, True, 0.01, 1000)[2] == 2
     # a degenerate state (canopy 1 at the attachment point: zero riser length) divides by
     # zero: NumPy's error model (chutedyn.base.compiled) makes it a non-finite derivative, which
     # the integrator reports at t = 0, not a ZeroDivisionError from compiled code
-    _, y0 = prepare(preset("a"), None, InitialCondition(altitude=1000.0, theta_dot=0.0))
+    _, y0 = prepare(preset("a"), None, InitialCondition.si(altitude=1000.0, theta_dot=0.0))
     y0[6:9] = y0[0:3]
     dy, diag = np.empty_like(y0), np.empty((2, ND))
     evaluate(y0, trim.model.compiled, dy, diag)
@@ -259,7 +261,7 @@ def test_solver_failure_reports_time_and_cause():
 def test_missing_sections_and_bad_options_are_named():
     scen = preset("a").replace(riser=None)
     with pytest.raises(ConfigError, match=r"\[riser\]"):
-        simulate(scen, "multibody", initial=InitialCondition(1000.0), options=PAPER)
+        simulate(scen, "multibody", initial=InitialCondition.si(1000.0), options=PAPER)
     with pytest.raises(ConfigError, match=r"\[capsule\]"):
         build_model(preset("a").replace(capsule=None), ModelOptions(aero="linear", capsule="rigid"))
     with pytest.raises(ChutedynError, match="capsule = 'jelly'"):
@@ -267,9 +269,9 @@ def test_missing_sections_and_bad_options_are_named():
     with pytest.raises(ChutedynError, match="rtol"):
         SolverOptions(rtol=-1)
     with pytest.raises(ChutedynError, match="until"):
-        simulate(preset("a"), "multibody", initial=InitialCondition(1000.0), until=-3.0)
+        simulate(preset("a"), "multibody", initial=InitialCondition.si(1000.0), until=-3.0)
     with pytest.raises(ChutedynError, match="altitude"):
-        InitialCondition(altitude=-5.0)
+        InitialCondition.si(altitude=-5.0)
 
 
 def test_cli_simulate_writes_and_reports(tmp_path, capsys):
@@ -311,12 +313,12 @@ def test_cli_bad_config_value_names_the_key(tmp_path, capsys):
 
 
 def test_constant_wind_carries_the_steady_descent():
-    wind = (4.0, -3.0, 0.0)
+    wind = ureg.Quantity((4.0, -3.0, 0.0), "m/s")
     calm = solve_trim(build_model(preset("a"), ModelOptions(aero="linear")), 1000.0)
     windy = solve_trim(build_model(preset("a"), ModelOptions(aero="linear", wind=wind)), 1000.0)
-    assert windy.velocity == pytest.approx(calm.velocity + np.array(wind), abs=1e-9)
+    assert windy.velocity == pytest.approx(calm.velocity + wind.magnitude, abs=1e-9)
     assert windy.airspeed == pytest.approx(calm.airspeed, rel=1e-12)
-    res = simulate(preset("a"), "multibody", initial=InitialCondition(1000.0, theta_dot=0.0),
+    res = simulate(preset("a"), "multibody", initial=InitialCondition.si(1000.0, theta_dot=0.0),
                    until=30.0, options=ModelOptions(aero="linear", wind=wind))
     s = res.series
     assert s["v_PL_n1"] == pytest.approx(windy.velocity[0], abs=1e-5)
@@ -368,7 +370,7 @@ def test_torque_free_rigid_capsule_conserves_angular_momentum_and_energy():
     scen = preset("a")
     scen = scen.replace(capsule=scen.capsule.replace(inertia_xy=400.0, inertia_xz=-250.0))
     trim, y0 = prepare(scen, ModelOptions(aero="linear", capsule="rigid"),
-                       InitialCondition(2000.0, theta_dot=0.0))
+                       InitialCondition.si(2000.0, theta_dot=0.0))
     model = trim.model.with_l0(10 * trim.model.l0)  # every riser slack
     y0[10:13] = [0.4, -0.7, 1.1]
     t, Y, status, *_ = integrate(y0, model.compiled, 5.0, 0.05, 1e-10, 1e-10, False, 0.01, 10**6)

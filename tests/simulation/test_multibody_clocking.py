@@ -90,7 +90,7 @@ def test_symmetric_clockings_trim_in_the_pendulum_plane(n, clocking):
 
 def test_one_and_four_canopies_fly():
     for n in (1, 4):
-        run = simulate(_clocked(n, 0.0), "multibody", initial=InitialCondition(theta_dot=0.005),
+        run = simulate(_clocked(n, 0.0), "multibody", initial=InitialCondition.si(theta_dot=0.005),
                        until=20.0, options=LINEAR)
         assert run.meta["canopies"] == n
         assert np.all(np.isfinite(run.series["theta"]))

@@ -79,7 +79,7 @@ def test_three_canopies_on_the_linear_curve_fly_300_s_without_spinning():
     about the vertical (mean azimuth rate of the canopies about their centroid) stays
     below 0.1 deg/s."""
     res = simulate(cluster(3), "multibody", options=ModelOptions(aero="linear"),
-                   initial=InitialCondition(altitude=20000 * FT), until=300.0)
+                   initial=InitialCondition.si(altitude=20000 * FT), until=300.0)
     s = res.series
     rates = []
     for i in range(1, 4):
@@ -136,7 +136,7 @@ def test_a_cluster_set_spinning_warns_and_reports_its_spin_rate(monkeypatch):
     monkeypatch.setattr(msim, "initial_state", spinning)
     with pytest.warns(ChutedynWarning, match="turned about the vertical"):
         res = simulate(cluster(3), "multibody", options=ModelOptions(aero="linear"),
-                       initial=InitialCondition(altitude=4500 * FT, theta_dot=0.0),
+                       initial=InitialCondition.si(altitude=4500 * FT, theta_dot=0.0),
                        until=20.0)
     rate = res.meta["spin_rate_deg_s"]
     assert rate > 0.1
@@ -149,6 +149,6 @@ def test_a_cluster_that_does_not_spin_does_not_warn():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ChutedynWarning)
         res = simulate(cluster(3), "multibody", options=ModelOptions(aero="linear"),
-                       initial=InitialCondition(altitude=4500 * FT), until=20.0)
+                       initial=InitialCondition.si(altitude=4500 * FT), until=20.0)
     assert res.meta["spin_rate_deg_s"] == pytest.approx(_series_spin(res.series), abs=1e-12)
     assert res.meta["spin_rate_deg_s"] < 0.1

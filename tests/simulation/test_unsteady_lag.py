@@ -33,7 +33,7 @@ def test_the_form_is_checked_and_recorded():
 
 @pytest.mark.parametrize("model", ["dumbbell", "multibody"])
 def test_on_the_linear_curve_both_forms_are_eq19(model):
-    runs = [simulate(preset("b"), model, until=40.0, initial=InitialCondition(theta_dot=0.02),
+    runs = [simulate(preset("b"), model, until=40.0, initial=InitialCondition.si(theta_dot=0.02),
                      options=ModelOptions(aero="linear", unsteady_form=u)).series
             for u in ("additive", "lag")]
     scale = np.max(np.abs(runs[0]["theta"]))
@@ -45,7 +45,7 @@ def test_with_the_lag_the_unstable_curve_follows_the_total_damping(case, b):
     """Fig. 1's solid curve in the nonlinear dumbbell: the swing grows with a negative total
     damping (case d, -0.16 s/rad) and decays with a positive one (case e, +0.304 s/rad);
     with zero (case a) the coupling with translation leaves a slow decay."""
-    r = simulate(preset(case), until=100.0, initial=InitialCondition(theta_dot=0.02),
+    r = simulate(preset(case), until=100.0, initial=InitialCondition.si(theta_dot=0.02),
                  options=ModelOptions(aero="unstable", unsteady_form="lag")).series
     assert fit_damped_sinusoid(r.t, r["theta"]).b == pytest.approx(b, abs=1e-4)
 

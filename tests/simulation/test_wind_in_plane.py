@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from chutedyn import ChutedynError, ModelOptions, load_scenario, preset, scenario_to_toml, simulate
+from chutedyn.base.units import ureg
 
 
 def windy(tmp_path, wind_from: str, speed: str = "5 m/s"):
@@ -37,7 +38,8 @@ def test_wind_from_east_or_west_flies_the_dumbbell(tmp_path, wind_from, sign):
 def test_round_off_is_relative_to_the_wind_speed():
     calm = simulate(preset("a"), until=2.0).series
     for wind in ((1e6, 1e-7, 0.0), (-5.0, 1.3e-15, 0.0), (0.0, 0.0, 0.0)):
-        run = simulate(preset("a"), until=2.0, options=ModelOptions(wind=wind)).series
+        run = simulate(preset("a"), until=2.0,
+                       options=ModelOptions(wind=ureg.Quantity(wind, "m/s"))).series
         np.testing.assert_allclose(run["theta"], calm["theta"], atol=1e-9)
 
 
@@ -45,7 +47,7 @@ def test_round_off_is_relative_to_the_wind_speed():
 def test_a_real_wind_across_the_plane_is_still_refused(wind):
     with pytest.raises(ChutedynError, match=r"not allowed with model 'dumbbell': must be a "
                                             r"constant wind in the pendulum plane"):
-        simulate(preset("a"), until=1.0, options=ModelOptions(wind=wind))
+        simulate(preset("a"), until=1.0, options=ModelOptions(wind=ureg.Quantity(wind, "m/s")))
 
 
 def test_a_wind_from_the_southwest_is_still_refused(tmp_path):

@@ -171,7 +171,7 @@ def test_density_altitude_inverts_the_standard_atmosphere():
 def small_swing(scenario, theta_deg=0.05, until=60.0):
     """A small-swing multibody run released by ``theta_deg`` [deg]: times [s], swing [rad]."""
     sim = simulate(scenario, "multibody",
-                   initial=InitialCondition(theta=math.radians(theta_deg), theta_dot=0.0),
+                   initial=InitialCondition.si(theta=math.radians(theta_deg), theta_dot=0.0),
                    until=until, options=ModelOptions(aero="linear"),  # the budget's curve
                    solver=SolverOptions(rtol=1e-10, atol=1e-10, dt_out=0.05))
     return np.asarray(sim.series.t), np.asarray(sim.series["theta"])

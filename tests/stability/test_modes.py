@@ -144,7 +144,7 @@ def test_coupled_pivot_point_confirms_eq41(case, rel):
 def test_small_amplitude_fit_matches_the_coupled_mode(case):
     s = preset(case)
     pend = modal_analysis(s).pendulum
-    ts = simulate(s, until=200.0, initial=InitialCondition(theta_dot=0.002),
+    ts = simulate(s, until=200.0, initial=InitialCondition.si(theta_dot=0.002),
                   solver=SolverOptions(atol=1e-13, dt_out=0.05), options=PAPER).series
     t = ts.t
     keep = t >= 20.0

@@ -228,7 +228,7 @@ def test_the_realistic_presets_in_the_study():
 def fly(name, aero, apparent_mass):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ChutedynWarning)
-        return simulate(preset(name), "multibody", initial=InitialCondition(theta_dot=0.02),
+        return simulate(preset(name), "multibody", initial=InitialCondition.si(theta_dot=0.02),
                         until=100.0, options=ModelOptions(capsule="particle", aero=aero,
                                                           apparent_mass=apparent_mass),
                         solver=SolverOptions(dt_out=0.1))

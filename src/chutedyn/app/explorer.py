@@ -540,7 +540,7 @@ class Explorer:
         text = self.mb_altitude.value
         try:
             altitude = parse_quantity(text, "length")
-            initial = InitialCondition(altitude=altitude)
+            initial = InitialCondition.si(altitude=altitude)
         except (ChutedynError, ValueError) as exc:
             self.mb_status.object = html.escape(f"start altitude = {text!r}: {exc}", quote=False)
             return

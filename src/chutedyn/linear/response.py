@@ -16,10 +16,12 @@ from scipy.integrate import solve_ivp
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries
+from chutedyn.base.units import checked_quantity
 from chutedyn.core import linear
 from chutedyn.core.dynamics import acceleration_mass_centre_n
 from chutedyn.linear.analysis import analyze, swing_model
 from chutedyn.model import outputs
+from chutedyn.model.options import FT, InitialCondition
 from chutedyn.model.params import Scenario
 
 #: Points on the dumbbell line, in the order of the paper's figures, with descriptions.
@@ -33,9 +35,13 @@ def point_offsets(scenario: Scenario) -> dict[str, float]:
     return {"Bstar": 0.0, "Q": R_L - L_L, "PC": -R_C, "PL": R_L}
 
 
-def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
-                         theta_dot0: float = 0.0873, r0=(-3.048, -1301.496),
-                         v0=(-6.096, 6.096), rtol: float = 1e-11) -> TimeSeries:
+#: Sec. IV.A's start of B* along n1 [m]: ``r(0) = -(10 n1 + 4270 n3) ft``, the rest of the
+#: start being :meth:`InitialCondition.sec4a <chutedyn.model.options.InitialCondition.sec4a>`.
+SEC4A_R0_N1 = -10 * FT
+
+
+def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None = None, *,
+                         r0_n1=None, rtol: float = 1e-11) -> TimeSeries:
     """Swing angle, accelerations, velocities and trajectories of the dumbbell's points.
 
     Parameters
@@ -44,11 +50,14 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
         The system and its linear aerodynamics.
     t : array_like
         Increasing sample times [s], starting at 0.
-    theta0, theta_dot0 : float
-        Initial swing angle [rad] and rate [rad/s] (the paper: 0 and 0.0873 rad/s).
-    r0, v0 : pair of float
-        Initial position [m] and velocity [m/s] of B* in N, components ``(n1, n3)``; the
-        defaults are Sec. IV.A's ``-(10 n1 + 4270 n3) ft`` and ``-20 n1 + 20 n3 ft/s``.
+    initial : InitialCondition, optional
+        The start: the altitude of B*, the swing angle and rate, and the velocity of B*
+        ``(v1, v3)`` (calm air; ``None``: the steady descent at the scenario's airspeed
+        ``V_inf``, along n3). Default Sec. IV.A's, :meth:`InitialCondition.sec4a`:
+        4270 ft, 0, 0.0873 rad/s and ``-20 n1 + 20 n3 ft/s``.
+    r0_n1 : str or pint.Quantity, optional
+        Position of B* along n1 at ``t = 0`` (a length: text such as ``"-10 ft"`` or a pint
+        quantity); default Sec. IV.A's -10 ft (:data:`SEC4A_R0_N1`).
     rtol : float
         Relative tolerance of the integration of Eq. 13 for the trajectory.
 
@@ -60,7 +69,22 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
         ``r_P_n3`` (n3 down), velocity ``v_P_n1``, ``v_P_n3`` and acceleration ``a_P_n1``,
         ``a_P_n3`` in N, then ``v_P_b1``, ``v_P_b3``, ``v_P_mag``, ``a_P_b1``, ``a_P_b3``,
         ``a_P_mag`` (``h_PL`` for P_L), all SI.
+
+    Raises
+    ------
+    ChutedynError
+        If ``t`` is not increasing from 0, ``initial`` is not an :class:`InitialCondition`,
+        ``r0_n1`` is not a length, or the start is the steady descent of a scenario
+        without a [flight] section.
     """
+    initial = InitialCondition.sec4a() if initial is None else initial
+    if not isinstance(initial, InitialCondition):
+        raise ChutedynError(f"initial = {initial!r} is not allowed: must be an "
+                            "InitialCondition (e.g. InitialCondition.sec4a())")
+    r1 = SEC4A_R0_N1 if r0_n1 is None else checked_quantity(
+        r0_n1, "length", "r0_n1", finite=True, forms="text such as '-10 ft' or a pint quantity")
+    theta0, theta_dot0 = initial.theta, initial.theta_dot
+    r0, v0 = (r1, -initial.altitude), initial.velocity or _steady_descent(scenario)
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2 or t[0] != 0 or np.any(np.diff(t) <= 0):
         raise ChutedynError("t must be increasing sample times starting at 0 s")
@@ -89,3 +113,11 @@ def closed_form_response(scenario: Scenario, t, *, theta0: float = 0.0,
     meta = {"scenario": scenario.name, "model": "closed form (Sec. IV.A)",
             "theta0 [rad]": theta0, "theta_dot0 [rad/s]": theta_dot0}
     return TimeSeries(t, cols, meta)
+
+
+def _steady_descent(scenario: Scenario) -> tuple[float, float]:
+    """``(v1, v3)`` [m/s] of B* in the steady descent of the linear model: ``V_inf`` along n3."""
+    if scenario.flight is None:
+        raise ChutedynError("initial.velocity = None (the steady descent) needs the scenario's "
+                            "[flight] airspeed; give the velocity of B* or a [flight] section")
+    return 0.0, float(scenario.flight.airspeed)

@@ -18,9 +18,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import pint
 
 from chutedyn.base.errors import ChutedynError, named, setting
 from chutedyn.base.limits import check_duration
+from chutedyn.base.units import checked_quantity
 
 # the one default canopy model and the form of its unsteady term, re-exported here
 from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS  # noqa: F401
@@ -48,8 +50,12 @@ SOLVER_DEFAULTS = {
 #: Every method a model offers.
 METHODS = tuple(dict.fromkeys(m for d in SOLVER_DEFAULTS.values() for m in d["methods"]))
 
-#: Sec. IV.B's start: B* at 4,500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s.
-SEC4B_ALTITUDE, SEC4B_THETA_DOT = 4500 * 0.3048, 0.02
+#: One foot [m].
+FT = 0.3048
+
+#: Sec. IV.B's start: B* at 4,500 ft [m] (as ``"4500 ft"`` reads), theta_0 = 0,
+#: theta_dot_0 = 0.02 rad/s.
+SEC4B_ALTITUDE, SEC4B_THETA_DOT = 1371.6, 0.02
 
 
 def _refuse(owner: str, name: str, value, allowed: str):
@@ -57,11 +63,13 @@ def _refuse(owner: str, name: str, value, allowed: str):
                         f"{allowed}")
 
 
-def _number(owner: str, name: str, value, positive: bool = False) -> None:
-    """Refuse ``value`` unless it is a finite number (> 0 with ``positive``)."""
+def _number(owner: str, name: str, value, positive: bool = False, shown=None) -> None:
+    """Refuse ``value`` unless it is a finite number (> 0 with ``positive``), quoting it as
+    ``shown`` where that is given (the quantity it was converted from)."""
     ok = not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
     if not ok or (positive and value <= 0):
-        _refuse(owner, name, value, "a finite number > 0" if positive else "a finite number")
+        _refuse(owner, name, value if shown is None else shown,
+                "a finite number > 0" if positive else "a finite number")
 
 
 def _choice(owner: str, name: str, value, allowed, none: bool = False) -> None:
@@ -91,11 +99,16 @@ class ModelOptions:
         Constant density ``rho = 2 q_inf / V_inf^2`` (the paper's Sec. IV.B runs) or the
         US Standard Atmosphere 1976 (not the reduced dumbbell); ``None``: the scenario's
         [environment] density, else constant.
-    wind : None, 3 floats, or (h, w) arrays
-        Air velocity in N [m/s]: constant ``(w1, w2, w3)``, or tabulated against altitude
-        [m] (:func:`chutedyn.core.atmosphere.make_environment`; the multibody model
-        only); ``None``: the scenario's [environment] wind, else calm. The planar
-        dumbbells take a constant wind in their plane, ``w2 = 0``.
+    wind : None, 3 quantities, or a table (h, w) of pint quantities
+        Air velocity in N: constant ``(w1, w2, w3)``, three velocities as text
+        (``("10 ft/s", "0 ft/s", "0 ft/s")``) or pint quantities, or one pint quantity of
+        three; or tabulated against altitude, ``(h, w)``: a pint quantity of ``n``
+        increasing altitudes and one of ``n x 3`` velocities
+        (:func:`chutedyn.core.atmosphere.make_environment`; the multibody model only).
+        A bare number is refused (:meth:`with_wind_si` takes SI numbers). ``None``: the
+        scenario's [environment] wind, else calm. The planar dumbbells take a constant
+        wind in their plane, ``w2 = 0``. The attribute is SI: ``(w1, w2, w3)`` [m/s] or
+        ``(h [m], w [m/s])`` arrays.
     apparent_mass : bool
         Give each canopy the apparent (added) mass of the scenario's [apparent_mass]
         section (:class:`~chutedyn.model.params.ApparentMassParameters`; the nonlinear dumbbell
@@ -119,34 +132,49 @@ class ModelOptions:
     unsteady_form: str = DEFAULT_UNSTEADY_FORM
 
     def __post_init__(self):
+        self._check(("capsule", "aero", "density", "wind", "apparent_mass", "unsteady_form"))
+
+    def _check(self, names) -> None:
+        """Check the fields ``names``; the wind given as quantities is stored in SI."""
         from chutedyn.core.atmosphere import wind_on_grid
         from chutedyn.model.aero_tables import TABLES
 
         owner = "ModelOptions"
-        _choice(owner, "capsule", self.capsule, CAPSULES)
-        if not isinstance(self.aero, str) or not (
+        if "capsule" in names:
+            _choice(owner, "capsule", self.capsule, CAPSULES)
+        if "aero" in names and (not isinstance(self.aero, str) or not (
                 self.aero in ("linear", "cubic") or self.aero in TABLES
-                or self.aero.lower().endswith(".csv")):
+                or self.aero.lower().endswith(".csv"))):
             _refuse(owner, "aero", self.aero,
                     f"'linear', 'cubic', {', '.join(map(repr, TABLES))} or a CSV table file")
-        _choice(owner, "density", self.density, DENSITY_MODELS, none=True)
-        if not isinstance(self.apparent_mass, bool):
+        if "density" in names:
+            _choice(owner, "density", self.density, DENSITY_MODELS, none=True)
+        if "apparent_mass" in names and not isinstance(self.apparent_mass, bool):
             _refuse(owner, "apparent_mass", self.apparent_mass, "True or False")
-        _choice(owner, "unsteady_form", self.unsteady_form, UNSTEADY_FORMS)
-        try:
-            wind_on_grid(np.zeros(1), self.wind)
-        except (ChutedynError, TypeError, ValueError):
-            _refuse(owner, "wind", self.wind, "None, three finite components (w1, w2, w3) "
-                    "[m/s] or a table (h, w) of increasing altitudes [m] and 3 components each")
+        if "unsteady_form" in names:
+            _choice(owner, "unsteady_form", self.unsteady_form, UNSTEADY_FORMS)
+        if "wind" in names:
+            self.__dict__["wind"] = wind = _wind_si(self.wind)
+            try:
+                wind_on_grid(np.zeros(1), wind)
+            except (ChutedynError, TypeError, ValueError):
+                _refuse(owner, "wind", wind, "None, three finite components (w1, w2, w3) "
+                        "[m/s] or a table (h, w) of increasing altitudes [m] and 3 components "
+                        "each")
 
     def replace(self, **changes) -> ModelOptions:
-        """A copy with ``changes`` applied, validated again unless only the wind changes
-        (a Monte Carlo sample's, checked where it is tabulated,
-        :func:`chutedyn.core.atmosphere.make_environment`)."""
+        """A copy with ``changes`` applied (the wind as quantities, as to the constructor),
+        the changed fields validated."""
         new = copy_with(self, changes)
-        if changes.keys() - {"wind"}:
-            new.__post_init__()
+        new._check(changes)
         return new
+
+    def with_wind_si(self, wind) -> ModelOptions:
+        """A copy with the wind ``wind`` in SI numbers: ``(w1, w2, w3)`` [m/s] or a table
+        ``(h, w)`` of altitudes [m] and velocities [m/s] (a Monte Carlo sample's, a
+        scenario's [environment] wind); checked where it is tabulated
+        (:func:`chutedyn.core.atmosphere.make_environment`), not here."""
+        return copy_with(self, {"wind": wind})
 
     def resolved(self, scenario: Scenario) -> ModelOptions:
         """A copy with ``density`` and ``wind`` filled in from ``scenario.environment``
@@ -154,8 +182,29 @@ class ModelOptions:
         if self.density is not None and self.wind is not None:
             return self
         env = scenario.environment or EnvironmentParameters()
-        return self.replace(density=self.density or env.density or "constant",
-                            wind=self.wind if self.wind is not None else env.wind)
+        return self.replace(density=self.density or env.density or "constant").with_wind_si(
+            self.wind if self.wind is not None else env.wind)
+
+
+def _wind_si(wind):
+    """The SI form of :attr:`ModelOptions.wind` given as quantities (None stays None)."""
+    forms = ("None, three velocities (w1, w2, w3) as text like '10 ft/s' or pint quantities "
+             "(or one pint quantity of three), or a table (h, w) of two pint quantities, "
+             "altitudes and three components at each (ModelOptions.with_wind_si takes SI "
+             "numbers)")
+    if wind is None:
+        return None
+    if isinstance(wind, pint.Quantity):
+        v = checked_quantity(wind, "velocity", "ModelOptions.wind", forms=forms)
+        return tuple(v.tolist()) if np.ndim(v) == 1 else v
+    if isinstance(wind, tuple | list) and len(wind) == 2 and all(
+            isinstance(a, pint.Quantity) for a in wind):
+        return (checked_quantity(wind[0], "length", "ModelOptions.wind[0]", forms=forms),
+                checked_quantity(wind[1], "velocity", "ModelOptions.wind[1]", forms=forms))
+    if isinstance(wind, tuple | list) and len(wind) == 3:
+        return tuple(checked_quantity(w, "velocity", f"ModelOptions.wind[{k}]", forms=forms)
+                     for k, w in enumerate(wind))
+    _refuse("ModelOptions", "wind", wind, forms)
 
 
 #: The paper's canopy curve, the linear Eq. 19 (``aero="linear"``), in place of the default
@@ -174,8 +223,10 @@ class SolverOptions:
     rtol, atol : float or None
         Relative and absolute error tolerances (> 0); defaults 1e-10 for the dumbbells,
         1e-6 for the multibody model (:data:`SOLVER_DEFAULTS`).
-    dt_out : float
-        Output spacing [s] (> 0): rows at ``k dt_out``, and the ground contact.
+    dt_out : float, str or pint.Quantity
+        Output spacing (> 0): rows at ``k dt_out``, and the ground contact. A time, as a
+        number of seconds (a bare number is not ambiguous here: both unit systems count
+        time in s), text (``"0.1 s"``) or a pint quantity; the attribute is in s.
     max_steps : int or None
         Limit on the multibody integrator's step attempts (default 2,000,000).
     trim : {"interpreted", "compiled"} or None
@@ -197,6 +248,10 @@ class SolverOptions:
 
     def __post_init__(self):
         owner = "SolverOptions"
+        if isinstance(self.dt_out, str | pint.Quantity):
+            self.__dict__["dt_out"] = checked_quantity(
+                self.dt_out, "time", f"{owner}.dt_out",
+                forms="a number of seconds, text such as '0.1 s' or a pint quantity")
         for name in ("rtol", "atol"):
             if getattr(self, name) is not None:
                 _number(owner, name, getattr(self, name), positive=True)
@@ -235,32 +290,100 @@ class SolverOptions:
                                 if k != "methods" and getattr(self, k) is None})
 
 
-@dataclass(frozen=True)
+#: What each field of :class:`InitialCondition` is: its kind of quantity and an example.
+_START = {"altitude": ("length", "4500 ft"), "theta": ("angle", "5 deg"),
+          "theta_dot": ("angular_rate", "0.02 rad/s"), "velocity": ("velocity", "33.67 ft/s")}
+
+
+def _start_value(name: str, value):
+    """The SI value of :class:`InitialCondition` field ``name`` given as a quantity (the
+    velocity: a pair of them, or one pint quantity of two)."""
+    kind, example = _START[name]
+    forms = f"text such as {example!r} or a pint quantity (InitialCondition.si takes SI numbers)"
+    if name != "velocity":
+        return checked_quantity(value, kind, f"InitialCondition.{name}", finite=True,
+                                forms=forms)
+    if value is None:
+        return None
+    if isinstance(value, pint.Quantity) and np.ndim(value.magnitude) == 1:
+        value = list(value)
+    if not isinstance(value, tuple | list) or len(value) != 2:
+        _refuse("InitialCondition", "velocity", value,
+                f"(v1, v3), each {forms.replace('text such as', 'text like')}, or None")
+    return tuple(checked_quantity(v, kind, f"InitialCondition.velocity[{k}]", finite=True,
+                                  forms=forms) for k, v in enumerate(value))
+
+
+@dataclass(frozen=True, init=False)
 class InitialCondition:
-    """Start of a run (SI): B* altitude, swing angle and rate, B* velocity.
+    """Start of a run: B* altitude, swing angle and rate, B* velocity.
+
+    Each value is a quantity, text with its unit (``"4500 ft"``, ``"5 deg"``) or a pint
+    quantity; a bare number is refused, since its unit would be a guess (is 4000 an
+    altitude in feet or in metres?). :meth:`si` takes SI numbers. The attributes are SI:
+    ``altitude`` [m], ``theta`` [rad], ``theta_dot`` [rad/s], ``velocity`` [m/s] or None.
 
     Parameters
     ----------
-    altitude : float
-        Altitude of the mass centre B* [m] (> 0); default Sec. IV.B's 4,500 ft.
-    theta : float
-        Swing angle [rad] (Table 1); default 0.
-    theta_dot : float
-        Swing rate [rad/s]; default Sec. IV.B's 0.02 rad/s.
-    velocity : (float, float) or None
-        ``(v1, v3)`` of B* relative to the air [m/s]; ``None`` for the model's steady
-        descent (its trim velocity).
+    altitude : str or pint.Quantity
+        Altitude of the mass centre B* (a length > 0); default Sec. IV.B's 4,500 ft.
+    theta : str or pint.Quantity
+        Swing angle (Table 1; an angle); default 0.
+    theta_dot : str or pint.Quantity
+        Swing rate (an angular rate); default Sec. IV.B's 0.02 rad/s.
+    velocity : pair of str or pint.Quantity, or None
+        ``(v1, v3)`` of B* relative to the air (two velocities, or one pint quantity of
+        two); ``None`` for the model's steady descent (its trim velocity).
+
+    Raises
+    ------
+    ChutedynError
+        Naming the field, the value and the forms allowed, for a bare number, text that
+        is not a quantity, a unit of another kind (``"3 s"`` for an altitude), a value
+        that is not finite or an altitude that is not > 0.
     """
 
-    altitude: float = SEC4B_ALTITUDE
-    theta: float = 0.0
-    theta_dot: float = SEC4B_THETA_DOT
-    velocity: tuple | None = None
+    altitude: float
+    theta: float
+    theta_dot: float
+    velocity: tuple | None
 
-    def __post_init__(self):
+    def __init__(self, altitude="4500 ft", theta="0 deg", theta_dot="0.02 rad/s",
+                 velocity=None):
+        given = {"altitude": altitude, "theta": theta, "theta_dot": theta_dot,
+                 "velocity": velocity}
+        self.__dict__.update({name: _start_value(name, v) for name, v in given.items()})
+        self._check(altitude)
+
+    @classmethod
+    def si(cls, altitude: float = SEC4B_ALTITUDE, theta: float = 0.0,
+           theta_dot: float = SEC4B_THETA_DOT, velocity=None) -> InitialCondition:
+        """The start from SI numbers, checked as the constructor checks its values.
+
+        Parameters
+        ----------
+        altitude : float
+            Altitude of B* [m] (> 0); default Sec. IV.B's 4,500 ft.
+        theta : float
+            Swing angle [rad]; default 0.
+        theta_dot : float
+            Swing rate [rad/s]; default Sec. IV.B's 0.02 rad/s.
+        velocity : (float, float) or None
+            ``(v1, v3)`` of B* relative to the air [m/s]; ``None`` for the trim velocity.
+        """
+        new = object.__new__(cls)
+        new.__dict__.update(altitude=altitude, theta=theta, theta_dot=theta_dot,
+                            velocity=velocity)
+        new._check()
+        return new
+
+    def _check(self, altitude=None) -> None:
+        """Refuse a value that is not a finite number, or an altitude that is not > 0
+        (quoted as ``altitude``, the quantity it was given as, else as the SI number)."""
         owner = "InitialCondition"
-        for name in ("altitude", "theta", "theta_dot"):
-            _number(owner, name, getattr(self, name), positive=name == "altitude")
+        _number(owner, "altitude", self.altitude, positive=True, shown=altitude)
+        _number(owner, "theta", self.theta)
+        _number(owner, "theta_dot", self.theta_dot)
         if self.velocity is not None:
             v = self.velocity
             if not isinstance(v, tuple | list) or len(v) != 2:
@@ -268,12 +391,27 @@ class InitialCondition:
             for k, name in enumerate(("velocity[0]", "velocity[1]")):
                 _number(owner, name, v[k])
 
+    def replace(self, **changes) -> InitialCondition:
+        """A copy with ``changes`` applied, each a quantity as to the constructor."""
+        new = copy_with(self, changes)
+        new.__dict__.update({name: _start_value(name, v) for name, v in changes.items()})
+        new._check(changes.get("altitude"))
+        return new
+
+    @classmethod
+    def sec4a(cls) -> InitialCondition:
+        """The paper's Sec. IV.A start: ``r(0) = -(10 n1 + 4270 n3) ft``, ``theta_0 = 0``,
+        ``theta_dot_0 = 0.0873 rad/s``, ``v(0) = -20 n1 + 20 n3 ft/s`` (the n1 position
+        is :data:`chutedyn.linear.response.SEC4A_R0_N1`)."""
+        return cls.si(altitude=4270 * FT, theta=0.0, theta_dot=0.0873,
+                      velocity=(-20 * FT, 20 * FT))
+
     @classmethod
     def sec4b(cls, case: str) -> InitialCondition:
         """The paper's Sec. IV.B start of preset ``case`` (its printed velocity)."""
         from chutedyn.model.presets import sec4b_start
 
-        return cls(**sec4b_start(case))
+        return cls.si(**sec4b_start(case))
 
 
 def end_time(until, altitude: float, descent_rate: float) -> tuple[float, bool]:

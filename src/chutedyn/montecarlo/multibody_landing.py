@@ -109,9 +109,9 @@ def landing(scenario, inputs: dict, seed: int, *, options: ModelOptions,
     """
     e1, e2 = plane_axes(inputs["swing_azimuth"])
     wind = wind_velocity(inputs["wind_speed"], inputs["wind_direction"])
-    start = InitialCondition(inputs["altitude"], inputs["initial_swing_angle"],
-                             inputs["initial_swing_rate"])
-    run = fly(scenario, options.replace(wind=(float(wind @ e1), float(wind @ e2), 0.0)),
+    start = InitialCondition.si(inputs["altitude"], inputs["initial_swing_angle"],
+                                inputs["initial_swing_rate"])
+    run = fly(scenario, options.with_wind_si((float(wind @ e1), float(wind @ e2), 0.0)),
               solver, start, "ground")
     land, Y = run.landing, run.states
     # the rows with t >= touchdown - final_window (t increases)

@@ -371,7 +371,7 @@ def cluster_options(case: ClusterCase) -> ModelOptions:
 def cluster_initial(case: ClusterCase) -> InitialCondition:
     """The start of ``case``: Sec. IV.B's altitude, ``theta_0 = 0`` and the case's swing
     rate, from the cluster's own steady descent."""
-    return InitialCondition(theta_dot=case.kick)
+    return InitialCondition.si(theta_dot=case.kick)
 
 
 @dataclass(frozen=True)

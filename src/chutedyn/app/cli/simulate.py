@@ -93,10 +93,10 @@ def _until(text: str):
 
 
 def _wind(args):
-    """The constant wind ``(w1, w2, 0)`` [m/s] of ``--wind-n1/--wind-n2``, or None."""
+    """The constant wind ``(w1, w2, 0)`` of ``--wind-n1/--wind-n2`` (a pint quantity), or None."""
     if args.wind_n1 is None and args.wind_n2 is None:
         return None
-    from chutedyn.base.units import parse_quantity
+    from chutedyn.base.units import parse_quantity, ureg
 
     w = []
     for flag, text in (("--wind-n1", args.wind_n1), ("--wind-n2", args.wind_n2)):
@@ -104,7 +104,7 @@ def _wind(args):
             w.append(parse_quantity(text, "velocity") if text is not None else 0.0)
         except ValueError as exc:
             raise ChutedynError(f"{flag} {text!r}: {exc}") from None
-    return (w[0], w[1], 0.0)
+    return ureg.Quantity((w[0], w[1], 0.0), "m/s")
 
 
 def _start(args):
@@ -125,7 +125,7 @@ def _start(args):
         return InitialCondition.sec4b(args.case)
     if args.case:
         velocity = InitialCondition.sec4b(args.case).velocity
-    return InitialCondition(values["altitude"], values["theta0"], values["theta_dot0"], velocity)
+    return InitialCondition.si(values["altitude"], values["theta0"], values["theta_dot0"], velocity)
 
 
 def run(args):

@@ -381,12 +381,12 @@ def fly_swing(scenario: Scenario, model: str, amplitude: float, *,
     """
     options = PAPER_OPTIONS if options is None else options
     solver = SolverOptions(dt_out=DT_OUT)
-    run = simulate(scenario, model, initial=InitialCondition(theta=amplitude, theta_dot=0.0),
+    run = simulate(scenario, model, initial=InitialCondition.si(theta=amplitude, theta_dot=0.0),
                    options=options, solver=solver)
     period = float(analyze(scenario).period)
     settle = period if math.isfinite(period) else 0.0
     stats = swing_statistics(run, start=settle)
-    still = simulate(scenario, model, initial=InitialCondition(theta=0.0, theta_dot=0.0),
+    still = simulate(scenario, model, initial=InitialCondition.si(theta=0.0, theta_dot=0.0),
                      options=options, solver=solver)
     rate = descent_rate_between(still, stats.h_start, stats.h_end)
     return ModelRun(model, stats, rate, run.series)

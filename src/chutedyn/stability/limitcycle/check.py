@@ -102,8 +102,8 @@ def multibody_on_cycle(scenario: Scenario, aero: str, cycle: Cycle, *, layout: s
     v_x, v_z, theta, theta_dot = cycle.start
     t_end = periods * cycle.period
     run = simulate(flown, "multibody",
-                   initial=InitialCondition(altitude=altitude + v_z * t_end, theta=theta,
-                                            theta_dot=theta_dot, velocity=(v_x, v_z)),
+                   initial=InitialCondition.si(altitude=altitude + v_z * t_end, theta=theta,
+                                               theta_dot=theta_dot, velocity=(v_x, v_z)),
                    until=t_end, options=ModelOptions(aero=aero, density="constant",
                                                      unsteady_form=unsteady_form))
     s = run.series
