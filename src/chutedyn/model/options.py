@@ -414,16 +414,16 @@ class InitialCondition:
         return cls.si(**sec4b_start(case))
 
 
-def end_time(until, altitude: float, descent_rate: float) -> tuple[float, bool]:
+def end_time(until, altitude_m: float, descent_rate_m_s: float) -> tuple[float, bool]:
     """The end time [s] of a run and whether the ground ends it.
 
     Parameters
     ----------
     until : "ground" or float
         Stop at ground contact, or at this time [s] (:func:`chutedyn.base.limits.check_duration`).
-    altitude, descent_rate : float
-        Start altitude [m] and steady descent rate [m/s]: a run to the ground ends by
-        three times the steady descent and two minutes more.
+    altitude_m, descent_rate_m_s : float
+        Start altitude [m] and steady descent rate [m/s] (SI numbers): a run to the ground
+        ends by three times the steady descent and two minutes more.
 
     Returns
     -------
@@ -431,7 +431,7 @@ def end_time(until, altitude: float, descent_rate: float) -> tuple[float, bool]:
     ground : bool
     """
     if isinstance(until, str) and until == "ground":
-        return 3.0 * altitude / max(descent_rate, 1e-3) + 120.0, True
+        return 3.0 * altitude_m / max(descent_rate_m_s, 1e-3) + 120.0, True
     return check_duration(named("until"), until), False
 
 
