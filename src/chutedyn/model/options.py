@@ -1,7 +1,10 @@
-"""The choices of a simulation: model options, solver settings and the start (SI).
+"""The choices of a simulation: model options, solver settings and the start.
 
 Three frozen dataclasses, each validated on construction (a :class:`ChutedynError` names
-the field, the value and what is allowed):
+the field, the value and what is allowed). A dimensional value is given as a quantity,
+text with its unit or a pint quantity (a bare number where its unit would be a guess is
+refused; a time is a number of seconds); the attributes are SI, and SI numbers go in
+through names that say so (:meth:`InitialCondition.si`, :meth:`ModelOptions.with_wind_si`):
 
 - :class:`ModelOptions`: what is flown -- capsule, canopy aerodynamics, density, wind;
 - :class:`SolverOptions`: how it is integrated -- tolerances, output spacing, step limit,
