@@ -590,7 +590,7 @@ class ExplorerModel:
         if not self.valid:
             raise ChutedynError(RUN_NOTES["invalid"])
         try:
-            initial = InitialCondition(altitude=parse_quantity(altitude, "length"))
+            initial = InitialCondition.si(altitude=parse_quantity(altitude, "length"))
         except (ChutedynError, ValueError) as exc:
             raise ChutedynError(f"start altitude = {altitude!r}: {exc}") from None
         scenario, toml = self.scenario, self._toml
