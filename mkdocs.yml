@@ -160,6 +160,7 @@ nav:
           - chutedyn.model.outputs: api/model/outputs.md
           - chutedyn.model.params: api/model/params.md
           - chutedyn.model.presets: api/model/presets.md
+          - chutedyn.model.starts: api/model/starts.md
       - Linear analysis:
           - chutedyn.linear: api/linear/index.md
           - chutedyn.linear.analysis: api/linear/analysis.md

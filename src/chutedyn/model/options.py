@@ -25,11 +25,12 @@ import pint
 
 from chutedyn.base.errors import ChutedynError, named, setting
 from chutedyn.base.limits import check_duration
-from chutedyn.base.units import checked_quantity
+from chutedyn.base.units import checked_quantity, parse_quantity
 
 # the one default canopy model and the form of its unsteady term, re-exported here
 from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS  # noqa: F401
 from chutedyn.model.params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
+from chutedyn.model.starts import SEC4B_START
 
 #: The models of :func:`chutedyn.simulate`: the nonlinear dumbbell (Eqs. 13, 16-19, 22),
 #: the paper's reduced dumbbell (Eqs. 13, 26, 29; Figs. 11-12) and the multibody model
@@ -56,9 +57,10 @@ METHODS = tuple(dict.fromkeys(m for d in SOLVER_DEFAULTS.values() for m in d["me
 #: One foot [m].
 FT = 0.3048
 
-#: Sec. IV.B's start: B* at 4,500 ft [m] (as ``"4500 ft"`` reads), theta_0 = 0,
-#: theta_dot_0 = 0.02 rad/s.
-SEC4B_ALTITUDE, SEC4B_THETA_DOT = 1371.6, 0.02
+#: Sec. IV.B's start (:data:`chutedyn.model.starts.SEC4B_START`): B* altitude [m] and
+#: theta_dot_0 [rad/s].
+SEC4B_ALTITUDE = float(parse_quantity(SEC4B_START["altitude"], "length"))
+SEC4B_THETA_DOT = float(parse_quantity(SEC4B_START["theta_dot"], "angular_rate"))
 
 
 def _refuse(owner: str, name: str, value, allowed: str):

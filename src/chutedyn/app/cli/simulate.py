@@ -14,6 +14,7 @@ from chutedyn.app.cli.common import (
 from chutedyn.base.errors import ChutedynError, spelled
 from chutedyn.base.files import check_table_path, output_file
 from chutedyn.model.aero_tables import DEFAULT_AERO
+from chutedyn.model.starts import SEC4B_START
 
 #: The options' settings that the flags set, as a refusal names them (values in SI).
 FLAGS = {"InitialCondition.altitude": "--altitude [m]", "InitialCondition.theta": "--theta0 [rad]",
@@ -21,8 +22,10 @@ FLAGS = {"InitialCondition.altitude": "--altitude [m]", "InitialCondition.theta"
          "ModelOptions.wind": "--wind-n1/--wind-n2 [m/s]", "ModelOptions.aero": "--aero",
          "ModelOptions.density": "--density"}
 
-#: Defaults of the start when CONFIG is given (Sec. IV.B's values; the velocity is the trim's).
-START_DEFAULTS = {"altitude": "4500 ft", "theta0": "0 deg", "theta_dot0": "0.02 rad/s"}
+#: Defaults of the start when CONFIG is given: Sec. IV.B's values, the API's
+#: (:data:`chutedyn.model.starts.SEC4B_START`); the velocity is the trim's.
+START_DEFAULTS = {"altitude": SEC4B_START["altitude"], "theta0": SEC4B_START["theta"],
+                  "theta_dot0": SEC4B_START["theta_dot"]}
 
 
 def register(sub):
@@ -61,9 +64,10 @@ def register(sub):
                    help=f"B* altitude at t = 0, a length with its unit, e.g. '4500 ft' "
                         f"(default {START_DEFAULTS['altitude']})")
     p.add_argument("--theta0",
-                   help="swing angle at t = 0, with its unit, e.g. '5 deg' (default 0 deg)")
+                   help="swing angle at t = 0, with its unit, e.g. '5 deg' "
+                        f"(default {START_DEFAULTS['theta0']})")
     p.add_argument("--theta-dot0", help="swing rate at t = 0, with its unit, e.g. '1 deg/s' "
-                        "(default 0.02 rad/s)")
+                        f"(default {START_DEFAULTS['theta_dot0']})")
     p.add_argument("--wind-n1", metavar="SPEED",
                    help="constant wind along n1 (the paper's west), e.g. '10 ft/s'; with "
                         "--wind-n2 it replaces CONFIG's [environment] wind (default: that "
