@@ -6,6 +6,10 @@ import json
 
 import pytest
 
+from chutedyn.base.errors import ChutedynError
+from chutedyn.stability.limitcycle import LIMIT_CYCLE_OPTIONS, PARAMETERS
+from chutedyn.stability.limitcycle.search import STARTS
+
 
 @pytest.mark.parametrize("argv, named", [
     (["--case", "a", "--parameters", "flyout"], "--parameters"),
@@ -23,6 +27,49 @@ def test_bad_input_exits_2_with_one_line(cli, tmp_path, monkeypatch, argv, named
     assert named in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.fixture
+def asked(monkeypatch):
+    """What the command asks of :func:`limit_cycles`: it records the call and stops."""
+    import chutedyn.stability.limitcycle as lc
+
+    seen = {}
+
+    def record(scenario, options, **kwargs):
+        seen.update(options=options, **kwargs)
+        raise ChutedynError("recorded")
+
+    monkeypatch.setattr(lc, "limit_cycles", record)
+    return seen
+
+
+def test_the_defaults_are_the_apis(cli, asked):
+    """Without model flags the command runs LIMIT_CYCLE_OPTIONS and STARTS, and its help
+    names those defaults."""
+    code, _, err = cli("limitcycle", "--case", "a", "--no-diagram")
+    assert code == 2 and "recorded" in err
+    options = asked["options"]
+    for name in ("aero", "unsteady_form", "apparent_mass", "density", "wind", "capsule"):
+        assert getattr(options, name) == getattr(LIMIT_CYCLE_OPTIONS, name), name
+    assert asked["starts"] == STARTS
+    from chutedyn.app.cli import build_parser
+
+    sub = build_parser()._subparsers._group_actions[0].choices["limitcycle"]
+    text = " ".join(sub.format_help().split())
+    assert f"default: {LIMIT_CYCLE_OPTIONS.aero}," in text
+    assert f"default: {LIMIT_CYCLE_OPTIONS.unsteady_form}," in text
+    assert all(name in text for name in PARAMETERS)
+
+
+def test_the_model_flags_reach_the_api(cli, asked):
+    code, _, _ = cli("limitcycle", "--case", "a", "--no-diagram", "--aero", "unstable",
+                     "--unsteady-form", "additive", "--apparent-mass", "--starts", "5,20")
+    assert code == 2
+    options = asked["options"]
+    assert (options.aero, options.unsteady_form, options.apparent_mass) == (
+        "unstable", "additive", True)
+    assert asked["starts"] == (5.0, 20.0)
 
 
 @pytest.mark.slow
@@ -44,9 +91,13 @@ def test_the_cycles_as_json_and_a_table(cli, tmp_path):
     # the lumped canopy flies the cycle; the example's two canopies at 12 deg flyout sit
     # inside the unstable curve's 20 deg trim cone, where no contact equilibrium holds them:
     # the run says so and goes on (docs/limitcycles.md)
-    assert {m["layout"] for m in doc["multibody"]} == {"lumped"}
+    (flown,) = doc["multibody"]
+    assert flown["layout"] == "lumped" and flown["swing_amplitude"]["unit"] == "deg"
+    assert flown["cycle_swing_amplitude"] == stable[0]["swing_amplitude"]
+    assert abs(flown["amplitude_error"]) < 0.1  # the lumped canopy stays near the cycle
     (refused,) = doc["multibody_not_flown"]
     assert refused["layout"] == "cluster" and "flyout" in refused["reason"]
+    assert refused["swing_amplitude"]["value"] is None
     assert (tmp_path / "mb.png").stat().st_size > 0
     import pandas as pd
 

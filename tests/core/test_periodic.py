@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from chutedyn.core import periodic
+from chutedyn.core.jacobian import jacobian, oscillatory_mode
 
 OMEGA = 1.3
 
@@ -46,9 +47,14 @@ def test_a_cycle_repeats_over_many_periods():
     assert np.max(np.abs(out.y - orbit.y0[:, None])) < 1e-8
 
 
+def _mode(f, lam):
+    """The oscillatory mode of ``f`` at the origin (the one linearisation of the package)."""
+    return oscillatory_mode(jacobian(lambda y: f(y, lam), [0.0, 0.0], [1.0, 1.0]), (0, 1))
+
+
 def test_continuation_follows_the_family_through_a_fold():
     amplitudes = np.linspace(0.2, 1.1, 19)
-    start = periodic.hopf_guess(subcritical, [0.0, 0.0], -0.04, 0, 0.2)
+    start = periodic.hopf_guess([0.0, 0.0], _mode(subcritical, -0.04), -0.04, 0, 0.2)
     branch = periodic.continue_in_amplitude(subcritical, start, 1, 0, 0.0, amplitudes)
     assert branch.amplitudes.size == amplitudes.size, branch.stop
     lam = np.array([o.lam for o in branch.orbits])
@@ -62,12 +68,27 @@ def test_a_guess_far_from_any_cycle_fails_cleanly():
     assert periodic.shoot(supercritical, [0.5, 0.0], 5.0, -0.5, phase=1) is None
 
 
-def test_the_equilibrium_mode():
-    J = periodic.jacobian(supercritical, [0.0, 0.0], 0.1)
-    mode = periodic.oscillatory_mode(J)
+def test_the_equilibrium_mode_and_the_hopf_guess():
+    """The normal form's eigenvalues at the origin are mu +/- i omega; the guess is the
+    linear orbit of amplitude A, started at the maximum of x, period 2 pi / omega."""
+    mode = _mode(supercritical, 0.1)
     assert mode.omega == pytest.approx(OMEGA, rel=1e-9)
     assert mode.growth == pytest.approx(0.1, rel=1e-6)
-    assert periodic.oscillatory_mode(np.diag([-1.0, -2.0])) is None
+    y0, period, lam = periodic.hopf_guess([0.0, 0.0], mode, 0.1, 0, 0.3)
+    np.testing.assert_allclose(y0, [0.3, 0.0], atol=1e-12)
+    assert period == pytest.approx(2 * math.pi / OMEGA, rel=1e-9) and lam == 0.1
+    assert oscillatory_mode(np.diag([-1.0, -2.0]), (0,)) is None
+
+
+def test_the_mode_is_picked_by_the_states_it_moves():
+    """Two oscillators, uncoupled: the swing of states (2, 3) is picked by its
+    participation, though the other one decays more slowly."""
+    J = np.zeros((4, 4))
+    J[:2, :2] = [[-0.01, -3.0], [3.0, -0.01]]  # least damped, not the swing
+    J[2:, 2:] = [[-0.2, -0.5], [0.5, -0.2]]
+    mode = oscillatory_mode(J, (2, 3))
+    assert (mode.omega, mode.growth) == pytest.approx((0.5, -0.2), rel=1e-12)
+    assert oscillatory_mode(J, (0, 1)).omega == pytest.approx(3.0, rel=1e-12)
 
 
 def test_a_flow_that_spends_its_evaluation_budget_fails_cleanly():

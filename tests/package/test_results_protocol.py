@@ -65,14 +65,6 @@ PENDING = {
     "chutedyn.simulation.simulate.Simulation",
     "chutedyn.simulation.multibody.simulate.MultibodyRun",
     "chutedyn.simulation.multibody.trim.Trim",
-    "chutedyn.simulation.multibody.linear.MultibodyLinearisation",
-    "chutedyn.stability.modes.Mode",
-    "chutedyn.stability.modes.ModalAnalysis",
-    "chutedyn.stability.damping.DampingBudget",
-    "chutedyn.stability.damping.ModelComparison",
-    "chutedyn.stability.limitcycle.cycle.Cycle",
-    "chutedyn.stability.limitcycle.check.CycleCheck",
-    "chutedyn.stability.limitcycle.diagram.Diagram",
     "chutedyn.studies.clusters.ClusterStudy",
     "chutedyn.studies.maps.DesignMap",
     "chutedyn.studies.pivot.Conclusion",
@@ -202,10 +194,6 @@ PENDING_UNITS = {
     "chutedyn.base.results.TimeSeries.label", "chutedyn.base.results.TimeSeries.unit",
     "chutedyn.base.results.TimeSeries.value", "chutedyn.base.units.format_si",
     "chutedyn.linear.analysis.LinearAnalysis.value",
-    "chutedyn.stability.damping.DampingBudget.rows",
-    "chutedyn.stability.damping.DampingBudget.to_dict",
-    "chutedyn.stability.damping.DampingBudget.to_pandas",
-    "chutedyn.stability.damping.plots.plot_budget",
 }
 
 

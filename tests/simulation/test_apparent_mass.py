@@ -343,7 +343,7 @@ def plane_parts(lin, k):
 def test_linearised_multibody_has_the_dumbbells_pendulum_with_apparent_mass(case):
     scen = lumped(case)
     lin = linearised(scen, ON)
-    pend = modal_analysis(scen, apparent_mass=True).pendulum
+    pend = modal_analysis(scen, PAPER_OPTIONS.replace(apparent_mass=True)).pendulum
     off = modal_analysis(scen).pendulum
     assert lin.omega_d == pytest.approx(pend.omega_d, rel=5e-3)
     assert lin.b == pytest.approx(pend.b, abs=1e-3)

@@ -28,7 +28,7 @@ def test_the_form_is_checked_and_recorded():
     assert m.P[P_LAG] == pytest.approx(m.unsteady / preset("a").aero.normal_force_slope)
     assert build_model(preset("a"), ModelOptions(unsteady_form="additive")).P[P_LAG] == 0.0
     with pytest.raises(ChutedynError, match="unsteady_form = 'x'"):
-        Family(preset("a"), "cubic", unsteady_form="x")
+        Family(preset("a"), ModelOptions(unsteady_form="x"))
 
 
 @pytest.mark.parametrize("model", ["dumbbell", "multibody"])

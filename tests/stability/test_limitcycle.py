@@ -17,12 +17,14 @@ import chutedyn
 from chutedyn.app.examples import example
 from chutedyn.core import periodic
 from chutedyn.model.config import load_scenario
+from chutedyn.model.options import ModelOptions
 from chutedyn.stability.limitcycle import Family, limit_cycles, multibody_on_cycle
 from chutedyn.stability.limitcycle.search import settle
 
 pytestmark = pytest.mark.slow
 
-ADDITIVE = "additive"
+#: The example's model: the unstable table, the unsteady term added to the curve.
+UNSTABLE_ADDITIVE = ModelOptions(aero="unstable", unsteady_form="additive")
 
 
 @pytest.fixture(scope="module")
@@ -34,13 +36,12 @@ def scenario(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def found(scenario):
-    return limit_cycles(scenario, "unstable", starts=(3.0, 25.0), follow=False,
-                        unsteady_form=ADDITIVE)
+    return limit_cycles(scenario, UNSTABLE_ADDITIVE, starts=(3.0, 25.0), follow=False)
 
 
 @pytest.fixture(scope="module")
 def family(scenario):
-    return Family(scenario, "unstable", unsteady_form=ADDITIVE)
+    return Family(scenario, UNSTABLE_ADDITIVE)
 
 
 def _stable(found):
@@ -104,21 +105,26 @@ def test_simulations_leave_the_unstable_cycle(found, family):
     assert above.swing_amplitude == pytest.approx(_stable(found).swing_amplitude, rel=5e-3)
 
 
-def test_the_harmonic_balance_is_reported_with_its_error(found):
-    for c, e in zip(found.cycles, found.estimates, strict=True):
-        if e.swing_amplitude is not None:
-            assert e.amplitude_error == pytest.approx(e.swing_amplitude / c.swing_amplitude - 1)
-            assert e.period_error == pytest.approx(e.period / c.period - 1)
-    # it is an estimate: the orbit's period differs from it by more than shooting's digits
-    e = found.estimates[1]
-    assert abs(e.period_error) > 1e-3
+def test_the_harmonic_balance_estimate_against_simulation(found, family):
+    """The one-harmonic estimate of the stable cycle, checked against a long simulation of
+    the nonlinear dumbbell started at the estimated swing: the simulation settles on the
+    cycle, the estimated swing is within 1 % of where it settles, and the reported errors
+    are the estimate's errors against the settled swing and period (to the settling's
+    0.5 % in amplitude and 0.1 % in period, the test above)."""
+    k = found.cycles.index(_stable(found))
+    e = found.estimates[k]
+    s = settle(family, family.value, e.swing_amplitude, found.trim_period)
+    assert s.outcome == "cycle"
+    assert e.swing_amplitude == pytest.approx(s.swing_amplitude, rel=0.01)
+    assert e.swing_amplitude / s.swing_amplitude - 1 == pytest.approx(e.amplitude_error,
+                                                                       abs=5e-3)
+    assert e.period / s.period - 1 == pytest.approx(e.period_error, abs=1e-3)
 
 
 def test_the_multibody_model_stays_on_the_cycle(scenario, found):
     """One lumped canopy on the scenario's elastic riser: within 10 % in amplitude and 2 % in
     period (the cluster's flyout is what moves it further, docs/limitcycles.md)."""
-    check = multibody_on_cycle(scenario, "unstable", _stable(found), layout="lumped",
-                               unsteady_form=ADDITIVE)
+    check = multibody_on_cycle(scenario, _stable(found), UNSTABLE_ADDITIVE, layout="lumped")
     assert abs(check.amplitude_error) < 0.10
     assert abs(check.period_error) < 0.02
 
@@ -126,7 +132,6 @@ def test_the_multibody_model_stays_on_the_cycle(scenario, found):
 def test_the_cases_trim_without_a_stable_cycle_escapes():
     """Case a itself ((C_N_alpha_dot)_tot = 0) under the unstable curve, the unsteady term
     added: a large swing grows until the angle of attack reaches 90 deg; no stable cycle."""
-    found = limit_cycles(chutedyn.preset("a"), "unstable", starts=(25.0,), follow=False,
-                         unsteady_form=ADDITIVE)
+    found = limit_cycles(chutedyn.preset("a"), UNSTABLE_ADDITIVE, starts=(25.0,), follow=False)
     assert [s.outcome for s in found.settling] == ["escapes"]
     assert not any(c.stable for c in found.cycles)

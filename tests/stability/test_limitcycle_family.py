@@ -10,9 +10,12 @@ import pytest
 import chutedyn
 from chutedyn.base.errors import ChutedynError
 from chutedyn.core import dumbbell_rhs
+from chutedyn.model.options import ModelOptions
 from chutedyn.simulation.dumbbell import dumbbell_parameters
 from chutedyn.stability.limitcycle import PARAMETERS, Family
 from chutedyn.stability.limitcycle.family import unstable_depth
+
+UNSTABLE = ModelOptions(aero="unstable")
 
 
 @pytest.fixture(scope="module")
@@ -30,7 +33,7 @@ def _states(family, n=7, seed=3):
 @pytest.mark.parametrize("aero", ["unstable", "cubic"])
 @pytest.mark.parametrize("parameter", list(PARAMETERS))
 def test_at_the_scenarios_value_each_family_is_the_dumbbell(scenario, aero, parameter):
-    family = Family(scenario, aero, parameter)
+    family = Family(scenario, ModelOptions(aero=aero), parameter)
     u = _states(family)
     y = np.vstack([np.zeros((2, u.shape[1])), u])
     expected = dumbbell_rhs.rhs(0.0, y, dumbbell_parameters(scenario, aero=aero))[2:]
@@ -38,7 +41,7 @@ def test_at_the_scenarios_value_each_family_is_the_dumbbell(scenario, aero, para
 
 
 def test_the_riser_length_family_is_the_scenario_with_that_riser(scenario):
-    family = Family(scenario, "unstable", "riser_length")
+    family = Family(scenario, UNSTABLE, "riser_length")
     L = 1.3 * scenario.system.riser_length
     other = scenario.replace(system=scenario.system.replace(riser_length=L))
     u = _states(family)
@@ -48,7 +51,7 @@ def test_the_riser_length_family_is_the_scenario_with_that_riser(scenario):
 
 
 def test_the_slope_family_scales_the_curve_and_keeps_the_trim(scenario):
-    family = Family(scenario, "unstable", "normal_force_slope")
+    family = Family(scenario, UNSTABLE, "normal_force_slope")
     p = family.params(2.0 * family.value)
     base = family.base
     alpha = np.radians([5.0, 12.0, 20.0, 33.0])
@@ -59,7 +62,7 @@ def test_the_slope_family_scales_the_curve_and_keeps_the_trim(scenario):
 
 @pytest.mark.parametrize("depth", [0.01, 0.02, 0.0335, 0.06])
 def test_the_depth_family_has_the_depth_it_is_given(scenario, depth):
-    family = Family(scenario, "unstable", "unstable_depth")
+    family = Family(scenario, UNSTABLE, "unstable_depth")
     p = family.params(depth)
     assert unstable_depth(p.aero, p.alpha_0) == pytest.approx(depth, abs=2e-4)
     # the trim stays, and the curve above it (the bump is zero there)
@@ -72,10 +75,10 @@ def test_the_depth_family_has_the_depth_it_is_given(scenario, depth):
 def test_the_unstable_tables_depth(scenario):
     # data/unstable.csv: C_N = 0.5 a (a^2 - a0^2) / (2 a0^2) with a0 = 20 deg: the minimum
     # -0.5 a0 / (3 sqrt 3) at a0 / sqrt 3 (the table's 2 deg rows bracket it)
-    family = Family(scenario, "unstable", "unstable_depth")
+    family = Family(scenario, UNSTABLE, "unstable_depth")
     assert family.value == pytest.approx(0.5 * math.radians(20) / (3 * math.sqrt(3)), rel=3e-3)
 
 
 def test_unknown_parameter_is_refused(scenario):
     with pytest.raises(ChutedynError, match="parameter = 'flyout'"):
-        Family(scenario, "unstable", "flyout")
+        Family(scenario, UNSTABLE, "flyout")

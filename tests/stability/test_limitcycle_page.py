@@ -22,7 +22,9 @@ from chutedyn.model.config import load_scenario
 from chutedyn.model.options import ModelOptions
 from chutedyn.stability.damping import damping_budget
 from chutedyn.stability.limitcycle import Family
-from chutedyn.stability.limitcycle.search import settle
+from chutedyn.stability.limitcycle.search import settle, trim_mode
+
+UNSTABLE_ADDITIVE = ModelOptions(aero="unstable", unsteady_form="additive")
 
 pytestmark = pytest.mark.slow
 
@@ -72,7 +74,7 @@ def test_each_console_block_is_what_the_command_prints(cli, config, tmp_path, mo
 def _table_trim(scenario, aero):
     """The scenario with the table's own trim, slope and C_A in [aero]: what the limit
     cycles and the multibody check fly (chutedyn.stability.limitcycle.check)."""
-    p = Family(scenario, aero).base
+    p = Family(scenario, ModelOptions(aero=aero)).base
     return scenario.replace(aero=scenario.aero.replace(
         trim_angle=p.alpha_0, normal_force_slope=p.C_N_alpha, axial_force_coefficient=p.C_A))
 
@@ -113,25 +115,23 @@ def test_the_unstable_curve_holds_no_flown_out_cluster(config):
 def test_the_diagrams_large_swing_at_two_dampings(config, damping, swing):
     """Against (C_N_alpha_dot)_tot, the unsteady term added: a 30 deg swing settles on a
     cycle through both trims."""
-    family = Family(load_scenario(config), "unstable", unsteady_form="additive")
+    family = Family(load_scenario(config), UNSTABLE_ADDITIVE)
     s = settle(family, damping, math.radians(30.0), 14.4)
     assert s.outcome == "cycle"
     assert math.degrees(s.swing_amplitude) == pytest.approx(swing, abs=0.05)
 
 
 def test_the_diagrams_large_swing_escapes_without_damping(config):
-    family = Family(load_scenario(config), "unstable", unsteady_form="additive")
+    family = Family(load_scenario(config), UNSTABLE_ADDITIVE)
     assert settle(family, 0.0, math.radians(30.0), 14.4).outcome == "escapes"
 
 
 def _cubic(config):
-    return Family(load_scenario(config), "cubic")
+    return Family(load_scenario(config), ModelOptions(aero="cubic"))
 
 
 def _trim_mode(family):
-    from chutedyn.core import periodic
-
-    mode = periodic.oscillatory_mode(periodic.jacobian(family.rhs, family.trim, family.value))
+    mode = trim_mode(family, family.value)
     return mode.growth, 2.0 * math.pi / mode.omega
 
 
@@ -193,7 +193,7 @@ def test_the_presets_on_the_default_curve(preset, decay, coupling, capsule, tota
     import chutedyn
 
     sc = chutedyn.preset(preset)
-    family = Family(sc, "cubic")
+    family = Family(sc, ModelOptions(aero="cubic"))
     growth, period = _trim_mode(family)
     assert -growth == pytest.approx(decay, abs=5e-5)
     b = damping_budget(sc)

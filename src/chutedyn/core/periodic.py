@@ -31,6 +31,8 @@ from typing import NamedTuple
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from chutedyn.core.jacobian import OscillatoryMode
+
 #: Relative step of the central differences of the flow (times ``max(1, |y|)``).
 REL_STEP = 1e-6
 
@@ -236,44 +238,6 @@ def floquet_multipliers(M) -> np.ndarray:
     return rest[np.argsort(-np.abs(rest))]
 
 
-def jacobian(f, y, lam):
-    """Jacobian ``df/dy`` at the state ``y`` (shape ``(n,)``) by central differences, one
-    stacked call of ``f``; shape ``(n, n)``.
-
-    Central differences as in Nocedal & Wright, *Numerical Optimization* (2nd ed., 2006), Sec.
-    8.1.
-    """
-    y = np.asarray(y, dtype=float)
-    n = y.size
-    h, _ = _steps(y, lam)
-    d = f(_perturbed(y, h), lam)
-    return (d[:, :n] - d[:, n:]) / (2.0 * h)
-
-
-class Mode(NamedTuple):
-    """The oscillatory mode of an equilibrium: eigenvalue ``growth + i omega`` and its
-    complex eigenvector ``vector``."""
-
-    omega: float
-    growth: float
-    vector: np.ndarray
-
-
-def oscillatory_mode(J) -> Mode | None:
-    """The complex eigenvalue pair of ``J`` with the largest real part (``None`` when all
-    eigenvalues are real).
-
-    The pair that crosses the imaginary axis at a Hopf bifurcation (Seydel, *Practical
-    Bifurcation and Stability Analysis*, 2010).
-    """
-    w, V = np.linalg.eig(J)
-    osc = np.nonzero(w.imag > 1e-12)[0]
-    if osc.size == 0:
-        return None
-    k = osc[np.argmax(w.real[osc])]
-    return Mode(float(w[k].imag), float(w[k].real), V[:, k])
-
-
 class Branch(NamedTuple):
     """Orbits of a family in the order they were found, their amplitudes, and why the
     continuation stopped."""
@@ -283,19 +247,27 @@ class Branch(NamedTuple):
     stop: str
 
 
-def hopf_guess(f, equilibrium, lam, index: int, amplitude: float):
+def hopf_guess(equilibrium, mode: OscillatoryMode, lam, index: int, amplitude: float):
     """A first orbit guess ``(y0, period, lam)`` from the oscillatory mode of
     ``equilibrium``: ``y = equilibrium + A Re(v e^{i omega t})``, ``v`` scaled so that
-    ``v[index] = 1`` (the start is the maximum of component ``index``); ``None`` when the
-    equilibrium has no oscillatory mode.
+    ``v[index] = 1`` (the start is the maximum of component ``index``).
 
     The linear start of a Hopf branch (Seydel, *Practical Bifurcation and Stability Analysis*,
     2010).
+
+    Parameters
+    ----------
+    equilibrium : array_like, shape (n,)
+    mode : OscillatoryMode
+        The equilibrium's oscillatory mode (:func:`chutedyn.core.jacobian.oscillatory_mode`).
+    lam : float
+        The parameter value.
+    index : int
+        The component whose maximum starts the orbit.
+    amplitude : float
+        ``A``, the amplitude of component ``index``.
     """
     eq = np.asarray(equilibrium, dtype=float)
-    mode = oscillatory_mode(jacobian(f, eq, lam))
-    if mode is None:
-        return None
     v = mode.vector / mode.vector[index]
     return eq + amplitude * np.real(v), 2.0 * np.pi / mode.omega, float(lam)
 

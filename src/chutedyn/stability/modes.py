@@ -13,13 +13,17 @@ depend on them, so the Jacobian has two zero columns, two zero eigenvalues with
 eigenvectors e_x and e_z (neutral position modes). The other four eigenvalues are
 those of the 4 x 4 block of (v_x, v_z, theta, theta_dot); its modes are
 
-- the *pendulum* mode, the complex pair in which theta takes the largest part
-  (participation factor), whose ``b = -Re(lambda)`` and ``omega_d = |Im(lambda)|`` are
-  set beside the paper's Eqs. 31, 32 and 34;
+- the *pendulum* mode, the mode in which theta and theta_dot take the largest part
+  (participation factor; the rule of :func:`chutedyn.core.jacobian.dominant_mode`), whose
+  ``b = -Re(lambda)`` and ``omega_d = |Im(lambda)|`` are set beside the paper's Eqs. 31,
+  32 and 34;
 - two translational modes, real for the presets: a *speed* (descent-rate) subsidence,
   in which the axial force A_x restores the speed along the riser, and a *flight-path*
   mode of the horizontal velocity, restored by the normal force through the angle of
   attack (neutral when C_N_alpha = 0).
+
+:func:`pendulum_mode` is the same linearisation and the same rule for the limit-cycle
+analysis (:mod:`chutedyn.stability.limitcycle`), whose trim's small swing it gives.
 """
 
 from __future__ import annotations
@@ -29,11 +33,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import readonly
-from chutedyn.base.units import display_unit, from_si, pretty_unit, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, display_unit, from_si, pretty_unit, unit_label
 from chutedyn.core import dumbbell_rhs
-from chutedyn.core.jacobian import jacobian, participation_factors
+from chutedyn.core.dumbbell_rhs import DumbbellParams
+from chutedyn.core.jacobian import (
+    OscillatoryMode,
+    dominant_mode,
+    jacobian,
+    oscillatory_mode,
+    participation_factors,
+)
 from chutedyn.linear.analysis import LinearAnalysis, analyze
+from chutedyn.model.options import PAPER_OPTIONS, ModelOptions
 from chutedyn.model.params import Scenario
 from chutedyn.simulation.dumbbell import STATE_NAMES, dumbbell_parameters
 
@@ -45,6 +58,11 @@ DYNAMIC = (2, 3, 4, 5)
 
 #: Index of theta in the full state.
 THETA = 4
+
+#: Indices of theta and theta_dot in the dynamic states: the states of the pendulum mode
+#: (:func:`chutedyn.core.jacobian.dominant_mode`).
+SWING = (2, 3)
+
 
 @dataclass(frozen=True, eq=False)
 class Mode:
@@ -84,7 +102,7 @@ class Mode:
         """Damped frequency ``|Im(lambda)|`` [rad/s] (0 for a real mode)."""
         return abs(self.eigenvalue.imag)
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """``{"name", "eigenvalue", "b", "omega_d", "participation", "eigenvector"}``.
 
         Eigenvector components are per unit of the reference state, in ``units``.
@@ -102,6 +120,28 @@ class Mode:
                 "participation": dict(zip(STATE_NAMES, map(float, self.participation),
                                           strict=True)),
                 "reference_state": STATE_NAMES[ref], "eigenvector": vector}
+
+    def row(self, units: str = DEFAULT_UNITS) -> dict:
+        """The mode as one table row: ``mode``, the eigenvalue's ``real`` and ``imag``
+        parts, ``b``, ``omega_d``, ``period`` (``2 pi / omega_d``) and the participation of
+        each state, each column named with its unit in ``units``."""
+        period = 2 * math.pi / self.omega_d if self.omega_d > 0 else math.inf
+        row = {"mode": self.name, "real [1/s]": self.eigenvalue.real,
+               "imag [1/s]": self.eigenvalue.imag}
+        for name, value, kind in (("b", self.b, "rate"), ("omega_d", self.omega_d, "frequency"),
+                                  ("period", period, "time")):
+            row[f"{name} [{unit_label(kind, units)}]"] = _q(value, kind, units)["value"]
+        row.update({f"participation {name} [-]": float(p)
+                    for name, p in zip(STATE_NAMES, self.participation, strict=True)})
+        row["reference_state"] = STATE_NAMES[self.reference]
+        return row
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` of :meth:`row` (the eigenvector is in
+        :meth:`to_dict`)."""
+        import pandas as pd
+
+        return pd.DataFrame([self.row(units)])
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,7 +198,7 @@ class ModalAnalysis:
                 out.append(m.eigenvalue.conjugate())
         return np.array(out)
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """JSON-ready summary in unit system ``units``.
 
         Keys: ``scenario``, ``coupled`` and ``paper`` (each ``b``, ``omega_d``, ``omega_n``,
@@ -193,8 +233,17 @@ class ModalAnalysis:
             "modes": [m.to_dict(units) for m in self.modes],
         }
 
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A :class:`pandas.DataFrame`, one row per mode (:meth:`Mode.row`), in the order of
+        :attr:`modes`; ``attrs`` hold the scenario's name."""
+        import pandas as pd
 
-def modal_analysis(scenario: Scenario, apparent_mass: bool = False) -> ModalAnalysis:
+        df = pd.DataFrame([m.row(units) for m in self.modes])
+        df.attrs["scenario"] = self.scenario
+        return df
+
+
+def modal_analysis(scenario: Scenario, options: ModelOptions = PAPER_OPTIONS) -> ModalAnalysis:
     """Linearise the nonlinear dumbbell of ``scenario`` about trim and find its modes.
 
     Parameters
@@ -202,10 +251,13 @@ def modal_analysis(scenario: Scenario, apparent_mass: bool = False) -> ModalAnal
     scenario : Scenario
         One case with a [flight] section (see
         :func:`chutedyn.simulation.dumbbell.dumbbell_parameters`).
-    apparent_mass : bool
-        Give the canopy the apparent mass of the scenario's [apparent_mass] section
-        (docs/apparent-mass.md; the trim is the same, since it acts only on accelerations).
-        ``paper`` stays the paper's single-equation values, without it.
+    options : ModelOptions
+        The model linearised (:func:`check_dumbbell_options`): ``aero`` (a table sets its
+        own trim), ``apparent_mass`` (the scenario's [apparent_mass] section,
+        docs/apparent-mass.md; the trim is the same, since it acts only on accelerations)
+        and ``unsteady_form`` (both forms are Eq. 19 about the trim). Default
+        :data:`~chutedyn.model.options.PAPER_OPTIONS`, the paper's linear curve (Eq. 19).
+        ``paper`` stays the paper's single-equation values of [aero], without apparent mass.
 
     Returns
     -------
@@ -214,20 +266,18 @@ def modal_analysis(scenario: Scenario, apparent_mass: bool = False) -> ModalAnal
     Raises
     ------
     ChutedynError
-        As :func:`~chutedyn.simulation.dumbbell.dumbbell_parameters`.
+        As :func:`~chutedyn.simulation.dumbbell.dumbbell_parameters`, or on options the
+        linearisation does not have (:func:`check_dumbbell_options`).
     """
-    p = dumbbell_parameters(scenario, apparent_mass=apparent_mass)
-    y = dumbbell_rhs.trim_state(p)
+    p = trim_parameters(scenario, options, "modal_analysis")
+    y, J = linearisation(p)
     paper = analyze(scenario)
-    scale = np.array([p.L, p.L, p.V_inf, p.V_inf, 1.0, p.V_inf / p.L])
-    J = jacobian(lambda s: dumbbell_rhs.rhs(0.0, s, p), y, scale)
-    J.setflags(write=False)
     residual = float(np.max(np.abs(dumbbell_rhs.rhs(0.0, y, p)[2:])))
     block = J[np.ix_(DYNAMIC, DYNAMIC)]
     lam, vec = np.linalg.eig(block)
     part = participation_factors(vec)
+    k_pend = dominant_mode(lam, part, SWING)
     pairs = [k for k in range(4) if lam[k].imag >= 0]
-    k_pend = max(pairs, key=lambda k: part[2, k] + part[3, k])
     others = sorted((k for k in pairs if k != k_pend), key=lambda k: -lam[k].real)
     modes = [_mode("pendulum", lam[k_pend], vec[:, k_pend], part[:, k_pend], THETA)]
     for k in others:
@@ -239,6 +289,69 @@ def modal_analysis(scenario: Scenario, apparent_mass: bool = False) -> ModalAnal
         e[i] = 1.0
         modes.append(Mode(name, 0j, readonly(e, None), readonly(e.real, None), i))
     return ModalAnalysis(scenario.name, readonly(y, None), residual, J, tuple(modes), paper)
+
+
+def check_dumbbell_options(options: ModelOptions, what: str) -> ModelOptions:
+    """Refuse the model options a linearisation or a periodic orbit of the dumbbell about its
+    steady trim does not have; return ``options``.
+
+    The trim is at constant density in calm air, of the particle capsule: ``density`` must
+    be ``None`` or ``"constant"`` (the scenario's [environment] is not flown), ``wind``
+    ``None`` and ``capsule`` ``"particle"``.
+
+    Raises
+    ------
+    ChutedynError
+        Naming ``what`` and the option.
+    """
+    if not isinstance(options, ModelOptions):
+        raise ChutedynError(f"{what}: options = {options!r} is not allowed: must be a "
+                            "chutedyn.ModelOptions")
+    if options.capsule != "particle":
+        raise ChutedynError(f"{what}: ModelOptions.capsule = {options.capsule!r} is not "
+                            "allowed: must be 'particle' (the dumbbell's capsule)")
+    if options.density not in (None, "constant"):
+        raise ChutedynError(f"{what}: ModelOptions.density = {options.density!r} is not "
+                            "allowed: must be 'constant' or None (the steady trim is at "
+                            "constant density)")
+    if options.wind is not None:
+        raise ChutedynError(f"{what}: ModelOptions.wind = {options.wind!r} is not allowed: "
+                            "must be None (the steady trim is in calm air)")
+    return options
+
+
+def trim_parameters(scenario: Scenario, options: ModelOptions, what: str) -> DumbbellParams:
+    """The dumbbell parameters of ``scenario`` with the model choices of ``options``
+    (:func:`check_dumbbell_options`; ``what`` names the caller in an error)."""
+    check_dumbbell_options(options, what)
+    return dumbbell_parameters(scenario, aero=options.aero, apparent_mass=options.apparent_mass,
+                               lag=options.unsteady_form == "lag")
+
+
+def state_scale(p: DumbbellParams) -> np.ndarray:
+    """Typical size of each state component (:data:`STATE_NAMES`) for the difference steps:
+    the riser length L [m], V_inf [m/s], 1 rad and V_inf / L [rad/s]."""
+    return np.array([p.L, p.L, p.V_inf, p.V_inf, 1.0, p.V_inf / p.L])
+
+
+def linearisation(p: DumbbellParams) -> tuple[np.ndarray, np.ndarray]:
+    """The steady trim of ``p`` (x = z = 0) and the central-difference Jacobian (read-only,
+    shape (6, 6)) of the nonlinear right-hand side there (:func:`chutedyn.core.jacobian.
+    jacobian`, steps :func:`state_scale`)."""
+    y = dumbbell_rhs.trim_state(p)
+    J = jacobian(lambda s: dumbbell_rhs.rhs(0.0, s, p), y, state_scale(p))
+    J.setflags(write=False)
+    return y, J
+
+
+def pendulum_mode(p: DumbbellParams) -> OscillatoryMode | None:
+    """The trim's pendulum mode of the dumbbell ``p``: the mode of the dynamic block of
+    :func:`linearisation` in which theta and theta_dot take the largest part
+    (:func:`chutedyn.core.jacobian.oscillatory_mode`, the rule of :func:`modal_analysis`);
+    its vector has the components of (v_x, v_z, theta, theta_dot). ``None`` when that mode
+    is not oscillatory."""
+    _, J = linearisation(p)
+    return oscillatory_mode(J[np.ix_(DYNAMIC, DYNAMIC)], SWING)
 
 
 def _mode(name, lam, v4, p4, reference) -> Mode:

@@ -116,9 +116,10 @@ class ApparentMassEffect:
 def _linear(scenario, on: bool):
     """``(period [s], b [1/s], zeta [-], L_L [m], speed [1/s])``: the linearised
     pendulum mode, the coupled pivot distance and the speed mode's decay rate."""
+    from chutedyn.model.options import PAPER_OPTIONS
     from chutedyn.stability.modes import modal_analysis
 
-    ma = modal_analysis(scenario, apparent_mass=on)
+    ma = modal_analysis(scenario, PAPER_OPTIONS.replace(apparent_mass=on))
     mode = ma.pendulum
     period = 2.0 * math.pi / mode.omega_d if mode.omega_d > 0 else math.inf
     speed = next((m.b for m in ma.modes if m.name == "speed"), math.nan)

@@ -41,7 +41,7 @@ def register(sub):
 def run(args):
     from chutedyn.base.errors import ChutedynError
     from chutedyn.base.files import output_file
-    from chutedyn.model.options import ModelOptions
+    from chutedyn.model.options import PAPER_OPTIONS
     from chutedyn.stability.damping import damping_budget
 
     if args.out is not None:
@@ -53,9 +53,8 @@ def run(args):
                             f"{args.model}: the dumbbell's linearisation is at constant "
                             "density; use --model multibody")
     scenario = scenario_from_args(args)
-    # the budget's linear canopy curve (chutedyn.model.options.PAPER_OPTIONS), as in the API
-    options = ModelOptions(aero="linear", apparent_mass=args.apparent_mass,
-                           density=args.density)
+    # the budget's default options (damping_budget's PAPER_OPTIONS) with the choices given
+    options = PAPER_OPTIONS.replace(apparent_mass=args.apparent_mass, density=args.density)
     budget = damping_budget(scenario, args.model, options)
     written = []
     if args.out is not None:

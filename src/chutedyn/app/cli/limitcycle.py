@@ -13,8 +13,8 @@ from chutedyn.app.cli.common import (
 from chutedyn.base.errors import ChutedynError
 from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
 
-#: The diagram's parameters, in the order of the panels.
-DIAGRAM_PARAMETERS = ("damping_total", "normal_force_slope", "riser_length", "unstable_depth")
+#: Where the defaults of the model, the starts and the diagram's panels are owned.
+_OWNER = "chutedyn.stability.limitcycle"
 
 
 def register(sub):
@@ -30,20 +30,21 @@ def register(sub):
                     "length and the depth of C_N's unstable region, with simulation points. "
                     "See docs/limitcycles.md.")
     add_scenario_options(p)
-    p.add_argument("--aero", default=DEFAULT_AERO, metavar="MODEL",
+    p.add_argument("--aero", metavar="MODEL",
                    help="canopy coefficient model: cubic (calibrated from [aero], bounded), "
                         "stable or unstable (the shipped tables), a CSV table file, or linear "
-                        f"(default: {DEFAULT_AERO})")
-    p.add_argument("--unsteady-form", choices=UNSTEADY_FORMS, default=DEFAULT_UNSTEADY_FORM,
+                        f"(default: {DEFAULT_AERO}, {_OWNER}.LIMIT_CYCLE_OPTIONS.aero)")
+    p.add_argument("--unsteady-form", choices=UNSTEADY_FORMS,
                    help="form of the canopy's unsteady term: lag (the curve at the lagged "
                         "angle of attack) or additive (C_N_alpha_dot alpha_dot added to the "
-                        f"curve; default: {DEFAULT_UNSTEADY_FORM}; docs/dumbbell.md)")
+                        f"curve; default: {DEFAULT_UNSTEADY_FORM}, "
+                        f"{_OWNER}.LIMIT_CYCLE_OPTIONS.unsteady_form; docs/dumbbell.md)")
     p.add_argument("--apparent-mass", action="store_true",
                    help="include the canopies' apparent mass (the scenario's [apparent_mass] "
                         "section)")
     p.add_argument("--starts", metavar="DEG[,DEG]",
                    help="swing angles in deg from which long simulations look for stable "
-                        "cycles (default: chutedyn.stability.limitcycle.search.STARTS, 3,10,25,45)")
+                        f"cycles (default: the angles of {_OWNER}.search.STARTS)")
     p.add_argument("--no-follow", action="store_true",
                    help="keep to the family born at the trim and the cycles the long "
                         "simulations settle on: do not follow each settled cycle's own "
@@ -55,9 +56,10 @@ def register(sub):
     p.add_argument("--no-diagram", action="store_true",
                    help="only the cycles at the scenario: skip the bifurcation diagram (its "
                         "continuations in each of --parameters and their simulation points)")
-    p.add_argument("--parameters", default=",".join(DIAGRAM_PARAMETERS), metavar="P[,P]",
-                   help="panels of the diagram, comma-separated (default: "
-                        f"{','.join(DIAGRAM_PARAMETERS)})")
+    p.add_argument("--parameters", metavar="P[,P]",
+                   help="panels of the diagram, comma-separated: damping_total, "
+                        "normal_force_slope, riser_length, unstable_depth (default: each of "
+                        f"{_OWNER}.PARAMETERS, in that order)")
     p.add_argument("--no-simulations", action="store_true",
                    help="leave the simulation points out of the diagram")
     p.add_argument("--multibody", metavar="FILE",
@@ -71,20 +73,28 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def _parameters(text: str) -> tuple[str, ...]:
+def _parameters(text: str | None) -> tuple[str, ...]:
+    from chutedyn.stability.limitcycle import PARAMETERS
+
+    if text is None:
+        return tuple(PARAMETERS)
     names = tuple(t.strip() for t in text.split(",") if t.strip())
     for n in names:
-        if n not in DIAGRAM_PARAMETERS:
+        if n not in PARAMETERS:
             raise ChutedynError(f"--parameters: {n!r} is not allowed: use "
-                                f"{', '.join(DIAGRAM_PARAMETERS)} (comma-separated)")
+                                f"{', '.join(PARAMETERS)} (comma-separated)")
     if not names:
         raise ChutedynError("--parameters: name at least one parameter")
     return names
 
 
-def _starts(text: str) -> tuple[float, ...]:
+def _starts(text: str | None) -> tuple[float, ...]:
     import math
 
+    from chutedyn.stability.limitcycle.search import STARTS
+
+    if text is None:
+        return STARTS
     out = []
     for t in (t.strip() for t in text.split(",") if t.strip()):
         try:
@@ -100,39 +110,51 @@ def _starts(text: str) -> tuple[float, ...]:
     return tuple(out)
 
 
-def run(args):
-    import math
+def _options(args):
+    """The analysis's model: :data:`LIMIT_CYCLE_OPTIONS` with the choices given."""
+    from chutedyn.stability.limitcycle import LIMIT_CYCLE_OPTIONS
+
+    given = {"aero": args.aero, "unsteady_form": args.unsteady_form,
+             "apparent_mass": args.apparent_mass or None}
+    return LIMIT_CYCLE_OPTIONS.replace(**{k: v for k, v in given.items() if v is not None})
+
+
+def _check_outputs(args) -> None:
+    """Refuse output paths of the wrong kind or in a folder that does not exist."""
     from pathlib import Path
 
     from chutedyn.base.files import check_table_path, output_folder
-    from chutedyn.base.results import write_table
-    from chutedyn.model.options import ModelOptions
 
-    ModelOptions(aero=args.aero)  # the model's name, checked like every other command's
-    parameters = _parameters(args.parameters)
-    starts = None if args.starts is None else _starts(args.starts)
     if args.out:
         check_table_path(args.out)
-    if not args.no_diagram:
-        if Path(args.diagram).suffix.lower() != ".png":
-            raise ChutedynError(f"--diagram {args.diagram}: the diagram is a .png file")
-        output_folder(Path(args.diagram).parent or ".", "--diagram", create=False)
+    for flag, path, what in (("--diagram", None if args.no_diagram else args.diagram,
+                              "the diagram"), ("--multibody", args.multibody, "the figure")):
+        if path is not None and Path(path).suffix.lower() != ".png":
+            raise ChutedynError(f"{flag} {path}: {what} is a .png file")
+        if path is not None:
+            output_folder(Path(path).parent or ".", flag, create=False)
     if args.out:
         output_folder(Path(args.out).parent or ".", "--out", create=False)
-    if args.multibody:
-        if Path(args.multibody).suffix.lower() != ".png":
-            raise ChutedynError(f"--multibody {args.multibody}: the figure is a .png file")
-        output_folder(Path(args.multibody).parent or ".", "--multibody", create=False)
+
+
+def run(args):
+    from chutedyn.base.results import write_table
+
+    options = _options(args)
+    parameters = _parameters(args.parameters)
+    starts = _starts(args.starts)
+    _check_outputs(args)
     scenario = scenario_from_args(args)
+    if args.multibody and (scenario.riser is None or scenario.cluster is None):
+        raise ChutedynError("--multibody needs the scenario's [riser] and [cluster] "
+                            "sections (the multibody model)")
     say = progress_printer(args)
 
-    from chutedyn.stability.limitcycle import limit_cycles
+    from chutedyn.stability.limitcycle import limit_cycles, multibody_checks
     from chutedyn.stability.limitcycle.diagram import bifurcations
-    from chutedyn.stability.limitcycle.search import STARTS
 
-    result = limit_cycles(scenario, args.aero, apparent_mass=args.apparent_mass,
-                          starts=starts or STARTS, follow=not args.no_follow,
-                          progress=say, unsteady_form=args.unsteady_form)
+    result = limit_cycles(scenario, options, starts=starts, follow=not args.no_follow,
+                          progress=say)
     paths = []
     if args.out:
         paths.append(write_table(args.out, result.to_pandas(args.units),
@@ -140,57 +162,22 @@ def run(args):
     if not args.no_diagram:
         from chutedyn.stability.limitcycle.plots import plot_diagrams
 
-        diagrams = bifurcations(scenario, args.aero, parameters, result,
-                                apparent_mass=args.apparent_mass,
-                                simulate=not args.no_simulations, progress=say)
+        diagrams = bifurcations(scenario, parameters, result, simulate=not args.no_simulations,
+                                progress=say)
         paths.append(plot_diagrams(diagrams, result, args.diagram, args.units,
                                    title=f"Limit cycles: {scenario.name or 'scenario'}, "
-                                         f"aero {args.aero}"))
-    checks, refused = [], []
+                                         f"aero {result.aero}"))
     if args.multibody:
-        from chutedyn.stability.limitcycle import multibody_on_cycle
-        from chutedyn.stability.limitcycle.check import LAYOUTS
         from chutedyn.stability.limitcycle.plots import plot_multibody_checks
 
-        if scenario.riser is None or scenario.cluster is None:
-            raise ChutedynError("--multibody needs the scenario's [riser] and [cluster] "
-                                "sections (the multibody model)")
-        for cycle in (c for c in result.cycles if c.stable):
-            runs = []
-            for layout in LAYOUTS:
-                say(f"multibody ({layout}) on the {math.degrees(cycle.swing_amplitude):.2f} "
-                    "deg cycle")
-                try:
-                    runs.append(multibody_on_cycle(scenario, args.aero, cycle, layout=layout,
-                                                   unsteady_form=args.unsteady_form))
-                except ChutedynError as exc:  # e.g. a cluster the curve cannot hold flown out
-                    refused.append((cycle, layout, str(exc)))
-            checks.append((cycle, runs))
-        if checks:
-            paths.append(plot_multibody_checks(checks, args.multibody))
+        result = multibody_checks(scenario, result, progress=say)
+        if result.checks:
+            paths.append(plot_multibody_checks(result.checks, args.multibody))
     if args.format == "json":
-        data = result.to_dict(args.units)
-        data["multibody"] = [
-            {"cycle_swing_amplitude_deg": math.degrees(c.swing_amplitude),
-             "layout": r.layout, "swing_amplitude_deg": math.degrees(r.swing_amplitude),
-             "period_s": r.period, "amplitude_error": r.amplitude_error,
-             "period_error": r.period_error} for c, runs in checks for r in runs]
-        data["multibody_not_flown"] = [
-            {"cycle_swing_amplitude_deg": math.degrees(c.swing_amplitude), "layout": layout,
-             "reason": reason} for c, layout, reason in refused]
-        print(dumps_json({**data, "written": [str(p) for p in paths]}))
+        print(dumps_json(result.to_dict(args.units)))
         return 0
     print(_text(result, args.units))
-    for cycle, runs in checks:
-        for r in runs:
-            print(f"multibody ({r.layout}) started on the "
-                  f"{math.degrees(cycle.swing_amplitude):.3f} deg cycle: swing "
-                  f"{math.degrees(r.swing_amplitude):.3f} deg ({100 * r.amplitude_error:+.1f} %), "
-                  f"period {r.period:.4f} s ({100 * r.period_error:+.2f} %)")
-    for cycle, layout, reason in refused:
-        print(f"multibody ({layout}) not flown on the {math.degrees(cycle.swing_amplitude):.3f} "
-              f"deg cycle: {reason}")
-    if args.multibody and not checks:
+    if args.multibody and not result.checks:
         print(f"multibody not flown: no stable cycle to start it on ({args.multibody} not "
               "written)")
     for p in paths:
@@ -199,7 +186,8 @@ def run(args):
 
 
 def _text(result, units: str) -> str:
-    """The cycles as an aligned table under a summary of the trim."""
+    """The cycles as an aligned table under a summary of the trim, then the multibody
+    checks."""
     import math
 
     lines = [f"scenario {result.scenario or '<unnamed>'}, aero {result.aero}, unsteady "
@@ -218,7 +206,23 @@ def _text(result, units: str) -> str:
                      f"after {s.time:.0f} s{amp}")
     if not result.cycles:
         lines.append("no limit cycle found")
-        return "\n".join(lines)
-    lines.append("")
-    lines.append(result.table_text(units))
-    return "\n".join(lines)
+    else:
+        lines += ["", result.table_text(units)]
+    return "\n".join(lines + _check_lines(result.checks))
+
+
+def _check_lines(checks) -> list[str]:
+    """One line per multibody run, those flown first."""
+    import math
+
+    lines = []
+    for r in (c for c in checks if c.flown):
+        lines.append(f"multibody ({r.layout}) started on the "
+                     f"{math.degrees(r.cycle.swing_amplitude):.3f} deg cycle: swing "
+                     f"{math.degrees(r.swing_amplitude):.3f} deg "
+                     f"({100 * r.amplitude_error:+.1f} %), period {r.period:.4f} s "
+                     f"({100 * r.period_error:+.2f} %)")
+    for r in (c for c in checks if not c.flown):
+        lines.append(f"multibody ({r.layout}) not flown on the "
+                     f"{math.degrees(r.cycle.swing_amplitude):.3f} deg cycle: {r.not_flown}")
+    return lines

@@ -99,11 +99,11 @@ def run(args):
         from chutedyn.model.options import ModelOptions
         from chutedyn.stability.limitcycle import limit_cycles
 
-        ModelOptions(aero=args.limit_cycle_aero)
+        lc_options = ModelOptions(aero=args.limit_cycle_aero,
+                                  unsteady_form=args.limit_cycle_unsteady_form)
         lc_scenario = load_scenario(args.limit_cycle)
         say(f"limit cycles of {args.limit_cycle}")
-        cycles = limit_cycles(lc_scenario, args.limit_cycle_aero, follow=False,
-                              unsteady_form=args.limit_cycle_unsteady_form)
+        cycles = limit_cycles(lc_scenario, lc_options, follow=False)
     result = compare(scenario, models=models, amplitude=amplitude, observations=table,
                      cycles=cycles, progress=say)
     paths = []

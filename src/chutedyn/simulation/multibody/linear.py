@@ -33,6 +33,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import readonly
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.jacobian import FD_STEP, jacobian
 from chutedyn.simulation.multibody.model import MultibodyModel
 from chutedyn.simulation.multibody.physics import ND, evaluate
@@ -106,6 +107,48 @@ class MultibodyLinearisation:
     def period(self) -> float:
         """``2 pi / omega_d`` [s]."""
         return 2 * math.pi / self.omega_d
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units``: the ``trim`` (``altitude``, ``airspeed``,
+        ``descent_rate``), the ``pendulum`` mode (``eigenvalue`` as ``{"real", "imag",
+        "unit"}``, ``b``, ``omega_d``, ``period``) and every eigenvalue with its
+        ``swing_share``; quantities as ``{"value", "unit"}``."""
+        def q(value, kind):
+            v = float(from_si(value, kind, units))
+            return {"value": v if math.isfinite(v) else None, "unit": unit_label(kind, units)}
+
+        def eigenvalue(lam):
+            return {"real": float(lam.real), "imag": float(lam.imag), "unit": "1/s"}
+
+        trim = self.trim
+        return {
+            "trim": {"altitude": q(trim.altitude, "length"),
+                     "airspeed": q(trim.airspeed, "velocity"),
+                     "descent_rate": q(trim.descent_rate, "velocity")},
+            "pendulum": {"eigenvalue": eigenvalue(self.pendulum), "b": q(self.b, "rate"),
+                         "omega_d": q(self.omega_d, "frequency"),
+                         "period": q(self.period, "time")},
+            "eigenvalues": [{**eigenvalue(lam), "swing_share": float(share),
+                             "pendulum": k == self.pendulum_index}
+                            for k, (lam, share) in enumerate(zip(self.eigenvalues,
+                                                                  self.swing_share,
+                                                                  strict=True))],
+        }
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A :class:`pandas.DataFrame`, one row per eigenvalue: ``"real [1/s]"``,
+        ``"imag [1/s]"``, ``"swing_share [-]"`` and ``pendulum`` (whether it is the pendulum
+        mode's ``Im > 0`` member); ``attrs`` hold the trim's altitude and airspeed in
+        ``units``. The rates are the same in both unit systems."""
+        import pandas as pd
+
+        df = pd.DataFrame({"real [1/s]": self.eigenvalues.real,
+                           "imag [1/s]": self.eigenvalues.imag,
+                           "swing_share [-]": self.swing_share,
+                           "pendulum": np.arange(self.eigenvalues.size) == self.pendulum_index})
+        trim = self.to_dict(units)["trim"]
+        df.attrs.update({f"{k} [{v['unit']}]": v["value"] for k, v in trim.items()})
+        return df
 
 
 def swing_angle(model: MultibodyModel, y) -> float:

@@ -65,12 +65,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core import aerodynamics, linear
 from chutedyn.linear.analysis import analyze
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions
 from chutedyn.model.params import Scenario
-from chutedyn.stability.modes import modal_analysis
+from chutedyn.stability.modes import _complex, _q, modal_analysis
 
 #: The models a budget is made for.
 MODELS = ("dumbbell", "multibody")
@@ -188,7 +188,7 @@ class DampingBudget:
         """The paper's terms alone, ``pivot + unsteady`` [1/s]: Eq. 31."""
         return self.term("pivot").b + self.term("unsteady").b
 
-    def rows(self, units: str = "si") -> list[dict]:
+    def rows(self, units: str = DEFAULT_UNITS) -> list[dict]:
         """The table: the start, one row per term, the sum and the full eigenvalue.
 
         Each row ``{"term", "label", "b", "omega", "active", "note"}``, ``b`` and ``omega``
@@ -206,12 +206,12 @@ class DampingBudget:
                        f"lambda = {self.full.real:.6g} {self.full.imag:+.6g} i 1/s"))
         return out
 
-    def to_dict(self, units: str = "si") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """JSON-ready: ``scenario``, ``model``, ``rows`` (:meth:`rows`), ``eigenvalue``."""
         return {"scenario": self.scenario, "model": self.model, "rows": self.rows(units),
-                "eigenvalue": {"real": self.full.real, "imag": self.full.imag, "unit": "1/s"}}
+                "eigenvalue": _complex(self.full)}
 
-    def to_pandas(self, units: str = "si"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """A :class:`pandas.DataFrame`, one row per line of :meth:`rows`, columns
         ``"b [unit]"``, ``"omega_d [unit]"``, ``label``, ``active``, ``note``."""
         import pandas as pd
@@ -357,6 +357,30 @@ def damping_budget(scenario: Scenario, model: str = "dumbbell",
         mass without [apparent_mass], the rigid capsule, or (standard atmosphere) a
         flight density outside it.
     """
+    options = _budget_options(scenario, model, options)
+    start, steps = _paper_steps(scenario)
+    coupled = _coupled(_without_capsule_drag(scenario))
+    steps.append(("coupling", coupled, True, "Eq. 29 -> linearised nonlinear dumbbell"))
+    am_note = ("ModelOptions(apparent_mass=True), [apparent_mass]" if options.apparent_mass
+               else "off: ModelOptions(apparent_mass=False)")
+    if model == "dumbbell":
+        full = _dumbbell_steps(scenario, options, steps, am_note, coupled)
+    else:
+        _multibody_steps(scenario, options, steps, am_note)
+        full = _multibody_pendulum(scenario, options, _trim_altitude(scenario, options.density))
+    terms, before = [], start
+    for key, lam, active, note in steps:
+        lam = complex(lam)
+        terms.append(BudgetTerm(key, TERMS[key], before.real - lam.real,
+                                lam.imag - before.imag, bool(active), note, lam))
+        before = lam
+    return DampingBudget(scenario.name, model, start, tuple(terms), complex(full))
+
+
+def _budget_options(scenario: Scenario, model: str, options: ModelOptions | None
+                    ) -> ModelOptions:
+    """The budget's options resolved against the scenario, after refusing the input the
+    budget cannot take (:func:`damping_budget`)."""
     if model not in MODELS:
         raise ChutedynError(f"model = {model!r} is not allowed: must be one of "
                             f"{', '.join(map(repr, MODELS))}")
@@ -370,6 +394,12 @@ def damping_budget(scenario: Scenario, model: str = "dumbbell",
                             "needed by ModelOptions(apparent_mass=True) (--apparent-mass)")
     if model == "multibody":
         _check_multibody(scenario, options)
+    return options
+
+
+def _paper_steps(scenario: Scenario) -> tuple[complex, list]:
+    """The undamped pendulum of Eq. 32 and the steps of the paper's terms (Eqs. 25, 31,
+    34): ``(start, [(key, eigenvalue, active, note), ...])``."""
     la = analyze(scenario)
     omega_n2 = float(la.omega_n2)
     if not omega_n2 > 0:
@@ -383,39 +413,34 @@ def damping_budget(scenario: Scenario, model: str = "dumbbell",
     unsteady = aero.damping_total - pivot_total
     b_pivot = linear.damping_rate(W_tot, sysp.parachute_mass, sysp.riser_length,
                                   aero.axial_force_coefficient, pivot_total)
-    start = paper_eigenvalue(omega_n2, 0.0)
-    steps = [  # (key, eigenvalue after the step, active, note)
+    return paper_eigenvalue(omega_n2, 0.0), [
         ("pivot", paper_eigenvalue(omega_n2, b_pivot), pivot_total != 0.0,
          f"C_N_alpha L_C / V_inf = {pivot_total:.6g} s/rad"),
         ("unsteady", paper_eigenvalue(omega_n2, float(la.b)), unsteady != 0.0,
          f"C_N_alpha_dot = {unsteady:.6g} s/rad"),
     ]
+
+
+def _coupled(scenario: Scenario, apparent_mass: bool = False) -> complex:
+    """The linearised dumbbell's pendulum eigenvalue on the budget's linear curve [1/s]."""
+    options = PAPER_OPTIONS.replace(apparent_mass=apparent_mass)
+    return modal_analysis(scenario, options).pendulum.eigenvalue
+
+
+def _dumbbell_steps(scenario, options, steps, am_note, coupled) -> complex:
+    """Append the dumbbell's steps after the coupling to ``steps``; return the full
+    model's eigenvalue."""
     cds = _capsule_drag_area(scenario)
-    coupled = modal_analysis(_without_capsule_drag(scenario)).pendulum.eigenvalue
-    steps.append(("coupling", coupled, True, "Eq. 29 -> linearised nonlinear dumbbell"))
-    am_note = ("ModelOptions(apparent_mass=True), [apparent_mass]" if options.apparent_mass
-               else "off: ModelOptions(apparent_mass=False)")
-    if model == "dumbbell":
-        for key in MULTIBODY_TERMS[:3]:
-            steps.append((key, coupled, False, "multibody model only"))
-        dragged = modal_analysis(scenario).pendulum.eigenvalue if cds else coupled
-        steps.append(("capsule", dragged, bool(cds),
-                      f"drag_area = {cds:.6g} m^2 at the capsule point P_L" if cds
-                      else "off: [capsule] drag_area = 0 (the paper's model, Sec. III.A)"))
-        full = (modal_analysis(scenario, apparent_mass=True).pendulum.eigenvalue
-                if options.apparent_mass else dragged)
-        steps.append(("apparent_mass", full, options.apparent_mass, am_note))
-        steps.append(("density", full, False, "multibody model only"))
-    else:
-        _multibody_steps(scenario, options, steps, am_note)
-        full = _multibody_pendulum(scenario, options, _trim_altitude(scenario, options.density))
-    terms, before = [], start
-    for key, lam, active, note in steps:
-        lam = complex(lam)
-        terms.append(BudgetTerm(key, TERMS[key], before.real - lam.real,
-                                lam.imag - before.imag, bool(active), note, lam))
-        before = lam
-    return DampingBudget(scenario.name, model, start, tuple(terms), complex(full))
+    for key in MULTIBODY_TERMS[:3]:
+        steps.append((key, coupled, False, "multibody model only"))
+    dragged = _coupled(scenario) if cds else coupled
+    steps.append(("capsule", dragged, bool(cds),
+                  f"drag_area = {cds:.6g} m^2 at the capsule point P_L" if cds
+                  else "off: [capsule] drag_area = 0 (the paper's model, Sec. III.A)"))
+    full = _coupled(scenario, apparent_mass=True) if options.apparent_mass else dragged
+    steps.append(("apparent_mass", full, options.apparent_mass, am_note))
+    steps.append(("density", full, False, "multibody model only"))
+    return full
 
 
 def _multibody_steps(scenario, options, steps, am_note) -> complex:
@@ -484,6 +509,46 @@ class ModelComparison:
         """Whether either difference of :meth:`differences` exceeds :data:`FAR`."""
         return any(abs(d) > FAR for d in self.differences(which))
 
+    def rows(self, units: str = DEFAULT_UNITS) -> list[dict]:
+        """One row per model (``paper``, ``coupled``, ``multibody``): ``model``,
+        ``eigenvalue`` (``{"real", "imag", "unit"}``), ``b``, ``omega_d`` and ``period`` as
+        ``{"value", "unit"}`` in ``units``, and (paper and coupled) the relative
+        ``b_difference`` and ``period_difference`` from the multibody model's with
+        ``far`` (:meth:`differences`, :meth:`far`)."""
+        out = []
+        for which in ("paper", "coupled", "multibody"):
+            lam = getattr(self, which)
+            period = 2 * math.pi / lam.imag if lam.imag > 0 else math.inf
+            row = {"model": which, "eigenvalue": _complex(lam), "b": _q(-lam.real, "rate", units),
+                   "omega_d": _q(lam.imag, "frequency", units),
+                   "period": _q(period, "time", units)}
+            if which != "multibody":
+                db, dT = self.differences(which)
+                row.update(b_difference=db if math.isfinite(db) else None,
+                           period_difference=dT if math.isfinite(dT) else None,
+                           far=self.far(which))
+            out.append(row)
+        return out
+
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready: ``scenario``, ``far_limit`` (:data:`FAR`) and ``models``
+        (:meth:`rows`)."""
+        return {"scenario": self.scenario, "far_limit": FAR, "models": self.rows(units)}
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A :class:`pandas.DataFrame` indexed by model: ``"b [unit]"``, ``"omega_d
+        [unit]"``, ``"period [unit]"``, ``"b_difference [-]"``, ``"period_difference [-]"``
+        and ``far`` (the multibody row's differences are NaN)."""
+        import pandas as pd
+
+        rows = self.rows(units)
+        columns = {f"{k} [{rows[0][k]['unit']}]": [r[k]["value"] for r in rows]
+                   for k in ("b", "omega_d", "period")}
+        for k in ("b_difference", "period_difference", "far"):
+            name = k if k == "far" else f"{k} [-]"
+            columns[name] = [r.get(k) for r in rows]
+        return pd.DataFrame(columns, index=pd.Index([r["model"] for r in rows], name="model"))
+
 
 def has_flown_out_cluster(scenario: Scenario) -> bool:
     """Whether ``scenario`` is one multibody case of two or more canopies with a flyout."""
@@ -512,12 +577,7 @@ def dumbbell_vs_multibody(scenario: Scenario,
     _check_multibody(scenario, options)
     la = analyze(scenario)
     paper = paper_eigenvalue(float(la.omega_n2), float(la.b))
-    coupled = modal_analysis(scenario, apparent_mass=options.apparent_mass).pendulum.eigenvalue
+    coupled = _coupled(scenario, options.apparent_mass)
     mb = _multibody_pendulum(scenario, options, _trim_altitude(scenario, options.density))
     return ModelComparison(scenario.name, paper, complex(coupled), mb)
 
-
-def _q(value, kind, units):
-    v = float(from_si(value, kind, units))
-    return {"value": v if math.isfinite(v) else None,
-            "unit": unit_label(kind, units)}

@@ -7,9 +7,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from chutedyn.base.plotting import finish, new_figure
+from chutedyn.base.units import DEFAULT_UNITS
 
 
-def plot_budget(budget, path, units: str = "si") -> Path:
+def plot_budget(budget, path, units: str = DEFAULT_UNITS) -> Path:
     """Write the budget's shares of b and of omega_d as horizontal bars (PNG).
 
     One bar per term (grey where the term is off), then their sum (black): the full
@@ -21,8 +22,8 @@ def plot_budget(budget, path, units: str = "si") -> Path:
     budget : DampingBudget
     path : path
         PNG file to write.
-    units : {"si", "us"}
-        Unit system of the axes.
+    units : {"us", "si"}
+        Unit system of the axes (the rates are 1/s and rad/s in both).
 
     Returns
     -------

@@ -14,10 +14,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import dumbbell_rhs, periodic
 from chutedyn.core.periodic import Orbit
 from chutedyn.model.outputs import line_points
 from chutedyn.stability.limitcycle.family import Family
+from chutedyn.stability.modes import _q
 
 #: Samples per period of a described cycle.
 SAMPLES = 400
@@ -35,6 +37,14 @@ QUANTITIES = {
     "descent_rate_swing": ("velocity", "half the range of the capsule's vertical velocity"),
     "parameter": ("", "the family's parameter value"),
 }
+
+#: The quantities of a cycle's table row and of :meth:`Cycle.to_dict` (the parameter's kind
+#: is its family's: :class:`~chutedyn.stability.limitcycle.Diagram` writes it).
+ROW = tuple(k for k in QUANTITIES if k != "parameter")
+
+#: Names and kinds of the start ``u0`` of a cycle.
+START = (("vx", "velocity"), ("vz", "velocity"), ("theta", "angle"),
+         ("theta_dot", "angular_rate"))
 
 
 @dataclass(frozen=True)
@@ -88,6 +98,24 @@ class Cycle:
         to the mirrored one (a cycle about the vertical descent)."""
         return self.alpha_min < 0.0 < self.alpha_max
 
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units`` (angles in deg): each quantity of :data:`ROW`
+        as ``{"value", "unit"}``, ``stable``, ``through_both_trims``, ``multipliers``
+        (``{"real", "imag"}``), ``closure`` and the ``start`` state."""
+        out = {k: _q(getattr(self, k), QUANTITIES[k][0], units) for k in ROW}
+        out.update(stable=self.stable, through_both_trims=self.through_both_trims,
+                   multipliers=[{"real": m.real, "imag": m.imag} for m in self.multipliers],
+                   closure=self.closure,
+                   start={name: _q(v, kind, units)
+                          for (name, kind), v in zip(START, self.start, strict=True)})
+        return out
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A one-row :class:`pandas.DataFrame` of :func:`cycle_row`."""
+        import pandas as pd
+
+        return pd.DataFrame([cycle_row(self, units)], columns=cycle_columns(units))
+
     def __repr__(self) -> str:
         kind = "stable" if self.stable else "unstable"
         deg = math.degrees
@@ -95,6 +123,20 @@ class Cycle:
                 f"{deg(self.swing_centre):.3f} deg, alpha {deg(self.alpha_min):.2f}.."
                 f"{deg(self.alpha_max):.2f} deg, period {self.period:.4f} s, "
                 f"|mu| {self.multiplier:.4g})")
+
+
+def cycle_columns(units: str = DEFAULT_UNITS) -> list[str]:
+    """The columns of :func:`cycle_row`: ``"name [unit]"`` of each quantity of :data:`ROW`,
+    then ``stable`` and ``through_both_trims``."""
+    return [f"{k} [{unit_label(QUANTITIES[k][0], units)}]" for k in ROW] + [
+        "stable", "through_both_trims"]
+
+
+def cycle_row(cycle: Cycle, units: str = DEFAULT_UNITS) -> dict:
+    """The cycle as one table row in unit system ``units`` (:func:`cycle_columns`)."""
+    values = [float(from_si(getattr(cycle, k), QUANTITIES[k][0], units)) for k in ROW]
+    return dict(zip(cycle_columns(units), [*values, cycle.stable, cycle.through_both_trims],
+                    strict=True))
 
 
 def sample(family: Family, orbit: Orbit, samples: int = SAMPLES, rtol: float = periodic.RTOL):

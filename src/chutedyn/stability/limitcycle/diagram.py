@@ -22,7 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
+from chutedyn.model.options import SolverOptions
 from chutedyn.model.params import Scenario
+from chutedyn.stability.limitcycle.cycle import cycle_columns, cycle_row
 from chutedyn.stability.limitcycle.family import PARAMETERS, Family
 from chutedyn.stability.limitcycle.search import (
     FIRST,
@@ -32,10 +35,16 @@ from chutedyn.stability.limitcycle.search import (
     family_branch,
     family_label,
     settle,
+    settling_tolerances,
 )
+from chutedyn.stability.modes import _q
 
 #: Swing angles [deg] of the simulation points (at rest, trim velocity).
 SIMULATION_STARTS = (3.0, 30.0)
+
+#: Integration of the simulation points (:func:`~chutedyn.stability.limitcycle.search.
+#: settle`): DOP853 at rtol 1e-8, atol 1e-3 times rtol.
+DIAGRAM_SETTLING = SolverOptions(rtol=1e-8)
 
 
 @dataclass(frozen=True)
@@ -77,6 +86,42 @@ class Diagram:
         """Kind of quantity of the parameter (:mod:`chutedyn.base.units`)."""
         return PARAMETERS[self.parameter][0]
 
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready, in unit system ``units`` (angles in deg): the ``parameter``, its
+        ``symbol`` and the scenario's ``value``, each family's cycles
+        (:meth:`Cycle.to_dict` with the ``parameter`` value at which each exists), and the
+        simulation points."""
+        def q(value, kind):
+            return _q(value, kind, units)
+
+        kind = self.kind
+        return {
+            "parameter": self.parameter, "symbol": PARAMETERS[self.parameter][1],
+            "value": q(self.value, kind),
+            "branches": {label: [{**c.to_dict(units), "parameter": q(c.parameter, kind)}
+                                 for c in cycles] for label, cycles in self.branches.items()},
+            "simulations": [{"value": q(s.value, kind), "theta_0": q(s.theta_0, "angle"),
+                             "outcome": s.outcome,
+                             "swing_amplitude": q(s.swing_amplitude, "angle"),
+                             "period": q(s.period, "time")} for s in self.simulations],
+        }
+
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A :class:`pandas.DataFrame`, one row per cycle along the families: ``family``,
+        the parameter ``"name [unit]"`` and the cycle's columns
+        (:func:`~chutedyn.stability.limitcycle.cycle.cycle_row`); the simulation points are
+        in :meth:`to_dict`."""
+        import pandas as pd
+
+        name = f"{self.parameter} [{unit_label(self.kind, units)}]"
+        rows = [[label, float(from_si(c.parameter, self.kind, units)),
+                 *cycle_row(c, units).values()]
+                for label, cycles in self.branches.items() for c in cycles]
+        df = pd.DataFrame(rows, columns=["family", name, *cycle_columns(units)])
+        df.attrs.update(parameter=self.parameter, value=float(from_si(self.value, self.kind,
+                                                                       units)))
+        return df
+
 
 def _range(family: Family, branches: dict, parameter: str):
     """Parameter values of the simulation points: the span of the families (or +/- 50 %
@@ -92,22 +137,23 @@ def _range(family: Family, branches: dict, parameter: str):
     return np.linspace(lo, hi, 3)
 
 
-def bifurcation(scenario: Scenario, aero: str, parameter: str, cycles: LimitCycles, *,
-                apparent_mass: bool = False, simulate: bool = True, progress=None) -> Diagram:
+def bifurcation(scenario: Scenario, parameter: str, cycles: LimitCycles, *,
+                solver: SolverOptions = DIAGRAM_SETTLING, simulate: bool = True,
+                progress=None) -> Diagram:
     """The bifurcation diagram of one parameter (module docstring).
 
     Parameters
     ----------
     scenario : Scenario
         The scenario of ``cycles``.
-    aero : str
-        Its coefficient model.
     parameter : str
         A key of :data:`PARAMETERS`.
     cycles : LimitCycles
-        :func:`~chutedyn.stability.limitcycle.limit_cycles` of the scenario.
-    apparent_mass : bool
-        As ``cycles`` was computed.
+        :func:`~chutedyn.stability.limitcycle.limit_cycles` of the scenario; the diagram
+        flies its model (:attr:`~chutedyn.stability.limitcycle.LimitCycles.options`).
+    solver : SolverOptions
+        Integration of the simulation points (:func:`~chutedyn.stability.limitcycle.
+        search.settle`; default :data:`DIAGRAM_SETTLING`).
     simulate : bool
         Whether to run the simulation points.
     progress : callable, optional
@@ -118,7 +164,8 @@ def bifurcation(scenario: Scenario, aero: str, parameter: str, cycles: LimitCycl
     Diagram
     """
     say = progress or (lambda message: None)
-    family = Family(scenario, aero, parameter, apparent_mass, cycles.unsteady_form)
+    settling_tolerances(solver)
+    family = Family(scenario, cycles.options, parameter)
     if parameter == "damping_total":
         branches = dict(cycles.branches)
     else:
@@ -135,16 +182,16 @@ def bifurcation(scenario: Scenario, aero: str, parameter: str, cycles: LimitCycl
     if simulate:
         for v in _range(family, branches, parameter):
             for theta_0 in np.radians(SIMULATION_STARTS):
-                s = settle(family, float(v), float(theta_0), cycles.trim_period, rtol=1e-8)
+                s = settle(family, float(v), float(theta_0), cycles.trim_period, solver=solver)
                 points.append(SimulationPoint(float(v), float(theta_0), s.outcome,
                                               s.swing_amplitude, s.period))
             say(f"{parameter}: simulations at {v:.4g}")
     return Diagram(parameter, family.value, branches, tuple(points))
 
 
-def bifurcations(scenario: Scenario, aero: str, parameters, cycles: LimitCycles, *,
-                 apparent_mass: bool = False, simulate: bool = True, workers: int | None = None,
-                 progress=None) -> list[Diagram]:
+def bifurcations(scenario: Scenario, parameters, cycles: LimitCycles, *,
+                 solver: SolverOptions = DIAGRAM_SETTLING, simulate: bool = True,
+                 workers: int | None = None, progress=None) -> list[Diagram]:
     """:func:`bifurcation` of each of ``parameters``, in that order, computed in up to
     ``workers`` processes (default: one per parameter, at most the machine's cores); the
     diagrams are independent of one another."""
@@ -156,12 +203,12 @@ def bifurcations(scenario: Scenario, aero: str, parameters, cycles: LimitCycles,
     parameters = list(parameters)
     n = min(len(parameters), workers or os.cpu_count() or 1)
     if n <= 1:
-        return [bifurcation(scenario, aero, name, cycles, apparent_mass=apparent_mass,
-                            simulate=simulate, progress=progress) for name in parameters]
+        return [bifurcation(scenario, name, cycles, solver=solver, simulate=simulate,
+                            progress=progress) for name in parameters]
     out = {}
     with ProcessPoolExecutor(n, mp_context=get_context("spawn")) as pool:
-        jobs = {pool.submit(bifurcation, scenario, aero, name, cycles,
-                            apparent_mass=apparent_mass, simulate=simulate): name
+        jobs = {pool.submit(bifurcation, scenario, name, cycles, solver=solver,
+                            simulate=simulate): name
                 for name in parameters}
         for job in as_completed(jobs):
             out[jobs[job]] = job.result()

@@ -22,6 +22,9 @@ of one parameter of :data:`PARAMETERS`, everything else held at the scenario's v
 
 Trims, the equilibrium density and V_inf do not depend on any of the four, so the steady
 trim (:func:`chutedyn.core.dumbbell_rhs.trim_velocity`) is an equilibrium of every member.
+
+The model choices (canopy curve, form of the unsteady term, apparent mass) are a
+:class:`~chutedyn.model.options.ModelOptions`, by default :data:`LIMIT_CYCLE_OPTIONS`.
 """
 
 from __future__ import annotations
@@ -36,9 +39,9 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.core import aerodynamics, dumbbell_rhs, pivot
 from chutedyn.core.aero_models import AeroModel
 from chutedyn.core.dumbbell_rhs import DumbbellParams
-from chutedyn.model.options import DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
+from chutedyn.model.options import DEFAULT_AERO, ModelOptions
 from chutedyn.model.params import Scenario
-from chutedyn.simulation.dumbbell import dumbbell_parameters
+from chutedyn.stability.modes import trim_parameters
 
 #: Parameters of a family: name -> (kind of quantity, symbol, description).
 PARAMETERS = {
@@ -53,6 +56,14 @@ PARAMETERS = {
 
 #: Indices in the reduced state u = (v_x, v_z, theta, theta_dot).
 THETA, THETA_DOT = 2, 3
+
+#: The model of the limit-cycle analysis unless told otherwise: the bounded cubic
+#: (:data:`~chutedyn.model.options.DEFAULT_AERO`; the linear curve of Eq. 19 has no limit
+#: cycle, its swing grows or decays without bound) with the lag form of the unsteady term,
+#: no apparent mass, at constant density (the paper's Sec. IV.B) in calm air. The one
+#: default of :func:`~chutedyn.stability.limitcycle.limit_cycles`, :class:`Family`,
+#: :func:`~chutedyn.stability.limitcycle.multibody_on_cycle` and ``chutedyn limitcycle``.
+LIMIT_CYCLE_OPTIONS = ModelOptions(aero=DEFAULT_AERO, density="constant")
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,22 +103,19 @@ class Family:
     ----------
     scenario : Scenario
         One case with a [flight] section (constant density, no wind).
-    aero : str
-        Coefficient model, as :func:`chutedyn.simulation.dumbbell.dumbbell_parameters` takes it.
+    options : ModelOptions
+        The model choices: ``aero`` (as :func:`chutedyn.simulation.dumbbell.
+        dumbbell_parameters` takes it), ``unsteady_form`` and ``apparent_mass``; constant
+        density, calm air and the particle capsule
+        (:func:`chutedyn.stability.modes.check_dumbbell_options`). Default
+        :data:`LIMIT_CYCLE_OPTIONS`.
     parameter : str
         One of :data:`PARAMETERS`.
-    apparent_mass : bool
-        Include the canopies' apparent mass
-        (:func:`chutedyn.simulation.dumbbell.dumbbell_parameters`).
-    unsteady_form : {"lag", "additive"}
-        Form of the unsteady term (:class:`chutedyn.model.options.ModelOptions`).
     """
 
     scenario: Scenario
-    aero: str
+    options: ModelOptions = LIMIT_CYCLE_OPTIONS
     parameter: str = "damping_total"
-    apparent_mass: bool = False
-    unsteady_form: str = DEFAULT_UNSTEADY_FORM
     base: DumbbellParams = field(init=False, repr=False)
     total: float = field(init=False, repr=False)
     depth0: float = field(init=False, repr=False)
@@ -116,13 +124,7 @@ class Family:
         if self.parameter not in PARAMETERS:
             raise ChutedynError(f"parameter = {self.parameter!r} is not allowed: use one of "
                                 f"{', '.join(PARAMETERS)}")
-        if self.unsteady_form not in UNSTEADY_FORMS:
-            raise ChutedynError(f"unsteady_form = {self.unsteady_form!r} is not allowed: use "
-                                "one of "
-                                f"{', '.join(UNSTEADY_FORMS)}")
-        p = dumbbell_parameters(self.scenario, aero=self.aero,
-                                apparent_mass=self.apparent_mass,
-                                lag=self.unsteady_form == "lag")
+        p = trim_parameters(self.scenario, self.options, "the limit cycles")
         base = _model(p)
         object.__setattr__(self, "base", p._replace(aero=base))
         object.__setattr__(self, "total", aerodynamics.total_damping(

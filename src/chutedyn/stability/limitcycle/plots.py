@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.stability.limitcycle.family import PARAMETERS
 
 _OUTCOME_STYLE = {
@@ -35,7 +35,7 @@ def _runs(cycles):
     return runs
 
 
-def plot_diagrams(diagrams, cycles, path, units: str = "us", title: str = ""):
+def plot_diagrams(diagrams, cycles, path, units: str = DEFAULT_UNITS, title: str = ""):
     """One panel per :class:`~chutedyn.stability.limitcycle.diagram.Diagram`: each family's swing
     amplitude [deg] against the parameter, solid where the cycles are stable and dashed
     where not, the cycles at the scenario (``cycles``, a
@@ -96,12 +96,14 @@ def plot_diagrams(diagrams, cycles, path, units: str = "us", title: str = ""):
 
 def plot_multibody_checks(checks, path, title: str = ""):
     """The multibody swing started on each stable cycle: theta [deg] against time, one panel
-    per cycle, each layout a line, the cycle's range as dotted lines.
+    per cycle, each layout flown a line, the cycle's range as dotted lines.
 
     Parameters
     ----------
-    checks : sequence of (Cycle, sequence of CycleCheck)
-        Each stable cycle with its runs (:func:`~chutedyn.stability.limitcycle.multibody_on_cycle`).
+    checks : sequence of CycleCheck
+        The runs, cycle by cycle (:attr:`~chutedyn.stability.limitcycle.LimitCycles.checks`,
+        :func:`~chutedyn.stability.limitcycle.multibody_checks`); a layout not flown draws
+        no line.
     path : path
         The PNG to write.
     title : str
@@ -111,13 +113,14 @@ def plot_multibody_checks(checks, path, title: str = ""):
     -------
     pathlib.Path
     """
-    fig, axes = new_figure(max(1, len(checks)), 1, width=9.0, height_per_row=3.0,
+    cycles = list({id(c.cycle): c.cycle for c in checks}.values())
+    fig, axes = new_figure(max(1, len(cycles)), 1, width=9.0, height_per_row=3.0,
                            sharex=False)
     styles = {"lumped": dict(color="tab:blue", lw=1.2, label="multibody, one lumped canopy"),
               "cluster": dict(color="tab:orange", lw=1.2,
                               label="multibody, the scenario's cluster")}
-    for ax, (cycle, runs) in zip(axes, checks, strict=False):
-        for chk in runs:
+    for ax, cycle in zip(axes, cycles, strict=False):
+        for chk in (c for c in checks if c.cycle is cycle and c.flown):
             ax.plot(chk.t, np.degrees(chk.theta), **styles[chk.layout])
         for sign in (-1.0, 1.0):
             ax.axhline(math.degrees(cycle.swing_centre + sign * cycle.swing_amplitude),

@@ -29,12 +29,21 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import dumbbell_rhs, harmonic_balance, periodic
-from chutedyn.model.aero_tables import DEFAULT_AERO
-from chutedyn.model.options import DEFAULT_UNSTEADY_FORM
+from chutedyn.core.jacobian import OscillatoryMode
+from chutedyn.model.options import ModelOptions, SolverOptions
 from chutedyn.model.params import Scenario
-from chutedyn.stability.limitcycle.cycle import QUANTITIES, Cycle, describe, leaves_model
-from chutedyn.stability.limitcycle.family import THETA, THETA_DOT, Family
+from chutedyn.stability.limitcycle.cycle import (
+    QUANTITIES,
+    Cycle,
+    cycle_columns,
+    cycle_row,
+    describe,
+    leaves_model,
+)
+from chutedyn.stability.limitcycle.family import LIMIT_CYCLE_OPTIONS, THETA, THETA_DOT, Family
+from chutedyn.stability.modes import _q, pendulum_mode
 
 #: Swing angles [deg] from which the simulations of step 2 start (at rest, trim velocity).
 STARTS = (3.0, 10.0, 25.0, 45.0)
@@ -49,6 +58,10 @@ ABOUT_TRIM, THROUGH_BOTH = "cycles about the trim", "cycles through both trims"
 
 #: Amplitude grid of the continuations: first amplitude and step [deg], largest [deg].
 FIRST, STEP, LARGEST = 0.05, 2.0, 50.0
+
+#: Integration of the settling simulations (:func:`settle`): DOP853 at rtol 1e-9; an
+#: ``atol`` left ``None`` is 1e-3 times rtol.
+SETTLING = SolverOptions(rtol=1e-9)
 
 
 @dataclass(frozen=True)
@@ -80,11 +93,6 @@ class Estimate:
     period_error: float | None
 
 
-#: Kind of quantity of each column of :meth:`LimitCycles.rows` that has a unit.
-_KINDS = {**{k: v[0] for k, v in QUANTITIES.items()}, "hb_swing_amplitude": "angle",
-          "hb_period": "time"}
-
-
 @dataclass(frozen=True)
 class LimitCycles:
     """The limit cycles of one scenario's nonlinear dumbbell (SI).
@@ -93,10 +101,9 @@ class LimitCycles:
     ----------
     scenario : str
         The scenario's name.
-    aero : str
-        The coefficient model.
-    unsteady_form : str
-        The form of the canopy's unsteady term (``"lag"`` or ``"additive"``).
+    options : ModelOptions
+        The model: the coefficient model, the form of the canopy's unsteady term, the
+        apparent mass (:class:`~chutedyn.stability.limitcycle.Family`).
     damping_total : float
         The scenario's ``(C_N_alpha_dot)_tot`` [s/rad].
     trim_growth : float
@@ -111,19 +118,22 @@ class LimitCycles:
     basin : float or None
         Amplitude [rad] of the smallest unstable cycle about a stable trim: swings above it
         escape the trim; ``None`` when there is none (or the trim is unstable).
-    basin_below : float or None
-        When the trim is stable and its family of cycles starts, at the smallest amplitude
-        followed, at a damping above the scenario's: that amplitude [rad], an upper bound of
-        the basin (``None`` otherwise).
     settling : tuple of Settling
         The simulations of step 2.
     branches : dict
         Family label -> tuple of :class:`Cycle` along it (the bifurcation diagram in the
         total damping; each cycle's ``parameter`` is its damping).
+    basin_below : float or None
+        When the trim is stable and its family of cycles starts, at the smallest amplitude
+        followed, at a damping above the scenario's: that amplitude [rad], an upper bound of
+        the basin (``None`` otherwise).
+    checks : tuple of CycleCheck
+        The multibody model flown from each stable cycle
+        (:func:`~chutedyn.stability.limitcycle.multibody_checks`; empty unless asked for).
     """
 
     scenario: str
-    aero: str
+    options: ModelOptions
     damping_total: float
     trim_growth: float
     trim_period: float
@@ -133,7 +143,17 @@ class LimitCycles:
     settling: tuple
     branches: dict = field(default_factory=dict)
     basin_below: float | None = None
-    unsteady_form: str = DEFAULT_UNSTEADY_FORM
+    checks: tuple = ()
+
+    @property
+    def aero(self) -> str:
+        """The coefficient model (``options.aero``)."""
+        return self.options.aero
+
+    @property
+    def unsteady_form(self) -> str:
+        """The form of the canopy's unsteady term (``options.unsteady_form``)."""
+        return self.options.unsteady_form
 
     @property
     def trim_stable(self) -> bool:
@@ -151,38 +171,41 @@ class LimitCycles:
             out.append(row)
         return out
 
-    def to_dict(self, units: str = "us") -> dict:
-        """JSON-ready summary: the trim, each cycle (values in ``units``, angles in deg)
-        with its estimate, and the settling simulations."""
-        from chutedyn.base.units import from_si, unit_label
-
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
+        """JSON-ready summary in unit system ``units`` (angles in deg): the model, the trim,
+        each cycle (:meth:`Cycle.to_dict`) with its estimate (``hb_*``), the settling
+        simulations, and the multibody checks (:meth:`CycleCheck.to_dict`), those flown
+        (``multibody``) and those not (``multibody_not_flown``)."""
         def q(value, kind):
-            if value is None:
-                return None
-            return {"value": float(from_si(value, kind, units)),
-                    "unit": unit_label(kind, units)}
+            return None if value is None else _q(value, kind, units)
 
-        kinds = _KINDS
+        cycles = []
+        for c, e in zip(self.cycles, self.estimates, strict=True):
+            cycles.append({**c.to_dict(units),
+                           "hb_swing_amplitude": q(e.swing_amplitude, "angle"),
+                           "hb_period": q(e.period, "time"),
+                           "hb_amplitude_error": e.amplitude_error,
+                           "hb_period_error": e.period_error})
         return {
             "scenario": self.scenario, "aero": self.aero, "unsteady_form": self.unsteady_form,
+            "apparent_mass": self.options.apparent_mass,
             "damping_total": q(self.damping_total, "time_per_angle"),
             "trim": {"stable": self.trim_stable, "growth": q(self.trim_growth, "rate"),
                      "period": q(self.trim_period, "time"),
                      "basin": q(self.basin, "angle"),
                      "basin_below": q(self.basin_below, "angle")},
-            "cycles": [{k: (q(v, kinds[k]) if k in kinds else v) for k, v in row.items()}
-                       for row in self.rows()],
+            "cycles": cycles,
             "simulations": [{"theta_0": q(st.theta_0, "angle"), "outcome": st.outcome,
                              "time": q(st.time, "time"),
                              "swing_amplitude": q(st.swing_amplitude, "angle"),
                              "period": q(st.period, "time") if st.outcome == "cycle" else None}
                             for st in self.settling],
+            "multibody": [c.to_dict(units) for c in self.checks if c.flown],
+            "multibody_not_flown": [c.to_dict(units) for c in self.checks if not c.flown],
         }
 
-    def table_text(self, units: str = "us") -> str:
+    def table_text(self, units: str = DEFAULT_UNITS) -> str:
         """The cycles as an aligned text table, one row per cycle (angles in deg)."""
-        from chutedyn.base.units import from_si, unit_label
-
         vel = unit_label("velocity", units)
         head = ("cycle", "swing [deg]", "centre [deg]", "alpha [deg]", "period [s]", "|mu|",
                 f"descent rate [{vel}]", f"v_z swing [{vel}]", "estimate: swing [deg]",
@@ -206,36 +229,35 @@ class LimitCycles:
         return "\n".join("  ".join(f"{v:<{w[i]}}" for i, v in enumerate(r)).rstrip()
                          for r in rows)
 
-    def to_pandas(self, units: str = "us"):
-        """A :class:`pandas.DataFrame`, one row per cycle, unit-labelled columns (display
-        units: docs/model.md, "Units"; angles in degrees in both systems)."""
+    def to_pandas(self, units: str = DEFAULT_UNITS):
+        """A :class:`pandas.DataFrame`, one row per cycle (:func:`.cycle.cycle_row`) with
+        its estimate, unit-labelled columns (display units: docs/model.md, "Units"; angles
+        in degrees in both systems)."""
         import pandas as pd
 
-        from chutedyn.base.units import from_si, unit_label
-
-        kinds = _KINDS
-        data = {}
-        for row in self.rows() or [{k: np.nan for k in kinds}]:
-            for k, v in row.items():
-                kind = kinds.get(k)
-                if kind:
-                    unit = unit_label(kind, units)
-                    label = f"{k} [{unit}]"
-                    v = np.nan if v is None else from_si(v, kind, units)
-                else:
-                    label = k
-                data.setdefault(label, []).append(v)
-        df = pd.DataFrame(data if self.rows() else {k: [] for k in data})
+        estimate = (("hb_swing_amplitude", "angle"), ("hb_period", "time"))
+        columns = cycle_columns(units) + [f"{name} [{unit_label(kind, units)}]"
+                                          for name, kind in estimate]
+        data = []
+        for c, e in zip(self.cycles, self.estimates, strict=True):
+            values = (e.swing_amplitude, e.period)
+            data.append([*cycle_row(c, units).values(),
+                         *(np.nan if v is None else from_si(v, kind, units)
+                           for (_, kind), v in zip(estimate, values, strict=True)),
+                         e.amplitude_error, e.period_error])
+        df = pd.DataFrame(data, columns=columns + ["hb_amplitude_error", "hb_period_error"])
         df.attrs.update(scenario=self.scenario, aero=self.aero)
         return df
 
 
 def settle(family: Family, value: float, theta_0: float, trim_period: float,
-           periods: float = 30.0, rtol: float = 1e-9) -> Settling:
+           periods: float = 30.0, solver: SolverOptions = SETTLING) -> Settling:
     """Simulate the reduced dumbbell at ``value`` of the family's parameter from a swing
     ``theta_0`` [rad] at rest (trim velocity) for ``periods`` times ``trim_period`` [s];
     the swing is measured over its last period from the maxima and minima of theta
-    (``peak``: the state at the last maximum); ``rtol`` of the integration (DOP853)."""
+    (``peak``: the state at the last maximum). ``solver``: the integration's ``rtol``,
+    ``atol`` and ``method`` (:func:`settling_tolerances`, default :data:`SETTLING`)."""
+    rtol, atol, method = settling_tolerances(solver)
     trim = family.trim
     u0 = trim.copy()
     u0[THETA] = theta_0
@@ -257,8 +279,8 @@ def settle(family: Family, value: float, theta_0: float, trim_period: float,
     backflow.terminal = True
     maximum.direction, minimum.direction = -1.0, 1.0
     with np.errstate(all="ignore"):
-        out = solve_ivp(fun, (0.0, periods * trim_period), u0, method="DOP853", rtol=rtol,
-                        atol=1e-3 * rtol, events=(backflow, maximum, minimum))
+        out = solve_ivp(fun, (0.0, periods * trim_period), u0, method=method, rtol=rtol,
+                        atol=atol, events=(backflow, maximum, minimum))
     if out.status == 1:
         return Settling(theta_0, "escapes", float(out.t[-1]))
     t_max, u_max = out.t_events[1], out.y_events[1]
@@ -274,6 +296,26 @@ def settle(family: Family, value: float, theta_0: float, trim_period: float,
     return Settling(theta_0, "cycle" if change < SETTLED else "unsettled", float(out.t[-1]),
                     float(amplitude), float(t_max[-1] - t_max[-2]),
                     tuple(map(float, u_max[-1])))
+
+
+def settling_tolerances(solver: SolverOptions) -> tuple[float, float, str]:
+    """``(rtol, atol, method)`` of a settling simulation from ``solver``: a setting left
+    ``None`` takes :data:`SETTLING`'s rtol, ``atol = 1e-3 rtol`` and DOP853.
+
+    Raises
+    ------
+    ChutedynError
+        If ``solver`` is not a :class:`~chutedyn.model.options.SolverOptions` or sets what
+        the dumbbell's integration does not have (a step limit, a trim solver, a method
+        other than DOP853 or LSODA).
+    """
+    if not isinstance(solver, SolverOptions):
+        raise ChutedynError(f"solver = {solver!r} is not allowed: must be a "
+                            "chutedyn.SolverOptions")
+    solver.for_model("dumbbell")  # refuses the multibody model's settings
+    rtol = SETTLING.rtol if solver.rtol is None else solver.rtol
+    atol = 1e-3 * rtol if solver.atol is None else solver.atol
+    return rtol, atol, solver.method or "DOP853"
 
 
 def _polish(family: Family, value: float, y0, period) -> Cycle | None:
@@ -358,22 +400,27 @@ def _estimate(family: Family, cycle: Cycle, value: float) -> Estimate:
     return Estimate(a_hb, t_hb, a_hb / cycle.swing_amplitude - 1.0, t_hb / cycle.period - 1.0)
 
 
-def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass: bool = False,
-                 starts=STARTS, periods: float = 30.0, follow: bool = True,
-                 progress=None, unsteady_form: str = DEFAULT_UNSTEADY_FORM) -> LimitCycles:
+def limit_cycles(scenario: Scenario, options: ModelOptions = LIMIT_CYCLE_OPTIONS, *,
+                 solver: SolverOptions = SETTLING, starts=STARTS, periods: float = 30.0,
+                 follow: bool = True, progress=None) -> LimitCycles:
     """The limit cycles of a scenario's nonlinear dumbbell (module docstring).
 
     Parameters
     ----------
     scenario : Scenario
         One case with a [flight] section (V_inf); constant density, no wind.
-    aero : str
-        Coefficient model with a nonlinear C_N(alpha): ``"cubic"`` (calibrated from the
-        scenario's trim and slope), a shipped table (``"stable"``, ``"unstable"``) or a CSV
-        table file; ``"linear"`` is allowed (the dumbbell's geometry is still nonlinear).
-    apparent_mass : bool
-        Include the canopies' apparent mass (the scenario's [apparent_mass] section,
-        :mod:`chutedyn.studies.apparent_mass`).
+    options : ModelOptions
+        The model (:class:`~chutedyn.stability.limitcycle.Family`): ``aero``, a coefficient
+        model with a nonlinear C_N(alpha) -- ``"cubic"`` (calibrated from the scenario's
+        trim and slope), a shipped table (``"stable"``, ``"unstable"``) or a CSV table file;
+        ``"linear"`` is allowed (the dumbbell's geometry is still nonlinear) --, the form of
+        the canopy's unsteady term (``unsteady_form``) and the canopies' apparent mass
+        (``apparent_mass``, the scenario's [apparent_mass] section,
+        :mod:`chutedyn.studies.apparent_mass`). Default :data:`LIMIT_CYCLE_OPTIONS`.
+    solver : SolverOptions
+        Integration of the settling simulations (:func:`settle`; default
+        :data:`SETTLING`). The shooting keeps its own tolerances
+        (:mod:`chutedyn.core.periodic`).
     starts : sequence of float
         Swing angles [deg] of the settling simulations (step 2).
     periods : float
@@ -383,8 +430,6 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
         the folds, the diagram in the damping); most of the time of a run.
     progress : callable, optional
         ``progress(message)`` after each step.
-    unsteady_form : {"lag", "additive"}
-        Form of the canopy's unsteady term (:class:`chutedyn.model.options.ModelOptions`).
 
     Returns
     -------
@@ -394,57 +439,103 @@ def limit_cycles(scenario: Scenario, aero: str = DEFAULT_AERO, *, apparent_mass:
     ------
     ChutedynError
         If the scenario cannot be flown by the dumbbell (see
-        :func:`chutedyn.simulation.dumbbell.dumbbell_parameters`) or its trim has no oscillatory
-        mode.
+        :func:`chutedyn.simulation.dumbbell.dumbbell_parameters`), the options or the solver
+        settings are not the dumbbell's, or its trim has no oscillatory mode.
     """
     say = progress or (lambda message: None)
-    family = Family(scenario, aero, "damping_total", apparent_mass, unsteady_form)
+    settling_tolerances(solver)
+    family = Family(scenario, options)
     value = family.value
-    trim = family.trim
-    mode = periodic.oscillatory_mode(periodic.jacobian(family.rhs, trim, value))
-    if mode is None:
-        raise ChutedynError(f"scenario {scenario.name or '<unnamed>'!r} with aero = {aero!r}: "
-                            "the trim has no oscillatory mode (no pendulum swing to follow)")
+    mode = trim_mode(family, value)
     trim_period = 2.0 * math.pi / mode.omega
-    branches, cycles = {}, []
-    guess = periodic.hopf_guess(family.rhs, trim, value, THETA, math.radians(FIRST))
-    amplitudes = np.radians(np.r_[FIRST, 0.25, 0.75, np.arange(STEP, LARGEST + 1e-9, STEP)])
-    hopf, hopf_cycles = family_branch(family, guess, amplitudes)
-    branches[ABOUT_TRIM] = hopf_cycles
-    from_trim = crossings(family, hopf, value)
-    cycles += from_trim
+    hopf, branches, cycles = _from_trim(family, mode, value)
+    from_trim = list(cycles)
     say(f"family from the trim: {len(hopf.orbits)} cycles ({hopf.stop})")
     settling = []
     for theta_0 in np.radians(np.asarray(starts, dtype=float)):
-        s = settle(family, value, float(theta_0), trim_period, periods)
+        s = settle(family, value, float(theta_0), trim_period, periods, solver)
         settling.append(s)
-        if s.outcome in ("cycle", "unsettled"):
-            c = _polish(family, value, np.array(s.peak), s.period)
-            if c is not None and not any(_same(c, d) for d in cycles):
-                cycles.append(c)
-                if follow and not any(_same(c, d) for d in from_trim):
-                    a = c.swing_amplitude
-                    start = (np.array(c.start), c.period, value)
-                    label = family_label(c)
-                    up, up_cycles = family_branch(family, start, _grid(math.degrees(a),
-                                                                       LARGEST))
-                    down, down_cycles = family_branch(family, start,
-                                                      _grid(math.degrees(a), FIRST))
-                    branches[label] = tuple(reversed(down_cycles)) + up_cycles
-                    for b in (up, down):
-                        for d in crossings(family, b, value):
-                            if not any(_same(d, e) for e in cycles):
-                                cycles.append(d)
+        c = _settled_cycle(family, value, s)
+        if c is not None and _new(c, cycles):
+            cycles.append(c)
+            if follow and _new(c, from_trim):
+                branches[family_label(c)], found = _follow(family, c, value)
+                _add_new(cycles, found)
         say(f"settling from {math.degrees(theta_0):g} deg: {s.outcome}")
     cycles.sort(key=lambda c: c.swing_amplitude)
-    basin = None
-    if mode.growth < 0:
-        about = [c.swing_amplitude for c in cycles
-                 if not c.stable and not c.through_both_trims]
-        basin = min(about) if about else None
-    below = None
-    if mode.growth < 0 and basin is None and hopf.orbits and hopf.orbits[0].lam > value:
-        below = float(hopf.amplitudes[0])
+    basin, below = _basin(mode, cycles, hopf, value)
     estimates = tuple(_estimate(family, c, value) for c in cycles)
-    return LimitCycles(scenario.name, aero, value, mode.growth, trim_period, tuple(cycles),
-                       estimates, basin, tuple(settling), branches, below, unsteady_form)
+    return LimitCycles(scenario.name, options, value, mode.growth, trim_period, tuple(cycles),
+                       estimates, basin, tuple(settling), branches, below)
+
+
+def trim_mode(family: Family, value: float) -> OscillatoryMode:
+    """The trim's small swing at ``value`` of the family's parameter
+    (:func:`chutedyn.stability.modes.pendulum_mode`: the coupled modes' Jacobian and
+    rule), its vector along ``u = (v_x, v_z, theta, theta_dot)``.
+
+    Raises
+    ------
+    ChutedynError
+        If the trim's swing has no oscillatory mode.
+    """
+    mode = pendulum_mode(family.params(value))
+    if mode is None:
+        raise ChutedynError(f"scenario {family.scenario.name or '<unnamed>'!r} with aero = "
+                            f"{family.options.aero!r}: the trim has no oscillatory mode (no "
+                            "pendulum swing to follow)")
+    return mode
+
+
+def _from_trim(family: Family, mode: OscillatoryMode, value: float):
+    """Step 1: the family born at the trim, followed from :data:`FIRST` to :data:`LARGEST`;
+    ``(branch, {ABOUT_TRIM: its cycles}, [its crossings of value])``."""
+    guess = periodic.hopf_guess(family.trim, mode, value, THETA, math.radians(FIRST))
+    amplitudes = np.radians(np.r_[FIRST, 0.25, 0.75, np.arange(STEP, LARGEST + 1e-9, STEP)])
+    hopf, hopf_cycles = family_branch(family, guess, amplitudes)
+    return hopf, {ABOUT_TRIM: hopf_cycles}, crossings(family, hopf, value)
+
+
+def _settled_cycle(family: Family, value: float, s: Settling) -> Cycle | None:
+    """Step 2: the cycle a simulation swings on, shot again from its last maximum
+    (``None`` when it ended on the trim, escaped, or shooting finds no cycle there)."""
+    if s.outcome not in ("cycle", "unsettled"):
+        return None
+    return _polish(family, value, np.array(s.peak), s.period)
+
+
+def _new(cycle: Cycle, cycles) -> bool:
+    """Whether ``cycle`` is none of ``cycles`` (:func:`_same`)."""
+    return not any(_same(cycle, d) for d in cycles)
+
+
+def _add_new(cycles: list, found) -> None:
+    """Append to ``cycles`` each of ``found`` that it does not hold yet, in order."""
+    for d in found:
+        if _new(d, cycles):
+            cycles.append(d)
+
+
+def _follow(family: Family, cycle: Cycle, value: float) -> tuple[tuple, list[Cycle]]:
+    """Step 3: the family through ``cycle``, followed down to :data:`FIRST` and up to
+    :data:`LARGEST`; its cycles by amplitude and its crossings of ``value`` (up, then
+    down)."""
+    a = math.degrees(cycle.swing_amplitude)
+    start = (np.array(cycle.start), cycle.period, value)
+    up, up_cycles = family_branch(family, start, _grid(a, LARGEST))
+    down, down_cycles = family_branch(family, start, _grid(a, FIRST))
+    found = crossings(family, up, value) + crossings(family, down, value)
+    return tuple(reversed(down_cycles)) + up_cycles, found
+
+
+def _basin(mode: OscillatoryMode, cycles, hopf, value: float):
+    """``(basin, basin_below)`` of :class:`LimitCycles` for a stable trim (``None``
+    each otherwise)."""
+    if mode.growth >= 0:
+        return None, None
+    about = [c.swing_amplitude for c in cycles if not c.stable and not c.through_both_trims]
+    if about:
+        return min(about), None
+    if hopf.orbits and hopf.orbits[0].lam > value:
+        return None, float(hopf.amplitudes[0])
+    return None, None
