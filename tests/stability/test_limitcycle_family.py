@@ -82,3 +82,31 @@ def test_the_unstable_tables_depth(scenario):
 def test_unknown_parameter_is_refused(scenario):
     with pytest.raises(ChutedynError, match="parameter = 'flyout'"):
         Family(scenario, UNSTABLE, "flyout")
+
+
+@pytest.mark.parametrize("options, words", [
+    (ModelOptions(density="us1976"), ["ModelOptions.density = 'us1976'", "constant"]),
+    (ModelOptions(wind=(1.0, 0.0, 0.0)), ["ModelOptions.wind", "None"]),
+    (ModelOptions(capsule="rigid"), ["ModelOptions.capsule = 'rigid'", "particle"]),
+    ("cubic", ["options = 'cubic'", "ModelOptions"]),
+])
+def test_options_the_limit_cycles_do_not_have_are_refused(scenario, options, words):
+    with pytest.raises(ChutedynError) as err:
+        Family(scenario, options)
+    for w in words:
+        assert w in str(err.value)
+
+
+@pytest.mark.parametrize("case", "abf")
+def test_the_trims_mode_is_the_coupled_pendulum_mode(case):
+    """The limit cycles' trim and the coupled modal analysis are one linearisation and one
+    rule: on the linear curve the trim's swing is the pendulum mode of modal_analysis."""
+    from chutedyn.stability.limitcycle.search import trim_mode
+    from chutedyn.stability.modes import modal_analysis
+
+    s = chutedyn.preset(case)
+    family = Family(s, ModelOptions(aero="linear"))
+    mode = trim_mode(family, family.value)
+    pendulum = modal_analysis(s).pendulum
+    assert mode.growth == pytest.approx(-pendulum.b, abs=1e-10)
+    assert mode.omega == pytest.approx(pendulum.omega_d, rel=1e-10)

@@ -19,7 +19,7 @@ from chutedyn.app.cli import main
 from chutedyn.core import dumbbell_rhs
 from chutedyn.core.jacobian import jacobian, participation_factors
 from chutedyn.linear.sinusoid import check_oscillation, fit_damped_sinusoid
-from chutedyn.model.options import PAPER_OPTIONS
+from chutedyn.model.options import PAPER_OPTIONS, ModelOptions
 from chutedyn.simulation.dumbbell import dumbbell_parameters
 from chutedyn.stability.modes import modal_analysis
 
@@ -165,6 +165,28 @@ def test_fit_recovers_a_synthetic_damped_sinusoid():
         (0.03, 0.9, 0.7, 0.2), rel=1e-9)
     with pytest.raises(ChutedynError, match="no oscillation found"):
         check_oscillation(fit_damped_sinusoid(t, np.tanh(t - 40.0)))
+
+
+@pytest.mark.parametrize("case", "abf")
+def test_the_cubic_curve_has_the_linear_curves_modes(case):
+    """The cubic has [aero]'s trim and slope, and both forms of the unsteady term are Eq. 19
+    about the trim: its coupled modes are those of the linear curve."""
+    linear = modal_analysis(preset(case)).eigenvalues
+    for form in ("lag", "additive"):
+        cubic = modal_analysis(preset(case), ModelOptions(aero="cubic", unsteady_form=form))
+        np.testing.assert_allclose(cubic.eigenvalues, linear, atol=1e-8)
+
+
+@pytest.mark.parametrize("options, words", [
+    (ModelOptions(density="us1976"), ["modal_analysis", "density = 'us1976'"]),
+    (ModelOptions(capsule="rigid"), ["capsule = 'rigid'", "particle"]),
+    (True, ["options = True", "ModelOptions"]),
+])
+def test_options_the_linearisation_does_not_have_are_refused(options, words):
+    with pytest.raises(ChutedynError) as err:
+        modal_analysis(preset("a"), options)
+    for w in words:
+        assert w in str(err.value)
 
 
 def test_to_dict_units():

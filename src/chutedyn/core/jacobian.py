@@ -75,9 +75,11 @@ class OscillatoryMode(NamedTuple):
 def dominant_mode(eigenvalues, participation, states) -> int:
     """Index of the mode in which the states ``states`` take the largest part.
 
-    The candidates are the eigenvalues with ``Im >= 0`` (the upper member of each complex
-    pair, and every real eigenvalue); the mode picked is the one whose participation
-    factors (:func:`participation_factors`) summed over ``states`` are largest.
+    Modes told apart by their participation factors, as in Pérez-Arriaga, Verghese &
+    Schweppe, "Selective modal analysis" (IEEE Trans. PAS, 1982). The candidates are the
+    eigenvalues with ``Im >= 0`` (the upper member of each complex pair, and every real
+    eigenvalue); the mode picked is the one whose participation factors
+    (:func:`participation_factors`) summed over ``states`` are largest.
 
     The rule picks a mode by what it moves, not by how it grows: the participation factors
     do not depend on how the states are scaled, and a swing's mode (the pendulum of

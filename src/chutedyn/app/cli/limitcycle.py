@@ -13,9 +13,6 @@ from chutedyn.app.cli.common import (
 from chutedyn.base.errors import ChutedynError
 from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
 
-#: Where the defaults of the model, the starts and the diagram's panels are owned.
-_OWNER = "chutedyn.stability.limitcycle"
-
 
 def register(sub):
     p = sub.add_parser(
@@ -33,18 +30,18 @@ def register(sub):
     p.add_argument("--aero", metavar="MODEL",
                    help="canopy coefficient model: cubic (calibrated from [aero], bounded), "
                         "stable or unstable (the shipped tables), a CSV table file, or linear "
-                        f"(default: {DEFAULT_AERO}, {_OWNER}.LIMIT_CYCLE_OPTIONS.aero)")
+                        f"(default: {DEFAULT_AERO}, the analysis's LIMIT_CYCLE_OPTIONS)")
     p.add_argument("--unsteady-form", choices=UNSTEADY_FORMS,
                    help="form of the canopy's unsteady term: lag (the curve at the lagged "
                         "angle of attack) or additive (C_N_alpha_dot alpha_dot added to the "
-                        f"curve; default: {DEFAULT_UNSTEADY_FORM}, "
-                        f"{_OWNER}.LIMIT_CYCLE_OPTIONS.unsteady_form; docs/dumbbell.md)")
+                        f"curve; default: {DEFAULT_UNSTEADY_FORM}, the analysis's "
+                        "LIMIT_CYCLE_OPTIONS; docs/dumbbell.md)")
     p.add_argument("--apparent-mass", action="store_true",
                    help="include the canopies' apparent mass (the scenario's [apparent_mass] "
                         "section)")
     p.add_argument("--starts", metavar="DEG[,DEG]",
                    help="swing angles in deg from which long simulations look for stable "
-                        f"cycles (default: the angles of {_OWNER}.search.STARTS)")
+                        "cycles (default: the analysis's STARTS, docs/limitcycles.md)")
     p.add_argument("--no-follow", action="store_true",
                    help="keep to the family born at the trim and the cycles the long "
                         "simulations settle on: do not follow each settled cycle's own "
@@ -59,7 +56,7 @@ def register(sub):
     p.add_argument("--parameters", metavar="P[,P]",
                    help="panels of the diagram, comma-separated: damping_total, "
                         "normal_force_slope, riser_length, unstable_depth (default: each of "
-                        f"{_OWNER}.PARAMETERS, in that order)")
+                        "the analysis's PARAMETERS, in that order)")
     p.add_argument("--no-simulations", action="store_true",
                    help="leave the simulation points out of the diagram")
     p.add_argument("--multibody", metavar="FILE",

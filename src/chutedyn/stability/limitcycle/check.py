@@ -10,6 +10,10 @@ Two ways to fly the dumbbell's canopies:
   and a capsule that is a particle;
 - ``cluster``: the scenario's canopies at its flyout angle, each seeing its own angle of
   attack (docs/clusters.md): what the dumbbell leaves out.
+
+:func:`multibody_checks` flies both from every stable cycle of a
+:class:`~chutedyn.stability.limitcycle.LimitCycles` and records a layout the multibody model
+refuses with its reason.
 """
 
 from __future__ import annotations

@@ -35,7 +35,6 @@ from chutedyn.core.jacobian import OscillatoryMode
 from chutedyn.model.options import ModelOptions, SolverOptions
 from chutedyn.model.params import Scenario
 from chutedyn.stability.limitcycle.cycle import (
-    QUANTITIES,
     Cycle,
     cycle_columns,
     cycle_row,
@@ -159,17 +158,6 @@ class LimitCycles:
     def trim_stable(self) -> bool:
         """Whether small swings about the trim decay."""
         return self.trim_growth < 0
-
-    def rows(self) -> list[dict]:
-        """One dict per cycle, SI, with its estimate (keys of :data:`.cycle.QUANTITIES`)."""
-        out = []
-        for c, e in zip(self.cycles, self.estimates, strict=True):
-            row = {k: getattr(c, k) for k in QUANTITIES if k != "parameter"}
-            row.update(stable=c.stable, through_both_trims=c.through_both_trims,
-                       hb_swing_amplitude=e.swing_amplitude, hb_period=e.period,
-                       hb_amplitude_error=e.amplitude_error, hb_period_error=e.period_error)
-            out.append(row)
-        return out
 
     def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """JSON-ready summary in unit system ``units`` (angles in deg): the model, the trim,
