@@ -59,14 +59,6 @@ RESULTS = {
 
 #: Results that do not follow the protocol yet; each leaves this set when it does.
 PENDING = {
-    "chutedyn.simulation.multibody.linear.MultibodyLinearisation",
-    "chutedyn.stability.modes.Mode",
-    "chutedyn.stability.modes.ModalAnalysis",
-    "chutedyn.stability.damping.DampingBudget",
-    "chutedyn.stability.damping.ModelComparison",
-    "chutedyn.stability.limitcycle.cycle.Cycle",
-    "chutedyn.stability.limitcycle.check.CycleCheck",
-    "chutedyn.stability.limitcycle.diagram.Diagram",
 }
 
 #: Parts of a result, written out by their parent's ``to_dict`` and ``to_pandas``.
@@ -183,10 +175,6 @@ OTHER_UNITS = {"chutedyn.flight.comparison.observations.Observation.in_units",
 
 #: ``units`` defaults that are not the package's yet; each leaves this set when it is.
 PENDING_UNITS = {
-    "chutedyn.stability.damping.DampingBudget.rows",
-    "chutedyn.stability.damping.DampingBudget.to_dict",
-    "chutedyn.stability.damping.DampingBudget.to_pandas",
-    "chutedyn.stability.damping.plots.plot_budget",
 }
 
 
