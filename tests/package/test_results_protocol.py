@@ -57,10 +57,6 @@ RESULTS = {
     "chutedyn.flight.identify.swing.SwingAngle",
 }
 
-#: Results that do not follow the protocol yet; each leaves this set when it does.
-PENDING = {
-}
-
 #: Parts of a result, written out by their parent's ``to_dict`` and ``to_pandas``.
 PARTS = {
     "chutedyn.stability.damping.BudgetTerm",
@@ -143,10 +139,9 @@ def test_every_public_dataclass_is_a_result_a_part_or_an_input():
     assert not loose, f"place these in RESULTS, PARTS, VIEWS or INPUTS: {loose}"
     gone = sorted(p for p in placed if p not in dict(_public_classes()))
     assert not gone, f"no longer public classes: {gone}"
-    assert PENDING <= RESULTS
 
 
-@pytest.mark.parametrize("path", sorted(RESULTS - PENDING))
+@pytest.mark.parametrize("path", sorted(RESULTS))
 def test_a_result_is_frozen_and_converts_in_both_unit_systems(path):
     cls = _resolve(path)
     assert dataclasses.is_dataclass(cls) and cls.__dataclass_params__.frozen, path
@@ -173,10 +168,6 @@ OTHER_UNITS = {"chutedyn.flight.comparison.observations.Observation.in_units",
                "chutedyn.flight.comparison.observations.ObservationTable.to_pandas",
                "chutedyn.flight.comparison.observations.ObservationTable.to_records"}
 
-#: ``units`` defaults that are not the package's yet; each leaves this set when it is.
-PENDING_UNITS = {
-}
-
 
 def test_every_units_argument_defaults_to_the_package_default():
     wrong = []
@@ -187,7 +178,7 @@ def test_every_units_argument_defaults_to_the_package_default():
             units = inspect.signature(fn).parameters.get("units")
             if units is not None and units.default is not inspect.Parameter.empty \
                     and units.default != DEFAULT_UNITS \
-                    and f"{path}.{name}" not in OTHER_UNITS | PENDING_UNITS:
+                    and f"{path}.{name}" not in OTHER_UNITS:
                 wrong.append(f"{path}.{name}(units={units.default!r})")
     for module in _public_modules():
         for name, fn in vars(module).items():
@@ -196,7 +187,6 @@ def test_every_units_argument_defaults_to_the_package_default():
                 continue
             units = inspect.signature(fn).parameters.get("units")
             if units is not None and units.default is not inspect.Parameter.empty \
-                    and units.default != DEFAULT_UNITS \
-                    and f"{module.__name__}.{name}" not in PENDING_UNITS:
+                    and units.default != DEFAULT_UNITS:
                 wrong.append(f"{module.__name__}.{name}(units={units.default!r})")
     assert not wrong, wrong

@@ -86,7 +86,7 @@ def test_unknown_parameter_is_refused(scenario):
 
 @pytest.mark.parametrize("options, words", [
     (ModelOptions(density="us1976"), ["ModelOptions.density = 'us1976'", "constant"]),
-    (ModelOptions(wind=(1.0, 0.0, 0.0)), ["ModelOptions.wind", "None"]),
+    (ModelOptions(wind=("1 m/s", "0 m/s", "0 m/s")), ["ModelOptions.wind", "None"]),
     (ModelOptions(capsule="rigid"), ["ModelOptions.capsule = 'rigid'", "particle"]),
     ("cubic", ["options = 'cubic'", "ModelOptions"]),
 ])
