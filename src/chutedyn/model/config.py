@@ -23,6 +23,7 @@ from pathlib import Path
 from chutedyn.base.errors import ConfigError
 from chutedyn.base.files import read_text, read_toml
 from chutedyn.base.units import (
+    DEFAULT_UNITS,
     SI_UNITS,
     QuantityError,
     checked_quantity,
@@ -293,7 +294,7 @@ def load_scenario(path) -> Scenario:
     return scenario_from_dict(data, source=str(path), name=path.stem, base_dir=path.parent)
 
 
-def scenario_to_toml(scenario: Scenario, units: str = "us") -> str:
+def scenario_to_toml(scenario: Scenario, units: str = DEFAULT_UNITS) -> str:
     """Write a scenario as TOML text, each value with its unit in system ``units``.
 
     The text reads back with :func:`load_scenario` to the same scenario (to the

@@ -9,7 +9,7 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import unit_label
+from chutedyn.base.units import DEFAULT_UNITS, unit_label
 from chutedyn.montecarlo.summary import Summary
 
 #: Outputs drawn against each other, if the runner has them (first of each list found).
@@ -55,7 +55,7 @@ def _say_constant(ax, value: float, unit: str, prefix: str = "") -> None:
             va="center", transform=ax.transAxes, fontsize=10)
 
 
-def plot_histograms(s: Summary, path, units: str = "us", bins: int = 50) -> Path:
+def plot_histograms(s: Summary, path, units: str = DEFAULT_UNITS, bins: int = 50) -> Path:
     """One histogram per output, the median and the 1st/99th percentiles marked; an output
     of one value throughout says so (``all samples: 0 deg``) instead."""
     names = list(s.outputs)
@@ -82,7 +82,7 @@ def plot_histograms(s: Summary, path, units: str = "us", bins: int = 50) -> Path
                              "(median solid, 1st/99th percentiles dotted)")
 
 
-def plot_scatter(s: Summary, path, units: str = "us") -> Path | None:
+def plot_scatter(s: Summary, path, units: str = DEFAULT_UNITS) -> Path | None:
     """Swing against horizontal speed at touchdown; None if the runner lacks them."""
     x, y = _first(s, SPEED), _first(s, SWING)
     if x is None or y is None:
@@ -102,7 +102,7 @@ def plot_scatter(s: Summary, path, units: str = "us") -> Path | None:
     return finish(fig, path, "Swing against horizontal speed at touchdown")
 
 
-def plot_footprint(s: Summary, path, units: str = "us") -> Path | None:
+def plot_footprint(s: Summary, path, units: str = DEFAULT_UNITS) -> Path | None:
     """Touchdown points east and north of the start; None if the runner lacks them."""
     if not all(n in s.outputs for n in FOOTPRINT):
         return None
@@ -118,7 +118,7 @@ def plot_footprint(s: Summary, path, units: str = "us") -> Path | None:
     return finish(fig, path, "Landing footprint")
 
 
-def plot_summary(s: Summary, out_dir, units: str = "us") -> list[Path]:
+def plot_summary(s: Summary, out_dir, units: str = DEFAULT_UNITS) -> list[Path]:
     """Histograms, scatter and footprint PNGs in ``out_dir`` (those the outputs allow)."""
     out_dir = output_folder(out_dir)
     paths = [plot_histograms(s, out_dir / "histograms.png", units),

@@ -7,9 +7,10 @@ from pathlib import Path
 import numpy as np
 
 from chutedyn.base.results import TimeSeries
+from chutedyn.base.units import DEFAULT_UNITS
 
 
-def plot_run(series: TimeSeries, path, units: str = "us", title: str = "") -> Path:
+def plot_run(series: TimeSeries, path, units: str = DEFAULT_UNITS, title: str = "") -> Path:
     """Write a PNG with the swing angle, capsule speeds and (if present) riser tensions.
 
     Columns used when present (:mod:`chutedyn.model.outputs`): ``theta``, ``v_PL_n1``,

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.results import readonly
 from chutedyn.base.units import DEFAULT_UNITS, display_unit, from_si, pretty_unit, unit_label
 from chutedyn.core import dumbbell_rhs
@@ -379,12 +380,6 @@ def _summary(b, omega_d, omega_n, units):
     return {"b": _q(b, "rate", units), "omega_d": _q(omega_d, "frequency", units),
             "omega_n": _q(omega_n, "frequency", units), "period": _q(period, "time", units),
             "zeta": _q(zeta, "dimensionless", units)}
-
-
-def _q(value, kind, units):
-    v = float(from_si(value, kind, units))
-    return {"value": v if math.isfinite(v) else None,
-            "unit": unit_label(kind, units)}
 
 
 def _complex(lam) -> dict:

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from chutedyn.base.plotting import coincide, finish, legend_outside, new_figure
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.studies.clusters import BASE_AERO
 from chutedyn.studies.pivot import CURVE_QUANTITIES, Conclusion, PivotStudy
 
@@ -33,7 +33,7 @@ def _unit(kind, units):
 DASHES = ((0, (6, 3)), (0, (2, 2)), (0, (8, 3, 2, 3)), (0, (1, 3)))
 
 
-def plot_conclusion(c: Conclusion, path, units: str = "us") -> Path:
+def plot_conclusion(c: Conclusion, path, units: str = DEFAULT_UNITS) -> Path:
     """L_L, period (and descent rate) along the conclusion's variable; Table 2 point marked."""
     panels = PANELS[c.number]
     fig, axes = new_figure(len(panels), 1, width=8.0, height_per_row=2.6)
@@ -70,7 +70,7 @@ def plot_conclusion(c: Conclusion, path, units: str = "us") -> Path:
     return finish(fig, path, textwrap.fill(f"Conclusion {c.number}: {c.statement}", 90))
 
 
-def plot_pivot_study(study: PivotStudy, out_dir, units: str = "us") -> list[Path]:
+def plot_pivot_study(study: PivotStudy, out_dir, units: str = DEFAULT_UNITS) -> list[Path]:
     """One PNG per conclusion in ``out_dir``."""
     out_dir = Path(out_dir)
     return [plot_conclusion(c, out_dir / f"{FILE_NAMES[c.number]}.png", units)
@@ -137,7 +137,7 @@ def _contour(ax, x, y, z, label, base, *, symmetric=False, cmap="viridis", overl
     ax.plot(*base, "r*", ms=12, label="the scenario")
 
 
-def plot_design_map(m, path, units: str = "us") -> Path:
+def plot_design_map(m, path, units: str = DEFAULT_UNITS) -> Path:
     """Four panels: L_L, period, damping ratio over x x y; b over C_N_alpha_dot x C_N_alpha.
 
     Coupled-model values, when present, are dashed white contours over the paper's. Where a
@@ -485,7 +485,7 @@ def plot_cluster_study(study, out_dir) -> list[Path]:
              plot_cluster_damping, plot_cluster_factors)
     return [plot(study, out_dir / f"{name}.png")
             for plot, name in zip(plots, CLUSTER_FIGURES, strict=True)]
-def plot_apparent_mass_effect(effect, path, units: str = "us") -> Path:
+def plot_apparent_mass_effect(effect, path, units: str = DEFAULT_UNITS) -> Path:
     """Period and damping rate of each scenario without and with the canopies' apparent
     mass (:class:`chutedyn.studies.apparent_mass.ApparentMassEffect`): the linearised dumbbell,
     the fit to a dumbbell run, and multibody runs where there are any."""
@@ -516,7 +516,7 @@ def plot_apparent_mass_effect(effect, path, units: str = "us") -> Path:
     return finish(fig, path, "Apparent mass of the canopies: pendulum period and damping")
 
 
-def plot_normal_coefficient_sweep(sweep, path, units: str = "us") -> Path:
+def plot_normal_coefficient_sweep(sweep, path, units: str = DEFAULT_UNITS) -> Path:
     """Linearised period and damping rate against the normal apparent-mass coefficient
     (:class:`chutedyn.studies.apparent_mass.NormalCoefficientSweep`), each scenario's own
     coefficient marked."""

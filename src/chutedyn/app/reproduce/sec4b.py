@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.results import TimeSeries
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, SolverOptions
 from chutedyn.model.presets import preset
 from chutedyn.simulation.simulate import simulate
@@ -66,7 +67,7 @@ class Sec4bRun:
     nonlinear: TimeSeries
     multibody: TimeSeries
 
-    def speed(self, name: str, model: str, units: str = "us") -> np.ndarray:
+    def speed(self, name: str, model: str, units: str = DEFAULT_UNITS) -> np.ndarray:
         """Speed ``name`` of :data:`SPEEDS` from ``model`` (one of :data:`MODELS`), on
         the dumbbell's times, in unit system ``units``."""
         column, sign, _ = SPEEDS[name]

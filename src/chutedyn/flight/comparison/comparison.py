@@ -36,7 +36,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import TimeSeries, readonly
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.flight.comparison.observations import Observation, ObservationTable, load_observations
 from chutedyn.flight.comparison.swingstats import (
     SwingStatistics,
@@ -231,7 +231,7 @@ class FlightTestComparison:
                 out.append((group, swing[0], mean[0]))
         return out
 
-    def rows(self, units: str = "us") -> list[dict]:
+    def rows(self, units: str = DEFAULT_UNITS) -> list[dict]:
         """The comparison, one dict per number: ``quantity``, ``by`` (an observation's id
         or chutedyn's model), ``value``, ``unit``, ``second_hand`` (``None`` for
         chutedyn's numbers) and ``note``; numbers in ``units`` (angles in deg, relative
@@ -306,14 +306,14 @@ class FlightTestComparison:
                     else "")
         return out
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """:meth:`rows` as a :class:`pandas.DataFrame`."""
         import pandas as pd
 
         return pd.DataFrame(self.rows(units),
                             columns=["quantity", "by", "value", "unit", "second_hand", "note"])
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """The scenario, the start amplitude, the observations and :meth:`rows`."""
         return {"scenario": self.scenario_name,
                 "start_amplitude": {"value": math.degrees(self.start_amplitude),

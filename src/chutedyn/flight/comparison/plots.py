@@ -14,7 +14,7 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure, plt
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.flight.comparison.comparison import OBSERVED, FlightTestComparison
 
 #: Colour and marker of each model's runs.
@@ -36,7 +36,7 @@ def _hand(second_hand: bool) -> str:
     return ", second-hand" if second_hand else ""
 
 
-def plot_period(comparison: FlightTestComparison, path, units: str = "us") -> Path:
+def plot_period(comparison: FlightTestComparison, path, units: str = DEFAULT_UNITS) -> Path:
     """The linear period over the riser length, the observed and the simulated periods."""
     lu = _u("length", units)
     fig, (ax,) = new_figure(height_per_row=4.6, width=9.0)
@@ -86,7 +86,8 @@ def _observed_period(comparison: FlightTestComparison) -> float:
         return math.nan
 
 
-def plot_vertical_velocity(comparison: FlightTestComparison, path, units: str = "us") -> Path:
+def plot_vertical_velocity(comparison: FlightTestComparison, path,
+                           units: str = DEFAULT_UNITS) -> Path:
     """Swing angle and the capsule's vertical velocity of each run, with their means."""
     vu = _u("velocity", units)
     fig, (ax, ax2) = new_figure(2, 1, height_per_row=3.0)
@@ -116,7 +117,7 @@ def plot_vertical_velocity(comparison: FlightTestComparison, path, units: str = 
     return finish(fig, path, "Vertical velocity during the swing")
 
 
-def plot_descent_rate(comparison: FlightTestComparison, path, units: str = "us") -> Path:
+def plot_descent_rate(comparison: FlightTestComparison, path, units: str = DEFAULT_UNITS) -> Path:
     """Change of the mean descent rate during the swing, and the v_z frequency ratio."""
     vu = _u("velocity", units)
     fig, (ax, ax2) = new_figure(1, 2, height_per_row=4.2, width=10.0, sharex=False)
@@ -240,7 +241,7 @@ FIGURES = ("flight_period.png", "flight_vertical_velocity.png", "flight_descent_
            "flight_amplitude.png")
 
 
-def write_figures(comparison: FlightTestComparison, out_dir, units: str = "us",
+def write_figures(comparison: FlightTestComparison, out_dir, units: str = DEFAULT_UNITS,
                   flag: str | None = None) -> list[Path]:
     """Write the four figures (:data:`FIGURES`) into ``out_dir`` (created if missing).
 

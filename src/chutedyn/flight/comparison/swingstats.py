@@ -32,8 +32,8 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.results import TimeSeries
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.results import TimeSeries, quantity_entry
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core.signals import upward_crossings
 from chutedyn.linear.sinusoid import dominant_frequency
 
@@ -109,17 +109,12 @@ class SwingStatistics:
     vz_min: float
     vz_max: float
 
-    def to_dict(self, units: str = "us") -> dict:
+    def to_dict(self, units: str = DEFAULT_UNITS) -> dict:
         """``{name: {"value", "unit"}}`` in unit system ``units`` (angles in deg)."""
-        out = {}
-        for f in fields(self):
-            kind = QUANTITIES[f.name][0]
-            value = float(from_si(getattr(self, f.name), kind, units))
-            out[f.name] = {"value": value if math.isfinite(value) else None,
-                           "unit": unit_label(kind, units)}
-        return out
+        return {f.name: quantity_entry(getattr(self, f.name), QUANTITIES[f.name][0], units)
+                for f in fields(self)}
 
-    def to_pandas(self, units: str = "us"):
+    def to_pandas(self, units: str = DEFAULT_UNITS):
         """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` columns (display units:
         docs/model.md, "Units"; angles in degrees in both systems)."""
         import pandas as pd

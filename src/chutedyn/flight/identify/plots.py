@@ -12,7 +12,7 @@ import numpy as np
 
 from chutedyn.base.files import output_folder
 from chutedyn.base.plotting import finish, legend_outside, new_figure
-from chutedyn.base.units import from_si, unit_label
+from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.flight.identify.result import IdentifyResult
 from chutedyn.flight.identify.smoothing import segments
 
@@ -40,7 +40,7 @@ def plot_swing(result: IdentifyResult, path) -> Path:
     return finish(fig, path, f"Swing angle of the capsule-cluster line ({name})")
 
 
-def plot_pivot(result: IdentifyResult, path, units: str = "us") -> Path:
+def plot_pivot(result: IdentifyResult, path, units: str = DEFAULT_UNITS) -> Path:
     """RMS acceleration about the mean against position along the line, with L_L marked."""
     lu, au = _u("length", units), _u("acceleration", units)
     fig, (ax,) = new_figure(height_per_row=4.2)
@@ -87,7 +87,7 @@ def plot_plane(result: IdentifyResult, path) -> Path:
     return finish(fig, path, "Pendulum plane")
 
 
-def write_plots(result: IdentifyResult, out_dir, units: str = "us") -> list[Path]:
+def write_plots(result: IdentifyResult, out_dir, units: str = DEFAULT_UNITS) -> list[Path]:
     """Write ``swing.png``, ``pivot.png`` and ``plane.png`` into ``out_dir``."""
     out = output_folder(out_dir)
     return [plot_swing(result, out / "swing.png"),

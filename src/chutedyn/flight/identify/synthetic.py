@@ -78,12 +78,8 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
     t = _sample_times(ts.t, 1.0 / rate, jitter, gaps, rng)
     axes = (np.array([np.cos(azimuth), np.sin(azimuth), 0.0]),  # n1, n2, n3 in the file
             np.array([-np.sin(azimuth), np.cos(azimuth), 0.0]), np.array([0.0, 0.0, 1.0]))
-    offsets = np.linspace(-spread, spread, canopies) if canopies > 1 else np.zeros(1)
-    bodies = {"capsule": (capsule, 0.0)}
-    bodies.update({(f"canopy{i + 1}" if canopies > 1 else "canopy"): (canopy, off)
-                   for i, off in enumerate(offsets)})
     data = {"t [s]": t}
-    for name, (point, offset) in bodies.items():
+    for name, (point, offset) in _bodies(capsule, canopy, canopies, spread).items():
         spline = CubicSpline(ts.t, np.column_stack([ts[f"r_{point}_n1"], ts[f"r_{point}_n3"]]))
         pos = _in_frame(spline(t), axes) + offset * axes[1]
         pos += noise * rng.standard_normal(pos.shape)
@@ -99,6 +95,15 @@ def synthetic_flight_data(ts: TimeSeries, *, capsule: str = "PL", canopy: str = 
         rows = rng.random(len(df)) < dropout
         df.loc[rows, [c for c in df.columns if c.startswith(first + "_")]] = np.nan
     return df
+
+
+def _bodies(capsule: str, canopy: str, canopies: int, spread: float) -> dict:
+    """``file name -> (point of the series, offset across the plane [m])`` of each body."""
+    offsets = np.linspace(-spread, spread, canopies) if canopies > 1 else np.zeros(1)
+    bodies = {"capsule": (capsule, 0.0)}
+    bodies.update({(f"canopy{i + 1}" if canopies > 1 else "canopy"): (canopy, off)
+                   for i, off in enumerate(offsets)})
+    return bodies
 
 
 def _sample_times(t_sim, step: float, jitter: float, gaps, rng) -> np.ndarray:

@@ -32,8 +32,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.results import readonly
-from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
+from chutedyn.base.results import quantity_entry, readonly
+from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core.jacobian import FD_STEP, jacobian
 from chutedyn.simulation.multibody.model import MultibodyModel
 from chutedyn.simulation.multibody.physics import ND, evaluate
@@ -114,8 +114,7 @@ class MultibodyLinearisation:
         "unit"}``, ``b``, ``omega_d``, ``period``) and every eigenvalue with its
         ``swing_share``; quantities as ``{"value", "unit"}``."""
         def q(value, kind):
-            v = float(from_si(value, kind, units))
-            return {"value": v if math.isfinite(v) else None, "unit": unit_label(kind, units)}
+            return quantity_entry(value, kind, units)
 
         def eigenvalue(lam):
             return {"real": float(lam.real), "imag": float(lam.imag), "unit": "1/s"}

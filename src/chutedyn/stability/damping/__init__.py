@@ -65,12 +65,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core import aerodynamics, linear
 from chutedyn.linear.analysis import analyze
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions
 from chutedyn.model.params import Scenario
-from chutedyn.stability.modes import _complex, _q, modal_analysis
+from chutedyn.stability.modes import _complex, modal_analysis
 
 #: The models a budget is made for.
 MODELS = ("dumbbell", "multibody")

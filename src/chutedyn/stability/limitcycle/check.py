@@ -25,6 +25,7 @@ import numpy as np
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.progress import Progress, no_progress
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.signals import upward_crossings
 from chutedyn.model.options import InitialCondition, ModelOptions, SolverOptions
@@ -32,7 +33,6 @@ from chutedyn.model.params import Scenario
 from chutedyn.simulation.simulate import simulate
 from chutedyn.stability.limitcycle.cycle import Cycle
 from chutedyn.stability.limitcycle.family import LIMIT_CYCLE_OPTIONS, Family
-from chutedyn.stability.modes import _q
 
 #: Layouts of :func:`multibody_on_cycle`.
 LAYOUTS = ("lumped", "cluster")

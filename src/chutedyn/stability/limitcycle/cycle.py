@@ -14,12 +14,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import dumbbell_rhs, periodic
 from chutedyn.core.periodic import Orbit
 from chutedyn.model.outputs import line_points
 from chutedyn.stability.limitcycle.family import Family
-from chutedyn.stability.modes import _q
 
 #: Samples per period of a described cycle.
 SAMPLES = 400

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chutedyn.base.progress import Progress, no_progress
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.model.options import SolverOptions
 from chutedyn.model.params import Scenario
@@ -38,7 +39,6 @@ from chutedyn.stability.limitcycle.search import (
     settle,
     settling_tolerances,
 )
-from chutedyn.stability.modes import _q
 
 #: Swing angles [deg] of the simulation points (at rest, trim velocity).
 SIMULATION_STARTS = (3.0, 30.0)

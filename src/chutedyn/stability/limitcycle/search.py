@@ -30,6 +30,7 @@ from scipy.integrate import solve_ivp
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.progress import Progress, no_progress
+from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core import dumbbell_rhs, harmonic_balance, periodic
 from chutedyn.core.jacobian import OscillatoryMode
@@ -43,7 +44,7 @@ from chutedyn.stability.limitcycle.cycle import (
     leaves_model,
 )
 from chutedyn.stability.limitcycle.family import LIMIT_CYCLE_OPTIONS, THETA, THETA_DOT, Family
-from chutedyn.stability.modes import _q, pendulum_mode
+from chutedyn.stability.modes import pendulum_mode
 
 #: Swing angles [deg] from which the simulations of step 2 start (at rest, trim velocity).
 STARTS = (3.0, 10.0, 25.0, 45.0)
