@@ -20,7 +20,7 @@ import math
 
 from chutedyn import preset
 from chutedyn.core import aerodynamics
-from chutedyn.stability.damping import flight_density
+from chutedyn.linear.analysis import flight_density
 
 
 def three_canopy_example():

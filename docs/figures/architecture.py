@@ -18,7 +18,7 @@ OUT = ROOT / "docs" / "images" / "architecture" / "layers.png"
 
 #: ``(importing layer, imported layer)`` pairs the figure draws.
 ARROWS = {
-    ("app", "base"), ("app", "flight"), ("app", "linear"), ("app", "model"),
+    ("app", "base"), ("app", "core"), ("app", "flight"), ("app", "linear"), ("app", "model"),
     ("app", "montecarlo"), ("app", "simulation"), ("app", "stability"), ("app", "studies"),
     ("core", "base"),
     ("flight", "base"), ("flight", "core"), ("flight", "linear"), ("flight", "model"),

@@ -53,3 +53,14 @@ def test_bad_environment_is_rejected(kwargs, words):
 def test_altitude_outside_the_model_is_rejected():
     with pytest.raises(ChutedynError, match="range"):
         us1976_density(90000.0)
+
+
+def test_the_altitude_of_a_density_inverts_the_standard_atmosphere():
+    from chutedyn.base.errors import ChutedynError
+    from chutedyn.core.atmosphere import us1976_altitude, us1976_density
+
+    for rho in (1.0, 1.225, 0.4):
+        assert float(us1976_density(us1976_altitude(rho))) == pytest.approx(rho, rel=1e-9)
+    assert us1976_altitude(1.225) == pytest.approx(0.0, abs=0.5)
+    with pytest.raises(ChutedynError, match="outside the US Standard Atmosphere"):
+        us1976_altitude(5.0)

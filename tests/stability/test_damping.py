@@ -15,7 +15,6 @@ from chutedyn.simulation.multibody.model import build_model
 from chutedyn.stability.damping import (
     TERMS,
     damping_budget,
-    density_altitude,
     dumbbell_vs_multibody,
     has_flown_out_cluster,
     lumped_scenario,
@@ -158,14 +157,6 @@ def test_missing_sections_are_named():
         damping_budget(s.replace(riser=None), "multibody")
     with pytest.raises(ChutedynError, match="array"):
         damping_budget(s.replace(system=s.system.replace(riser_length=np.array([60.0, 70.0]))))
-
-
-def test_density_altitude_inverts_the_standard_atmosphere():
-    from chutedyn.core.atmosphere import us1976_density
-
-    assert float(us1976_density(density_altitude(1.0))) == pytest.approx(1.0, rel=1e-9)
-    with pytest.raises(ChutedynError, match="1.5 kg/m"):
-        density_altitude(1.5)
 
 
 def small_swing(scenario, theta_deg=0.05, until=60.0):

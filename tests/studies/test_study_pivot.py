@@ -9,7 +9,8 @@ from hypothesis import strategies as st
 
 from chutedyn import analyze, preset
 from chutedyn.base.errors import ChutedynError
-from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
+from chutedyn.core.atmosphere import us1976_altitude, us1976_density
+from chutedyn.linear.analysis import flight_density
 from chutedyn.studies.pivot import pivot_study, trend
 
 
@@ -26,7 +27,8 @@ def test_the_table2_point_is_the_scenario(study):
     # rho_ref from the flight point, descent rate back to V_inf (Eq. 17)
     assert study.reference_density == pytest.approx(flight_density(preset("a")))
     assert c.base_values["descent_rate"] == pytest.approx(preset("a").flight.airspeed)
-    assert standard_density(study.reference_altitude) == pytest.approx(study.reference_density)
+    assert float(us1976_density(study.reference_altitude)) == pytest.approx(
+        study.reference_density)
 
 
 def test_all_four_hold_at_the_table2_point(study):
@@ -94,8 +96,8 @@ def test_pivot_errors():
         pivot_study(s.replace(flight=None))
     with pytest.raises(ChutedynError, match="statically divergent"):
         pivot_study(s.replace(aero=s.aero.replace(normal_force_slope=-1.0)))
-    with pytest.raises(ChutedynError, match="outside the standard atmosphere"):
-        standard_altitude(5.0)
+    with pytest.raises(ChutedynError, match="outside the US Standard Atmosphere"):
+        us1976_altitude(5.0)
 
 
 def test_pivot_command_writes_figures_tables_and_summary(tmp_path, cli):

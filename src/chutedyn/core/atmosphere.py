@@ -52,6 +52,24 @@ def us1976_density(h):
     return Atmosphere(h).density.reshape(h.shape)
 
 
+def us1976_altitude(rho: float) -> float:
+    """Geometric altitude [m] at which the US Standard Atmosphere 1976 has density ``rho``
+    [kg/m^3] (the inverse of :func:`us1976_density` within :data:`US1976_RANGE`).
+
+    Raises
+    ------
+    ChutedynError
+        If ``rho`` is outside the densities of that range.
+    """
+    from ambiance import Atmosphere
+
+    hi, lo = (float(us1976_density(h)) for h in US1976_RANGE)
+    if not lo <= rho <= hi:
+        raise ChutedynError(f"air density {rho:.6g} kg/m^3 is outside the US Standard "
+                            f"Atmosphere 1976's {lo:.4g} .. {hi:.4g} kg/m^3")
+    return float(Atmosphere.from_density(rho).h[0])
+
+
 @lru_cache(maxsize=16)
 def _grid(h0: float, dh: float, n: int) -> np.ndarray:
     """The altitudes ``h0 + dh k``, ``k = 0 .. n - 1``, of an environment table, read-only

@@ -12,9 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
-from chutedyn.core import linear, pivot
+from chutedyn.core import aerodynamics, linear, pivot
 from chutedyn.core.aerodynamics import equilibrium_dynamic_pressure
 from chutedyn.core.dynamics import mass_centre_distances
 from chutedyn.core.linear import SwingModel
@@ -182,3 +183,18 @@ def swing_model(scenario: Scenario, la: LinearAnalysis | None = None) -> SwingMo
     return SwingModel(float(la.omega_n2), float(la.b), float(la.W_tot),
                       float(la.m_L) + sysp.parachute_mass, float(la.q_inf), sysp.reference_area,
                       aero.normal_force_slope, aero.damping_total, sysp.parachute_count)
+
+
+def flight_density(scenario: Scenario) -> float:
+    """Density of the scenario's flight point, ``rho = 2 q_inf / V_inf^2`` of the equilibrium
+    ``W_tot = n_p q_inf S_ref C_A`` (Eqs. 17, 20; Sec. III.E) [kg/m^3].
+
+    Raises
+    ------
+    ChutedynError
+        If the scenario has no [flight] section.
+    """
+    if scenario.flight is None:
+        raise ChutedynError("the air density needs [flight] airspeed (rho = 2 q_inf/V_inf^2) "
+                            "or an altitude (standard atmosphere)")
+    return float(aerodynamics.flight_density(analyze(scenario).q_inf, scenario.flight.airspeed))

@@ -18,7 +18,8 @@ through :func:`chutedyn.linear.analysis.linear_analysis` (vectorised), from the 
 
 For the altitude study the entrapped-air mass is modelled as ``(m_C - W_C/g)`` scaled by
 ``rho(h) / rho_ref`` (the canopies hold the same volume of air at every altitude), with
-``rho_ref`` the density of the scenario's flight point (:func:`.atmosphere.flight_density`)
+``rho_ref`` the density of the scenario's flight point
+(:func:`chutedyn.linear.analysis.flight_density`)
 and rho(h) the US Standard Atmosphere 1976; the Table 2 point sits at the altitude where
 ``rho(h) = rho_ref``.
 
@@ -36,10 +37,10 @@ from chutedyn.base.errors import ChutedynError, named
 from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
+from chutedyn.core.atmosphere import us1976_altitude, us1976_density
 from chutedyn.core.dynamics import mass_at_density
-from chutedyn.linear.analysis import linear_analysis
+from chutedyn.linear.analysis import flight_density, linear_analysis
 from chutedyn.model.params import Scenario
-from chutedyn.studies.atmosphere import flight_density, standard_altitude, standard_density
 from chutedyn.studies.sweep import parse_range
 
 #: Output quantities of the curves: name -> (kind, description).
@@ -338,7 +339,7 @@ def pivot_study(scenario: Scenario, *, ranges: dict | None = None,
         raise ChutedynError("the scenario is statically divergent (omega_n^2 <= 0): "
                             "Eq. 41 has no pivot point")
     rho_ref = flight_density(scenario) if reference_density is None else float(reference_density)
-    h_ref = standard_altitude(rho_ref)
+    h_ref = us1976_altitude(rho_ref)
     x = {n: readonly(_axis(variable, ranges, scenario)) for n, (variable, _, _) in CLAIMS.items()}
     sysp, aero = scenario.system, scenario.aero
     cna0 = aero.normal_force_slope
@@ -376,7 +377,7 @@ def _points(scenario: Scenario, x: dict, rho_ref: float) -> dict:
     with the standard density (module docstring)."""
     sysp, aero = scenario.system, scenario.aero
     m_C, W_C, g = sysp.parachute_mass, sysp.parachute_dry_weight, sysp.gravity
-    rho = standard_density(x[4])
+    rho = us1976_density(x[4])
     m_C_h = mass_at_density(W_C / g, m_C - W_C / g, rho, rho_ref)
     return {
         1: lambda cna: (sysp, replace(aero, normal_force_slope=x[1]), rho_ref),

@@ -264,7 +264,7 @@ def run_pivot(args):
     """``study pivot``: the four conclusions as figures and tables."""
     from chutedyn.base.errors import ChutedynError
     from chutedyn.base.units import QuantityError, parse_quantity
-    from chutedyn.studies.atmosphere import standard_density
+    from chutedyn.core.atmosphere import us1976_density
     from chutedyn.studies.figures import FILE_NAMES, plot_pivot_study
     from chutedyn.studies.pivot import pivot_study
     from chutedyn.studies.tables import write_study_table
@@ -278,7 +278,7 @@ def run_pivot(args):
     rho = None
     if args.altitude:
         try:
-            rho = standard_density(parse_quantity(args.altitude, "length"))
+            rho = float(us1976_density(parse_quantity(args.altitude, "length")))
         except QuantityError as exc:
             raise ChutedynError(f"--altitude {args.altitude!r}: {exc}") from None
     with spelled(ranges="--range"):

@@ -68,7 +68,8 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry as _q
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core import aerodynamics, linear
-from chutedyn.linear.analysis import analyze
+from chutedyn.core.atmosphere import us1976_altitude
+from chutedyn.linear.analysis import analyze, flight_density
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions
 from chutedyn.model.params import Scenario
 from chutedyn.stability.modes import _complex, modal_analysis
@@ -274,34 +275,6 @@ def _check_single(scenario: Scenario) -> None:
                                     "scenario")
 
 
-def density_altitude(rho: float) -> float:
-    """Geometric altitude [m] at which the US Standard Atmosphere 1976 has density ``rho``
-    [kg/m^3], between -200 m and 11 km.
-
-    Raises
-    ------
-    ChutedynError
-        If ``rho`` is outside that range of densities.
-    """
-    from scipy.optimize import brentq
-
-    from chutedyn.core.atmosphere import us1976_density
-
-    lo, hi = -200.0, 11000.0
-    r_lo, r_hi = float(us1976_density(lo)), float(us1976_density(hi))
-    if not r_hi <= rho <= r_lo:
-        raise ChutedynError(f"the flight density {rho:.6g} kg/m^3 (from flight.airspeed and the "
-                            f"equilibrium, Eq. 17) is outside the US Standard Atmosphere's "
-                            f"{r_hi:.4g} to {r_lo:.4g} kg/m^3 between {lo:g} m and {hi:g} m: "
-                            "no altitude to linearise the density gradient at")
-    return float(brentq(lambda h: float(us1976_density(h)) - rho, lo, hi, xtol=1e-6))
-
-
-def flight_density(scenario: Scenario) -> float:
-    """``rho = 2 q_inf / V_inf^2`` of the equilibrium ``W_tot = n q_inf S_ref C_A`` [kg/m^3]."""
-    return aerodynamics.flight_density(float(analyze(scenario).q_inf), scenario.flight.airspeed)
-
-
 def _multibody_pendulum(scenario: Scenario, options: ModelOptions, altitude: float) -> complex:
     from chutedyn.simulation.multibody.linear import linearise
     from chutedyn.simulation.multibody.model import build_model
@@ -311,11 +284,12 @@ def _multibody_pendulum(scenario: Scenario, options: ModelOptions, altitude: flo
 
 def _trim_altitude(scenario: Scenario, density: str) -> float:
     """Attachment-point altitude of the linearisation [m]: with the standard atmosphere,
-    the canopies at :func:`density_altitude` of the flight density; with constant
+    the canopies at the standard altitude of the flight density
+    (:func:`chutedyn.core.atmosphere.us1976_altitude`); with constant
     density (where it does not matter) the Sec. IV.B start's."""
     if density != "us1976":
         return InitialCondition().altitude
-    return density_altitude(flight_density(scenario)) - scenario.system.riser_length
+    return us1976_altitude(flight_density(scenario)) - scenario.system.riser_length
 
 
 def _check_multibody(scenario: Scenario, options: ModelOptions) -> None:
