@@ -132,6 +132,7 @@ nav:
           - chutedyn.base.limits: api/base/limits.md
           - chutedyn.base.progress: api/base/progress.md
           - chutedyn.base.results: api/base/results.md
+          - chutedyn.base.unit_systems: api/base/unit_systems.md
           - chutedyn.base.units: api/base/units.md
       - Numeric core:
           - chutedyn.core: api/core/index.md
@@ -154,6 +155,7 @@ nav:
       - Model layer:
           - chutedyn.model: api/model/index.md
           - chutedyn.model.aero_tables: api/model/aero_tables.md
+          - chutedyn.model.choices: api/model/choices.md
           - chutedyn.model.config: api/model/config.md
           - chutedyn.model.keys: api/model/keys.md
           - chutedyn.model.options: api/model/options.md

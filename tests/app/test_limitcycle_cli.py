@@ -57,8 +57,8 @@ def test_the_defaults_are_the_apis(cli, asked):
 
     sub = build_parser()._subparsers._group_actions[0].choices["limitcycle"]
     text = " ".join(sub.format_help().split())
-    assert f"default: {LIMIT_CYCLE_OPTIONS.aero}," in text
-    assert f"default: {LIMIT_CYCLE_OPTIONS.unsteady_form}," in text
+    assert f"default {LIMIT_CYCLE_OPTIONS.aero}," in text
+    assert f"default {LIMIT_CYCLE_OPTIONS.unsteady_form}," in text
     assert all(name in text for name in PARAMETERS)
 
 

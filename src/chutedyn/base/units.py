@@ -24,6 +24,9 @@ import pint
 
 from chutedyn.base.errors import ChutedynError
 
+# the unit systems and the default of every output, re-exported here
+from chutedyn.base.unit_systems import DEFAULT_UNITS, UNIT_SYSTEMS  # noqa: F401
+
 
 def _make_registry() -> pint.UnitRegistry:
     """pint's default registry, its parsed definitions cached on disk.
@@ -41,13 +44,6 @@ def _make_registry() -> pint.UnitRegistry:
 
 ureg = _make_registry()
 """The package's one unit registry (pint)."""
-
-UNIT_SYSTEMS = ("us", "si")
-
-#: The unit system of every output that names none: the paper's US customary units (ft,
-#: slug, lbf; angles in degrees, as in SI output). Every ``units`` argument of the package
-#: defaults to it; SI values are the attributes of each result.
-DEFAULT_UNITS = "us"
 
 #: SI unit of each kind of quantity (the unit of the numeric core).
 SI_UNITS: dict[str, str] = {

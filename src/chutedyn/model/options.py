@@ -27,17 +27,13 @@ from chutedyn.base.errors import ChutedynError, named, setting
 from chutedyn.base.limits import check_duration
 from chutedyn.base.units import checked_quantity, parse_quantity
 
-# the one default canopy model and the form of its unsteady term, re-exported here
+# the one default canopy model and the form of its unsteady term, the models and the
+# capsules, re-exported here
 from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS  # noqa: F401
+from chutedyn.model.choices import CAPSULES, DEFAULT_CAPSULE, MODELS  # noqa: F401
 from chutedyn.model.params import DENSITY_MODELS, EnvironmentParameters, Scenario, copy_with
 from chutedyn.model.starts import SEC4B_START
 
-#: The models of :func:`chutedyn.simulate`: the nonlinear dumbbell (Eqs. 13, 16-19, 22),
-#: the paper's reduced dumbbell (Eqs. 13, 26, 29; Figs. 11-12) and the multibody model
-#: (docs/multibody.md).
-MODELS = ("dumbbell", "reduced", "multibody")
-
-CAPSULES = ("particle", "rigid")
 TRIM_SOLVERS = ("interpreted", "compiled")
 
 #: Each model's solver defaults, and the settings it has: the dumbbells integrate with
@@ -129,7 +125,7 @@ class ModelOptions:
         Both are Eq. 19 on the linear curve and about any trim (docs/dumbbell.md).
     """
 
-    capsule: str = "particle"
+    capsule: str = DEFAULT_CAPSULE
     aero: str = DEFAULT_AERO
     density: str | None = None
     wind: object = None

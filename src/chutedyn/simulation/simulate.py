@@ -46,6 +46,7 @@ from functools import cached_property
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries, jsonable
 from chutedyn.base.units import DEFAULT_UNITS
+from chutedyn.model.choices import DEFAULT_UNTIL
 from chutedyn.model.options import MODELS, InitialCondition, ModelOptions, SolverOptions
 from chutedyn.model.outputs import Landing
 from chutedyn.model.params import Scenario
@@ -98,7 +99,7 @@ class Simulation:
 
 
 def simulate(scenario: Scenario, model: str = "dumbbell", *,
-             initial: InitialCondition | None = None, until="ground",
+             initial: InitialCondition | None = None, until=DEFAULT_UNTIL,
              options: ModelOptions | None = None,
              solver: SolverOptions | None = None) -> Simulation:
     """Simulate a descent of ``scenario`` with ``model`` (module docstring).

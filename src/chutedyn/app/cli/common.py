@@ -3,13 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import importlib
+import inspect
 import json
 import math
 import sys
+from collections.abc import Mapping
+from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.progress import Progress, TqdmProgress, no_progress
+from chutedyn.base.unit_systems import DEFAULT_UNITS, UNIT_SYSTEMS
 from chutedyn.model.presets import CASES, REALISTIC, preset
 
 if TYPE_CHECKING:
@@ -32,9 +38,10 @@ def add_scenario_options(parser, *, units=True, fmt=True):
 
 def add_units_option(parser, what: str = "every number printed or written"):
     """Add ``--units us|si``; ``what`` says what it applies to (in the help)."""
-    parser.add_argument("--units", choices=("us", "si"), default="us",
+    parser.add_argument("--units", choices=UNIT_SYSTEMS, default=DEFAULT_UNITS,
                         help=f"unit system of {what}: us (ft, lbf, slug) or si (m, N, kg); "
-                             "angles in deg either way (default: us, as in the paper)")
+                             f"angles in deg either way (default: {DEFAULT_UNITS}, as in the "
+                             "paper)")
 
 
 def add_format_option(parser):
@@ -42,6 +49,55 @@ def add_format_option(parser):
     parser.add_argument("--format", choices=("table", "json"), default="table",
                         help="output format: an aligned table or JSON with a unit next to "
                              "each value (default: table)")
+
+
+class _Defaults(argparse.HelpFormatter):
+    """Help that ends each flag's text with its default as the library holds it: ``shown``
+    maps a flag's ``dest`` to a function giving the text, called only when the help is
+    shown (building the parser imports no numerics)."""
+
+    shown: Mapping = MappingProxyType({})
+
+    def _get_help_string(self, action):
+        show = self.shown.get(action.dest)
+        return action.help if show is None else f"{action.help} (default {show()})"
+
+
+def showing_defaults(**shown) -> type:
+    """A help formatter (``formatter_class``) for a subcommand whose flags ``shown`` take
+    the library's defaults: each flag, by its ``dest``, with a function that gives the
+    default's text; the flag itself defaults to ``None`` and the command passes it on only
+    when it is given (:func:`given`)."""
+    return type("Defaults", (_Defaults,), {"shown": shown})
+
+
+def field_default(cls, name: str):
+    """The default of the dataclass field ``name`` of ``cls``."""
+    return next(f.default for f in dataclasses.fields(cls) if f.name == name)
+
+
+def keyword_shown(module: str, function: str, name: str):
+    """A function giving the default of the keyword argument ``name`` of the library's
+    ``module.function`` as help text (a float as ``{:g}``), importing ``module`` only when
+    it is called (:func:`showing_defaults`)."""
+    def show() -> str:
+        value = keyword_default(getattr(importlib.import_module(module), function), name)
+        return f"{value:g}" if isinstance(value, float) else str(value)
+
+    return show
+
+
+def keyword_default(function, name: str):
+    """The default of the keyword argument ``name`` of ``function``."""
+    return inspect.signature(function).parameters[name].default
+
+
+def given(args, **keywords) -> dict:
+    """``{keyword: value}`` of the flags given: ``keywords`` maps each keyword of the
+    library's function to the ``dest`` of its flag; a flag left at ``None`` is left out,
+    so the function applies its own default."""
+    return {k: getattr(args, dest) for k, dest in keywords.items()
+            if getattr(args, dest) is not None}
 
 
 def add_quiet_option(parser):

@@ -10,6 +10,7 @@ from chutedyn.app.cli.common import (
     print_written,
     scenario_from_args,
 )
+from chutedyn.model.choices import BUDGET_MODELS, DEFAULT_BUDGET_MODEL
 
 
 def register(sub):
@@ -25,8 +26,8 @@ def register(sub):
                                    "(docs/damping.md). Needs [flight]; the multibody model also "
                                    "[riser] and [cluster].")
     add_scenario_options(p)
-    p.add_argument("--model", choices=("dumbbell", "multibody"), default="dumbbell",
-                   help="model whose pendulum mode is split (default: dumbbell)")
+    p.add_argument("--model", choices=BUDGET_MODELS, default=DEFAULT_BUDGET_MODEL,
+                   help=f"model whose pendulum mode is split (default: {DEFAULT_BUDGET_MODEL})")
     p.add_argument("--apparent-mass", action="store_true",
                    help="give each canopy the apparent mass of CONFIG's [apparent_mass] "
                         "section (default: off, the paper's model)")

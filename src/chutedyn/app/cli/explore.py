@@ -3,7 +3,16 @@
 
 from __future__ import annotations
 
-from chutedyn.app.cli.common import add_scenario_options, scenario_from_args
+from chutedyn.app.cli.common import (
+    add_scenario_options,
+    given,
+    keyword_shown,
+    scenario_from_args,
+    showing_defaults,
+)
+
+#: The page's server (:func:`chutedyn.app.explorer.serve`), whose defaults the flags take.
+SERVER = ("chutedyn.app.explorer", "serve")
 
 
 def register(sub):
@@ -12,13 +21,15 @@ def register(sub):
         description="Start a local web page (Panel) with the scenario's inputs, its linear "
                     "analysis beside the coupled mode and Table 3, the closed-form response "
                     "with an animated sketch, multibody runs on demand and downloads. "
-                    "Bound to 127.0.0.1 unless --host is given. Needs chutedyn[explore].")
+                    "Bound to this machine only unless --host is given. Needs "
+                    "chutedyn[explore].",
+        formatter_class=showing_defaults(port=keyword_shown(*SERVER, "port"),
+                                         host=keyword_shown(*SERVER, "host")))
     add_scenario_options(p, fmt=False)
-    p.add_argument("--port", type=int, default=5006,
-                   help="port to serve on (default: 5006; 0: a free one)")
-    p.add_argument("--host", default="127.0.0.1",
-                   help="address to bind (default: 127.0.0.1, this machine only; 0.0.0.0: "
-                        "every interface, for a team)")
+    p.add_argument("--port", type=int, help="port to serve on, 0 for a free one")
+    p.add_argument("--host",
+                   help="address to bind: 127.0.0.1 for this machine only, 0.0.0.0 for "
+                        "every interface (a team)")
     p.add_argument("--no-browser", action="store_true", help="do not open the browser")
     p.add_argument("--allow-websocket-origin", action="append", metavar="HOST[:PORT]",
                    help="a further origin allowed to connect, as Panel's option of that name "
@@ -36,9 +47,9 @@ def run(args):
     from chutedyn.app.explorer import serve
 
     try:
-        serve(scenario, args.case, units=args.units, port=args.port, host=args.host,
-              show=not args.no_browser,
-              allow_websocket_origin=args.allow_websocket_origin or ())
+        serve(scenario, args.case, units=args.units, show=not args.no_browser,
+              allow_websocket_origin=args.allow_websocket_origin or (),
+              **given(args, port="port", host="host"))
     except KeyboardInterrupt:
         raise KeyboardInterrupt("stopped") from None
     return 0

@@ -7,11 +7,20 @@ from chutedyn.app.cli.common import (
     add_quiet_option,
     add_units_option,
     dumps_json,
+    field_default,
     format_quantity_table,
+    given,
     print_written,
     progress_printer,
+    showing_defaults,
 )
 from chutedyn.base.errors import ChutedynError
+
+
+def _length_unit() -> str:
+    from chutedyn.flight.identify import ColumnMap
+
+    return field_default(ColumnMap, "length_unit")
 
 
 def register(sub):
@@ -21,7 +30,8 @@ def register(sub):
                     "lat/lon/alt) and measure the swing angle, pendulum plane, period, "
                     "damping b (Eqs. 30, 33) and the pivot distance L_L (Sec. III.G); with "
                     "--config also Eq. 41 and C_N_alpha, (C_N_alpha_dot)_tot from Eqs. 31-32. "
-                    "See docs/identify.md.")
+                    "See docs/identify.md.",
+        formatter_class=showing_defaults(length_unit=_length_unit))
     p.add_argument("data", metavar="DATA", help="trajectory file (.csv or .parquet)")
     p.add_argument("--config", metavar="CONFIG",
                    help="scenario TOML of the test article (masses, L, C_A, nominal aero) "
@@ -39,7 +49,7 @@ def register(sub):
                    help="--capsule/--canopy columns are latitude,longitude,altitude")
     p.add_argument("--length-unit", metavar="UNIT",
                    help="length unit of the --capsule/--canopy columns without a [unit] in "
-                        "the header, e.g. ft (default m)")
+                        "the header, e.g. ft")
     add_format_option(p)
     add_units_option(p, "every number printed or plotted")
     p.add_argument("--plot", metavar="DIR",
@@ -71,7 +81,7 @@ def column_map(args):
                                              what="--capsule"),
                      canopies=tuple(body_from_names(c, geodetic=args.geodetic, what="--canopy")
                                     for c in args.canopy),
-                     length_unit=args.length_unit or "m")
+                     **given(args, length_unit="length_unit"))
 
 
 def run(args):

@@ -11,9 +11,21 @@ from chutedyn.app.cli.common import (
     print_written,
     progress_printer,
     scenario_from_args,
+    showing_defaults,
 )
 from chutedyn.base.errors import ChutedynError
-from chutedyn.model.aero_tables import DEFAULT_AERO, DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
+from chutedyn.model.aero_tables import UNSTEADY_FORMS
+
+
+def limit_cycle_default(name: str):
+    """The help's default of the limit cycles' model option ``name``: the analysis's
+    :data:`~chutedyn.stability.limitcycle.LIMIT_CYCLE_OPTIONS`, read when the help is shown."""
+    def show() -> str:
+        from chutedyn.stability.limitcycle import LIMIT_CYCLE_OPTIONS
+
+        return f"{getattr(LIMIT_CYCLE_OPTIONS, name)}, the analysis's LIMIT_CYCLE_OPTIONS"
+
+    return show
 
 
 def register(sub):
@@ -27,17 +39,17 @@ def register(sub):
                     "the harmonic-balance estimate and its error; then the bifurcation "
                     "diagram, amplitude against (C_N_alpha_dot)_tot, C_N_alpha, the riser "
                     "length and the depth of C_N's unstable region, with simulation points. "
-                    "See docs/limitcycles.md.")
+                    "See docs/limitcycles.md.",
+        formatter_class=showing_defaults(aero=limit_cycle_default("aero"),
+                                         unsteady_form=limit_cycle_default("unsteady_form")))
     add_scenario_options(p)
     p.add_argument("--aero", metavar="MODEL",
                    help="canopy coefficient model: cubic (calibrated from [aero], bounded), "
-                        "stable or unstable (the shipped tables), a CSV table file, or linear "
-                        f"(default: {DEFAULT_AERO}, the analysis's LIMIT_CYCLE_OPTIONS)")
+                        "stable or unstable (the shipped tables), a CSV table file, or linear")
     p.add_argument("--unsteady-form", choices=UNSTEADY_FORMS,
                    help="form of the canopy's unsteady term: lag (the curve at the lagged "
                         "angle of attack) or additive (C_N_alpha_dot alpha_dot added to the "
-                        f"curve; default: {DEFAULT_UNSTEADY_FORM}, the analysis's "
-                        "LIMIT_CYCLE_OPTIONS; docs/dumbbell.md)")
+                        "curve; docs/dumbbell.md)")
     p.add_argument("--apparent-mass", action="store_true",
                    help="include the canopies' apparent mass (the scenario's [apparent_mass] "
                         "section)")

@@ -17,13 +17,19 @@ from chutedyn.app.cli.common import (
     add_format_option,
     add_units_option,
     dumps_json,
+    given,
+    keyword_shown,
     print_written,
     progress_bar,
+    showing_defaults,
     whole_number,
 )
 from chutedyn.base.errors import ChutedynError
 
 SUMMARIZE = "summarize"
+
+#: The modules of the library's functions that the two forms call.
+ENGINE, SUMMARY = "chutedyn.montecarlo.engine", "chutedyn.montecarlo.summary"
 
 
 def register(sub):
@@ -33,7 +39,12 @@ def register(sub):
               "       chutedyn montecarlo summarize RESULTS [--limit NAME>VALUE ...] [options]",
         description="Run the [montecarlo] study of CONFIG into the Parquet dataset folder "
                     "RESULTS (rerun the same command to continue an interrupted run), or "
-                    "summarize a RESULTS folder.")
+                    "summarize a RESULTS folder.",
+        formatter_class=showing_defaults(
+            scheduler=keyword_shown(ENGINE, "run_montecarlo", "scheduler"),
+            chunk_size=keyword_shown(ENGINE, "run_montecarlo", "chunk_size"),
+            confidence=keyword_shown(SUMMARY, "summarize", "confidence"),
+            interval=keyword_shown(SUMMARY, "summarize", "method")))
     p.add_argument("config", metavar="CONFIG", help=f"scenario TOML with [montecarlo], or "
                                                     f"'{SUMMARIZE}'")
     p.add_argument("results", nargs="?", metavar="RESULTS", help="results folder to summarize")
@@ -46,13 +57,13 @@ def register(sub):
                      help="results folder, e.g. results.parquet (required to run)")
     run.add_argument("--distributions", metavar="FILE",
                      help="TOML file with the [montecarlo] section (default: CONFIG's)")
-    run.add_argument("--scheduler", default="local", metavar="ADDRESS",
+    run.add_argument("--scheduler", metavar="ADDRESS",
                      help="'local' (a LocalCluster of processes), 'serial' (this process) or a "
-                          "Dask scheduler address tcp://HOST:PORT (default: local)")
+                          "Dask scheduler address tcp://HOST:PORT")
     run.add_argument("--workers", type=whole_number(1), metavar="W",
                      help=f"worker processes of the local cluster (default {os.cpu_count()})")
-    run.add_argument("--chunk-size", type=whole_number(1), default=200, metavar="K",
-                     help="samples per task and part file (default 200)")
+    run.add_argument("--chunk-size", type=whole_number(1), metavar="K",
+                     help="samples per task and part file")
     run.add_argument("-q", "--quiet", "--no-progress", dest="no_progress",
                      action="store_true",
                      help="no progress bar on standard error (it is also left out when "
@@ -64,13 +75,11 @@ def register(sub):
     summ.add_argument("--limit", action="append", default=[], metavar="NAME>VALUE",
                       help="exceedance limit, e.g. horizontal_speed>10ft/s; a value without a unit "
                            "is in SI; repeatable (default: none)")
-    summ.add_argument("--confidence", type=_confidence, default=0.95,
-                      help="confidence level of the intervals, in (0, 1) "
-                                                               "(default 0.95)")
+    summ.add_argument("--confidence", type=_confidence,
+                      help="confidence level of the intervals, in (0, 1)")
     summ.add_argument("--interval", choices=("clopper-pearson", "wilson"),
-                      default="clopper-pearson",
                       help="confidence interval of the exceedance probabilities: exact "
-                           "(clopper-pearson) or wilson (default: clopper-pearson)")
+                           "(clopper-pearson) or wilson")
     summ.add_argument("--plots", metavar="DIR",
                       help="folder for the figures and tables (default: RESULTS_summary)")
     add_units_option(summ, "the table, figures and JSON")
@@ -113,9 +122,9 @@ def _run(args):
     try:
         with progress_bar(args, unit="sample", unit_scale=True, smoothing=0.05) as bar:
             report = run_montecarlo(study, args.out, args.samples, args.seed,
-                                    chunk_size=args.chunk_size, scheduler=args.scheduler,
                                     workers=args.workers, dashboard=args.dashboard,
-                                    progress=bar)
+                                    progress=bar, **given(args, chunk_size="chunk_size",
+                                                          scheduler="scheduler"))
     except KeyboardInterrupt as exc:
         saved = f", {exc}" if str(exc) else ""
         again = shlex.join(["chutedyn", *args.argv])
@@ -140,7 +149,8 @@ def _summarize(args):
         raise ChutedynError(f"{SUMMARIZE} needs a RESULTS folder")
     out = output_folder(args.plots or f"{Path(args.results).with_suffix('')}_summary",
                         "--plots", create=False)
-    s = summarize(args.results, args.limit, confidence=args.confidence, method=args.interval)
+    s = summarize(args.results, args.limit,
+                  **given(args, confidence="confidence", method="interval"))
     for d in s.damaged:
         print(f"damaged part {d}; its samples are counted as missing", file=sys.stderr)
     table = s.percentiles_in(args.units)

@@ -7,12 +7,21 @@ from chutedyn.app.cli.common import (
     add_scenario_options,
     choice_list,
     dumps_json,
+    given,
     print_written,
     progress_printer,
     scenario_from_args,
+    showing_defaults,
 )
+from chutedyn.app.cli.limitcycle import limit_cycle_default
 from chutedyn.base.errors import ChutedynError
-from chutedyn.model.aero_tables import DEFAULT_UNSTEADY_FORM, UNSTEADY_FORMS
+from chutedyn.model.aero_tables import UNSTEADY_FORMS
+
+
+def _default_models() -> str:
+    from chutedyn.flight.comparison.comparison import DEFAULT_MODELS
+
+    return ",".join(DEFAULT_MODELS) or "none"
 
 
 def register(sub):
@@ -23,11 +32,14 @@ def register(sub):
                     "frequency, descent rates; each with its source, and marked where it was "
                     "read only second-hand), then chutedyn beside them: the linear period over "
                     "the riser length (Eq. 34) and simulations started at the observed "
-                    "amplitude. See docs/flight-tests.md.")
+                    "amplitude. See docs/flight-tests.md.",
+        formatter_class=showing_defaults(
+            models=_default_models, limit_cycle_aero=limit_cycle_default("aero"),
+            limit_cycle_unsteady_form=limit_cycle_default("unsteady_form")))
     add_scenario_options(p)
-    p.add_argument("--models", default="dumbbell,multibody", metavar="M[,M]",
+    p.add_argument("--models", metavar="M[,M]",
                    help="models to fly, comma-separated: dumbbell, reduced, multibody, or "
-                        "none (default: dumbbell,multibody)")
+                        "none")
     p.add_argument("--amplitude", type=float, metavar="DEG",
                    help="start swing angle in deg, released at rest (default: the observed "
                         "amplitude, 24.5 deg)")
@@ -36,12 +48,12 @@ def register(sub):
     p.add_argument("--limit-cycle", metavar="CONFIG",
                    help="add the stable limit cycles of this scenario (chutedyn limitcycle) as "
                         "predicted amplitudes, e.g. the file of `chutedyn examples limitcycle`")
-    p.add_argument("--limit-cycle-aero", default="unstable", metavar="MODEL",
-                   help="the canopy curve of --limit-cycle (default: unstable)")
+    p.add_argument("--limit-cycle-aero", metavar="MODEL",
+                   help="the canopy curve of --limit-cycle: cubic, stable, unstable, a CSV "
+                        "table file or linear")
     p.add_argument("--limit-cycle-unsteady-form", choices=UNSTEADY_FORMS,
-                   default=DEFAULT_UNSTEADY_FORM,
-                   help="the form of the canopy's unsteady term of --limit-cycle (default: "
-                        f"{DEFAULT_UNSTEADY_FORM}; docs/limitcycles.md)")
+                   help="the form of the canopy's unsteady term of --limit-cycle, "
+                        "docs/limitcycles.md")
     p.add_argument("--list", action="store_true",
                    help="print the observations only, without the comparison")
     p.add_argument("--figures", metavar="DIR",
@@ -57,13 +69,15 @@ def run(args):
 
     from chutedyn.base.files import output_folder
     from chutedyn.flight.comparison import compare, load_observations
+    from chutedyn.flight.comparison.comparison import DEFAULT_MODELS
     from chutedyn.model.options import MODELS
 
+    models = (DEFAULT_MODELS if args.models is None
+              else choice_list("--models", args.models, MODELS, none=True))
     if args.list and (args.figures or args.config or args.case or args.amplitude is not None
-                      or args.models != "dumbbell,multibody" or args.limit_cycle):
+                      or models != DEFAULT_MODELS or args.limit_cycle):
         raise ChutedynError("--list prints the observations only: it takes no scenario, "
                             "--models, --amplitude, --limit-cycle or --figures")
-    models = choice_list("--models", args.models, MODELS, none=True)
     amplitude = None
     if args.amplitude is not None:
         if not (math.isfinite(args.amplitude) and 0.0 < args.amplitude < 90.0):
@@ -84,11 +98,10 @@ def run(args):
     cycles = None
     if args.limit_cycle:
         from chutedyn.model.config import load_scenario
-        from chutedyn.model.options import ModelOptions
-        from chutedyn.stability.limitcycle import limit_cycles
+        from chutedyn.stability.limitcycle import LIMIT_CYCLE_OPTIONS, limit_cycles
 
-        lc_options = ModelOptions(aero=args.limit_cycle_aero,
-                                  unsteady_form=args.limit_cycle_unsteady_form)
+        lc_options = LIMIT_CYCLE_OPTIONS.replace(**given(
+            args, aero="limit_cycle_aero", unsteady_form="limit_cycle_unsteady_form"))
         lc_scenario = load_scenario(args.limit_cycle)
         say(0, 1, f"limit cycles of {args.limit_cycle}")
         cycles = limit_cycles(lc_scenario, lc_options, follow=False)

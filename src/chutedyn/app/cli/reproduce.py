@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import time
 
-from chutedyn.app.cli.common import add_quiet_option, print_written, progress_printer
+from chutedyn.app.cli.common import (
+    add_quiet_option,
+    given,
+    keyword_shown,
+    print_written,
+    progress_printer,
+    showing_defaults,
+)
 
 
 def register(sub):
@@ -13,12 +20,13 @@ def register(sub):
                                    "report.md/report.html into DIR; print each of the paper's "
                                    "claims about a figure with whether the reproduction shows "
                                    "it. A claim not shown is a finding, not an error: the exit "
-                                   "code is 0.")
+                                   "code is 0.",
+                       formatter_class=showing_defaults(
+                           t_end=keyword_shown("chutedyn.app.reproduce", "reproduce", "t_end")))
     p.add_argument("--out", default="report", metavar="DIR",
                    help="output folder, created if needed (default: report)")
-    p.add_argument("--t-end", type=float, default=60.0, metavar="SECONDS",
-                   help="time span of Figs. 4-10 [s] (default 60; Figs. 11-12 run to the "
-                        "ground)")
+    p.add_argument("--t-end", type=float, metavar="SECONDS",
+                   help="time span of Figs. 4-10 [s]; Figs. 11-12 run to the ground")
     add_quiet_option(p)
     p.set_defaults(func=run)
 
@@ -52,10 +60,11 @@ def run(args):
     from chutedyn.base.files import output_folder
     from chutedyn.base.limits import check_duration
 
-    check_duration("--t-end", args.t_end)
+    if args.t_end is not None:
+        check_duration("--t-end", args.t_end)
     output_folder(args.out, "--out", create=False)
     start = time.perf_counter()
-    paths = reproduce(args.out, t_end=args.t_end, progress=progress_printer(args))
+    paths = reproduce(args.out, progress=progress_printer(args), **given(args, t_end="t_end"))
     found = paths["findings"]
     for f in found:
         print(finding_line(f, paths["report_html"]))

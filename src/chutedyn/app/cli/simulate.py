@@ -6,14 +6,18 @@ from __future__ import annotations
 from chutedyn.app.cli.common import (
     add_scenario_options,
     dumps_json,
+    field_default,
     format_quantity_table,
+    given,
     positive_float,
     print_written,
     scenario_from_args,
+    showing_defaults,
 )
 from chutedyn.base.errors import ChutedynError, spelled
 from chutedyn.base.files import check_table_path, output_file
 from chutedyn.model.aero_tables import DEFAULT_AERO
+from chutedyn.model.choices import CAPSULES, DEFAULT_CAPSULE, DEFAULT_UNTIL, MODELS
 from chutedyn.model.starts import SEC4B_START
 
 #: The options' settings that the flags set, as a refusal names them (values in SI).
@@ -28,22 +32,46 @@ START_DEFAULTS = {"altitude": SEC4B_START["altitude"], "theta0": SEC4B_START["th
                   "theta_dot0": SEC4B_START["theta_dot"]}
 
 
+def _tolerance(name: str):
+    """The help's default of tolerance ``name``: each model's (:data:`SOLVER_DEFAULTS`)."""
+    def show() -> str:
+        from chutedyn.model.options import SOLVER_DEFAULTS
+
+        by_value = {}
+        for model, defaults in SOLVER_DEFAULTS.items():
+            by_value.setdefault(defaults[name], []).append(model)
+        return "the model's: " + ", ".join(
+            f"{v:g}".replace("e-0", "e-") + f" {' and '.join(models)}"
+            for v, models in by_value.items())
+
+    return show
+
+
+def _dt_out() -> str:
+    from chutedyn.model.options import SolverOptions
+
+    return f"{field_default(SolverOptions, 'dt_out'):g}"
+
+
 def register(sub):
     p = sub.add_parser(
         "simulate", help="time history of a descent (dumbbell, reduced or multibody model)",
         description="Simulate a descent. With --case the start is the paper's Sec. IV.B "
                     "(B* at 4500 ft, theta_0 = 0, theta_dot_0 = 0.02 rad/s, v_B*(0) as "
                     "printed); with CONFIG the same altitude and swing and the trim velocity, "
-                    "unless --altitude/--theta0/--theta-dot0 say otherwise.")
+                    "unless --altitude/--theta0/--theta-dot0 say otherwise.",
+        formatter_class=showing_defaults(rtol=_tolerance("rtol"), atol=_tolerance("atol"),
+                                         dt_out=_dt_out))
     add_scenario_options(p)
-    p.add_argument("--model", choices=("dumbbell", "reduced", "multibody"), required=True,
+    p.add_argument("--model", choices=MODELS, required=True,
                    help="dumbbell: the nonlinear dumbbell; reduced: the paper's reduced dumbbell "
                         "(Eq. 29); multibody: the multibody model (required)")
-    p.add_argument("--capsule", choices=("particle", "rigid"), default="particle",
-                   help="multibody capsule: 3-DOF particle or 6-DOF rigid body (default: particle)")
-    p.add_argument("--until", default="ground", metavar="ground|SECONDS",
+    p.add_argument("--capsule", choices=CAPSULES, default=DEFAULT_CAPSULE,
+                   help="multibody capsule: 3-DOF particle or 6-DOF rigid body (default: "
+                        f"{DEFAULT_CAPSULE})")
+    p.add_argument("--until", default=DEFAULT_UNTIL, metavar="ground|SECONDS",
                    help="stop where the capsule reaches the ground, or after SECONDS [s] "
-                        "(default: ground)")
+                        f"(default: {DEFAULT_UNTIL})")
     p.add_argument("--out", required=True, metavar="FILE",
                    help="time history to write: FILE.csv or FILE.parquet, columns in "
                         "--units with the unit in each name (required)")
@@ -74,13 +102,11 @@ def register(sub):
                         "wind, else calm)")
     p.add_argument("--wind-n2", metavar="SPEED",
                    help="constant wind along n2 (north), e.g. '5 ft/s' (default: as --wind-n1)")
-    p.add_argument("--rtol", type=positive_float, default=1e-6,
-                   help="relative tolerance of the integrator [-] (default 1e-6)")
-    p.add_argument("--atol", type=positive_float, default=1e-6,
-                   help="absolute tolerance of the integrator [SI units of the state] "
-                        "(default 1e-6)")
-    p.add_argument("--dt-out", type=positive_float, default=0.1,
-                   help="output spacing [s] (default 0.1)")
+    p.add_argument("--rtol", type=positive_float,
+                   help="relative tolerance of the integrator [-]")
+    p.add_argument("--atol", type=positive_float,
+                   help="absolute tolerance of the integrator [SI units of the state]")
+    p.add_argument("--dt-out", type=positive_float, help="output spacing [s]")
     p.set_defaults(func=run)
 
 
@@ -149,8 +175,8 @@ def run(args):
                           options=ModelOptions(capsule=args.capsule, aero=args.aero,
                                                density=args.density, wind=_wind(args),
                                                apparent_mass=args.apparent_mass),
-                          solver=SolverOptions(rtol=args.rtol, atol=args.atol,
-                                               dt_out=args.dt_out))
+                          solver=SolverOptions(**given(args, rtol="rtol", atol="atol",
+                                                       dt_out="dt_out")))
     series = result.series
     summary = result.landing.to_dict(args.units) if result.landing else {}
     series.write(out, units=args.units)

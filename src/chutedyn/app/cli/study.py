@@ -4,44 +4,26 @@ cluster mechanism study."""
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import math
 import sys
-from collections.abc import Mapping
-from types import MappingProxyType
 
 from chutedyn.app.cli.common import (
     add_quiet_option,
     add_scenario_options,
     choice_list,
     dumps_json,
+    field_default,
     positive_float,
     print_written,
     progress_bar,
     progress_shown,
     scenario_from_args,
+    showing_defaults,
 )
 from chutedyn.base.errors import spelled
 from chutedyn.base.files import output_file, output_folder, write_text
 
 DEFAULT_CASE = "a"
-
-
-class _Defaults(argparse.HelpFormatter):
-    """Help that ends each flag's text with its default as the library holds it: ``shown``
-    maps a flag's ``dest`` to a function giving the text, called only when the help is
-    shown (building the parser imports no numerics)."""
-
-    shown: Mapping = MappingProxyType({})
-
-    def _get_help_string(self, action):
-        show = self.shown.get(action.dest)
-        return action.help if show is None else f"{action.help} (default {show()})"
-
-
-def _showing(**shown) -> type:
-    """A help formatter for a subcommand whose flags ``shown`` take the library's defaults."""
-    return type("Defaults", (_Defaults,), {"shown": shown})
 
 
 def _shown(value, kind: str | None = None) -> str:
@@ -50,11 +32,6 @@ def _shown(value, kind: str | None = None) -> str:
     if kind == "angle":
         return ",".join(f"{math.degrees(v):g}deg" for v in values)
     return ",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in values)
-
-
-def _field(cls, name: str):
-    """The default of the dataclass field ``name`` of ``cls``."""
-    return next(f.default for f in dataclasses.fields(cls) if f.name == name)
 
 
 def register(sub):
@@ -84,7 +61,7 @@ def _register_pivot(studies):
                             description="L_L and the period against C_N_alpha, C_A (with the "
                                         "descent rate), payload weight and altitude; "
                                         "the Table 2 point and the edges of validity marked.",
-                            formatter_class=_showing(range=_pivot_ranges))
+                            formatter_class=showing_defaults(range=_pivot_ranges))
     add_scenario_options(pv, fmt=False)
     pv.add_argument("--out", required=True, metavar="DIR",
                     help="output folder for the figures and tables (required)")
@@ -112,7 +89,7 @@ def _register_map(studies):
         "map", help="contour maps of L_L, period, damping; b = 0 boundary",
         description="Contours of L_L, period and damping ratio over two keys, and b (Eq. 31) "
                     "over C_N_alpha_dot x C_N_alpha with the b = 0 boundary, on one figure.",
-        formatter_class=_showing(x=_map_default("DEFAULT_X"), y=_map_default("DEFAULT_Y"),
+        formatter_class=showing_defaults(x=_map_default("DEFAULT_X"), y=_map_default("DEFAULT_Y"),
                                  unsteady=_map_default("DEFAULT_UNSTEADY"),
                                  slope=_map_default("DEFAULT_SLOPE"),
                                  hold=_map_default("DEFAULT_HOLD")))
@@ -163,7 +140,7 @@ def _grid_default(name: str):
     def show() -> str:
         from chutedyn.studies import ClusterGrid
 
-        value = _field(ClusterGrid, name)
+        value = field_default(ClusterGrid, name)
         if value is None:  # the base flyout
             return "the scenario's [cluster] flyout_angle"
         return _shown(value, GRID_FLAGS.get(name, (None,))[0])
@@ -191,7 +168,7 @@ def _register_clusters(studies):
                     "disturbance, the flyout, the contact range and the canopy "
                     "curve; fit the growth of the swing, predict it from the cluster's "
                     "effective curve, and write a table and figures (docs/clusters.md).",
-        formatter_class=_showing(**shown))
+        formatter_class=showing_defaults(**shown))
     add_scenario_options(cl, fmt=False)
     cl.add_argument("--canopies", metavar="N,N,...", help="canopy counts, 1 to 8")
     cl.add_argument("--unsteady", metavar="X,X,...",
@@ -240,7 +217,7 @@ def _register_apparent_mass(studies):
                     "dumbbell, a fit to a dumbbell run and multibody runs; a table and two "
                     "figures (docs/apparent-mass.md). Without CONFIG, --case or --preset, the "
                     "six presets a-f.",
-        formatter_class=_showing(duration=_apparent_mass_duration))
+        formatter_class=showing_defaults(duration=_apparent_mass_duration))
     add_scenario_options(am, fmt=False)
     am.add_argument("--out", required=True, metavar="DIR",
                     help="output folder for the table and figures (required)")

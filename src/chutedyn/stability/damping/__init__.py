@@ -70,12 +70,10 @@ from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core import aerodynamics, linear
 from chutedyn.core.atmosphere import us1976_altitude
 from chutedyn.linear.analysis import analyze, flight_density
+from chutedyn.model.choices import BUDGET_MODELS, DEFAULT_BUDGET_MODEL
 from chutedyn.model.options import PAPER_OPTIONS, InitialCondition, ModelOptions
 from chutedyn.model.params import Scenario
 from chutedyn.stability.modes import _complex, modal_analysis
-
-#: The models a budget is made for.
-MODELS = ("dumbbell", "multibody")
 
 #: The terms, in the order they are switched on (module docstring), with their labels.
 TERMS = {
@@ -304,7 +302,7 @@ def _check_multibody(scenario: Scenario, options: ModelOptions) -> None:
                             "docs/multibody.md)")
 
 
-def damping_budget(scenario: Scenario, model: str = "dumbbell",
+def damping_budget(scenario: Scenario, model: str = DEFAULT_BUDGET_MODEL,
                    options: ModelOptions | None = None) -> DampingBudget:
     """The damping budget of ``scenario`` in ``model`` (module docstring).
 
@@ -313,6 +311,8 @@ def damping_budget(scenario: Scenario, model: str = "dumbbell",
     scenario : Scenario
         One case with [flight]; for the multibody model also [riser], [cluster].
     model : {"dumbbell", "multibody"}
+        :data:`~chutedyn.model.choices.BUDGET_MODELS`; default
+        :data:`~chutedyn.model.choices.DEFAULT_BUDGET_MODEL`, the dumbbell.
     options : ModelOptions, optional
         ``apparent_mass`` (both models), ``density`` and ``aero`` (multibody); the
         scenario's [environment] fills in the density (:meth:`ModelOptions.resolved`).
@@ -356,9 +356,9 @@ def _budget_options(scenario: Scenario, model: str, options: ModelOptions | None
                     ) -> ModelOptions:
     """The budget's options resolved against the scenario, after refusing the input the
     budget cannot take (:func:`damping_budget`)."""
-    if model not in MODELS:
+    if model not in BUDGET_MODELS:
         raise ChutedynError(f"model = {model!r} is not allowed: must be one of "
-                            f"{', '.join(map(repr, MODELS))}")
+                            f"{', '.join(map(repr, BUDGET_MODELS))}")
     _check_single(scenario)
     options = (options or PAPER_OPTIONS).resolved(scenario)
     if scenario.flight is None:
