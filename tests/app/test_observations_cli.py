@@ -74,7 +74,8 @@ def test_a_limit_cycle_is_added_as_a_predicted_amplitude(cli, tmp_path):
     config = tmp_path / "lc.toml"
     assert cli("examples", "limitcycle", "--out", config)[0] == 0
     code, out, err = cli("observations", "--models", "none", "--limit-cycle", config,
-                         "--limit-cycle-unsteady-form", "additive", "--format", "json", "-q")
+                         "--limit-cycle-aero", "unstable", "--limit-cycle-unsteady-form",
+                         "additive", "--format", "json", "-q")
     assert code == 0, err
     doc = json.loads(out)
     predicted = [r for r in doc["comparison"] if "limit cycle" in r["by"]]
