@@ -1,6 +1,6 @@
 """The names a run chooses among, and the defaults among them: the models of
 :func:`chutedyn.simulate`, the multibody capsule, where a run stops, and the models of the
-damping budget.
+damping budget, and the forms of the derived equations.
 
 :mod:`chutedyn.model.options`, :func:`chutedyn.simulate` and
 :func:`chutedyn.stability.damping.damping_budget` read them from here, and so does the
@@ -25,3 +25,8 @@ DEFAULT_UNTIL = "ground"
 #: (:func:`chutedyn.stability.damping.damping_budget`), and the default.
 BUDGET_MODELS = ("dumbbell", "multibody")
 DEFAULT_BUDGET_MODEL = "dumbbell"
+
+#: The forms :func:`chutedyn.simulation.symbolic.render_equations` writes the derived
+#: equations in, and the default.
+EQUATION_FORMATS = ("text", "latex")
+DEFAULT_EQUATION_FORMAT = "text"

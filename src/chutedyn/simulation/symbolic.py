@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from chutedyn.base.extras import require
+from chutedyn.model.choices import DEFAULT_EQUATION_FORMAT
 
 require("symbolic", "chutedyn.simulation.symbolic (the derivation by Kane's method)")
 
@@ -398,7 +399,7 @@ def equations():
     ]
 
 
-def render_equations(fmt: str = "text") -> str:
+def render_equations(fmt: str = DEFAULT_EQUATION_FORMAT) -> str:
     """The equations of :func:`equations` as text, one labelled line each, or LaTeX.
 
     Parameters
