@@ -100,9 +100,10 @@ def draw(path: Path = OUT) -> Path:
     matrix.set_ylim(-0.6, len(order) - 0.4)
     matrix.plot([-0.6, len(order) - 0.4], [-0.6, len(order) - 0.4], color="#bbbbbb", lw=0.8)
     matrix.grid(True, color="#eeeeee")
-    matrix.set_xlabel("is imported by the row")
-    matrix.set_ylabel("imports from the column")
-    matrix.set_title("the imports between layers, from the source", fontsize=10)
+    matrix.set_xlabel("imported layer")
+    matrix.set_ylabel("importing layer")
+    matrix.set_title("a dot: the row imports from the column (read from the source)",
+                     fontsize=10)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
