@@ -91,10 +91,33 @@ def test_geodetic_several_canopies_velocities(tmp_path):
     assert r.pivot.L == pytest.approx(preset("b").system.riser_length, rel=1e-3)
 
 
+def _leaves(d, prefix=""):
+    """``{path: value}`` of a nested ``to_dict``."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_leaves(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
 def test_results_are_reproducible(tmp_path):
+    """The same file and seed give the same result: every value to 1e-12 relative (the
+    linear algebra's threads may order a sum differently, in the last bit), every word
+    exactly."""
     tr = trajectory(tmp_path, "e", 0.0873, noise=0.3)
-    a, b = identify(tr, seed=4), identify(tr, seed=4)
-    assert a.to_dict("si") == b.to_dict("si")
+    a, b = _leaves(identify(tr, seed=4).to_dict("si")), _leaves(identify(tr, seed=4)
+                                                               .to_dict("si"))
+    assert a.keys() == b.keys()
+    for key, value in a.items():
+        if isinstance(value, float):
+            assert b[key] == pytest.approx(value, rel=1e-12, abs=1e-300), key
+        else:
+            assert b[key] == value, key
+    other = _leaves(identify(tr, seed=5).to_dict("si"))
+    assert any(isinstance(v, float) and v != pytest.approx(other[k], rel=1e-12)
+               for k, v in a.items()), "another seed gives the same result"
 
 
 def _dumbbell_frame(case, theta_dot0, seed=1):
