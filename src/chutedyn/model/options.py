@@ -349,8 +349,8 @@ class InitialCondition:
     theta_dot: float
     velocity: tuple | None
 
-    def __init__(self, altitude="4500 ft", theta="0 deg", theta_dot="0.02 rad/s",
-                 velocity=None):
+    def __init__(self, altitude=SEC4B_START["altitude"], theta=SEC4B_START["theta"],
+                 theta_dot=SEC4B_START["theta_dot"], velocity=None):
         given = {"altitude": altitude, "theta": theta, "theta_dot": theta_dot,
                  "velocity": velocity}
         self.__dict__.update({name: _start_value(name, v) for name, v in given.items()})

@@ -22,6 +22,7 @@ import math
 from typing import TYPE_CHECKING
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.model.starts import SEC4B_START
 
 if TYPE_CHECKING:
     from chutedyn.model.params import Scenario
@@ -99,15 +100,6 @@ def apparent_mass_reference() -> dict:
     return {"axial_coefficient": round(k_a, 6), "normal_coefficient": round(k_n, 6)}
 
 
-#: Sec. IV.B start of the CAPDYN/FAST runs: r^{OB*}(0) = -4500 n3 ft, theta_0 = 0,
-#: theta_dot_0 = 0.02 rad/s, and v^{B*}(0) by C_A (n1 and n3 components).
-SEC4B_START = {
-    "altitude": "4500 ft",
-    "theta_dot": "0.02 rad/s",
-    "velocity": {0.85: ("-5.94 ft/s", "33.67 ft/s"), 0.425: ("-8.3351 ft/s", "47.27 ft/s")},
-}
-
-
 def sec4b_start(case: str) -> dict:
     """The Sec. IV.B initial condition of preset ``case`` in SI.
 
@@ -120,7 +112,8 @@ def sec4b_start(case: str) -> dict:
     from chutedyn.base.units import parse_quantity
 
     v1, v3 = SEC4B_START["velocity"][_row(case)["C_A"]]
-    return {"altitude": parse_quantity(SEC4B_START["altitude"], "length"), "theta": 0.0,
+    return {"altitude": parse_quantity(SEC4B_START["altitude"], "length"),
+            "theta": parse_quantity(SEC4B_START["theta"], "angle"),
             "theta_dot": parse_quantity(SEC4B_START["theta_dot"], "angular_rate"),
             "velocity": (parse_quantity(v1, "velocity"), parse_quantity(v3, "velocity"))}
 
