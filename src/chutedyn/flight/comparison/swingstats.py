@@ -32,7 +32,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.base.results import TimeSeries, quantity_entry
+from chutedyn.base.results import TimeSeries, quantity_entry, table_row
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core.signals import upward_crossings
 from chutedyn.linear.sinusoid import dominant_frequency
@@ -117,10 +117,7 @@ class SwingStatistics:
     def to_pandas(self, units: str = DEFAULT_UNITS):
         """A one-row :class:`pandas.DataFrame` with ``"name [unit]"`` columns (display units:
         docs/model.md, "Units"; angles in degrees in both systems)."""
-        import pandas as pd
-
-        return pd.DataFrame({f"{k} [{v['unit']}]": [v["value"]]
-                             for k, v in self.to_dict(units).items()})
+        return table_row(self.to_dict(units))
 
 
 def window_mean(t, y, t0: float, t1: float) -> float:
