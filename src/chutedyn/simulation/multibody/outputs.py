@@ -271,22 +271,35 @@ def cluster_azimuth(model, Y):
     """Azimuth of canopy 1 about the canopies' centroid in the horizontal plane n1-n2,
     ``atan2(y_1 - y_c, x_1 - x_c)`` unwrapped, at each row of ``Y`` [rad]: the turn of the
     cluster about the vertical. Raises ValueError for one canopy (no cluster)."""
+    d = _canopy_offset(model, Y)
+    return np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+
+
+def _canopy_offset(model, Y):
+    """Horizontal position of canopy 1 relative to the canopies' centroid at the rows of
+    ``Y`` [m], ``(rows, 2)``; ValueError for one canopy (no cluster)."""
     if model.n < 2:
         raise ValueError("cluster_azimuth: a cluster needs two or more canopies")
-    bases = [model.base(i) for i in range(model.n)]
-    centroid = sum(Y[:, b:b + 2] for b in bases) / model.n
-    d = Y[:, bases[0]:bases[0] + 2] - centroid
-    return np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+    # the canopies' n1, n2 columns gathered once: (rows, N, 2), contiguous
+    p = Y[:, [model.base(i) + k for i in range(model.n) for k in (0, 1)]]
+    p = p.reshape(len(Y), model.n, 2)
+    return p[:, 0] - p.mean(axis=1)
 
 
 def spin_rate(model, t, Y) -> float:
     """Mean rate of turn of the cluster about the vertical over a run [rad/s]: the net
     turn of :func:`cluster_azimuth` from the first to the last row over the time between
-    them (0 for one canopy or a single row)."""
+    them (0 for one canopy or a single row). The net turn is the sum of the turns from
+    row to row, each the angle between consecutive offsets of canopy 1 from the centroid
+    in (-pi, pi], ``atan2(d_{k-1} x d_k, d_{k-1} . d_k)`` with ``d`` that offset: the
+    unwrapped azimuth's change, without the azimuth of every row."""
     if model.n < 2 or len(t) < 2 or t[-1] <= t[0]:
         return 0.0
-    az = cluster_azimuth(model, Y)
-    return float(abs(az[-1] - az[0]) / (t[-1] - t[0]))
+    d = _canopy_offset(model, Y)
+    x, y = d[:, 0], d[:, 1]
+    turn = np.add.reduce(np.arctan2(x[:-1] * y[1:] - y[:-1] * x[1:],
+                                    x[:-1] * x[1:] + y[:-1] * y[1:]))
+    return float(abs(turn) / (t[-1] - t[0]))
 
 
 def landing_record(model, t, Y, peak_tension: float, steady_rate: float) -> Landing:

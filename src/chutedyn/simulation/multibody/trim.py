@@ -35,6 +35,7 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
+from chutedyn.core.atmosphere import environment_at
 from chutedyn.model.params import copy_with
 from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.model import MultibodyModel
@@ -288,7 +289,7 @@ def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
     """The environment table ``env`` (:class:`~chutedyn.core.atmosphere.EnvironmentTable`
     values) with the wind ``wind`` [m/s] at every altitude (the table itself where its
     wind is that already: a constant wind's)."""
-    if np.array_equal(env[:, 1:], np.broadcast_to(wind, (env.shape[0], 3))):
+    if (env[:, 1:] == wind).all():
         return env
     uniform = env.copy()
     uniform[:, 1:] = wind
@@ -354,14 +355,12 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
 
 def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
     """Position of the system's mass centre B* [m] (canopy masses at local density)."""
-    num = model.P[P_ML] * y[0:3]
-    den = model.P[P_ML]
-    for i in range(model.n):
-        b = model.base(i)
-        m = canopy_mass.py_func(model.environment.at(-y[b + 2])[0], model.P)
-        num = num + m * y[b:b + 3]
-        den += m
-    return num / den
+    env, P = model.environment, model.P
+    bases = [0] + [model.base(i) for i in range(model.n)]
+    rho = [environment_at.py_func(-y[b + 2], env.h0, env.dh, env.values)[0] for b in bases[1:]]
+    masses = [P[P_ML]] + [canopy_mass.py_func(r, P) for r in rho]
+    positions = y[[b + k for b in bases for k in range(3)]].reshape(-1, 3)
+    return np.dot(masses, positions) / sum(masses)
 
 
 def at_line_stretch(trim: Trim) -> Trim:
