@@ -78,6 +78,25 @@ def enclosed_volume(m_air, rho_ref):
     return m_air / rho_ref
 
 
+#: The power of the drag-area fraction that gives a filling canopy's enclosed volume
+#: (:func:`volume_fraction`) [-].
+VOLUME_POWER = 1.5
+
+
+def volume_fraction(f, f_rate):
+    """Enclosed volume of a canopy filled to the drag-area fraction ``f`` [-], as a
+    fraction of the open canopy's (:func:`enclosed_volume`), and its rate [1/s].
+
+    ``f^p`` and ``p f^(p - 1) f_rate`` with ``p`` = :data:`VOLUME_POWER`, ``f_rate`` the
+    fraction's rate [1/s]: a canopy of drag area ``f S`` taken as the open canopy scaled
+    in every length by ``sqrt(f)`` (an assumption of this package, docs/deployment.md:
+    the area grows as a length squared, the volume as its cube). Both are 0 for the packed
+    canopy, ``f = 0``. A deploying canopy's entrapped air (in m_C, the paper's Sec. III.C)
+    and its apparent mass scale with it.
+    """
+    return f ** VOLUME_POWER, VOLUME_POWER * f ** (VOLUME_POWER - 1.0) * f_rate
+
+
 def apparent_mass(k, rho, volume):
     """Apparent (added) mass ``k rho V`` of a canopy in one direction [kg].
 

@@ -289,7 +289,7 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
     strength, reach, eta = (_contact(scenario, aero, psi, az, length, cds, w_tot) if n > 1
                             else (0.0, 0.0, 1.0))
     P[ph.P_FC], P[ph.P_RC], P[ph.P_ETA] = strength, reach, eta
-    P = _with_schedule(P, scenario, options, n)
+    P = _with_schedule(P, scenario, n)
     return MultibodyModel(scenario=scenario, options=options, n=n,
                           rigid=options.capsule == "rigid", P=P, l0=np.array([length] * n),
                           inertia=inertia, inertia_inv=inertia_inv, r_att=r_att,
@@ -300,15 +300,11 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
                           contact_strength=strength, contact_range=reach, efficiency=eta)
 
 
-def _with_schedule(P: np.ndarray, scenario: Scenario, options: ModelOptions, n: int):
+def _with_schedule(P: np.ndarray, scenario: Scenario, n: int):
     """``P`` followed by the scenario's deployment schedule (:func:`schedule`), or ``P``
-    itself without a [deployment] section; refused with the apparent-mass model."""
+    itself without a [deployment] section."""
     if scenario.deployment is None:
         return P
-    if options.apparent_mass:
-        raise ConfigError("the apparent-mass model (ModelOptions(apparent_mass=True), "
-                          "--apparent-mass) does not fly a [deployment] section: its "
-                          "enclosed volume is the open canopy's; leave one of them out")
     P = np.concatenate([P, schedule(scenario, n)])
     P[ph.P_NSTAGE] = len(scenario.deployment.stages)
     return P

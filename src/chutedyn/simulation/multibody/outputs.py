@@ -20,7 +20,7 @@ import numpy as np
 
 from chutedyn.base.compiled import kernel
 from chutedyn.base.results import TimeSeries
-from chutedyn.core.dynamics import mass_at_density
+from chutedyn.core.dynamics import mass_at_density, volume_fraction
 from chutedyn.model.outputs import Landing, point_columns, swing_columns
 from chutedyn.simulation.multibody.deployment import drag_area_fractions
 from chutedyn.simulation.multibody.interpreted import python_version
@@ -231,8 +231,8 @@ def build_series(model, t, Y, meta) -> TimeSeries:
             f = fractions[:, i]
             cols[f"CDS_frac_{k}"] = ("dimensionless", f, f"canopy {k} drag area, a fraction "
                                      "of the full")
-            m = mass_at_density(model.P[P_MDRY], model.P[P_MAIR] * f ** 1.5, rho,
-                                model.P[P_RHOREF])
+            m = mass_at_density(model.P[P_MDRY], model.P[P_MAIR] * volume_fraction(f, 0.0)[0],
+                                rho, model.P[P_RHOREF])
         mass += m
         mr += m[:, None] * r
         mv += m[:, None] * v

@@ -51,7 +51,10 @@ the Lagrangian (:mod:`chutedyn.core.apparent_mass`): the canopy's equation is
 ``(m I + M_a) a = F + g`` with ``g = -(dM_a/dt) u + dT_f/dr_i``, and the attachment point
 carries ``h = dT_f/dr_att`` (added to the risers' pull on the capsule, so it acts at the
 attachment point, force and moment). ``T_f`` depends on the capsule's position only, so the
-capsule couples to the canopies through forces alone.
+capsule couples to the canopies through forces alone. With a deployment schedule ``V_enc``
+is the filling canopy's (:func:`chutedyn.core.dynamics.volume_fraction`), and ``dM_a/dt``
+holds its growth: the rate of change of the apparent-mass momentum during filling
+(docs/deployment.md).
 """
 
 from __future__ import annotations
@@ -196,6 +199,7 @@ def attachment(y, J, r_att):
 _mass_at_density = kernel()(dynamics.mass_at_density)
 _repulsion_shape = kernel()(repulsion_shape)
 _enclosed_volume = kernel()(dynamics.enclosed_volume)
+_volume_fraction = kernel()(dynamics.volume_fraction)
 _apparent_mass = kernel()(dynamics.apparent_mass)
 _particle_drag = kernel()(capsule_aero.particle_drag)
 _body_loads = capsule_aero.body_loads
@@ -300,10 +304,12 @@ def evaluate_at(t, y, M, dy, diag):
 
     Without a deployment schedule (``P[P_NSTAGE] = 0``) the model is autonomous and ``t``
     is not read. With one, each canopy's drag area (its axial and normal force) is
-    ``S`` times :func:`area_fraction`, its entrapped air that fraction to the power 1.5
-    (the enclosed volume of a canopy of that area), with the momentum of the air it takes
-    in from rest, ``-(dm/dt) u`` (``u`` its velocity through the air), and the contact
-    of two canopies scaled by the mean of their fractions.
+    ``S`` times :func:`area_fraction`, its entrapped air and, with the apparent mass, its
+    ``mu = rho V_enc`` the open canopy's times the enclosed volume's fraction
+    (:func:`chutedyn.core.dynamics.volume_fraction`), with the momentum of the air it takes
+    in from rest, ``-(dm/dt) u`` (``u`` its velocity through the air), and in ``mu_dot``
+    the volume's growth (the apparent mass's ``-(dM_a/dt) u``), and the contact of two
+    canopies scaled by the mean of their fractions.
 
     Parameters
     ----------
@@ -343,10 +349,11 @@ def evaluate_at(t, y, M, dy, diag):
         perp = math.sqrt(nx * nx + ny * ny + nz * nz)
         alpha = math.atan2(perp, ua)
         qdyn = 0.5 * rho * speed2
-        S_i, f_i, f_rate = S, 1.0, 0.0
+        S_i, f_i, f_rate, phi, phi_rate = S, 1.0, 0.0, 1.0, 0.0
         if stages > 0:
             f_i, f_rate = area_fraction(t, P, i, stages)
             S_i = S * f_i
+            phi, phi_rate = _volume_fraction(f_i, f_rate)  # the enclosed volume's fraction
         fn = 0.0
         if perp > 1e-12 * math.sqrt(speed2):
             # rate at which the riser line turns away from the relative wind (alpha_dot_Q):
@@ -374,10 +381,9 @@ def evaluate_at(t, y, M, dy, diag):
                     gx += fc * sx
                     gy += fc * sy
                     gz += fc * sz
-        if stages > 0:  # entrapped air ~ f^1.5, taken in from rest in the air
-            m_i = _mass_at_density(P[P_MDRY], P[P_MAIR] * f_i ** 1.5, rho, P[P_RHOREF])
-            intake = _mass_at_density(0.0, P[P_MAIR] * 1.5 * math.sqrt(f_i) * f_rate, rho,
-                                      P[P_RHOREF])
+        if stages > 0:  # entrapped air ~ the enclosed volume, taken in from rest in the air
+            m_i = _mass_at_density(P[P_MDRY], P[P_MAIR] * phi, rho, P[P_RHOREF])
+            intake = _mass_at_density(0.0, P[P_MAIR] * phi_rate, rho, P[P_RHOREF])
             gx -= intake * ux
             gy -= intake * uy
             gz -= intake * uz
@@ -389,13 +395,20 @@ def evaluate_at(t, y, M, dy, diag):
             dy[b + 3], dy[b + 4], dy[b + 5] = gx * inv_m, gy * inv_m, gz * inv_m
         else:  # the apparent mass in Lagrange's form (core.apparent_mass)
             volume = _enclosed_volume(P[P_MAIR], P[P_RHOREF])
+            filling = 0.0
+            if stages > 0:  # the volume of the filling canopy: mu grows by rho V phi_rate
+                filling = rho * volume * phi_rate
+                volume *= phi
             mu = rho * volume
             dmu_dz = -volume * density_slope_at(-pz, P[P_H0], P[P_DH], env)  # n3 is down
+            mu_dot = dmu_dz * vz
+            if stages > 0:
+                mu_dot += filling
             c1 = (cx, cy, cz)
             u = (ux, uy, uz)
             c1_dot = _axis_rate(c1, (bx, by, bz), (vx, vy, vz), length)
             g_am, h_am = _fluid_forces(u, c1, c1_dot, length, mu, (0.0, 0.0, dmu_dz),
-                                       dmu_dz * vz, P[P_KA], P[P_KN])
+                                       mu_dot, P[P_KA], P[P_KN])
             dy[b + 3], dy[b + 4], dy[b + 5] = _axisymmetric_solve(
                 (gx + g_am[0], gy + g_am[1], gz + g_am[2]), c1, m_i,
                 _apparent_mass(P[P_KA], rho, volume), _apparent_mass(P[P_KN], rho, volume))
