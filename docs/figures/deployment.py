@@ -107,10 +107,10 @@ def level_canopy(mass: float, stages, *, air: float = 0.0, damping: str = "0 N*s
                               source="level canopy")
 
 
-def fly_level(scenario, until: float, solver: SolverOptions):
-    """``scenario`` flown from line stretch level at SPEED, the riser horizontal, at
-    3000 m, to ``until`` [s]."""
-    return fly(scenario, LINEAR, solver.for_model("multibody"),
+def fly_level(scenario, until: float, solver: SolverOptions, options: ModelOptions = LINEAR):
+    """``scenario`` flown with ``options`` from line stretch level at SPEED, the riser
+    horizontal, at 3000 m, to ``until`` [s]."""
+    return fly(scenario, options, solver.for_model("multibody"),
                InitialCondition.si(altitude=3000.0, theta=math.pi / 2, theta_dot=0.0,
                                    velocity=(SPEED, 0.0)), until, start="line-stretch")
 
