@@ -40,8 +40,9 @@ def _case_a(deployment=None, damping=DAMPED):
     return s.replace(deployment=deployment)
 
 
-def _line_stretch(scenario, until, speed="150 ft/s", theta_dot="0 rad/s", solver=SOLVER):
-    return fly(scenario, ModelOptions(), solver,
+def _line_stretch(scenario, until, speed="150 ft/s", theta_dot="0 rad/s", solver=SOLVER,
+                  options=None):
+    return fly(scenario, options or ModelOptions(), solver,
                InitialCondition(altitude="6000 ft", velocity=("0 ft/s", speed),
                                 theta_dot=theta_dot), until, start="line-stretch")
 
@@ -197,8 +198,6 @@ def test_a_canopy_that_never_opens():
 
 def test_the_choices_that_do_not_fly_a_deployment_are_refused():
     scenario = _case_a(DeploymentParameters(stages=_stages()))
-    with pytest.raises(ConfigError, match="apparent-mass"):
-        build_model(scenario, ModelOptions(apparent_mass=True))
     with pytest.raises(ChutedynError, match="dumbbell model"):
         simulate(scenario, "dumbbell")
     with pytest.raises(ChutedynError, match="start = 'deploy'"):

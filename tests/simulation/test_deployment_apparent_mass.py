@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from test_deployment import DAMPED, SOLVER, _case_a, _line_stretch, _stages
+from test_deployment import SOLVER, _case_a, _line_stretch, _stages
 from test_deployment_pflanz import FIG, _aerodynamic_forces, _trapezoid
 
 from chutedyn.core.apparent_mass import fluid_kinetic_energy, fluid_momentum
@@ -140,3 +140,81 @@ def test_momentum_and_energy_through_a_stage_change_with_the_apparent_mass():
     assert energy[-1] - energy[0] == pytest.approx(work - damper - intake - outside,
                                                    abs=1e-6 * abs(work))
     assert outside > 0.02 * abs(work)
+
+
+def test_a_schedule_open_from_the_start_flies_the_open_apparent_mass_model_bit_for_bit():
+    """One stage at the full drag area from t = 0 with no fill: the filling canopy's volume
+    is the open canopy's and does not grow, so the run is the open apparent-mass model's."""
+    full = DeploymentParameters(stages=(
+        DeploymentStage(drag_area=1.0, trigger_time="0 s", fill_constant=0.0),))
+    scenario = _case_a()
+    initial = InitialCondition(altitude="1000 ft", theta="5 deg")
+    plain = fly(scenario, AM, SOLVER, initial, 40.0)
+    deployed = fly(scenario.replace(deployment=full), AM, SOLVER, initial, 40.0)
+    assert deployed.model.deployed and deployed.model.P[ph.P_KA] == K_A
+    np.testing.assert_array_equal(deployed.t, plain.t)
+    for name in plain.series.columns:
+        np.testing.assert_array_equal(deployed.series[name], plain.series[name], err_msg=name)
+    off = fly(scenario, ModelOptions(), SOLVER, initial, 40.0)
+    assert not np.allclose(off.series["theta"], plain.series["theta"], rtol=1e-3)
+
+
+def test_the_packed_canopy_has_no_apparent_mass():
+    """Drag area 0, filling or not yet started: V_enc = 0, so neither the apparent mass nor
+    the growth of its momentum acts (finite, and every derivative the model's without the
+    apparent mass); part-filled, it does."""
+    scenario = _case_a(DeploymentParameters(stages=_stages()))
+    model = build_model(scenario, AM)
+    P = model.P.copy()
+    rows = P[ph.NP:].reshape(model.n, 2, ph.NS)
+    rows[:, 0, ph.S_FILL], rows[:, 0, ph.S_FROM] = 1.0, 0.0  # filling from 0 over 1 s
+    M = model.compiled._replace(P=P)
+    no_am = M._replace(P=P.copy())
+    no_am.P[ph.P_KA] = no_am.P[ph.P_KN] = 0.0
+    y = np.linspace(-3.0, 3.0, model.state_size)
+    y[3:6] = (1.0, -2.0, 40.0)
+    y[model.base(0) + 2] -= 70.0
+    y[model.base(1) + 2] -= 60.0
+    y[model.base(0) + 3:model.base(0) + 6] = (4.0, 1.0, 38.0)
+    y[model.base(1) + 3:model.base(1) + 6] = (-3.0, 2.0, 41.0)
+    diag = np.empty((model.n, ph.ND))
+    dy, dy_off = np.empty(model.state_size), np.empty(model.state_size)
+    for t in (-1.0, 0.0):  # before the first stage; at its start, f = 0 and df/dt = 0.1 / s
+        assert ph.area_fraction(t, P, 0, 2)[0] == 0.0
+        ph.evaluate_at(t, y, M, dy, diag)
+        ph.evaluate_at(t, y, no_am, dy_off, diag)
+        assert np.all(np.isfinite(dy))
+        np.testing.assert_array_equal(dy, dy_off)
+    ph.evaluate_at(0.5, y, M, dy, diag)
+    ph.evaluate_at(0.5, y, no_am, dy_off, diag)
+    assert not np.allclose(dy[model.base(0) + 3:], dy_off[model.base(0) + 3:], rtol=1e-3)
+
+
+def test_the_apparent_mass_raises_the_opening_peak_and_the_run_settles_to_its_trim():
+    """Case a's two canopies from line stretch at 150 ft/s, reefed at 10 %, full open from
+    6 s: with the apparent mass the full-open peak is 6.9 % higher (143,560 against
+    134,280 N; the reefed stage's 0.3 % lower, 80,310 against 80,520 N, the added inertia
+    slowing the snatch), and after the last stage the run settles to the open apparent-mass
+    model's trim: the descent rate and riser tension within 0.13 % and 0.05 % of it (the
+    test allows 0.2 % and 0.5 %), the pendulum period within 0.12 % of a run from that
+    trim (1 % allowed), 10 % shorter than the period without the apparent mass."""
+    scenario = _case_a(DeploymentParameters(stages=_stages()))
+    start = InitialCondition(altitude="6000 ft", theta_dot="0.05 rad/s")
+    runs, periods = {}, {}
+    for am in (True, False):
+        options = ModelOptions(apparent_mass=am)
+        runs[am] = _line_stretch(scenario, 120.0, theta_dot="0.05 rad/s", options=options)
+        ref = fly(_case_a(), options, SOLVER, start, 120.0)
+        assert runs[am].trim.descent_rate == ref.trim.descent_rate  # the open trim
+        periods[am] = [np.mean(np.diff(upward_crossings(r.t[r.t > 40.0],
+                                                        r.series["theta"][r.t > 40.0])))
+                       for r in (runs[am], ref)]
+    on, off = runs[True], runs[False]
+    assert on.model.scenario.aero.damping_total == off.model.scenario.aero.damping_total
+    np.testing.assert_array_less(1.05 * off.loads.peak[:, 1], on.loads.peak[:, 1])
+    late = on.series.t > 40.0
+    assert np.mean(on.series["v_PL_n3"][late]) == pytest.approx(on.trim.descent_rate,
+                                                                rel=2e-3)
+    assert np.mean(on.series["T_1"][late]) == pytest.approx(on.trim.tension[0], rel=5e-3)
+    assert periods[True][0] == pytest.approx(periods[True][1], rel=0.01)
+    assert periods[True][1] < 0.95 * periods[False][1]
