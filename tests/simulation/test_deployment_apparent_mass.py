@@ -58,7 +58,7 @@ def test_the_filling_canopy_pulls_the_rate_of_its_apparent_mass_momentum():
     time: the two runs' difference is within 0.7 % of the closed form's largest value over
     the fill (the test allows 1 %), where the growth adds 25 % to the tension without it.
     The growth's start is smooth (j = 2), so the stiff riser does not ring before the fill
-    ends.
+    ends. The opening's peak: 20,670 N against 16,600 N (docs/deployment.md).
     """
     V = 50.0
     scenario = _heavy_payload(8.0, 2.0)
@@ -79,7 +79,7 @@ def test_the_filling_canopy_pulls_the_rate_of_its_apparent_mass_momentum():
     difference = on.series["T_1"][inside] - off.series["T_1"][inside]
     assert np.max(np.abs(difference - closed)) < 0.01 * np.max(closed)
     assert np.max(closed) > 0.2 * np.max(off.series["T_1"][inside])
-    assert on.loads.peak[0, 0] > 1.2 * off.loads.peak[0, 0]
+    assert (round(on.loads.peak[0, 0], -1), round(off.loads.peak[0, 0], -1)) == (20670, 16600)
 
 
 def test_momentum_and_energy_through_a_stage_change_with_the_apparent_mass():
@@ -197,7 +197,8 @@ def test_the_apparent_mass_raises_the_opening_peak_and_the_run_settles_to_its_tr
     slowing the snatch), and after the last stage the run settles to the open apparent-mass
     model's trim: the descent rate and riser tension within 0.13 % and 0.05 % of it (the
     test allows 0.2 % and 0.5 %), the pendulum period within 0.12 % of a run from that
-    trim (1 % allowed), 10 % shorter than the period without the apparent mass."""
+    trim (1 % allowed), 14.1 s, 10 % shorter than the 15.7 s without the apparent mass
+    (docs/deployment.md)."""
     scenario = _case_a(DeploymentParameters(stages=_stages()))
     start = InitialCondition(altitude="6000 ft", theta_dot="0.05 rad/s")
     runs, periods = {}, {}
@@ -212,9 +213,12 @@ def test_the_apparent_mass_raises_the_opening_peak_and_the_run_settles_to_its_tr
     on, off = runs[True], runs[False]
     assert on.model.scenario.aero.damping_total == off.model.scenario.aero.damping_total
     np.testing.assert_array_less(1.05 * off.loads.peak[:, 1], on.loads.peak[:, 1])
+    np.testing.assert_array_equal(np.round(on.loads.peak, -1), [[80310, 143560]] * 2)
+    np.testing.assert_array_equal(np.round(off.loads.peak, -1), [[80520, 134280]] * 2)
     late = on.series.t > 40.0
     assert np.mean(on.series["v_PL_n3"][late]) == pytest.approx(on.trim.descent_rate,
                                                                 rel=2e-3)
     assert np.mean(on.series["T_1"][late]) == pytest.approx(on.trim.tension[0], rel=5e-3)
     assert periods[True][0] == pytest.approx(periods[True][1], rel=0.01)
     assert periods[True][1] < 0.95 * periods[False][1]
+    assert (round(periods[True][1], 1), round(periods[False][1], 1)) == (14.1, 15.7)
