@@ -9,7 +9,8 @@ from chutedyn.model.params import DeploymentParameters, DeploymentStage
 from chutedyn.model.presets import preset
 
 
-def test_a_deployment_from_line_stretch_prints_its_loads(cli, tmp_path):
+def _config(tmp_path):
+    """Case a's two mains reefed at 10 %, full open from 4 s: the scenario file."""
     scenario = preset("a")
     scenario = scenario.replace(
         aero=scenario.aero.replace(damping_total="3.0 s/rad"),
@@ -18,6 +19,11 @@ def test_a_deployment_from_line_stretch_prints_its_loads(cli, tmp_path):
             DeploymentStage(drag_area=1.0, trigger_time="4 s", fill_constant=2.0))))
     config = tmp_path / "deploy.toml"
     config.write_text(scenario_to_toml(scenario))
+    return config
+
+
+def test_a_deployment_from_line_stretch_prints_its_loads(cli, tmp_path):
+    config = _config(tmp_path)
     out = tmp_path / "run.csv"
     code, text, err = cli("simulate", str(config), "--model", "multibody", "--until", "8",
                           "--from", "line-stretch", "--speed0", "150 ft/s", "--out", str(out),
@@ -37,3 +43,17 @@ def test_a_deployment_from_line_stretch_prints_its_loads(cli, tmp_path):
     assert header.index("x1 [-]") < header.index("pflanz_x1 [-]")  # side by side
     code, _, err = cli("simulate", str(config), "--model", "dumbbell", "--out", str(out))
     assert code == 2 and "dumbbell model" in err
+
+
+def test_a_deployment_flies_with_the_apparent_mass(cli, tmp_path):
+    """--apparent-mass with a [deployment] section: the filling canopies' apparent mass
+    raises the full-open peak (docs/deployment.md, "The model")."""
+    config, out = _config(tmp_path), tmp_path / "run.csv"
+    peaks = []
+    for flags in ((), ("--apparent-mass",)):
+        code, text, err = cli("simulate", str(config), "--model", "multibody", "--until", "8",
+                              "--from", "line-stretch", "--speed0", "150 ft/s", "--out",
+                              str(out), "--format", "json", *flags)
+        assert code == 0, err
+        peaks.append(json.loads(text)["loads"]["peak"]["value"][0][1])
+    assert peaks[1] > 1.03 * peaks[0]
