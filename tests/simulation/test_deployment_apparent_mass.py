@@ -193,8 +193,9 @@ def test_the_packed_canopy_has_no_apparent_mass():
 def test_the_apparent_mass_raises_the_opening_peak_and_the_run_settles_to_its_trim():
     """Case a's two canopies from line stretch at 150 ft/s, reefed at 10 %, full open from
     6 s: with the apparent mass the full-open peak is 6.9 % higher (143,560 against
-    134,280 N; the reefed stage's 0.3 % lower, 80,310 against 80,520 N, the added inertia
-    slowing the snatch), and after the last stage the run settles to the open apparent-mass
+    134,280 N; the reefed stage's 0.3 % lower, 80,310 against 80,520 N, at the end of the
+    reefed fill, when the apparent mass's pull has slowed the canopies more, to 43.6
+    against 44.2 m/s), and after the last stage the run settles to the open apparent-mass
     model's trim: the descent rate and riser tension within 0.13 % and 0.05 % of it (the
     test allows 0.2 % and 0.5 %), the pendulum period within 0.12 % of a run from that
     trim (1 % allowed), 14.1 s, 10 % shorter than the 15.7 s without the apparent mass
@@ -215,6 +216,12 @@ def test_the_apparent_mass_raises_the_opening_peak_and_the_run_settles_to_its_tr
     np.testing.assert_array_less(1.05 * off.loads.peak[:, 1], on.loads.peak[:, 1])
     np.testing.assert_array_equal(np.round(on.loads.peak, -1), [[80310, 143560]] * 2)
     np.testing.assert_array_equal(np.round(off.loads.peak, -1), [[80520, 134280]] * 2)
+    speeds = []  # canopy 1's descent rate at the reefed stage's peak tension [m/s]
+    for run in (on, off):
+        reefed = run.series.t < 6.0
+        speeds.append(round(run.series["v_PC1_n3"][reefed][np.argmax(
+            run.series["T_1"][reefed])], 1))
+    assert speeds == [43.6, 44.2]
     late = on.series.t > 40.0
     assert np.mean(on.series["v_PL_n3"][late]) == pytest.approx(on.trim.descent_rate,
                                                                 rel=2e-3)
