@@ -214,13 +214,17 @@ def _residual(x, M, altitude, wind, length, y, dy, diag, out):
 
 
 @kernel()
-def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
+def gauss_newton(x0, M, altitude, wind, length, iterations, tol, ftol):
     """Least-squares root of the trim equations (:func:`_residual`) from ``x0``.
 
-    Gauss-Newton with step halving; the Jacobian is by central differences (relative
-    step 1e-6). The iteration stops when the step is below ``tol`` relative to ``x`` or
-    the residual stops decreasing. Compiled: a trim takes some 200 evaluations of the
-    right-hand side, which interpreted would cost more than the descent itself.
+    Gauss-Newton with step halving, at most ``iterations`` steps; the Jacobian is by
+    central differences (relative step 1e-6). The iteration stops when the step is below
+    ``tol`` relative to ``x``, when every residual is at most ``ftol`` g (its round-off is
+    some 1e-15 g: the step that would confirm it costs a whole iteration), or when the
+    residual stops decreasing (:data:`GAUSS_NEWTON` holds the trim's settings; every
+    argument is passed: a numba function called with a default left out takes a slow
+    dispatch, some 0.2 ms a call). Compiled: a trim takes some 40 to 100 evaluations of
+    the right-hand side, which interpreted would cost more than the descent itself.
 
     Returns
     -------
@@ -259,7 +263,8 @@ def gauss_newton(x0, M, altitude, wind, length, iterations=50, tol=1e-13):
             return x, fun
         x = x + dx
         fun[:] = trial
-        if np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol:
+        if (np.max(np.abs(dx) / np.maximum(1.0, np.abs(x))) < tol
+                or np.max(np.abs(fun)) <= ftol * M.P[P_G]):
             break
     return x, fun
 
@@ -278,6 +283,9 @@ def glide_guesses(model: MultibodyModel) -> list[float]:
         guesses.append(math.acos(math.cos(trims[0]) / math.cos(model.flyout)))
     return guesses + [0.0]
 
+
+#: :func:`gauss_newton`'s ``iterations``, ``tol`` and ``ftol`` in :func:`solve_trim`.
+GAUSS_NEWTON = (50, 1e-13, 1e-12)
 
 #: The interpreted twin of :func:`gauss_newton` and :func:`_residual` (the same source),
 #: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
@@ -299,8 +307,8 @@ def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
 def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
 
-    ``compiled`` chooses the compiled Gauss-Newton solver (about 0.3 ms a trim, after
-    about 12 s of compilation once per machine) over its interpreted twin (about 15 ms).
+    ``compiled`` chooses the compiled Gauss-Newton solver (about 0.15 ms a trim, after
+    about 12 s of compilation once per machine) over its interpreted twin (about 3 ms).
 
     Raises
     ------
@@ -327,7 +335,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
         # l0 is an unknown; the air moves with the trim altitude's wind everywhere
         work = M._replace(l0=M.l0.copy(), env=_uniform_wind(M.env, wind))
         solver = gauss_newton if compiled else _gauss_newton_interpreted
-        x, fun = solver(x0, work, float(altitude), wind, length)
+        x, fun = solver(x0, work, float(altitude), wind, length, *GAUSS_NEWTON)
         finite = all(map(math.isfinite, x.tolist()))
         # fun.max()'s reduction (NaN wins), without its Python wrapper
         worst = float(np.maximum.reduce(np.abs(fun))) if finite else math.inf
