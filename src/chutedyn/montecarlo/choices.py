@@ -19,9 +19,11 @@ CHUNK_SIZE = 200
 SCHEDULER = "auto"
 SCHEDULERS = ("auto", "serial", "local")
 
-#: Seconds of serial work left after the first chunk above which ``"auto"`` starts a local
-#: cluster: about what starting one and loading the compiled model in its workers takes on
-#: a 2-core machine (1.4 s for the cluster, 1 to 1.5 s for each worker's first sample).
+#: Seconds a local cluster must save for ``"auto"`` to start one: about what starting one
+#: and loading the compiled model in its workers takes on a 2-core machine (1.4 s for the
+#: cluster, 1 to 1.5 s for each worker's first sample). ``W`` workers save ``1 - 1 / W`` of
+#: the serial work left after the first chunk, so on 2 cores the cluster starts for more
+#: than 6 s of it, and never on one.
 AUTO_CLUSTER_SECONDS = 3.0
 
 #: The two-sided confidence intervals of an exceedance probability: Clopper-Pearson (exact,

@@ -9,11 +9,12 @@
   single-threaded worker processes on this machine (:mod:`chutedyn.montecarlo.cluster`: no
   HTTP server, workers deaf to Ctrl-C);
 - ``scheduler="auto"`` (the default): the first chunk in this process, which measures the
-  cost of a sample; if the chunks left would take less than
-  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` here (or Dask is not
-  installed), the rest too; otherwise a local cluster starts in a thread while this process
-  goes on with the next chunks, and takes the chunks left once it is up. A small run pays
-  for no cluster, a large one loses no time to the cluster's start;
+  cost of a sample; if a local cluster of ``workers`` would save less than
+  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left, ``1 - 1 /
+  workers`` of their time here (or Dask is not installed), the rest too; otherwise a
+  local cluster starts in a thread while this process goes on with the next chunks, and
+  takes the chunks left once it is up. A small run pays for no cluster, a large one loses
+  no time to the cluster's start;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
 At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
@@ -28,6 +29,7 @@ disk; the same command continues it, after checking every part it finds.
 from __future__ import annotations
 
 import importlib.util
+import os
 import sys
 import threading
 import time
@@ -303,7 +305,8 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
     write(start, stop, evaluate_chunk(study, seed, start, stop))
     cost = (time.perf_counter() - t1) / (stop - start)
     left = sum(b - a for a, b in todo)
-    if left * cost < AUTO_CLUSTER_SECONDS or importlib.util.find_spec("distributed") is None:
+    saved = left * cost * (1.0 - 1.0 / (workers or os.cpu_count() or 1))
+    if saved < AUTO_CLUSTER_SECONDS or importlib.util.find_spec("distributed") is None:
         for start, stop in todo:
             write(start, stop, evaluate_chunk(study, seed, start, stop))
         return t1, 1, "serial"
