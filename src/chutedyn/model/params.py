@@ -966,7 +966,7 @@ def resolve_unsteady_derivative(scenario: Scenario) -> Scenario:
     return scenario.replace(aero=copy_with(aero, {"damping_total": total}))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class DeploymentStage(_Validated):
     """One stage of a canopy's deployment: its drag area grows to ``drag_area`` of the
     full ``S C_D``, from the stage's start, over the fill time ``t_f = n D_0 / V``.
@@ -978,28 +978,50 @@ class DeploymentStage(_Validated):
     ``j`` the ``exponent``). The values are quantities (``trigger_time="2 s"``) or, through
     :meth:`~_Validated.si`, SI numbers.
 
+    The stage has one trigger, one of ``trigger_time``, ``trigger_after`` and
+    ``trigger_altitude`` (the others ``None``); each canopy's start of the stage is the
+    trigger's time plus the canopy's delay, and never before the canopy's start of the
+    stage before (docs/deployment.md, "Triggers").
+
     Attributes
     ----------
     drag_area : float
         Drag area at the end of the stage, a fraction of the full ``S C_D`` (0 to 1).
-    trigger_time : float
+    trigger_time : float or None
         Start of the stage from line stretch [s].
+    trigger_after : float or None
+        Start of the stage after the same canopy's start of the stage before, its delay
+        included [s] (not on the first stage).
+    trigger_altitude : float or None
+        The capsule's altitude above the ground at which the stage starts, where it first
+        falls to it [m] (a baroswitch).
     fill_constant : float
         ``n`` [-] (0: the drag area steps at the start).
     exponent : float
         ``j`` of the growth ``(t / t_f)^j`` [-], at least 1; default 1, growth at a
         constant rate.
     delays : tuple of float or None
-        The stage's start of each canopy after ``trigger_time`` [s], one per canopy (a
+        The stage's start of each canopy after its trigger [s], one per canopy (a
         canopy that disreefs late), given as quantities; ``None``: all at once.
     """
 
     SECTION = "deployment"
+    #: The fields that trigger a stage; a stage gives exactly one.
+    TRIGGERS = ("trigger_time", "trigger_after", "trigger_altitude")
 
     drag_area: float = qfield("dimensionless", "positive", "(C_D S)_k / C_D S",
                               "drag area at the end of the stage, a fraction of the full")
-    trigger_time: float = qfield("time", "nonnegative", "t_k",
-                                 "start of the stage from line stretch [s]")
+    trigger_time: float | None = qfield("time", "nonnegative", "t_k",
+                                        "start of the stage from line stretch [s]; one "
+                                        "trigger per stage", default=None)
+    trigger_after: float | None = qfield("time", "positive", "dt_k",
+                                         "start of the stage after the canopy's start of "
+                                         "the stage before [s]; one trigger per stage",
+                                         default=None)
+    trigger_altitude: float | None = qfield("length", "positive", "h_k",
+                                            "the capsule's altitude at which the stage "
+                                            "starts [m]; one trigger per stage",
+                                            default=None)
     fill_constant: float = qfield("dimensionless", "nonnegative", "n",
                                   "fill constant: t_f = n D_0 / V at the stage's start")
     exponent: float = qfield("dimensionless", "positive", "j",
@@ -1013,6 +1035,11 @@ class DeploymentStage(_Validated):
         super().__post_init__()
 
     def _check_relations(self):
+        given = {name: getattr(self, name) for name in self.TRIGGERS
+                 if getattr(self, name) is not None}
+        if len(given) != 1:
+            raise ParameterError(self.SECTION, "trigger", given,
+                                 f"exactly one of {', '.join(self.TRIGGERS)} per stage")
         if self.exponent < 1.0:
             raise ParameterError(self.SECTION, "exponent", self.exponent,
                                  "a number >= 1 (a finite rate of growth at the start)")
@@ -1117,10 +1144,8 @@ class DeploymentParameters:
                 or not all(isinstance(s, DeploymentStage) for s in stages)):
             raise ParameterError(sec, "stages", stages, "one or more DeploymentStage")
         object.__setattr__(self, "stages", tuple(stages))
+        self._check_triggers()
         for k in range(1, len(stages)):
-            if stages[k].trigger_time <= stages[k - 1].trigger_time:
-                raise ParameterError(sec, f"stages[{k}].trigger_time", stages[k].trigger_time,
-                                     "after the trigger time of the stage before")
             if stages[k].drag_area <= stages[k - 1].drag_area:
                 raise ParameterError(sec, f"stages[{k}].drag_area", stages[k].drag_area,
                                      "more than the drag area of the stage before")
@@ -1142,6 +1167,44 @@ class DeploymentParameters:
             object.__setattr__(self, "opened_stages", tuple(int(m) for m in opened))
         if self.skipped_stages is not None:
             self._check_skipped()
+
+    def _check_triggers(self) -> None:
+        """Refuse triggers that put a stage at or before the one before it whatever the
+        flight: ``trigger_after`` on the first stage, a start from line stretch
+        (:meth:`nominal_starts`) at or before an earlier stage's, a trigger altitude at or
+        above an earlier stage's."""
+        sec, stages = self.SECTION, self.stages
+        if stages[0].trigger_after is not None:
+            raise ParameterError(sec, "stages[0].trigger_after", stages[0].trigger_after,
+                                 "left out: the first stage has no stage before it to count "
+                                 "from (trigger_time or trigger_altitude)")
+        starts = self.nominal_starts()
+        for k in range(1, len(stages)):
+            known = [j for j in range(k) if starts[j] is not None]
+            if starts[k] is not None and known and starts[k] <= starts[known[-1]]:
+                raise ParameterError(sec, f"stages[{k}].trigger_time", starts[k],
+                                     f"after the start of stage {known[-1] + 1} "
+                                     f"({starts[known[-1]]:g} s from line stretch)")
+            high = [j for j in range(k) if stages[j].trigger_altitude is not None]
+            h = stages[k].trigger_altitude
+            if h is not None and high and h >= stages[high[-1]].trigger_altitude:
+                raise ParameterError(sec, f"stages[{k}].trigger_altitude", h,
+                                     f"below the trigger altitude of stage {high[-1] + 1} "
+                                     f"({stages[high[-1]].trigger_altitude:g} m)")
+
+    def nominal_starts(self) -> list:
+        """Each stage's start from line stretch without the canopies' delays [s], where the
+        triggers alone give it (``trigger_time``, or ``trigger_after`` of a stage whose
+        start they give); ``None`` where it waits on an altitude."""
+        starts = []
+        for k, stage in enumerate(self.stages):
+            if stage.trigger_time is not None:
+                starts.append(stage.trigger_time)
+            elif stage.trigger_after is not None and starts[k - 1] is not None:
+                starts.append(starts[k - 1] + stage.trigger_after)
+            else:
+                starts.append(None)
+        return starts
 
     def _check_skipped(self) -> None:
         """Check and store :attr:`skipped_stages`: per canopy, increasing stage numbers

@@ -9,7 +9,9 @@ each sample from line stretch through the scenario's [deployment] stages to touc
 - ``line_stretch_speed``: every body's speed through the air at line stretch, straight
   down (``InitialCondition.velocity = (0, V)``, as ``chutedyn simulate --speed0``);
 - ``trigger_offset``: added to the trigger time of every stage after the first (the
-  disreef times of every canopy; the first stage starts at line stretch);
+  disreef times of every canopy; the first stage starts at line stretch), to its
+  ``trigger_time`` or its ``trigger_after`` (each timer counted from the stage before runs
+  late by it); an altitude trigger is not shifted;
 - ``fill_constant_scale``: a factor on every stage's fill constant ``n``;
 - ``canopy_lag_<i>``: added to every stage's start of canopy ``i`` (a canopy that inflates
   and disreefs late; its delays of the section kept);
@@ -35,7 +37,7 @@ from __future__ import annotations
 import numpy as np
 
 from chutedyn.base.errors import ChutedynError
-from chutedyn.model.params import DeploymentParameters, DeploymentStage
+from chutedyn.model.params import DeploymentParameters, DeploymentStage, ParameterError
 from chutedyn.montecarlo.runners import INPUTS_TABLE, Quantity
 
 #: The canopies with their own lag and failure inputs (``canopy_lag_1`` ...).
@@ -45,7 +47,8 @@ INPUTS = {
     "line_stretch_speed": Quantity("velocity", "speed of every body through the air at line "
                                    "stretch (t = 0), straight down", "positive"),
     "trigger_offset": Quantity("time", "added to the trigger time of every stage after the "
-                               "first (the disreef times); 0: as given", default=0.0),
+                               "first (the disreef times; trigger_time or trigger_after, "
+                               "altitude triggers as given); 0: as given", default=0.0),
     "fill_constant_scale": Quantity("dimensionless", "factor on every stage's fill constant "
                                     "n; 1: as given", "nonnegative", default=1.0),
     **{f"canopy_lag_{i}": Quantity("time", f"added to the start of every stage of canopy {i} "
@@ -126,23 +129,37 @@ def sample_deployment(scenario, inputs: dict):
     if (offset == 0.0 and scale == 1.0 and not lags.any() and not missed.any()
             and not skip.any()):
         return scenario
-    if k > 1 and not dep.stages[1].trigger_time + offset > dep.stages[0].trigger_time:
+    first, second = dep.stages[0].trigger_time, dep.stages[1].trigger_time if k > 1 else None
+    if first is not None and second is not None and not second + offset > first:
         raise ChutedynError(f"{_key('trigger_offset')} = {offset:g} s is not allowed: it puts "
-                            f"the second stage's trigger ({dep.stages[1].trigger_time:g} s) "
-                            f"at or before the first's ({dep.stages[0].trigger_time:g} s)")
+                            f"the second stage's trigger ({second:g} s) at or before the "
+                            f"first's ({first:g} s)")
     opened = np.array(dep.opened_stages or (k,) * n) - missed
     if not opened.any():
         raise ChutedynError(f"no canopy opens: {_key('missed_stages_1')} ... "
                             f"{_key(f'missed_stages_{n}')} = {missed.tolist()} leave every "
                             "canopy packed")
-    stages = tuple(DeploymentStage.si(
-        drag_area=s.drag_area, trigger_time=s.trigger_time + (offset if j else 0.0),
-        fill_constant=s.fill_constant * scale, exponent=s.exponent,
-        delays=tuple(lags + (0.0 if s.delays is None else np.asarray(s.delays))))
-        for j, s in enumerate(dep.stages))
-    return scenario.replace(deployment=DeploymentParameters.si(
-        stages, dep.nominal_diameter, tuple(int(m) for m in opened),
-        _skipped(skip, dep, opened)))
+    try:
+        stages = tuple(DeploymentStage.si(
+            drag_area=s.drag_area, **_shifted_trigger(s, offset if j else 0.0),
+            fill_constant=s.fill_constant * scale, exponent=s.exponent,
+            delays=tuple(lags + (0.0 if s.delays is None else np.asarray(s.delays))))
+            for j, s in enumerate(dep.stages))
+        shifted = DeploymentParameters.si(stages, dep.nominal_diameter,
+                                          tuple(int(m) for m in opened),
+                                          _skipped(skip, dep, opened))
+    except ParameterError as exc:
+        raise ChutedynError(f"{_key('trigger_offset')} = {offset:g} s is not allowed: with "
+                            f"it, {exc}") from None
+    return scenario.replace(deployment=shifted)
+
+
+def _shifted_trigger(stage, offset: float) -> dict:
+    """The trigger of ``stage`` with ``offset`` [s] added to its time (``trigger_time`` or
+    ``trigger_after``); an altitude trigger as it is."""
+    name = next(n for n in stage.TRIGGERS if getattr(stage, n) is not None)
+    value = getattr(stage, name)
+    return {name: value if name == "trigger_altitude" else value + offset}
 
 
 def _missed(name: str, value: float, dep, i: int, k: int) -> int:

@@ -29,6 +29,7 @@ from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.opening_load import ballistic_mass_ratio, opening_load_factor
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.interpreted import python_version
+from chutedyn.simulation.multibody.model import trigger_starts
 
 #: :func:`.physics.area_fraction` interpreted (a few calls per event).
 _area_fraction = python_version(ph.area_fraction)
@@ -129,12 +130,23 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     t0, y = 0.0, np.asarray(y0, dtype=float)
     times, states, segments = [], [], []
     counts = np.zeros(3, dtype=np.int64)
+    altitudes, crossings = _altitude_triggers(model), {}
     while True:
+        if altitudes:
+            _cross(altitudes, crossings, t0, y)
+            _place_starts(P, model, crossings)
         _start_stages(P, t0, y, model)
         t1 = _next_event(P, t0, t_end)
-        t, Y, status, t_stop, peak, cnt = ph.integrate(
-            y, M, t0, t1, solver.dt_out, solver.rtol, solver.atol, ground,
-            min(0.01, solver.dt_out), solver.max_steps - int(counts[0] + counts[1]))
+        waiting = [k for k in altitudes if k not in crossings]
+        if waiting:  # stop where the capsule reaches the next trigger altitude
+            P[ph.P_EVENT_H] = altitudes[waiting[0]]
+            _, _, status, t_stop, _, cnt = _segment(y, M, t0, t1, solver, True, counts)
+            P[ph.P_EVENT_H] = 0.0
+            counts += cnt
+            if status == 1:  # flown again to that time, as a stage triggered at it is
+                crossings[waiting[0]] = t1 = float(t_stop)
+                _place_starts(P, model, crossings)
+        t, Y, status, t_stop, peak, cnt = _segment(y, M, t0, t1, solver, ground, counts)
         counts += cnt
         segments.append((t0, float(t_stop), peak))
         first = not times
@@ -148,6 +160,45 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     peak = np.max([s[2] for s in segments], axis=0)
     return (np.concatenate(times), np.concatenate(states), status, t_stop, peak, counts, P,
             segments)
+
+
+def _segment(y, M, t0: float, t1: float, solver, ground: bool, counts):
+    """:func:`.physics.integrate` of ``M`` from ``y`` at ``t0`` to ``t1`` [s] with the
+    ``solver``'s settings and the steps left after ``counts``."""
+    return ph.integrate(y, M, t0, t1, solver.dt_out, solver.rtol, solver.atol, ground,
+                        min(0.01, solver.dt_out),
+                        solver.max_steps - int(counts[0] + counts[1]))
+
+
+def _altitude_triggers(model) -> dict:
+    """``{stage index: trigger altitude [m]}`` of the stages that some canopy reaches and
+    an altitude triggers, highest first (the order the capsule reaches them)."""
+    dep = model.scenario.deployment
+    reached = max(dep.opened_stages or (len(dep.stages),))
+    return {k: s.trigger_altitude for k, s in enumerate(dep.stages[:reached])
+            if s.trigger_altitude is not None}
+
+
+def _cross(altitudes: dict, crossings: dict, t: float, y) -> None:
+    """Record ``t`` [s] as the crossing time of every trigger altitude not yet crossed at
+    or above the capsule's altitude in state ``y`` (a run that starts below it)."""
+    for k, h in altitudes.items():
+        if k not in crossings and -float(y[2]) <= h:
+            crossings[k] = t
+
+
+def _place_starts(P, model, crossings: dict) -> None:
+    """Set the start of every stage not yet started from its trigger
+    (:func:`.model.trigger_starts`, with the trigger altitudes ``crossings`` reached so
+    far), and again the holds of the skipping fills started (:func:`_hold_until_filled`)."""
+    dep = model.scenario.deployment
+    table = stage_table(P)
+    triggered = trigger_starts(dep, model.n, crossings)
+    for i in range(model.n):
+        rows = table[i]
+        waiting = np.isnan(rows[:, ph.S_FILL])
+        rows[waiting, ph.S_START] = triggered[i, waiting]
+        _hold_until_filled(rows, dep.skip_targets(i), np.flatnonzero(~waiting).tolist())
 
 
 def _on_grid(t, Y, dt_out: float):

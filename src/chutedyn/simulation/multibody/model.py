@@ -313,12 +313,13 @@ def _with_schedule(P: np.ndarray, scenario: Scenario, n: int):
 def schedule(scenario: Scenario, n: int) -> np.ndarray:
     """The deployment schedule of the scenario's [deployment] section for ``n`` canopies,
     as :mod:`.physics` reads it after the ``NP`` scalars (:data:`.physics.NS`): each
-    stage's start, the trigger time plus the canopy's delay (``inf`` for a stage the canopy
-    does not reach, ``opened_stages``), its fill distance ``n D_0`` (``D_0 = sqrt(4 S /
-    pi)`` unless ``nominal_diameter`` gives it), its end fraction and exponent; the fill
-    time and start fraction are NaN until the stage starts in a run. A stage the canopy
-    skips (``skipped_stages``, :func:`_skips`) fills to the drag area of the stage it skips
-    to, with that stage's fill constant and exponent.
+    stage's start (:func:`trigger_starts`; ``inf`` for a stage the canopy does not reach,
+    ``opened_stages``, and for one that waits on an altitude, which the flight sets), its
+    fill distance ``n D_0`` (``D_0 = sqrt(4 S / pi)`` unless ``nominal_diameter`` gives
+    it), its end fraction and exponent; the fill time and start fraction are NaN until the
+    stage starts in a run. A stage the canopy skips (``skipped_stages``, :func:`_skips`)
+    fills to the drag area of the stage it skips to, with that stage's fill constant and
+    exponent.
 
     Raises
     ------
@@ -334,11 +335,10 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
     diameter = dep.nominal_diameter or math.sqrt(4.0 * scenario.system.reference_area / math.pi)
     opened = dep.opened_stages or (len(dep.stages),) * n
     table = np.full((n, len(dep.stages), ph.NS), math.nan)
+    table[:, :, ph.S_START] = trigger_starts(dep, n, {})
     for i in range(n):
         for k, stage in enumerate(dep.stages):
-            delay = stage.delays[i] if stage.delays is not None else 0.0
             row = table[i, k]
-            row[ph.S_START] = stage.trigger_time + delay if k < opened[i] else math.inf
             row[ph.S_TO], row[ph.S_EXP] = stage.drag_area, stage.exponent
             row[ph.S_DIST] = stage.fill_constant * diameter
         _skips(table[i], dep, i, diameter)
@@ -348,6 +348,34 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
                               f"stages start at {', '.join(f'{t:g}' for t in starts)} s with "
                               "their delays; each must start after the one before")
     return table.ravel()
+
+
+def trigger_starts(dep, n: int, crossings: dict) -> np.ndarray:
+    """Each of ``n`` canopies' start of each stage of the [deployment] section ``dep`` by
+    its trigger [s], shape ``(n, K)``: ``trigger_time``, the canopy's start of the stage
+    before plus ``trigger_after``, or the time the capsule's altitude first fell to
+    ``trigger_altitude`` (``crossings``: stage index -> that time [s]), plus the canopy's
+    delay, and no earlier than its start of the stage before; ``inf`` for a stage the
+    canopy does not reach (``opened_stages``) or one that waits on an altitude not yet
+    reached (and the stages after it)."""
+    opened = dep.opened_stages or (len(dep.stages),) * n
+    starts = np.full((n, len(dep.stages)), math.inf)
+    for i in range(n):
+        before, waited = -math.inf, False
+        for k, stage in enumerate(dep.stages[:opened[i]]):
+            if stage.trigger_time is not None:
+                start = stage.trigger_time
+            elif stage.trigger_after is not None:
+                start = before + stage.trigger_after
+            else:
+                start, waited = crossings.get(k, math.inf), True
+            if not start < math.inf:
+                break
+            start += stage.delays[i] if stage.delays is not None else 0.0
+            if waited:  # after an altitude: the triggers alone do not keep the order
+                start = max(start, before)
+            starts[i, k] = before = start
+    return starts
 
 
 def _skips(rows: np.ndarray, dep, i: int, diameter: float) -> None:

@@ -98,7 +98,8 @@ P_FC = 21        # contact strength F_c [N] (core.cluster_contact)
 P_RC = 22        # contact range R [m]
 P_ETA = 23       # cluster drag efficiency, factor on each canopy's C_A [-]
 P_NSTAGE = 24    # deployment: stages of each canopy's schedule (0: open canopies, no schedule)
-# 25 .. 28: free
+P_EVENT_H = 25   # the capsule's altitude where :func:`ground` fires [m] (0: the ground)
+# 26 .. 28: free
 P_CAP_S = 29     # rigid capsule: reference area of its table, (C_D S) / C_A(0) [m^2]
 P_CAP_D = 30     # rigid capsule: reference length of its table (diameter) [m]
 NP = 37          # 31-36: free
@@ -508,9 +509,10 @@ def rigid_body_rates(y, J, J_inv, r_att, f_att, m_aero, dy):
 
 @kernel(inline="always")
 def ground(y, M, work):
-    """The ground event: the capsule's depth below the ground, ``r_L . n3`` [m] (>= 0 on or
-    under it)."""
-    return y[2]
+    """The ground event: the capsule's depth below the altitude ``P[P_EVENT_H]``,
+    ``r_L . n3 + P[P_EVENT_H]`` [m] (>= 0 on or under it); ``P[P_EVENT_H] = 0`` is the
+    ground, another altitude a deployment stage's trigger (:mod:`.deployment`)."""
+    return y[2] + M.P[P_EVENT_H]
 
 
 @kernel(inline="always")
@@ -534,7 +536,8 @@ def integrate(y0, M, t0, t_end, dt_out, rtol, atol, stop_at_ground, h0, max_step
     M : Model
         The compiled model.
     stop_at_ground : bool
-        Stop when the capsule reaches the ground (:func:`ground`; status 1).
+        Stop when the capsule reaches the ground, or the altitude ``P[P_EVENT_H]``
+        (:func:`ground`; status 1).
     t_end, dt_out, rtol, atol, h0, max_steps
         As :func:`.integrator.dopri5`.
 
