@@ -94,3 +94,64 @@ def test_the_skipped_stages_map_to_the_stage_each_fills_to():
         DeploymentParameters.si(stages, skipped_stages=((2, 1),))
     with pytest.raises(ParameterError, match="full-open stage 4 cannot be skipped"):
         DeploymentParameters.si(stages, skipped_stages=((4,),))
+
+
+TRIGGERED = {"stages": [{"drag_area": 0.1, "trigger_altitude": "7000 ft", "fill_constant": 4},
+                        {"drag_area": 0.3, "trigger_after": "4 s", "fill_constant": 2},
+                        {"drag_area": 1.0, "trigger_altitude": "5000 ft", "fill_constant": 2,
+                         "delays": ["0 s", "1 s"]}]}
+
+
+def test_the_triggers_read_in_si_and_write_back():
+    dep = _read(TRIGGERED).deployment
+    assert dep.stages[0].trigger_altitude == pytest.approx(7000 * 0.3048)
+    assert dep.stages[1].trigger_after == 4.0 and dep.stages[1].trigger_time is None
+    assert dep.nominal_starts() == [None, None, None]
+    for units in ("si", "us"):
+        again = scenario_from_dict(tomllib.loads(scenario_to_toml(_read(TRIGGERED), units)))
+        for a, b in zip(again.deployment.stages, dep.stages, strict=True):
+            for name in DeploymentStage.TRIGGERS:
+                assert getattr(a, name) == pytest.approx(getattr(b, name)), name
+    timed = DeploymentParameters.si([{"drag_area": 0.1, "trigger_time": 1.0, "fill_constant": 1},
+                                     {"drag_area": 1.0, "trigger_after": 2.5, "fill_constant": 1}])
+    assert timed.nominal_starts() == [1.0, 3.5]
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda d: d["stages"][1].update(trigger_time="3 s"),
+     r"deployment.stages\[1\].trigger = \{'trigger_time': 3.0, 'trigger_after': 4.0\} is not "
+     r"allowed: must be exactly one of trigger_time, trigger_after, trigger_altitude"),
+    (lambda d: d["stages"][1].pop("trigger_after"), r"stages\[1\].trigger = \{\} is not"),
+    (lambda d: d["stages"][0].update(trigger_after="1 s", trigger_altitude=None)
+     or d["stages"][0].pop("trigger_altitude"),
+     r"stages\[0\].trigger_after = 1.0 is not allowed: must be left out of the first stage"),
+    (lambda d: d["stages"][1].update(trigger_after="0 s"),
+     r"stages\[1\].trigger_after = '0 s' is not allowed: must be a finite number > 0"),
+    (lambda d: d["stages"][2].update(trigger_altitude=5000),
+     r"stages\[2\].trigger_altitude = 5000: a bare number has no unit"),
+    (lambda d: d["stages"][2].update(trigger_altitude="5 s"), r"s is not a unit of length"),
+    (lambda d: d["stages"][2].update(trigger_altitude="7000 ft"),
+     r"stages\[2\].trigger_altitude = 2133.6.* must be below the trigger altitude of stage 1"),
+    (lambda d: d["stages"][0].update(trigger_time="2 s", trigger_altitude=None)
+     or d["stages"][0].pop("trigger_altitude") or d["stages"][2].update(
+         trigger_time="5 s", trigger_altitude=None) or d["stages"][2].pop("trigger_altitude"),
+     r"stages\[2\].trigger_time = 5.0 is not allowed: must be after the start of stage 2 "
+     r"\(6 s from line stretch\)"),
+])
+def test_a_bad_trigger_is_refused_naming_the_stage_and_the_field(change, message):
+    section = copy.deepcopy(TRIGGERED)
+    change(section)
+    with pytest.raises(ConfigError, match=message):
+        _read(section)
+
+
+def test_a_stage_takes_exactly_one_trigger():
+    with pytest.raises(ParameterError, match="exactly one of trigger_time, trigger_after"):
+        DeploymentStage(drag_area=1.0, trigger_time="1 s", trigger_altitude="1 km",
+                        fill_constant=1.0)
+    with pytest.raises(ParameterError, match=r"deployment.trigger = \{\}"):
+        DeploymentStage.si(drag_area=1.0, fill_constant=1.0)
+    with pytest.raises(ChutedynError, match="bare number"):
+        DeploymentStage(drag_area=1.0, trigger_after=2.0, fill_constant=1.0)
+    assert DeploymentStage(drag_area=1.0, trigger_altitude="1 km",
+                           fill_constant=1.0).trigger_altitude == 1000.0

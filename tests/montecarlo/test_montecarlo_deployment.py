@@ -130,6 +130,24 @@ def test_the_sample_changes_the_deployment_section(study):
     assert sample_deployment(scenario, {"canopy_lag_1": 0.0}) is scenario
 
 
+def test_the_trigger_offset_shifts_the_times_after_the_first_stage_not_the_altitudes(study):
+    from chutedyn.model.params import DeploymentParameters
+
+    stages = [{"drag_area": 0.1, "trigger_altitude": 3000.0, "fill_constant": 4.0},
+              {"drag_area": 0.3, "trigger_after": 4.0, "fill_constant": 2.0},
+              {"drag_area": 0.6, "trigger_altitude": 2000.0, "fill_constant": 2.0},
+              {"drag_area": 1.0, "trigger_time": 30.0, "fill_constant": 2.0}]
+    scenario = study.scenario.replace(deployment=DeploymentParameters.si(stages))
+    got = sample_deployment(scenario, {"trigger_offset": 0.5}).deployment.stages
+    assert [s.trigger_altitude for s in got] == [3000.0, None, 2000.0, None]
+    assert [s.trigger_after for s in got] == [None, 4.5, None, None]
+    assert got[3].trigger_time == 30.5
+    with pytest.raises(ChutedynError, match=r"trigger_offset = -4 s is not allowed: it makes "
+                                            r"deployment.stages\[1\].trigger_after = 0.0, "
+                                            r"which must be a finite number > 0"):
+        sample_deployment(scenario, {"trigger_offset": -4.0})
+
+
 @pytest.mark.parametrize("inputs, message", [
     ({"missed_stages_1": 4.0}, "montecarlo.inputs.missed_stages_1 = 4 is not allowed: canopy "
                                "1 reaches 3 stages (0 ... 3)"),

@@ -61,7 +61,7 @@ DEPLOYMENT_KEYS = {
     "stages": ("-", "-", "an array of tables, >= 1", "the stages, each with the keys "
                "deployment.stages.*"),
     "stages.delays": ("-", "s", "one time >= 0 per canopy",
-                      "each canopy's start of the stage after its trigger time "
+                      "each canopy's start of the stage after its trigger "
                       "(default: all at once)"),
 }
 
@@ -470,7 +470,7 @@ def _deployment_toml(dep: DeploymentParameters, units: str) -> list[str]:
     lines.append("")
     for stage in dep.stages:
         lines += [f"[[{dep.SECTION}.stages]]", f"drag_area = {stage.drag_area:.10g}",
-                  f'trigger_time = "{stage.trigger_time:.10g} s"',
+                  _trigger_toml(stage, units),
                   f"fill_constant = {stage.fill_constant:.10g}",
                   f"exponent = {stage.exponent:.10g}"]
         if stage.delays is not None:
@@ -478,6 +478,15 @@ def _deployment_toml(dep: DeploymentParameters, units: str) -> list[str]:
                          + "]")
         lines.append("")
     return lines
+
+
+def _trigger_toml(stage: DeploymentStage, units: str) -> str:
+    """The TOML line of a deployment stage's trigger (the one of its three fields given)."""
+    if stage.trigger_altitude is not None:
+        altitude = format_si(stage.trigger_altitude, "length", units, digits=10)
+        return f'trigger_altitude = "{altitude}"'
+    name = "trigger_time" if stage.trigger_time is not None else "trigger_after"
+    return f'{name} = "{getattr(stage, name):.10g} s"'
 
 
 def describe_keys() -> str:

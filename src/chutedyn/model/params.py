@@ -1012,15 +1012,15 @@ class DeploymentStage(_Validated):
     drag_area: float = qfield("dimensionless", "positive", "(C_D S)_k / C_D S",
                               "drag area at the end of the stage, a fraction of the full")
     trigger_time: float | None = qfield("time", "nonnegative", "t_k",
-                                        "start of the stage from line stretch [s]; one "
-                                        "trigger per stage", default=None)
+                                        "start of the stage from line stretch (one trigger "
+                                        "per stage) [s]", default=None)
     trigger_after: float | None = qfield("time", "positive", "dt_k",
                                          "start of the stage after the canopy's start of "
-                                         "the stage before [s]; one trigger per stage",
+                                         "the stage before (one trigger per stage) [s]",
                                          default=None)
     trigger_altitude: float | None = qfield("length", "positive", "h_k",
-                                            "the capsule's altitude at which the stage "
-                                            "starts [m]; one trigger per stage",
+                                            "the capsule's altitude above the ground where "
+                                            "the stage starts (one trigger per stage) [m]",
                                             default=None)
     fill_constant: float = qfield("dimensionless", "nonnegative", "n",
                                   "fill constant: t_f = n D_0 / V at the stage's start")
@@ -1176,8 +1176,8 @@ class DeploymentParameters:
         sec, stages = self.SECTION, self.stages
         if stages[0].trigger_after is not None:
             raise ParameterError(sec, "stages[0].trigger_after", stages[0].trigger_after,
-                                 "left out: the first stage has no stage before it to count "
-                                 "from (trigger_time or trigger_altitude)")
+                                 "left out of the first stage, which has no stage before it "
+                                 "to count from (give trigger_time or trigger_altitude)")
         starts = self.nominal_starts()
         for k in range(1, len(stages)):
             known = [j for j in range(k) if starts[j] is not None]

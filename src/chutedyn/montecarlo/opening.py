@@ -139,18 +139,23 @@ def sample_deployment(scenario, inputs: dict):
         raise ChutedynError(f"no canopy opens: {_key('missed_stages_1')} ... "
                             f"{_key(f'missed_stages_{n}')} = {missed.tolist()} leave every "
                             "canopy packed")
+    where = ""
     try:
-        stages = tuple(DeploymentStage.si(
-            drag_area=s.drag_area, **_shifted_trigger(s, offset if j else 0.0),
-            fill_constant=s.fill_constant * scale, exponent=s.exponent,
-            delays=tuple(lags + (0.0 if s.delays is None else np.asarray(s.delays))))
-            for j, s in enumerate(dep.stages))
+        stages = []
+        for j, s in enumerate(dep.stages):
+            where = f"stages[{j}]."
+            stages.append(DeploymentStage.si(
+                drag_area=s.drag_area, **_shifted_trigger(s, offset if j else 0.0),
+                fill_constant=s.fill_constant * scale, exponent=s.exponent,
+                delays=tuple(lags + (0.0 if s.delays is None else np.asarray(s.delays)))))
+        where = ""
         shifted = DeploymentParameters.si(stages, dep.nominal_diameter,
                                           tuple(int(m) for m in opened),
                                           _skipped(skip, dep, opened))
     except ParameterError as exc:
-        raise ChutedynError(f"{_key('trigger_offset')} = {offset:g} s is not allowed: with "
-                            f"it, {exc}") from None
+        raise ChutedynError(f"{_key('trigger_offset')} = {offset:g} s is not allowed: it "
+                            f"makes {exc.section}.{where}{exc.key} = {exc.value!r}, which "
+                            f"must be {exc.allowed}") from None
     return scenario.replace(deployment=shifted)
 
 

@@ -343,6 +343,7 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
             row[ph.S_DIST] = stage.fill_constant * diameter
         _skips(table[i], dep, i, diameter)
         starts = table[i, :opened[i], ph.S_START]
+        starts = starts[starts < math.inf]  # those an altitude does not wait on
         if np.any(np.diff(starts) <= 0.0):
             raise ConfigError(f"{scenario.name or 'scenario'}: deployment: canopy {i + 1}'s "
                               f"stages start at {', '.join(f'{t:g}' for t in starts)} s with "
