@@ -88,6 +88,11 @@ def test_an_altitude_reached_before_the_stage_before_starts_with_it():
     assert np.all(np.isnan(run.loads.peak[:, 1])) and np.all(run.loads.peak[:, 2] > 0.0)
     assert run.series["CDS_frac_1"][-1] == 1.0
     assert np.all(run.series["CDS_frac_1"] <= 1.0)
+    # a time that comes before an altitude-triggered stage before it: it starts with it
+    waits = _fly(_case_a(_reefed(), {**middle, "trigger_time": None, "trigger_altitude":
+                                     5800 * FT}, _open(trigger_time=0.2)), 3.0)
+    start = waits.loads.start
+    assert start[0, 1] > 0.2 and np.all(start[:, 2] == start[0, 1])
     # an altitude above the start: the stage starts at line stretch
     high = _fly(_case_a(_reefed(trigger_altitude=7000 * FT), _open(trigger_after=2.0)), 3.0)
     np.testing.assert_array_equal(high.loads.start, [[0.0, 2.0]] * 2)

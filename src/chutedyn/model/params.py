@@ -1072,7 +1072,7 @@ class DeploymentParameters:
     """The canopies' deployment from line stretch; optional section [deployment].
 
     Each canopy goes through the same ``stages`` (reefed stages, then full open), each
-    from its trigger time (plus the canopy's delay, if the stage gives one); the drag
+    from its trigger (plus the canopy's delay, if the stage gives one); the drag
     area (and so the axial and normal force) and the entrapped air grow as
     :class:`DeploymentStage` says. Flown by the multibody model from the start of a run
     (docs/deployment.md).
@@ -1080,7 +1080,9 @@ class DeploymentParameters:
     Attributes
     ----------
     stages : tuple of DeploymentStage
-        At least one; trigger times increasing, drag areas increasing, the last 1 (full).
+        At least one; drag areas increasing, the last 1 (full); the starts from line
+        stretch that the triggers give (:meth:`nominal_starts`) increasing, and the
+        trigger altitudes decreasing; the first stage's trigger not ``trigger_after``.
     nominal_diameter : float or None
         ``D_0`` of the fill time [m]; ``None``: that of the reference area,
         ``sqrt(4 S / pi)``. Given as a quantity (``"18 ft"``).

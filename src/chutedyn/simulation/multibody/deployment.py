@@ -8,7 +8,10 @@ integrates from event to event (each stage's start and each fill's end, where th
 area or its rate jumps), and at each start sets the stage's fill time from the canopy's
 airspeed there and its start fraction from the drag area there. The compiled
 integrator (:func:`.physics.integrate`) flies each segment; the run's outputs are the
-segments' joined, on the one output grid.
+segments' joined, on the one output grid. A stage that the capsule's altitude triggers
+(``trigger_altitude``) starts where the integrator's event finds that altitude: the
+segment is flown with the event :func:`.physics.ground` set to it (``P_EVENT_H``), and
+flown again to the time found, as a stage triggered at that time is.
 
 :class:`DeploymentLoads` gives the riser loads of the run per canopy and stage: the peak
 tension, the opening-load factor (peak over the steady tension of the open cluster's
@@ -114,6 +117,13 @@ def _next_event(P, t: float, t_end: float) -> float:
 def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     """Fly ``model`` (with a schedule) from ``y0`` at ``t = 0`` to ``t_end`` [s] or the
     ground, segment by segment (module docstring).
+
+    Each segment ends at the next stage start or fill end; while a trigger altitude is
+    still to come, the segment is flown first with the capsule's event at that altitude
+    (``P[P_EVENT_H]``), and where the event comes first, the crossing time is the start
+    of the stage (:func:`.model.trigger_starts`, for every canopy, with its delay) and
+    the segment is flown again to it with the event at the ground (``P_EVENT_H = 0``), so
+    that the run is the one with the stage triggered at that time.
 
     Returns
     -------
