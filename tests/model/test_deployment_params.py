@@ -155,3 +155,28 @@ def test_a_stage_takes_exactly_one_trigger():
         DeploymentStage(drag_area=1.0, trigger_after=2.0, fill_constant=1.0)
     assert DeploymentStage(drag_area=1.0, trigger_altitude="1 km",
                            fill_constant=1.0).trigger_altitude == 1000.0
+
+
+def test_the_first_stage_reads_writes_back_and_is_checked():
+    section = copy.deepcopy(SECTION)
+    section.update(first_stage=2, skipped_stages=None)
+    section.pop("skipped_stages")
+    scenario = _read(section)
+    assert scenario.deployment.first_stage == 2 and _read(SECTION).deployment.first_stage == 1
+    again = scenario_from_dict(tomllib.loads(scenario_to_toml(scenario, "si")))
+    assert again.deployment.first_stage == 2
+    assert "first_stage" not in scenario_to_toml(_read(SECTION))
+    with pytest.raises(ConfigError, match=r"first_stage = 3 is not allowed: must be a stage "
+                                          r"number in 1 \.\.\. 2"):
+        _read({**section, "first_stage": 3})
+    with pytest.raises(ConfigError, match=r"skipped_stages\[0\] = \[1\] is not allowed: must "
+                                          r"be without stage 1 in a run from stage 2"):
+        _read({**section, "skipped_stages": [[1], []]})
+    waits = copy.deepcopy(TRIGGERED)
+    waits["stages"][2].update(trigger_time="20 s", trigger_altitude=None)
+    waits["stages"][2].pop("trigger_altitude")
+    assert _read(waits).deployment.first_stage == 1
+    with pytest.raises(ConfigError, match=r"stages\[2\].trigger_time = 20.0 is not allowed: "
+                                          r"must be trigger_after or trigger_altitude in a run "
+                                          r"from stage 2"):
+        _read({**waits, "first_stage": 2})

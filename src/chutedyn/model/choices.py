@@ -23,8 +23,10 @@ DEFAULT_CAPSULE = "particle"
 DENSITY_MODELS = ("constant", "us1976")
 
 #: Where a multibody run starts (:func:`chutedyn.simulate`'s ``start``): the open cluster's
-#: trim configuration, or that configuration at line stretch (docs/deployment.md).
-STARTS = ("trim", "line-stretch")
+#: trim configuration, that configuration at line stretch, or the steady descent reefed at
+#: the stage before the [deployment] section's ``first_stage``, at that stage's start
+#: (docs/deployment.md).
+STARTS = ("trim", "line-stretch", "stage")
 
 #: Where a run stops unless told otherwise (:func:`chutedyn.simulate`'s ``until``, else a
 #: time in s): where the capsule reaches the ground.

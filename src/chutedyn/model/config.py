@@ -58,6 +58,9 @@ DEPLOYMENT_KEYS = {
     "skipped_stages": ("-", "-", "one list per canopy of increasing stage numbers in 1 ... "
                        "stages - 1", "stages each canopy skips (its reefing fails: it fills "
                        "straight on to the next stage's drag area); default none"),
+    "first_stage": ("-", "-", "a stage number in 1 ... stages",
+                    "the stage a run from a stage (start 'stage', --from stage) begins at, "
+                    "reefed at the stage before; default 1"),
     "stages": ("-", "-", "an array of tables, >= 1", "the stages, each with the keys "
                "deployment.stages.*"),
     "stages.delays": ("-", "s", "one time >= 0 per canopy",
@@ -340,7 +343,7 @@ def deployment_from_dict(table, source: str) -> DeploymentParameters:
         diameter = _quantity(source, f"{sec}.nominal_diameter", diameter, "length")
     return _checked(source, sec, table, lambda: DeploymentParameters.si(
         stages, nominal_diameter=diameter, opened_stages=table.get("opened_stages"),
-        skipped_stages=table.get("skipped_stages")))
+        skipped_stages=table.get("skipped_stages"), first_stage=table.get("first_stage", 1)))
 
 
 def _checked(source: str, sec: str, table: dict, make):
@@ -467,6 +470,8 @@ def _deployment_toml(dep: DeploymentParameters, units: str) -> list[str]:
         lines.append(f"opened_stages = {list(dep.opened_stages)}")
     if dep.skipped_stages is not None:
         lines.append(f"skipped_stages = {[list(row) for row in dep.skipped_stages]}")
+    if dep.first_stage != 1:
+        lines.append(f"first_stage = {dep.first_stage}")
     lines.append("")
     for stage in dep.stages:
         lines += [f"[[{dep.SECTION}.stages]]", f"drag_area = {stage.drag_area:.10g}",

@@ -1095,6 +1095,12 @@ class DeploymentParameters:
         fills at the skipped stage's start straight on to the drag area of the next stage
         it does not skip, and holds it through that stage (:meth:`skip_targets`,
         docs/deployment.md, "A skipped stage"). ``None``: no canopy skips a stage.
+    first_stage : int
+        The stage (1-based) at whose start a run from a stage begins (``start="stage"``
+        of :func:`chutedyn.simulate`), from the steady descent reefed at the stage before;
+        1 (the default): the stages from line stretch. The stages before it are flown
+        before the run, and its time triggers and those after count from its start
+        (docs/deployment.md, "Starting at a stage").
     """
 
     SECTION = "deployment"
@@ -1103,6 +1109,7 @@ class DeploymentParameters:
     nominal_diameter: float | None = None
     opened_stages: tuple | None = None
     skipped_stages: tuple | None = None
+    first_stage: int = 1
 
     def __post_init__(self):
         if self.nominal_diameter is not None:
@@ -1116,7 +1123,8 @@ class DeploymentParameters:
 
     @classmethod
     def si(cls, stages, nominal_diameter: float | None = None,
-           opened_stages=None, skipped_stages=None) -> DeploymentParameters:
+           opened_stages=None, skipped_stages=None, first_stage: int = 1
+           ) -> DeploymentParameters:
         """The section from SI numbers, checked as the constructor checks its values.
 
         Parameters
@@ -1129,12 +1137,14 @@ class DeploymentParameters:
             Stages each canopy goes through.
         skipped_stages : sequence of sequence of int or None
             Stages each canopy skips (1-based).
+        first_stage : int
+            The stage (1-based) a run from a stage begins at.
         """
         new = object.__new__(cls)
         new.__dict__.update(stages=tuple(
             s if isinstance(s, DeploymentStage) else DeploymentStage.si(**s) for s in stages),
             nominal_diameter=nominal_diameter, opened_stages=opened_stages,
-            skipped_stages=skipped_stages)
+            skipped_stages=skipped_stages, first_stage=first_stage)
         new._check()
         return new
 
@@ -1169,6 +1179,33 @@ class DeploymentParameters:
             object.__setattr__(self, "opened_stages", tuple(int(m) for m in opened))
         if self.skipped_stages is not None:
             self._check_skipped()
+        self._check_first_stage()
+
+    def _check_first_stage(self) -> None:
+        """Check and store :attr:`first_stage`: a stage number; after a stage that an
+        altitude triggers, no time from line stretch; no canopy skipping the stage before
+        it (the run starts from the steady descent reefed there)."""
+        sec, first, k = self.SECTION, self.first_stage, len(self.stages)
+        if isinstance(first, bool) or not (isinstance(first, int | float) and first == int(first)
+                                           and 1 <= first <= k):
+            raise ParameterError(sec, "first_stage", first, f"a stage number in 1 ... {k}")
+        first = int(first)
+        object.__setattr__(self, "first_stage", first)
+        if first == 1:
+            return
+        if self.nominal_starts()[first - 1] is None:
+            for j in range(first, k):
+                if self.stages[j].trigger_time is not None:
+                    raise ParameterError(
+                        sec, f"stages[{j}].trigger_time", self.stages[j].trigger_time,
+                        f"trigger_after or trigger_altitude in a run from stage {first} "
+                        "(first_stage), whose start from line stretch waits on an altitude")
+        for i, row in enumerate(self.skipped_stages or ()):
+            if first - 1 in row:
+                raise ParameterError(sec, f"skipped_stages[{i}]", list(row),
+                                     f"without stage {first - 1} in a run from stage {first} "
+                                     f"(first_stage), which starts reefed at stage "
+                                     f"{first - 1}")
 
     def _check_triggers(self) -> None:
         """Refuse triggers that put a stage at or before the one before it whatever the

@@ -72,6 +72,10 @@ from chutedyn.simulation.multibody.model import build_model
 from chutedyn.simulation.multibody.outputs import attitude_to_motion, plane_angles, swing_angle
 from chutedyn.simulation.multibody.simulate import fly
 
+#: The starts of a runner (:data:`chutedyn.model.choices.STARTS` but a run from a stage,
+#: which :func:`chutedyn.simulate` flies).
+RUNNER_STARTS = tuple(s for s in STARTS if s != "stage")
+
 INPUTS = {
     "altitude": Quantity("length", "altitude of the system's mass centre B* at t = 0",
                          "positive"),
@@ -310,9 +314,9 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
     ChutedynError
         On another ``start``.
     """
-    if start not in STARTS:
+    if start not in RUNNER_STARTS:
         raise ChutedynError(f"start = {start!r} is not allowed: must be one of "
-                            f"{', '.join(map(repr, STARTS))}")
+                            f"{', '.join(map(repr, RUNNER_STARTS))}")
     solver = (SOLVER if solver is None else solver).for_model("multibody")
     rigid, deploys = options.capsule == "rigid", start == "line-stretch"
     outputs = ({**OUTPUTS, "peak_riser_tension": PEAK_WITH_OPENING, **opening.OUTPUTS}

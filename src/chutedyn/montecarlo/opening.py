@@ -151,7 +151,7 @@ def sample_deployment(scenario, inputs: dict):
         where = ""
         shifted = DeploymentParameters.si(stages, dep.nominal_diameter,
                                           tuple(int(m) for m in opened),
-                                          _skipped(skip, dep, opened))
+                                          _skipped(skip, dep, opened), dep.first_stage)
     except ParameterError as exc:
         raise ChutedynError(f"{_key('trigger_offset')} = {offset:g} s is not allowed: it "
                             f"makes {exc.section}.{where}{exc.key} = {exc.value!r}, which "

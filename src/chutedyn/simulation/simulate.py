@@ -132,11 +132,12 @@ def simulate(scenario: Scenario, model: str = "dumbbell", *,
         Capsule, aerodynamics, density, wind; default ``ModelOptions()``.
     solver : SolverOptions, optional
         Tolerances, output spacing, ...; ``None`` settings take the model's defaults.
-    start : {"trim", "line-stretch"}
-        The multibody model's starting configuration: the open cluster's trim, or that
-        configuration at line stretch (risers taut and unloaded;
-        :func:`chutedyn.simulation.multibody.simulate.fly`). A scenario's [deployment]
-        section is flown by the multibody model alone (docs/deployment.md).
+    start : {"trim", "line-stretch", "stage"}
+        The multibody model's starting configuration: the open cluster's trim, that
+        configuration at line stretch (risers taut and unloaded), or the steady descent
+        reefed at the stage before the [deployment] section's ``first_stage``, at that
+        stage's start (:func:`chutedyn.simulation.multibody.simulate.fly`). A scenario's
+        [deployment] section is flown by the multibody model alone (docs/deployment.md).
 
     Returns
     -------

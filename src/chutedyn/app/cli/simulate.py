@@ -115,7 +115,9 @@ def register(sub):
     p.add_argument("--from", dest="start", choices=STARTS, default=STARTS[0],
                    help="the multibody model's start: the open cluster's trim, or its "
                         "configuration at line stretch, risers taut and unloaded; a "
-                        "[deployment] section's stages start at t = 0 (docs/deployment.md; "
+                        "[deployment] section's stages start at t = 0; 'stage': the steady "
+                        "descent reefed at the stage before the section's first_stage, "
+                        "at that stage's start (docs/deployment.md; "
                         f"default: {STARTS[0]})")
     p.add_argument("--speed0", metavar="SPEED",
                    help="descent speed of B* through the air at t = 0, with its unit, e.g. "

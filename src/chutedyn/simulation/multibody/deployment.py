@@ -32,7 +32,7 @@ from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.opening_load import ballistic_mass_ratio, opening_load_factor
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.interpreted import python_version
-from chutedyn.simulation.multibody.model import trigger_starts
+from chutedyn.simulation.multibody.model import first_index, trigger_starts
 
 #: :func:`.physics.area_fraction` interpreted (a few calls per event).
 _area_fraction = python_version(ph.area_fraction)
@@ -181,12 +181,13 @@ def _segment(y, M, t0: float, t1: float, solver, ground: bool, counts):
 
 
 def _altitude_triggers(model) -> dict:
-    """``{stage index: trigger altitude [m]}`` of the stages that some canopy reaches and
-    an altitude triggers, highest first (the order the capsule reaches them)."""
+    """``{stage index: trigger altitude [m]}`` of the stages that some canopy reaches in
+    the run (after the stage a run from a stage begins at) and an altitude triggers,
+    highest first (the order the capsule reaches them)."""
     dep = model.scenario.deployment
-    reached = max(dep.opened_stages or (len(dep.stages),))
+    reached, first = max(dep.opened_stages or (len(dep.stages),)), first_index(dep)
     return {k: s.trigger_altitude for k, s in enumerate(dep.stages[:reached])
-            if s.trigger_altitude is not None}
+            if s.trigger_altitude is not None and k > first}
 
 
 def _cross(altitudes: dict, crossings: dict, t: float, y) -> None:

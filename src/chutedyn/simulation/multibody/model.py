@@ -160,6 +160,19 @@ class MultibodyModel:
         """Whether the model flies a deployment schedule ([deployment], :func:`schedule`)."""
         return self.P[ph.P_NSTAGE] > 0
 
+    def steady_model(self) -> MultibodyModel:
+        """The model of the steady descent a run starts from, its trim: the open canopies
+        (:meth:`without_deployment`), or in a run from stage ``K`` (the [deployment]
+        section's ``first_stage``) the schedule without the stages from ``K`` on, which
+        holds each canopy at its drag area of stage ``K - 1``."""
+        dep = self.scenario.deployment
+        first = -1 if dep is None else first_index(dep)
+        if first < 0:
+            return self.without_deployment()
+        P = self.P.copy()
+        P[ph.NP:].reshape(self.n, len(dep.stages), ph.NS)[:, first:, ph.S_START] = math.inf
+        return copy_with(self, {"P": P})
+
     def without_deployment(self) -> MultibodyModel:
         """A copy with the canopies open from the start (no deployment schedule): the
         model of the trim and of the descent after the last stage."""
@@ -342,13 +355,22 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
             row[ph.S_TO], row[ph.S_EXP] = stage.drag_area, stage.exponent
             row[ph.S_DIST] = stage.fill_constant * diameter
         _skips(table[i], dep, i, diameter)
+        past = table[i, :max(first_index(dep), 0)]  # held at their end from the run's start
+        past[:, ph.S_FILL], past[:, ph.S_FROM] = 0.0, past[:, ph.S_TO]
         starts = table[i, :opened[i], ph.S_START]
+        starts = starts[max(first_index(dep), 0):]
         starts = starts[starts < math.inf]  # those an altitude does not wait on
         if np.any(np.diff(starts) <= 0.0):
             raise ConfigError(f"{scenario.name or 'scenario'}: deployment: canopy {i + 1}'s "
                               f"stages start at {', '.join(f'{t:g}' for t in starts)} s with "
                               "their delays; each must start after the one before")
     return table.ravel()
+
+
+def first_index(dep) -> int:
+    """The index (0-based) of the stage at whose start a run from a stage begins
+    (``first_stage`` of the [deployment] section ``dep``), or -1: from line stretch."""
+    return dep.first_stage - 1 if dep.first_stage > 1 else -1
 
 
 def trigger_starts(dep, n: int, crossings: dict) -> np.ndarray:
@@ -358,21 +380,29 @@ def trigger_starts(dep, n: int, crossings: dict) -> np.ndarray:
     ``trigger_altitude`` (``crossings``: stage index -> that time [s]), plus the canopy's
     delay, and no earlier than its start of the stage before; ``inf`` for a stage the
     canopy does not reach (``opened_stages``) or one that waits on an altitude not yet
-    reached (and the stages after it)."""
+    reached (and the stages after it). In a run from stage ``K`` (``first_stage``) the
+    stages before it start at 0 (flown before the run), stage ``K`` at 0 plus the delay,
+    and the time triggers after it count from its start from line stretch
+    (:meth:`~chutedyn.model.params.DeploymentParameters.nominal_starts`)."""
     opened = dep.opened_stages or (len(dep.stages),) * n
+    first = first_index(dep)
+    shift = dep.nominal_starts()[first] if first >= 0 else 0.0
     starts = np.full((n, len(dep.stages)), math.inf)
     for i in range(n):
         before, waited = -math.inf, False
         for k, stage in enumerate(dep.stages[:opened[i]]):
-            if stage.trigger_time is not None:
-                start = stage.trigger_time
+            if k <= first:  # flown before the run, or started at its t = 0
+                start = 0.0
+            elif stage.trigger_time is not None:
+                start = stage.trigger_time - shift
             elif stage.trigger_after is not None:
                 start = before + stage.trigger_after
             else:
                 start, waited = crossings.get(k, math.inf), True
             if not start < math.inf:
                 break
-            start += stage.delays[i] if stage.delays is not None else 0.0
+            if k >= first:
+                start += stage.delays[i] if stage.delays is not None else 0.0
             if waited:  # after an altitude: the triggers alone do not keep the order
                 start = max(start, before)
             starts[i, k] = before = start

@@ -116,7 +116,8 @@ def prepare(scenario: Scenario, options: ModelOptions | None, initial: InitialCo
             compiled_trim: bool = False, start: str = "trim"):
     """Build, trim and place the model: ``(trim, y0)`` (``compiled_trim``:
     :func:`.trim.solve_trim`'s compiled solver; ``start``: :func:`fly`'s). The trim is
-    the open canopies' (:meth:`.model.MultibodyModel.without_deployment`)."""
+    the open canopies', or in a run from a stage the canopies' reefed at the stage before
+    (:meth:`.model.MultibodyModel.steady_model`)."""
     return _prepared(scenario, options, initial, compiled_trim, start)[1:]
 
 
@@ -125,14 +126,30 @@ def _prepared(scenario, options, initial, compiled_trim, start):
     if start not in STARTS:
         raise ChutedynError(f"start = {start!r} is not allowed: must be one of "
                             f"{', '.join(map(repr, STARTS))}")
+    _check_first_stage(scenario, start)
     l_max = scenario.system.riser_length * 3
     model = build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
-    trim = solve_trim(model.without_deployment(), initial.altitude, compiled=compiled_trim)
+    trim = solve_trim(model.steady_model(), initial.altitude, compiled=compiled_trim)
     placed = at_line_stretch(trim) if start == "line-stretch" else trim
     y0 = initial_state(placed, altitude=initial.altitude, theta=initial.theta,
                        theta_dot=initial.theta_dot, velocity=initial.velocity,
                        cross_rate=initial.cross_rate)
     return copy_with(trim.model, {"P": model.P}), trim, y0
+
+
+def _check_first_stage(scenario: Scenario, start: str) -> None:
+    """Refuse a run from a stage without a [deployment] ``first_stage`` after the first,
+    and such a ``first_stage`` with another start (ChutedynError)."""
+    dep = scenario.deployment
+    first = 1 if dep is None else dep.first_stage
+    if start == "stage" and first == 1:
+        raise ChutedynError("start = 'stage' is not allowed without a [deployment] section "
+                            "whose first_stage is 2 or more (the stage the run begins at; "
+                            "stage 1 begins at line stretch: start = 'line-stretch')")
+    if start != "stage" and first > 1:
+        raise ChutedynError(f"deployment.first_stage = {first} is not allowed with start = "
+                            f"{start!r}: it is the stage a run from a stage begins at "
+                            "(start = 'stage', --from stage); 1 for the other starts")
 
 
 def fly(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
@@ -149,11 +166,13 @@ def fly(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
     initial : InitialCondition
     until : "ground" or float
         Stop at ground contact, or at this time [s].
-    start : {"trim", "line-stretch"}
+    start : {"trim", "line-stretch", "stage"}
         The open cluster's trim configuration (Sec. IV.B), or that configuration at line
-        stretch, each riser taut at its unstretched length (:func:`.trim.at_line_stretch`);
-        either placed and perturbed by ``initial``. A [deployment] section's stages start
-        at ``t = 0`` from either (docs/deployment.md).
+        stretch, each riser taut at its unstretched length (:func:`.trim.at_line_stretch`),
+        or the steady descent of the cluster reefed at the stage before the [deployment]
+        section's ``first_stage``, at that stage's start; each placed and perturbed by
+        ``initial``. A [deployment] section's stages start at ``t = 0`` from the first two,
+        from ``first_stage`` on from the third (docs/deployment.md).
 
     Returns
     -------

@@ -47,7 +47,9 @@ from chutedyn.simulation.multibody.physics import (
     P_K,
     P_ML,
     P_N,
+    P_NSTAGE,
     P_RIGID,
+    area_fraction,
     canopy_mass,
     evaluate,
 )
@@ -283,6 +285,16 @@ def glide_guesses(model: MultibodyModel) -> list[float]:
 #: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
 #: a single run then compiles nothing more (the compiled solver costs about 12 s cold).
 _gauss_newton_interpreted = python_version(gauss_newton, {evaluate: evaluate})
+_area_fraction = python_version(area_fraction)
+
+
+def _steady_fraction(model: MultibodyModel) -> float:
+    """The canopies' mean drag area at ``t = inf`` as a fraction of the full
+    (:func:`.physics.area_fraction`): that of the steady descent of a model whose schedule
+    holds them reefed (:meth:`.model.MultibodyModel.steady_model`)."""
+    stages = int(model.P[P_NSTAGE])
+    return sum(_area_fraction(math.inf, model.P, i, stages)[0]
+               for i in range(model.n)) / model.n
 
 
 def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
@@ -315,11 +327,12 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     tension = model.total_weight / (n * math.cos(model.flyout))
     M = model.compiled
     best = None
+    area = sysp.reference_area * (_steady_fraction(model) if model.deployed else 1.0)
     for glide in glide_guesses(model):
         c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
         c_a = c_a * model.efficiency  # the cluster's drag loss
         # each riser carries the weight's share along its flyout angle
-        speed = float(equilibrium_airspeed(model.total_weight, rho, sysp.reference_area,
+        speed = float(equilibrium_airspeed(model.total_weight, rho, area,
                                            c_a * math.cos(model.flyout), n))
         x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
                              model.canopy_offsets.ravel(),
