@@ -57,3 +57,35 @@ def test_a_deployment_flies_with_the_apparent_mass(cli, tmp_path):
         assert code == 0, err
         peaks.append(json.loads(text)["loads"]["peak"]["value"][0][1])
     assert peaks[1] > 1.03 * peaks[0]
+
+
+def test_an_altitude_trigger_and_a_run_from_a_stage(cli, tmp_path):
+    """Case a's mains reefed at 10 %, 30 % 3 s after, full open where the capsule falls to
+    5,000 ft (canopy 2 0.5 s late); then the same from the full-open stage (--from stage)."""
+    scenario = preset("a")
+    dep = DeploymentParameters(stages=(
+        DeploymentStage(drag_area=0.1, trigger_time="0 s", fill_constant=4.0),
+        DeploymentStage(drag_area=0.3, trigger_after="3 s", fill_constant=2.0),
+        DeploymentStage(drag_area=1.0, trigger_altitude="5000 ft", fill_constant=2.0,
+                        exponent=2.0, delays=("0 s", "0.5 s"))))
+    scenario = scenario.replace(aero=scenario.aero.replace(damping_total="3.0 s/rad"),
+                                deployment=dep)
+    config, out = tmp_path / "alt.toml", tmp_path / "run.csv"
+    config.write_text(scenario_to_toml(scenario))
+    code, text, err = cli("simulate", str(config), "--model", "multibody", "--until", "12",
+                          "--from", "line-stretch", "--speed0", "150 ft/s", "--altitude",
+                          "6000 ft", "--out", str(out), "--format", "json")
+    assert code == 0, err
+    start = json.loads(text)["loads"]["start"]["value"]
+    assert start[0][1] == 3.0 and 3.0 < start[0][2] < 12.0
+    assert start[1][2] == start[0][2] + 0.5
+    config.write_text(scenario_to_toml(scenario.replace(
+        deployment=DeploymentParameters(stages=dep.stages, first_stage=3))))
+    code, text, err = cli("simulate", str(config), "--model", "multibody", "--until", "6",
+                          "--from", "stage", "--altitude", "5000 ft", "--out", str(out),
+                          "--format", "json")
+    assert code == 0, err
+    assert json.loads(text)["loads"]["start"]["value"] == [[0.0, 0.0, 0.0], [0.0, 0.0, 0.5]]
+    code, _, err = cli("simulate", str(config), "--model", "multibody", "--until", "6",
+                       "--from", "line-stretch", "--out", str(out))
+    assert code == 2 and "first_stage = 3 is not allowed with start = 'line-stretch'" in err
