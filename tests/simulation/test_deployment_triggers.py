@@ -116,3 +116,17 @@ def test_a_schedule_without_altitudes_flies_without_the_altitude_event():
     assert run.model.P[ph.P_EVENT_H] == 0.0 and run.loads.start[0, 1] == 1.0
     assert DeploymentStage.si(drag_area=1.0, trigger_altitude=1000.0, fill_constant=1.0) \
         .trigger_altitude == 1000.0
+
+
+def test_a_canopy_skipping_into_an_altitude_stage_holds_it_from_its_fill_end():
+    """Canopy 1 skips stage 1 and fills to stage 2's drag area; stage 2 comes by altitude
+    before that fill ends: canopy 1 holds it from the fill's end, and stage 3, 3 s after
+    stage 2, counts from the trigger for both canopies (docs/deployment.md)."""
+    scenario = _case_a(_reefed(), {"drag_area": 0.3, "fill_constant": 2.0,
+                                   "trigger_altitude": 5850 * FT},
+                       _open(trigger_after=3.0), skipped_stages=((1,), ()))
+    loads = _fly(scenario, 5.0).loads
+    crossing = loads.start[1, 1]
+    assert 0.0 < crossing < loads.fill_time[0, 0]
+    assert loads.start[0, 1] == loads.fill_time[0, 0] and loads.fill_time[0, 1] == 0.0
+    np.testing.assert_array_equal(loads.start[:, 2], crossing + 3.0)

@@ -119,11 +119,12 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     ground, segment by segment (module docstring).
 
     Each segment ends at the next stage start or fill end; while a trigger altitude is
-    still to come, the segment is flown first with the capsule's event at that altitude
-    (``P[P_EVENT_H]``), and where the event comes first, the crossing time is the start
-    of the stage (:func:`.model.trigger_starts`, for every canopy, with its delay) and
-    the segment is flown again to it with the event at the ground (``P_EVENT_H = 0``), so
-    that the run is the one with the stage triggered at that time.
+    still to come, the segment is flown with the capsule's event at that altitude
+    (``P[P_EVENT_H]``; the event does not change the steps), and where the event comes
+    first, the crossing time is the start of the stage (:func:`.model.trigger_starts`,
+    for every canopy, with its delay) and the segment is flown again to it with the event
+    at the ground (``P_EVENT_H = 0``), so that the run is the one with the stage
+    triggered at that time.
 
     Returns
     -------
@@ -148,15 +149,16 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
         _start_stages(P, t0, y, model)
         t1 = _next_event(P, t0, t_end)
         waiting = [k for k in altitudes if k not in crossings]
-        if waiting:  # stop where the capsule reaches the next trigger altitude
-            P[ph.P_EVENT_H] = altitudes[waiting[0]]
-            _, _, status, t_stop, _, cnt = _segment(y, M, t0, t1, solver, True, counts)
-            P[ph.P_EVENT_H] = 0.0
-            counts += cnt
-            if status == 1:  # flown again to that time, as a stage triggered at it is
-                crossings[waiting[0]] = t1 = float(t_stop)
-                _place_starts(P, model, crossings)
-        t, Y, status, t_stop, peak, cnt = _segment(y, M, t0, t1, solver, ground, counts)
+        # the event at the next trigger altitude (0: the ground's)
+        P[ph.P_EVENT_H] = altitudes[waiting[0]] if waiting else 0.0
+        flown = _segment(y, M, t0, t1, solver, ground or bool(waiting), counts)
+        P[ph.P_EVENT_H] = 0.0
+        if waiting and flown[2] == 1:  # flown again to it, as a stage triggered then is
+            counts += flown[5]
+            crossings[waiting[0]] = t1 = float(flown[3])
+            _place_starts(P, model, crossings)
+            flown = _segment(y, M, t0, t1, solver, ground, counts)
+        t, Y, status, t_stop, peak, cnt = flown
         counts += cnt
         segments.append((t0, float(t_stop), peak))
         first = not times
