@@ -151,6 +151,11 @@ def test_a_stage_takes_exactly_one_trigger():
                         fill_constant=1.0)
     with pytest.raises(ParameterError, match=r"deployment.trigger = \{\}"):
         DeploymentStage.si(drag_area=1.0, fill_constant=1.0)
+    with pytest.raises(ParameterError, match=r"deployment.stages\[1\].trigger = "
+                                             r"\{'trigger_time': 1.0, 'trigger_after': 2.0\}"):
+        DeploymentParameters.si([{"drag_area": 0.5, "trigger_time": 0.0, "fill_constant": 1},
+                                 {"drag_area": 1.0, "trigger_time": 1.0, "trigger_after": 2.0,
+                                  "fill_constant": 1}])
     with pytest.raises(ChutedynError, match="bare number"):
         DeploymentStage(drag_area=1.0, trigger_after=2.0, fill_constant=1.0)
     assert DeploymentStage(drag_area=1.0, trigger_altitude="1 km",

@@ -1055,6 +1055,18 @@ class DeploymentStage(_Validated):
                 for i, d in enumerate(self.delays)))
 
 
+def _stage_si(k: int, stage):
+    """``stage`` itself, or the :class:`DeploymentStage` of its SI keyword arguments, its
+    ParameterError naming the stage ``stages[k]``."""
+    if isinstance(stage, DeploymentStage):
+        return stage
+    try:
+        return DeploymentStage.si(**stage)
+    except ParameterError as exc:
+        raise ParameterError(exc.section, f"stages[{k}].{exc.key}", exc.value,
+                             exc.allowed) from None
+
+
 def _delays_in_si(delays):
     """The SI values [s] of a stage's per-canopy delays given as quantities."""
     from chutedyn.base.units import checked_quantity
@@ -1141,10 +1153,9 @@ class DeploymentParameters:
             The stage (1-based) a run from a stage begins at.
         """
         new = object.__new__(cls)
-        new.__dict__.update(stages=tuple(
-            s if isinstance(s, DeploymentStage) else DeploymentStage.si(**s) for s in stages),
-            nominal_diameter=nominal_diameter, opened_stages=opened_stages,
-            skipped_stages=skipped_stages, first_stage=first_stage)
+        new.__dict__.update(stages=tuple(_stage_si(k, s) for k, s in enumerate(stages)),
+                            nominal_diameter=nominal_diameter, opened_stages=opened_stages,
+                            skipped_stages=skipped_stages, first_stage=first_stage)
         new._check()
         return new
 
