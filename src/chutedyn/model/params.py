@@ -966,7 +966,7 @@ def resolve_unsteady_derivative(scenario: Scenario) -> Scenario:
     return scenario.replace(aero=copy_with(aero, {"damping_total": total}))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class DeploymentStage(_Validated):
     """One stage of a canopy's deployment: its drag area grows to ``drag_area`` of the
     full ``S C_D``, from the stage's start, over the fill time ``t_f = n D_0 / V``.
@@ -978,28 +978,50 @@ class DeploymentStage(_Validated):
     ``j`` the ``exponent``). The values are quantities (``trigger_time="2 s"``) or, through
     :meth:`~_Validated.si`, SI numbers.
 
+    The stage has one trigger, one of ``trigger_time``, ``trigger_after`` and
+    ``trigger_altitude`` (the others ``None``); each canopy's start of the stage is the
+    trigger's time plus the canopy's delay, and never before the canopy's start of the
+    stage before (docs/deployment.md, "Triggers").
+
     Attributes
     ----------
     drag_area : float
         Drag area at the end of the stage, a fraction of the full ``S C_D`` (0 to 1).
-    trigger_time : float
+    trigger_time : float or None
         Start of the stage from line stretch [s].
+    trigger_after : float or None
+        Start of the stage after the same canopy's start of the stage before, its delay
+        included [s] (not on the first stage).
+    trigger_altitude : float or None
+        The capsule's altitude above the ground at which the stage starts, where it first
+        falls to it [m] (a baroswitch).
     fill_constant : float
         ``n`` [-] (0: the drag area steps at the start).
     exponent : float
         ``j`` of the growth ``(t / t_f)^j`` [-], at least 1; default 1, growth at a
         constant rate.
     delays : tuple of float or None
-        The stage's start of each canopy after ``trigger_time`` [s], one per canopy (a
+        The stage's start of each canopy after its trigger [s], one per canopy (a
         canopy that disreefs late), given as quantities; ``None``: all at once.
     """
 
     SECTION = "deployment"
+    #: The fields that trigger a stage; a stage gives exactly one.
+    TRIGGERS = ("trigger_time", "trigger_after", "trigger_altitude")
 
     drag_area: float = qfield("dimensionless", "positive", "(C_D S)_k / C_D S",
                               "drag area at the end of the stage, a fraction of the full")
-    trigger_time: float = qfield("time", "nonnegative", "t_k",
-                                 "start of the stage from line stretch [s]")
+    trigger_time: float | None = qfield("time", "nonnegative", "t_k",
+                                        "start of the stage from line stretch (one trigger "
+                                        "per stage) [s]", default=None)
+    trigger_after: float | None = qfield("time", "positive", "dt_k",
+                                         "start of the stage after the canopy's start of "
+                                         "the stage before (one trigger per stage) [s]",
+                                         default=None)
+    trigger_altitude: float | None = qfield("length", "positive", "h_k",
+                                            "the capsule's altitude above the ground where "
+                                            "the stage starts (one trigger per stage) [m]",
+                                            default=None)
     fill_constant: float = qfield("dimensionless", "nonnegative", "n",
                                   "fill constant: t_f = n D_0 / V at the stage's start")
     exponent: float = qfield("dimensionless", "positive", "j",
@@ -1013,6 +1035,11 @@ class DeploymentStage(_Validated):
         super().__post_init__()
 
     def _check_relations(self):
+        given = {name: getattr(self, name) for name in self.TRIGGERS
+                 if getattr(self, name) is not None}
+        if len(given) != 1:
+            raise ParameterError(self.SECTION, "trigger", given,
+                                 f"exactly one of {', '.join(self.TRIGGERS)} per stage")
         if self.exponent < 1.0:
             raise ParameterError(self.SECTION, "exponent", self.exponent,
                                  "a number >= 1 (a finite rate of growth at the start)")
@@ -1026,6 +1053,18 @@ class DeploymentStage(_Validated):
             object.__setattr__(self, "delays", tuple(
                 check_value(self.SECTION, f"delays[{i}]", d, "nonnegative")
                 for i, d in enumerate(self.delays)))
+
+
+def _stage_si(k: int, stage):
+    """``stage`` itself, or the :class:`DeploymentStage` of its SI keyword arguments, its
+    ParameterError naming the stage ``stages[k]``."""
+    if isinstance(stage, DeploymentStage):
+        return stage
+    try:
+        return DeploymentStage.si(**stage)
+    except ParameterError as exc:
+        raise ParameterError(exc.section, f"stages[{k}].{exc.key}", exc.value,
+                             exc.allowed) from None
 
 
 def _delays_in_si(delays):
@@ -1045,7 +1084,7 @@ class DeploymentParameters:
     """The canopies' deployment from line stretch; optional section [deployment].
 
     Each canopy goes through the same ``stages`` (reefed stages, then full open), each
-    from its trigger time (plus the canopy's delay, if the stage gives one); the drag
+    from its trigger (plus the canopy's delay, if the stage gives one); the drag
     area (and so the axial and normal force) and the entrapped air grow as
     :class:`DeploymentStage` says. Flown by the multibody model from the start of a run
     (docs/deployment.md).
@@ -1053,7 +1092,9 @@ class DeploymentParameters:
     Attributes
     ----------
     stages : tuple of DeploymentStage
-        At least one; trigger times increasing, drag areas increasing, the last 1 (full).
+        At least one; drag areas increasing, the last 1 (full); the starts from line
+        stretch that the triggers give (:meth:`nominal_starts`) increasing, and the
+        trigger altitudes decreasing; the first stage's trigger not ``trigger_after``.
     nominal_diameter : float or None
         ``D_0`` of the fill time [m]; ``None``: that of the reference area,
         ``sqrt(4 S / pi)``. Given as a quantity (``"18 ft"``).
@@ -1066,6 +1107,12 @@ class DeploymentParameters:
         fills at the skipped stage's start straight on to the drag area of the next stage
         it does not skip, and holds it through that stage (:meth:`skip_targets`,
         docs/deployment.md, "A skipped stage"). ``None``: no canopy skips a stage.
+    first_stage : int
+        The stage (1-based) at whose start a run from a stage begins (``start="stage"``
+        of :func:`chutedyn.simulate`), from the steady descent reefed at the stage before;
+        1 (the default): the stages from line stretch. The stages before it are flown
+        before the run, and its time triggers and those after count from its start
+        (docs/deployment.md, "Starting at a stage").
     """
 
     SECTION = "deployment"
@@ -1074,6 +1121,7 @@ class DeploymentParameters:
     nominal_diameter: float | None = None
     opened_stages: tuple | None = None
     skipped_stages: tuple | None = None
+    first_stage: int = 1
 
     def __post_init__(self):
         if self.nominal_diameter is not None:
@@ -1087,7 +1135,8 @@ class DeploymentParameters:
 
     @classmethod
     def si(cls, stages, nominal_diameter: float | None = None,
-           opened_stages=None, skipped_stages=None) -> DeploymentParameters:
+           opened_stages=None, skipped_stages=None, first_stage: int = 1
+           ) -> DeploymentParameters:
         """The section from SI numbers, checked as the constructor checks its values.
 
         Parameters
@@ -1100,12 +1149,13 @@ class DeploymentParameters:
             Stages each canopy goes through.
         skipped_stages : sequence of sequence of int or None
             Stages each canopy skips (1-based).
+        first_stage : int
+            The stage (1-based) a run from a stage begins at.
         """
         new = object.__new__(cls)
-        new.__dict__.update(stages=tuple(
-            s if isinstance(s, DeploymentStage) else DeploymentStage.si(**s) for s in stages),
-            nominal_diameter=nominal_diameter, opened_stages=opened_stages,
-            skipped_stages=skipped_stages)
+        new.__dict__.update(stages=tuple(_stage_si(k, s) for k, s in enumerate(stages)),
+                            nominal_diameter=nominal_diameter, opened_stages=opened_stages,
+                            skipped_stages=skipped_stages, first_stage=first_stage)
         new._check()
         return new
 
@@ -1117,10 +1167,8 @@ class DeploymentParameters:
                 or not all(isinstance(s, DeploymentStage) for s in stages)):
             raise ParameterError(sec, "stages", stages, "one or more DeploymentStage")
         object.__setattr__(self, "stages", tuple(stages))
+        self._check_triggers()
         for k in range(1, len(stages)):
-            if stages[k].trigger_time <= stages[k - 1].trigger_time:
-                raise ParameterError(sec, f"stages[{k}].trigger_time", stages[k].trigger_time,
-                                     "after the trigger time of the stage before")
             if stages[k].drag_area <= stages[k - 1].drag_area:
                 raise ParameterError(sec, f"stages[{k}].drag_area", stages[k].drag_area,
                                      "more than the drag area of the stage before")
@@ -1142,6 +1190,71 @@ class DeploymentParameters:
             object.__setattr__(self, "opened_stages", tuple(int(m) for m in opened))
         if self.skipped_stages is not None:
             self._check_skipped()
+        self._check_first_stage()
+
+    def _check_first_stage(self) -> None:
+        """Check and store :attr:`first_stage`: a stage number; after a stage that an
+        altitude triggers, no time from line stretch; no canopy skipping the stage before
+        it (the run starts from the steady descent reefed there)."""
+        sec, first, k = self.SECTION, self.first_stage, len(self.stages)
+        if isinstance(first, bool) or not (isinstance(first, int | float) and first == int(first)
+                                           and 1 <= first <= k):
+            raise ParameterError(sec, "first_stage", first, f"a stage number in 1 ... {k}")
+        first = int(first)
+        object.__setattr__(self, "first_stage", first)
+        if first == 1:
+            return
+        if self.nominal_starts()[first - 1] is None:
+            for j in range(first, k):
+                if self.stages[j].trigger_time is not None:
+                    raise ParameterError(
+                        sec, f"stages[{j}].trigger_time", self.stages[j].trigger_time,
+                        f"trigger_after or trigger_altitude in a run from stage {first} "
+                        "(first_stage), whose start from line stretch waits on an altitude")
+        for i, row in enumerate(self.skipped_stages or ()):
+            if first - 1 in row:
+                raise ParameterError(sec, f"skipped_stages[{i}]", list(row),
+                                     f"without stage {first - 1} in a run from stage {first} "
+                                     f"(first_stage), which starts reefed at stage "
+                                     f"{first - 1}")
+
+    def _check_triggers(self) -> None:
+        """Refuse triggers that put a stage at or before the one before it whatever the
+        flight: ``trigger_after`` on the first stage, a start from line stretch
+        (:meth:`nominal_starts`) at or before an earlier stage's, a trigger altitude at or
+        above an earlier stage's."""
+        sec, stages = self.SECTION, self.stages
+        if stages[0].trigger_after is not None:
+            raise ParameterError(sec, "stages[0].trigger_after", stages[0].trigger_after,
+                                 "left out of the first stage, which has no stage before it "
+                                 "to count from (give trigger_time or trigger_altitude)")
+        starts = self.nominal_starts()
+        for k in range(1, len(stages)):
+            known = [j for j in range(k) if starts[j] is not None]
+            if starts[k] is not None and known and starts[k] <= starts[known[-1]]:
+                raise ParameterError(sec, f"stages[{k}].trigger_time", starts[k],
+                                     f"after the start of stage {known[-1] + 1} "
+                                     f"({starts[known[-1]]:g} s from line stretch)")
+            high = [j for j in range(k) if stages[j].trigger_altitude is not None]
+            h = stages[k].trigger_altitude
+            if h is not None and high and h >= stages[high[-1]].trigger_altitude:
+                raise ParameterError(sec, f"stages[{k}].trigger_altitude", h,
+                                     f"below the trigger altitude of stage {high[-1] + 1} "
+                                     f"({stages[high[-1]].trigger_altitude:g} m)")
+
+    def nominal_starts(self) -> list:
+        """Each stage's start from line stretch without the canopies' delays [s], where the
+        triggers alone give it (``trigger_time``, or ``trigger_after`` of a stage whose
+        start they give); ``None`` where it waits on an altitude."""
+        starts = []
+        for k, stage in enumerate(self.stages):
+            if stage.trigger_time is not None:
+                starts.append(stage.trigger_time)
+            elif stage.trigger_after is not None and starts[k - 1] is not None:
+                starts.append(starts[k - 1] + stage.trigger_after)
+            else:
+                starts.append(None)
+        return starts
 
     def _check_skipped(self) -> None:
         """Check and store :attr:`skipped_stages`: per canopy, increasing stage numbers

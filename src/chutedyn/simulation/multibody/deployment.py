@@ -8,7 +8,10 @@ integrates from event to event (each stage's start and each fill's end, where th
 area or its rate jumps), and at each start sets the stage's fill time from the canopy's
 airspeed there and its start fraction from the drag area there. The compiled
 integrator (:func:`.physics.integrate`) flies each segment; the run's outputs are the
-segments' joined, on the one output grid.
+segments' joined, on the one output grid. A stage that the capsule's altitude triggers
+(``trigger_altitude``) starts where the integrator's event finds that altitude: the
+segment is flown with the event :func:`.physics.ground` set to it (``P_EVENT_H``), and
+flown again to the time found, as a stage triggered at that time is.
 
 :class:`DeploymentLoads` gives the riser loads of the run per canopy and stage: the peak
 tension, the opening-load factor (peak over the steady tension of the open cluster's
@@ -29,6 +32,7 @@ from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.opening_load import ballistic_mass_ratio, opening_load_factor
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.interpreted import python_version
+from chutedyn.simulation.multibody.model import first_index, trigger_starts
 
 #: :func:`.physics.area_fraction` interpreted (a few calls per event).
 _area_fraction = python_version(ph.area_fraction)
@@ -114,6 +118,14 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     """Fly ``model`` (with a schedule) from ``y0`` at ``t = 0`` to ``t_end`` [s] or the
     ground, segment by segment (module docstring).
 
+    Each segment ends at the next stage start or fill end; while a trigger altitude is
+    still to come, the segment is flown with the capsule's event at that altitude
+    (``P[P_EVENT_H]``; the event does not change the steps), and where the event comes
+    first, the crossing time is the start of the stage (:func:`.model.trigger_starts`,
+    for every canopy, with its delay) and the segment is flown again to it with the event
+    at the ground (``P_EVENT_H = 0``), so that the run is the one with the stage
+    triggered at that time.
+
     Returns
     -------
     t, Y, status, t_stop, peak, counts
@@ -129,12 +141,24 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     t0, y = 0.0, np.asarray(y0, dtype=float)
     times, states, segments = [], [], []
     counts = np.zeros(3, dtype=np.int64)
+    altitudes, crossings = _altitude_triggers(model), {}
     while True:
+        if altitudes:
+            _cross(altitudes, crossings, t0, y)
+            _place_starts(P, model, crossings)
         _start_stages(P, t0, y, model)
         t1 = _next_event(P, t0, t_end)
-        t, Y, status, t_stop, peak, cnt = ph.integrate(
-            y, M, t0, t1, solver.dt_out, solver.rtol, solver.atol, ground,
-            min(0.01, solver.dt_out), solver.max_steps - int(counts[0] + counts[1]))
+        waiting = [k for k in altitudes if k not in crossings]
+        # the event at the next trigger altitude (0: the ground's)
+        P[ph.P_EVENT_H] = altitudes[waiting[0]] if waiting else 0.0
+        flown = _segment(y, M, t0, t1, solver, ground or bool(waiting), counts)
+        P[ph.P_EVENT_H] = 0.0
+        if waiting and flown[2] == 1:  # flown again to it, as a stage triggered then is
+            counts += flown[5]
+            crossings[waiting[0]] = t1 = float(flown[3])
+            _place_starts(P, model, crossings)
+            flown = _segment(y, M, t0, t1, solver, ground, counts)
+        t, Y, status, t_stop, peak, cnt = flown
         counts += cnt
         segments.append((t0, float(t_stop), peak))
         first = not times
@@ -148,6 +172,46 @@ def fly_schedule(model, y0, t_end: float, solver, ground: bool):
     peak = np.max([s[2] for s in segments], axis=0)
     return (np.concatenate(times), np.concatenate(states), status, t_stop, peak, counts, P,
             segments)
+
+
+def _segment(y, M, t0: float, t1: float, solver, ground: bool, counts):
+    """:func:`.physics.integrate` of ``M`` from ``y`` at ``t0`` to ``t1`` [s] with the
+    ``solver``'s settings and the steps left after ``counts``."""
+    return ph.integrate(y, M, t0, t1, solver.dt_out, solver.rtol, solver.atol, ground,
+                        min(0.01, solver.dt_out),
+                        solver.max_steps - int(counts[0] + counts[1]))
+
+
+def _altitude_triggers(model) -> dict:
+    """``{stage index: trigger altitude [m]}`` of the stages that some canopy reaches in
+    the run (after the stage a run from a stage begins at) and an altitude triggers,
+    highest first (the order the capsule reaches them)."""
+    dep = model.scenario.deployment
+    reached, first = max(dep.opened_stages or (len(dep.stages),)), first_index(dep)
+    return {k: s.trigger_altitude for k, s in enumerate(dep.stages[:reached])
+            if s.trigger_altitude is not None and k > first}
+
+
+def _cross(altitudes: dict, crossings: dict, t: float, y) -> None:
+    """Record ``t`` [s] as the crossing time of every trigger altitude not yet crossed at
+    or above the capsule's altitude in state ``y`` (a run that starts below it)."""
+    for k, h in altitudes.items():
+        if k not in crossings and -float(y[2]) <= h:
+            crossings[k] = t
+
+
+def _place_starts(P, model, crossings: dict) -> None:
+    """Set the start of every stage not yet started from its trigger
+    (:func:`.model.trigger_starts`, with the trigger altitudes ``crossings`` reached so
+    far), and again the holds of the skipping fills started (:func:`_hold_until_filled`)."""
+    dep = model.scenario.deployment
+    table = stage_table(P)
+    triggered = trigger_starts(dep, model.n, crossings)
+    for i in range(model.n):
+        rows = table[i]
+        waiting = np.isnan(rows[:, ph.S_FILL])
+        rows[waiting, ph.S_START] = triggered[i, waiting]
+        _hold_until_filled(rows, dep.skip_targets(i), np.flatnonzero(~waiting).tolist())
 
 
 def _on_grid(t, Y, dt_out: float):

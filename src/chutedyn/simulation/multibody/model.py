@@ -160,6 +160,19 @@ class MultibodyModel:
         """Whether the model flies a deployment schedule ([deployment], :func:`schedule`)."""
         return self.P[ph.P_NSTAGE] > 0
 
+    def steady_model(self) -> MultibodyModel:
+        """The model of the steady descent a run starts from, its trim: the open canopies
+        (:meth:`without_deployment`), or in a run from stage ``K`` (the [deployment]
+        section's ``first_stage``) the schedule without the stages from ``K`` on, which
+        holds each canopy at its drag area of stage ``K - 1``."""
+        dep = self.scenario.deployment
+        first = -1 if dep is None else first_index(dep)
+        if first < 0:
+            return self.without_deployment()
+        P = self.P.copy()
+        P[ph.NP:].reshape(self.n, len(dep.stages), ph.NS)[:, first:, ph.S_START] = math.inf
+        return copy_with(self, {"P": P})
+
     def without_deployment(self) -> MultibodyModel:
         """A copy with the canopies open from the start (no deployment schedule): the
         model of the trim and of the descent after the last stage."""
@@ -313,12 +326,13 @@ def _with_schedule(P: np.ndarray, scenario: Scenario, n: int):
 def schedule(scenario: Scenario, n: int) -> np.ndarray:
     """The deployment schedule of the scenario's [deployment] section for ``n`` canopies,
     as :mod:`.physics` reads it after the ``NP`` scalars (:data:`.physics.NS`): each
-    stage's start, the trigger time plus the canopy's delay (``inf`` for a stage the canopy
-    does not reach, ``opened_stages``), its fill distance ``n D_0`` (``D_0 = sqrt(4 S /
-    pi)`` unless ``nominal_diameter`` gives it), its end fraction and exponent; the fill
-    time and start fraction are NaN until the stage starts in a run. A stage the canopy
-    skips (``skipped_stages``, :func:`_skips`) fills to the drag area of the stage it skips
-    to, with that stage's fill constant and exponent.
+    stage's start (:func:`trigger_starts`; ``inf`` for a stage the canopy does not reach,
+    ``opened_stages``, and for one that waits on an altitude, which the flight sets), its
+    fill distance ``n D_0`` (``D_0 = sqrt(4 S / pi)`` unless ``nominal_diameter`` gives
+    it), its end fraction and exponent; the fill time and start fraction are NaN until the
+    stage starts in a run. A stage the canopy skips (``skipped_stages``, :func:`_skips`)
+    fills to the drag area of the stage it skips to, with that stage's fill constant and
+    exponent.
 
     Raises
     ------
@@ -334,20 +348,65 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
     diameter = dep.nominal_diameter or math.sqrt(4.0 * scenario.system.reference_area / math.pi)
     opened = dep.opened_stages or (len(dep.stages),) * n
     table = np.full((n, len(dep.stages), ph.NS), math.nan)
+    table[:, :, ph.S_START] = trigger_starts(dep, n, {})
     for i in range(n):
         for k, stage in enumerate(dep.stages):
-            delay = stage.delays[i] if stage.delays is not None else 0.0
             row = table[i, k]
-            row[ph.S_START] = stage.trigger_time + delay if k < opened[i] else math.inf
             row[ph.S_TO], row[ph.S_EXP] = stage.drag_area, stage.exponent
             row[ph.S_DIST] = stage.fill_constant * diameter
         _skips(table[i], dep, i, diameter)
+        past = table[i, :max(first_index(dep), 0)]  # held at their end from the run's start
+        past[:, ph.S_FILL], past[:, ph.S_FROM] = 0.0, past[:, ph.S_TO]
         starts = table[i, :opened[i], ph.S_START]
+        starts = starts[max(first_index(dep), 0):]
+        starts = starts[starts < math.inf]  # those an altitude does not wait on
         if np.any(np.diff(starts) <= 0.0):
             raise ConfigError(f"{scenario.name or 'scenario'}: deployment: canopy {i + 1}'s "
                               f"stages start at {', '.join(f'{t:g}' for t in starts)} s with "
                               "their delays; each must start after the one before")
     return table.ravel()
+
+
+def first_index(dep) -> int:
+    """The index (0-based) of the stage at whose start a run from a stage begins
+    (``first_stage`` of the [deployment] section ``dep``), or -1: from line stretch."""
+    return dep.first_stage - 1 if dep.first_stage > 1 else -1
+
+
+def trigger_starts(dep, n: int, crossings: dict) -> np.ndarray:
+    """Each of ``n`` canopies' start of each stage of the [deployment] section ``dep`` by
+    its trigger [s], shape ``(n, K)``: ``trigger_time``, the canopy's start of the stage
+    before plus ``trigger_after``, or the time the capsule's altitude first fell to
+    ``trigger_altitude`` (``crossings``: stage index -> that time [s]), plus the canopy's
+    delay, and no earlier than its start of the stage before; ``inf`` for a stage the
+    canopy does not reach (``opened_stages``) or one that waits on an altitude not yet
+    reached (and the stages after it). In a run from stage ``K`` (``first_stage``) the
+    stages before it start at 0 (flown before the run), stage ``K`` at 0 plus the delay,
+    and the time triggers after it count from its start from line stretch
+    (:meth:`~chutedyn.model.params.DeploymentParameters.nominal_starts`)."""
+    opened = dep.opened_stages or (len(dep.stages),) * n
+    first = first_index(dep)
+    shift = dep.nominal_starts()[first] if first >= 0 else 0.0
+    starts = np.full((n, len(dep.stages)), math.inf)
+    for i in range(n):
+        before, waited = -math.inf, False
+        for k, stage in enumerate(dep.stages[:opened[i]]):
+            if k <= first:  # flown before the run, or started at its t = 0
+                start = 0.0
+            elif stage.trigger_time is not None:
+                start = stage.trigger_time - shift
+            elif stage.trigger_after is not None:
+                start = before + stage.trigger_after
+            else:
+                start, waited = crossings.get(k, math.inf), True
+            if not start < math.inf:
+                break
+            if k >= first:
+                start += stage.delays[i] if stage.delays is not None else 0.0
+            if waited:  # after an altitude: the triggers alone do not keep the order
+                start = max(start, before)
+            starts[i, k] = before = start
+    return starts
 
 
 def _skips(rows: np.ndarray, dep, i: int, diameter: float) -> None:
