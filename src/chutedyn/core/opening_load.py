@@ -32,7 +32,6 @@ depend on the speed.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from chutedyn.base.errors import ChutedynError
 
@@ -127,6 +126,9 @@ def opening_load_factor(mass_ratio, exponent=1.0, initial_fraction=0.0):
     X1, tau : ndarray
         The factor and the ``tau`` of the largest force, shaped as ``mass_ratio``.
     """
+    from scipy.optimize import minimize_scalar  # here: 0.3 s to import, and a multibody
+    # run or a Monte Carlo worker imports this module without a deployment to size
+
     _check(mass_ratio, exponent, initial_fraction)
     ratios = np.asarray(mass_ratio, dtype=float)
     grid = np.linspace(0.0, 1.0, GRID)
