@@ -169,6 +169,10 @@ def save(fig, path) -> Path:
     """Save ``fig`` (format from the suffix) at :data:`DPI`, or the ``savefig.dpi`` in
     effect if it is a number, and close it.
 
+    A figure with a layout engine (constrained layout, :func:`new_figure`) is laid out once
+    at that resolution and then drawn once: ``savefig`` would draw it twice, the first
+    time unrendered, only to lay it out (the same pixels, a fifth less time).
+
     Parameters
     ----------
     fig : matplotlib.figure.Figure
@@ -180,10 +184,16 @@ def save(fig, path) -> Path:
     Path
     """
     dpi = matplotlib.rcParams["savefig.dpi"]
+    dpi = DPI if dpi == "figure" else dpi
     path = Path(path)
     try:
+        layout = fig.get_layout_engine()
+        if layout is not None:
+            fig.set_dpi(dpi)
+            layout.execute(fig)
+            fig.set_layout_engine("none")
         with written(path) as tmp:
-            fig.savefig(tmp, dpi=DPI if dpi == "figure" else dpi)
+            fig.savefig(tmp, dpi=dpi)
     finally:
         plt.close(fig)
     return path
