@@ -26,8 +26,12 @@ def _rms(run, name, a, b):
 def sec4b_findings(runs) -> list[Finding]:
     """Findings for Figs. 11-12 from ``{case: Sec4bRun}`` (US units)."""
     out = []
-    fits = {(c, q, m): _fit(runs[c], q, m) for c in "abc"
-            for q in ("capsule_east", "parachute_east") for m in ("dumbbell", "multibody")}
+    models = ("dumbbell", "multibody")
+    # each series fitted once: Fig. 11's of cases a-c, and Fig. 12's capsule speed of case f
+    # (that of case b is Fig. 11's)
+    fitted = [(c, q) for c in "abc" for q in ("capsule_east", "parachute_east")]
+    fitted.append(("f", "capsule_east"))
+    fits = {(c, q, m): _fit(runs[c], q, m) for c, q in fitted for m in models}
     cap = {m: [fits[(c, "capsule_east", m)][0] for c in "abc"] for m in ("dumbbell", "multibody")}
     par = {m: [fits[(c, "parachute_east", m)][0] for c in "abc"]
            for m in ("dumbbell", "multibody")}
@@ -72,8 +76,7 @@ def sec4b_findings(runs) -> list[Finding]:
         "multibody model closely",
         bool(close), "; ".join(apart)))
 
-    f12 = {c: {m: _fit(runs[c], "capsule_east", m) for m in ("dumbbell", "multibody")}
-           for c in "bf"}
+    f12 = {c: {m: fits[(c, "capsule_east", m)] for m in models} for c in "bf"}
     peak = {c: {m: float(np.max(runs[c].speed("capsule_east", m))) for m in f12[c]}
             for c in "bf"}
     down = {c: {m: float(np.mean(runs[c].speed("capsule_down", m))) for m in f12[c]}
