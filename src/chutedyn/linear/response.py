@@ -12,7 +12,6 @@ are the simulations' (:mod:`chutedyn.model.outputs`, :func:`chutedyn.model.outpu
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import TimeSeries
@@ -94,6 +93,8 @@ def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None
         th, _, _, A_x, A_z, _, _ = linear.swing_response(tt, theta0, theta_dot0, model)
         a1, a3 = acceleration_mass_centre_n(th, A_x, A_z, model.W_tot, model.m_tot)  # Eq. 13
         return [y[2], y[3], a1, a3]
+
+    from scipy.integrate import solve_ivp  # 0.7 s to import: only where SciPy integrates
 
     sol = solve_ivp(trajectory_rhs, (t[0], t[-1]), [r0[0], r0[1], v0[0], v0[1]],
                     method="DOP853", t_eval=t, rtol=rtol, atol=1e-9)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 
 from chutedyn.app.choices import REPRODUCE_T_END
@@ -57,6 +58,11 @@ def finding_line(finding, report) -> str:
 
 
 def run(args):
+    # OpenBLAS's threads wait for work spinning: beside the second process that draws
+    # Figs. 4-10 they would take its core (the periodogram of the Sec. IV.B fits, a
+    # 1400 x 550 product, costs 2.5 times the CPU time with two of them); NumPy is not
+    # imported yet, so this sets its threads
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     from chutedyn.app.reproduce import reproduce
     from chutedyn.base.files import output_folder
     from chutedyn.base.limits import check_duration

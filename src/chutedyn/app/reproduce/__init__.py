@@ -9,20 +9,7 @@ from __future__ import annotations
 import time
 
 from chutedyn.app.choices import REPRODUCE_T_END
-from chutedyn.app.reproduce.figures_sec4a import CAPTIONS, FIGURES
-from chutedyn.app.reproduce.figures_sec4b import CAPTIONS as CAPTIONS_SEC4B
-from chutedyn.app.reproduce.figures_sec4b import FIGURES as FIGURES_SEC4B
-from chutedyn.app.reproduce.findings_sec4a import findings
-from chutedyn.app.reproduce.findings_sec4b import sec4b_findings
-from chutedyn.app.reproduce.report import write_report
-from chutedyn.app.reproduce.sec4a import sec4a_responses
-from chutedyn.app.reproduce.sec4b import sec4b_runs
-from chutedyn.app.reproduce.table3 import table3_markdown, table3_rows, write_table3_csv
-from chutedyn.base.files import output_folder, write_text, written
 from chutedyn.base.progress import Progress, no_progress
-from chutedyn.base.units import ureg
-from chutedyn.linear.analysis import analyze
-from chutedyn.model.presets import preset
 
 NOTES = [
     "**Gravity.** Table 2 does not state g. The printed L_L of every case and R_L = 114.43 ft "
@@ -49,8 +36,33 @@ NOTES = [
 ]
 
 
+def _section_4a(out, t_end: float, progress) -> tuple[dict, list]:
+    """Sec. IV.A, in the second process of :func:`reproduce`: the closed-form responses,
+    Figs. 4-10 (``progress("Fig. N")`` before each) and the findings of Sec. IV.A;
+    ``({num: path}, [Finding, ...])``."""
+    from chutedyn.app.reproduce.figures_sec4a import FIGURES
+    from chutedyn.app.reproduce.findings_sec4a import findings
+    from chutedyn.app.reproduce.sec4a import sec4a_responses
+    from chutedyn.base.units import ureg
+    from chutedyn.linear.analysis import analyze
+    from chutedyn.model.presets import preset
+
+    responses = sec4a_responses(t_end)
+    figures = {}
+    for num, draw in FIGURES.items():
+        progress(f"Fig. {num}")
+        figures[num] = draw(responses, out / f"fig{num:02d}.png")
+    L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
+    L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
+    return figures, findings(responses, L_L, L_ft)
+
+
 def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = no_progress) -> dict:
     """Write Table 3, Figs. 4-10 and the report into ``out_dir``; return the paths.
+
+    Sec. IV.A (its closed-form responses and Figs. 4-10) is computed and drawn in a second
+    process (:class:`chutedyn.base.background.Background`) while this one writes Table 3,
+    runs the simulations of Sec. IV.B and draws Figs. 11-12.
 
     Parameters
     ----------
@@ -69,6 +81,28 @@ def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = n
         ``{"table3_csv", "table3_md", "figures": {num: path}, "report_md", "report_html",
         "findings"}``.
     """
+    from chutedyn.base.background import Background
+    from chutedyn.base.files import output_folder
+
+    start = time.perf_counter()
+    out = output_folder(out_dir)
+    with Background(_section_4a, out, t_end, what="Sec. IV.A (Figs. 4-10)") as sec4a:
+        return _beside_section_4a(out, sec4a, progress, start)
+
+
+def _beside_section_4a(out, sec4a, progress, start: float) -> dict:
+    """:func:`reproduce` while ``sec4a`` (a :class:`~chutedyn.base.background.Background`
+    of :func:`_section_4a`) runs: Table 3, Sec. IV.B and the report."""
+    # imported here, while the second process starts (it imports this package without them)
+    from chutedyn.app.reproduce.figures_sec4a import CAPTIONS, FIGURES
+    from chutedyn.app.reproduce.figures_sec4b import CAPTIONS as CAPTIONS_SEC4B
+    from chutedyn.app.reproduce.figures_sec4b import FIGURES as FIGURES_SEC4B
+    from chutedyn.app.reproduce.findings_sec4b import sec4b_findings
+    from chutedyn.app.reproduce.report import write_report
+    from chutedyn.app.reproduce.sec4b import sec4b_runs
+    from chutedyn.app.reproduce.table3 import table3_markdown, table3_rows, write_table3_csv
+    from chutedyn.base.files import write_text, written
+
     total = len(FIGURES) + len(FIGURES_SEC4B)
     count = iter(range(1, total + 1))
     steps = iter(range(total + 3))  # the figures, Sec. IV.A, Sec. IV.B and the report
@@ -76,29 +110,28 @@ def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = n
     def say(message):
         progress(next(steps), total + 3, message)
 
-    def draw_one(num, draw, data):
-        say(f"fig {next(count)}/{total}: Fig. {num}")
-        return draw(data, out / f"fig{num:02d}.png")
+    def figure(message):
+        say(f"fig {next(count)}/{total}: {message}")
 
-    start = time.perf_counter()
-    out = output_folder(out_dir)
     say("Table 3 and the closed-form responses of cases a-e (Sec. IV.A)")
-    responses = sec4a_responses(t_end)
     rows = table3_rows()
     csv_path = out / "table3.csv"
     with written(csv_path) as tmp:
         write_table3_csv(rows, tmp)
     table_md = table3_markdown(rows)
     md_path = write_text(out / "table3.md", table_md + "\n")
-
-    figures = {num: draw_one(num, draw, responses) for num, draw in FIGURES.items()}
-    L_ft = ureg.Quantity(preset("a").system.riser_length, "m").to("ft").magnitude
-    L_L = {c: float(analyze(preset(c)).value("L_L", "us")) for c in responses}
-    found = findings(responses, L_L, L_ft)
+    sec4a.relay(figure)
     say("simulations of Sec. IV.B (dumbbell, nonlinear dumbbell, multibody)")
     runs = sec4b_runs()
-    figures.update({num: draw_one(num, draw, runs) for num, draw in FIGURES_SEC4B.items()})
-    found += sec4b_findings(runs)
+    figures_sec4b = {}
+    for num, draw in FIGURES_SEC4B.items():
+        sec4a.relay(figure)
+        figure(f"Fig. {num}")
+        figures_sec4b[num] = draw(runs, out / f"fig{num:02d}.png")
+    found_sec4b = sec4b_findings(runs)
+    figures, found = sec4a.result(figure)
+    figures.update(figures_sec4b)
+    found += found_sec4b
     say("report")
     report_md, report_html = write_report(
         out, table_md=table_md, figures=figures, captions={**CAPTIONS, **CAPTIONS_SEC4B},

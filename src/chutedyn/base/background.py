@@ -1,0 +1,184 @@
+"""A function run in a second process while this one goes on.
+
+:class:`Background` starts a fresh interpreter (multiprocessing's ``spawn`` context: no
+state or thread of this process is copied into it) that calls one module-level function
+and sends back the messages it reports and its result. ``chutedyn reproduce`` computes and
+draws Sec. IV.A (Figs. 4-10) there while this process computes Sec. IV.B, so that the
+drawing and the numerics share the machine's cores.
+
+- **Errors.** A :class:`~chutedyn.base.errors.ChutedynError` raised in the second process
+  is raised here with its message; any other exception as a ``ChutedynError`` naming its
+  type, message and the line that raised it; a process that ends without a result (killed,
+  crashed) as a ``ChutedynError`` with its exit code. Nothing waits on a process that has
+  gone.
+- **Ctrl-C is this process's.** The second process starts with SIGINT blocked (the signal
+  mask is inherited), so a terminal's Ctrl-C, sent to the whole process group, interrupts
+  this process only; leaving the ``with`` block before the result (an error, Ctrl-C) stops
+  the second process with SIGTERM and waits for it. SIGTERM ends it through Python's
+  exception handling, so a file it is writing with :func:`chutedyn.base.files.written` is
+  removed, not left half-written; the files it finished stay.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import multiprocessing.resource_tracker
+import os
+import signal
+import sys
+import traceback
+from contextlib import contextmanager
+from pathlib import Path
+
+from chutedyn.base.errors import ChutedynError
+
+
+@contextmanager
+def sigint_blocked():
+    """SIGINT blocked in this thread meanwhile: threads and processes started meanwhile
+    keep it blocked; one that arrives meanwhile is delivered on exit.
+
+    multiprocessing's resource tracker is started first: starting it unblocks SIGINT in the
+    thread that starts it.
+    """
+    multiprocessing.resource_tracker.ensure_running()
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _stop(signum, frame):
+    raise SystemExit(128 + signum)
+
+
+def _described(exc: BaseException) -> str:
+    """``"TypeError: message (figures_sec4a.py line 52, in fig4)"``."""
+    where = traceback.extract_tb(exc.__traceback__)
+    text = f"{type(exc).__name__}: {exc}"
+    if where:
+        frame = where[-1]
+        text += f" ({Path(frame.filename).name} line {frame.lineno}, in {frame.name})"
+    return text
+
+
+def _serve(conn, fn, args):
+    """In the second process: ``fn(*args, progress=...)``, its messages and its end sent
+    through ``conn``."""
+    signal.signal(signal.SIGTERM, _stop)
+    try:
+        reply = ("result", fn(*args, progress=lambda message: conn.send(("message", message))))
+    except ChutedynError as exc:
+        reply = ("refused", str(exc))
+    except Exception as exc:  # noqa: BLE001 - any failure reaches the first process
+        reply = ("failed", _described(exc))
+    try:
+        conn.send(reply)
+    except BrokenPipeError:  # the first process has gone
+        sys.exit(1)
+    # done: its files are closed, so it ends at once, without the interpreter's teardown
+    # (half a second of a process that has imported matplotlib, which the first waits for)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
+
+
+class Background:
+    """``fn(*args, progress=report)`` run in a second process (module docstring); use it as a
+    context manager.
+
+    Parameters
+    ----------
+    fn : callable
+        A module-level function (sent by name); ``report(message)`` sends ``message``, a
+        string, to :meth:`relay` or :meth:`result`. Its return value must pickle.
+    *args
+        Its positional arguments (they must pickle).
+    what : str
+        What it computes, for the error messages (``"Sec. IV.A (Figs. 4-10)"``).
+    """
+
+    def __init__(self, fn, *args, what: str):
+        context = multiprocessing.get_context("spawn")
+        self.what = what
+        self._conn, child = context.Pipe(duplex=False)
+        self._process = context.Process(target=_serve, args=(child, fn, args), daemon=True,
+                                        name=f"chutedyn: {what}")
+        self._done = False
+        self._result = None
+        with sigint_blocked():
+            self._process.start()
+        child.close()  # the pipe then reads as ended once the second process has ended
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _receive(self, report) -> None:
+        """Wait for the next message and pass it to ``report``, or keep the result."""
+        try:
+            kind, value = self._conn.recv()
+        except EOFError:
+            self._process.join()
+            self._done = True
+            raise ChutedynError(f"{self.what}: the second process ended (exit code "
+                                f"{self._process.exitcode}) before it finished") from None
+        if kind == "message":
+            report(value)
+            return
+        self._done = True
+        if kind == "refused":
+            raise ChutedynError(value)
+        if kind == "failed":
+            raise ChutedynError(f"{self.what} failed in the second process: {value}")
+        self._result = value
+
+    def relay(self, report) -> None:
+        """Pass each message reported so far to ``report(message)``, without waiting.
+
+        Parameters
+        ----------
+        report : callable
+            Called with each message, a string, in the order reported.
+
+        Raises
+        ------
+        ChutedynError
+            As :meth:`result`, if the function has failed meanwhile.
+        """
+        while not self._done and self._conn.poll():
+            self._receive(report)
+
+    def result(self, report=lambda message: None):
+        """Wait for the function's return value, passing the messages on the way to
+        ``report``.
+
+        Parameters
+        ----------
+        report : callable, optional
+            Called with each message, a string, in the order reported.
+
+        Returns
+        -------
+        object
+            What the function returned.
+
+        Raises
+        ------
+        ChutedynError
+            If the function raised, or the second process ended without a result.
+        """
+        while not self._done:
+            self._receive(report)
+        return self._result
+
+    def close(self) -> None:
+        """Wait for the second process to end; stop it first (SIGTERM) if its result has
+        not come."""
+        if not self._done and self._process.is_alive():
+            self._process.terminate()
+        self._process.join()
+        self._conn.close()
