@@ -127,6 +127,7 @@ nav:
           - chutedyn: api/chutedyn.md
       - Foundations:
           - chutedyn.base: api/base/index.md
+          - chutedyn.base.background: api/base/background.md
           - chutedyn.base.errors: api/base/errors.md
           - chutedyn.base.exports: api/base/exports.md
           - chutedyn.base.extras: api/base/extras.md

@@ -26,8 +26,6 @@ from __future__ import annotations
 
 import importlib.util
 import logging
-import multiprocessing.resource_tracker
-import signal
 import sys
 import warnings
 from contextlib import contextmanager
@@ -35,6 +33,7 @@ from contextlib import contextmanager
 import dask
 from distributed import Client, LocalCluster, WorkerPlugin
 
+from chutedyn.base.background import sigint_blocked
 from chutedyn.base.errors import ChutedynError
 
 #: Dask settings of the workers of the engine's own local cluster: no statistical
@@ -97,7 +96,7 @@ def _local(workers, dashboard):
     cluster = client = None
     try:
         with (dask.config.set({**LOCAL_WORKERS, **({} if dashboard else NO_HTTP_ROUTES)}),
-              warnings.catch_warnings(), _sigint_blocked()):
+              warnings.catch_warnings(), sigint_blocked()):
             warnings.filterwarnings("ignore", "Port .* is already in use")
             # the plugin is given to each worker as it is made (a nanny's replacement
             # too), not sent to the running workers: a worker lost while the cluster
@@ -124,22 +123,6 @@ def _announce(link):
     hint = ("" if importlib.util.find_spec("bokeh") else
             " (its live plots need bokeh: pip install bokeh; /info lists the workers)")
     print(f"dashboard: {link}{hint}", file=sys.stderr)
-
-
-@contextmanager
-def _sigint_blocked():
-    """SIGINT blocked in this thread meanwhile: threads and processes started meanwhile
-    keep it blocked; one that arrives meanwhile is delivered on exit.
-
-    multiprocessing's resource tracker is started first: starting it unblocks SIGINT in the
-    thread that starts it.
-    """
-    multiprocessing.resource_tracker.ensure_running()
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _close_scheduler_http(dask_scheduler):
