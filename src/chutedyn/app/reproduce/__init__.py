@@ -62,7 +62,9 @@ def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = n
 
     Sec. IV.A (its closed-form responses and Figs. 4-10) is computed and drawn in a second
     process (:class:`chutedyn.base.background.Background`) while this one writes Table 3,
-    runs the simulations of Sec. IV.B and draws Figs. 11-12.
+    runs the simulations of Sec. IV.B and draws Figs. 11-12. That process is started with
+    multiprocessing's ``spawn``, which imports the main module: a script that calls this
+    calls it under ``if __name__ == "__main__":``.
 
     Parameters
     ----------
