@@ -13,10 +13,12 @@ drawing and the numerics share the machine's cores.
   gone.
 - **Ctrl-C is this process's.** The second process starts with SIGINT blocked (the signal
   mask is inherited), so a terminal's Ctrl-C, sent to the whole process group, interrupts
-  this process only; leaving the ``with`` block before the result (an error, Ctrl-C) stops
-  the second process with SIGTERM and waits for it. SIGTERM ends it through Python's
-  exception handling, so a file it is writing with :func:`chutedyn.base.files.written` is
-  removed, not left half-written; the files it finished stay.
+  this process only. Leaving the ``with`` block before the result (an error, Ctrl-C) stops
+  the second process and waits for it: its pipe is closed and it gets SIGTERM, which ends
+  it through Python's exception handling, so a file it is writing with
+  :func:`chutedyn.base.files.written` is removed, not left half-written; the files it
+  finished stay. (An exit that a callback swallows ends it at its next message, which finds
+  the pipe closed; one still running after :data:`STOP_S` is killed.)
 """
 
 from __future__ import annotations
@@ -31,6 +33,9 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from chutedyn.base.errors import ChutedynError
+
+#: Seconds the second process has to end after SIGTERM before it is killed.
+STOP_S = 10.0
 
 
 @contextmanager
@@ -53,6 +58,13 @@ def _stop(signum, frame):
     raise SystemExit(128 + signum)
 
 
+def _unraisable(report):
+    """In the second process: an exit that a callback swallowed is not printed (it then stops
+    at its next message, which finds the pipe closed)."""
+    if not isinstance(report.exc_value, SystemExit):
+        sys.__unraisablehook__(report)
+
+
 def _described(exc: BaseException) -> str:
     """``"TypeError: message (figures_sec4a.py line 52, in fig4)"``."""
     where = traceback.extract_tb(exc.__traceback__)
@@ -67,6 +79,7 @@ def _serve(conn, fn, args):
     """In the second process: ``fn(*args, progress=...)``, its messages and its end sent
     through ``conn``."""
     signal.signal(signal.SIGTERM, _stop)
+    sys.unraisablehook = _unraisable
     try:
         reply = ("result", fn(*args, progress=lambda message: conn.send(("message", message))))
     except ChutedynError as exc:
@@ -176,9 +189,15 @@ class Background:
         return self._result
 
     def close(self) -> None:
-        """Wait for the second process to end; stop it first (SIGTERM) if its result has
-        not come."""
-        if not self._done and self._process.is_alive():
-            self._process.terminate()
+        """Wait for the second process to end; if its result has not come, stop it first:
+        close the pipe (its next message fails) and send SIGTERM, then SIGKILL if it has
+        not ended within :data:`STOP_S`."""
+        if not self._done:
+            self._conn.close()
+            if self._process.is_alive():
+                self._process.terminate()
+            self._process.join(STOP_S)
+            if self._process.is_alive():
+                self._process.kill()
         self._process.join()
         self._conn.close()
