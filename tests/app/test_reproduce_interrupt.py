@@ -17,6 +17,13 @@ from PIL import Image
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def _sigint_as_in_a_terminal():
+    """In the command's process before it starts: SIGINT handled by default and not blocked,
+    whatever the test process has set (a process inherits an ignored or blocked SIGINT)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def _group_alive(pgid: int) -> bool:
     try:
         os.killpg(pgid, 0)
@@ -32,7 +39,7 @@ def test_ctrl_c_keeps_the_finished_figures_and_leaves_no_process(tmp_path):
                                                        os.environ.get("PYTHONPATH", "")]))
     proc = subprocess.Popen([sys.executable, "-m", "chutedyn", "reproduce", "--out", str(out)],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_sigint_as_in_a_terminal)
     try:
         deadline = time.monotonic() + 120
         while (not (out / "fig04.png").exists() and proc.poll() is None
@@ -45,7 +52,7 @@ def test_ctrl_c_keeps_the_finished_figures_and_leaves_no_process(tmp_path):
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
-    assert proc.returncode == 130
+    assert proc.returncode == 130, err.decode()
     assert err.decode().strip() == "chutedyn reproduce: interrupted"  # no worker traceback
     deadline = time.monotonic() + 20
     while _group_alive(proc.pid) and time.monotonic() < deadline:
