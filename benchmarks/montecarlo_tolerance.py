@@ -3,12 +3,14 @@
 Run from the repository root::
 
     PYTHONPATH=src python benchmarks/montecarlo_tolerance.py [--samples 200] [--seed 1]
-        [--reference 1e-8] [--tolerances 1e-4 1e-5 1e-6 1e-7]
+        [--reference 1e-8] [--tolerances 1e-4 1e-5 1e-6 1e-7] [--repeats 3]
 
 The first ``--samples`` samples of the shipped example (``src/chutedyn/data/
 montecarlo_multibody.toml``, from 4,500 ft) are flown serially by the built-in runner's
 model at each tolerance (rtol = atol) and at the reference. For each tolerance it prints
-the cost per sample relative to the runner's own 1e-5, and the error of every landing
+the cost per sample relative to the runner's own 1e-5 (each tolerance's best time of
+``--repeats`` runs taken in turn, so that a machine whose speed drifts during the script
+moves all of them alike), and the error of every landing
 quantity relative to that quantity's spread across the samples (``|value - reference| /
 std``): the worst quantity's median and 90th percentile, the worst gap of the 5/50/95 %
 points, and the samples with some quantity off by more than 5 % of its spread. Samples
@@ -74,11 +76,17 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--reference", type=float, default=1e-8)
     ap.add_argument("--tolerances", type=float, nargs="+", default=[1e-7, 1e-6, 1e-5, 1e-4])
+    ap.add_argument("--repeats", type=int, default=3, help="timed runs of each tolerance")
     args = ap.parse_args(argv)
     study = load_study(EXAMPLE)
     _run(study, 1e-5, 2, args.seed)  # compile and warm up
-    ref, t_ref = _run(study, args.reference, args.samples, args.seed)
-    base, t_base = _run(study, 1e-5, args.samples, args.seed)
+    frames, times = {}, {}
+    for _ in range(max(1, args.repeats)):
+        for tol in dict.fromkeys([args.reference, 1e-5, *args.tolerances]):
+            frames[tol], t = _run(study, tol, args.samples, args.seed)
+            times[tol] = min(t, times.get(tol, t))
+    ref, t_ref = frames[args.reference], times[args.reference]
+    t_base = times[1e-5]
     print(f"{args.samples} samples (seed {args.seed}), reference rtol = atol = "
           f"{args.reference:g} (cost {t_ref / t_base:.2f}; "
           f"{int((ref['status'] != 'ok').sum())} stop there)")
@@ -86,8 +94,7 @@ def main(argv=None):
           "| sensitive samples |")
     print("|---|---|---|---|---|---|")
     for tol in args.tolerances:
-        got, t = (base, t_base) if tol == 1e-5 else _run(study, tol, args.samples, args.seed)
-        row, stops = _row(got, ref, t / t_base)
+        row, stops = _row(frames[tol], ref, times[tol] / t_base)
         print(f"| {tol:g} {row}")
         if stops:
             print(f"    stops at one of the two only: {', '.join(f'#{i}' for i in stops)}")

@@ -166,6 +166,36 @@ def test_auto_runs_a_small_study_in_this_process(tmp_path, study):
                                   ResultStore(tmp_path / "serial.parquet").read())
 
 
+def test_auto_does_not_count_the_first_samples_loading_as_the_cost_of_a_sample(
+        tmp_path, study, monkeypatch):
+    """A process's first sample pays once for loading the compiled model: auto measures a
+    sample's cost after it, so a run whose chunks take far less than the cluster's start
+    stays in this process however long that load took."""
+    import time
+
+    import chutedyn.montecarlo.engine as engine
+    from chutedyn.montecarlo.runners import Runner
+    from chutedyn.montecarlo.spec import MonteCarloSpec, Study
+
+    loaded = []
+
+    def slow_first(scenario, inputs, seed):
+        if not loaded:
+            loaded.append(True)
+            time.sleep(1.0)
+        return study.spec.runner.function(scenario, inputs, seed)
+
+    runner = study.spec.runner
+    loading = Runner(runner.name, slow_first, runner.inputs, runner.outputs,
+                     runner.settings, runner.sections)
+    slow = Study(study.scenario, MonteCarloSpec(loading, study.spec.inputs), study.texts)
+    # Counted in the first chunk's 10 samples, the load would make the 30 left worth
+    # 30 x 0.1 s / 2 = 1.5 s on a cluster of two.
+    monkeypatch.setattr(engine, "AUTO_CLUSTER_SECONDS", 0.5)
+    report = run_montecarlo(slow, tmp_path / "r.parquet", 40, 3, chunk_size=10, workers=2)
+    assert loaded and (report.scheduler, report.computed) == ("auto (serial)", 40)
+
+
 def test_auto_without_dask_stays_in_this_process(tmp_path, study, monkeypatch):
     """Without the montecarlo extra (no distributed), auto never starts a cluster, however
     long the run."""

@@ -9,7 +9,8 @@
   single-threaded worker processes on this machine (:mod:`chutedyn.montecarlo.cluster`: no
   HTTP server, workers deaf to Ctrl-C);
 - ``scheduler="auto"`` (the default): the first chunk in this process, which measures the
-  cost of a sample; if a local cluster of ``workers`` would save less than
+  cost of a sample (after one sample that loads the compiled model, whose time a run pays
+  once, not per sample); if a local cluster of ``workers`` would save less than
   :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left, ``1 - 1 /
   workers`` of their time here (or Dask is not installed), the rest too; otherwise a
   local cluster starts in a thread while this process goes on with the next chunks, and
@@ -302,8 +303,10 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
     todo = deque(chunks)
     t1 = time.perf_counter()
     start, stop = todo.popleft()
+    evaluate_chunk(study, seed, start, start + 1)  # loads the compiled model, once a process
+    t2 = time.perf_counter()
     write(start, stop, evaluate_chunk(study, seed, start, stop))
-    cost = (time.perf_counter() - t1) / (stop - start)
+    cost = (time.perf_counter() - t2) / (stop - start)
     left = sum(b - a for a, b in todo)
     saved = left * cost * (1.0 - 1.0 / (workers or os.cpu_count() or 1))
     if saved < AUTO_CLUSTER_SECONDS or importlib.util.find_spec("distributed") is None:
