@@ -5,7 +5,7 @@ subprocess. *Cold*: ``NUMBA_CACHE_DIR`` and ``XDG_CACHE_HOME`` (where pint cache
 parsed unit definitions) point at an empty temporary folder, so numba compiles every
 function the run needs and pint parses its definition files -- the first run after an
 install or an edit of the compiled modules. *Warm*: the same folders again, so both load
-from their caches. Targets (issue 3, section 6): cold <= 10 s, warm <= 1.5 s.
+from their caches. Targets: cold <= 10 s, warm <= 1.5 s.
 
 Usage::
 

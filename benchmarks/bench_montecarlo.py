@@ -6,13 +6,16 @@ Run from the repository root::
         [--workers 2] [--chunk-size 200] [--cores-per-node 32] [--nodes 100]
 
 ``--config`` is a Monte Carlo config (default: the tests' linear-landing example); the
-multibody benchmark of issue 4, 10,000 two-canopy descents to the ground::
+shipped multibody study, 10,000 two-canopy descents to the ground::
 
     PYTHONPATH=src python benchmarks/bench_montecarlo.py \
         --config src/chutedyn/data/montecarlo_multibody.toml --samples 10000
 
 1. per-sample cost ``c``: one process evaluates chunks of the config serially
    (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`: seeds, draws, runner, Arrow table);
+   for a multibody runner flown from its trim, its split into the compiled integration
+   and the trim (its compiled solver and the Python around it; timed around the calls the
+   run makes) and the rest, Python;
 2. a local-cluster run of ``--samples`` samples into a results folder: wall time, start-up,
    throughput;
 3. the Dask scheduler's own cost per task ``s``: many no-op tasks through the same cluster;
@@ -54,6 +57,36 @@ from mc_helpers import config_text  # noqa: E402
 
 def _noop(i):
     return i
+
+
+def cost_split(study, seed: int, samples: int):
+    """Seconds per sample in the multibody run's compiled integration and its trim, timed
+    around :func:`chutedyn.simulation.multibody.simulate`'s calls of ``integrate`` and
+    ``solve_trim`` over ``samples`` samples; ``None`` if the runner makes neither call."""
+    import chutedyn.simulation.multibody.simulate as sim
+
+    spent = {"integrate": 0.0, "solve_trim": 0.0}
+    real = {name: getattr(sim, name) for name in spent}
+
+    def timed(name):
+        def call(*args, **kwargs):
+            t = time.perf_counter()
+            try:
+                return real[name](*args, **kwargs)
+            finally:
+                spent[name] += time.perf_counter() - t
+        return call
+
+    try:
+        for name in spent:
+            setattr(sim, name, timed(name))
+        evaluate_chunk(study, seed, 0, samples)
+    finally:
+        for name, function in real.items():
+            setattr(sim, name, function)
+    if not spent["integrate"]:
+        return None
+    return spent["integrate"] / samples, spent["solve_trim"] / samples
 
 
 def scheduler_cost(address: str, tasks: int = 2000) -> float:
@@ -115,6 +148,12 @@ def main(argv=None):
         c = (time.perf_counter() - t) / args.serial_samples
         print(f"per-sample cost (runner {study.spec.runner.name}, one process): "
               f"{c * 1e3:.3f} ms  ({1 / c:.0f} samples/s per core)")
+        split = cost_split(study, 1, args.serial_samples)
+        if split is not None:
+            print(f"  of which compiled integration {split[0] * 1e3:.3f} ms, trim "
+                  f"{split[1] * 1e3:.3f} ms, the rest (Python: model build, initial state, "
+                  f"landing record, swing measures, seeds and draws) "
+                  f"{(c - sum(split)) * 1e3:.3f} ms")
 
         out = Path(tmp) / "results.parquet"
         report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,

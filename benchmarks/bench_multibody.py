@@ -5,7 +5,7 @@ right-hand side inside the compiled Dormand-Prince 5(4) integrator) after
 compilation, and (2) the same physics interpreted -- the Python source of the very
 same functions (:mod:`chutedyn.simulation.multibody.interpreted`) -- integrated by
 ``scipy.integrate.solve_ivp`` (RK45, the same 5(4) pair) at the same tolerances, and
-prints both and their ratio. Targets (issue 3, section 6): compiled <= 2 ms per run,
+prints both and their ratio. Targets: compiled <= 2 ms per run,
 ratio >= 50.
 
 Run: ``PYTHONPATH=src python benchmarks/bench_multibody.py [--rtol 1e-6] [--repeat 50]``

@@ -333,24 +333,22 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
                   partial(build_model, options=options), WIND_ALTERNATIVES)
 
 
-#: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-9,
-#: over 200 samples of the shipped example from 4,500 ft, every landing quantity's median
-#: error is <= 1.5e-3 of its spread across samples (peak_riser_tension, sampled at the
-#: steps; the others <= 5e-5), its 90th percentile <= 6.1e-3, and the 5/50/95 % points
-#: agree within 1.3e-2 of the spread, for 23 % less time per sample than 1e-6; 3 of the
-#: 200 samples are sensitive to the integration (a quantity off by > 5 % of its spread; 1
-#: at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
+#: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-8,
+#: over the first 200 samples of the shipped example from 4,500 ft, every landing
+#: quantity's median error is <= 1.3e-4 of its spread across samples (peak_riser_tension,
+#: sampled at the steps), its 90th percentile <= 2.7e-3, and the 5/50/95 % points agree
+#: within 1.9e-2 of the spread, for about 16 % less time per sample than 1e-6; 4 of the
+#: 199 samples that land at both are sensitive to the integration (a quantity off by > 5 %
+#: of its spread; 1 at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
 TOLERANCE = 1e-5
 
 #: The built-in runners' modelling choices: the default canopy model
 #: (:data:`chutedyn.model.options.DEFAULT_AERO`, the bounded ``cubic``), smooth through alpha = 0,
 #: which the swings of a wide distribution reach (the ``linear`` model's normal force
-#: jumps there); the US Standard Atmosphere 1976. With the shipped example's
-#: distributions (seed 1, from 4,500 ft) 53 of the first 60 samples stop on the bounded
-#: cubic and 14 of 60 on ``linear``: the example's damping_total of -0.05 to 0.3 s/rad
-#: gives, by Eq. 25, an unsteady derivative of about -6 s/rad per canopy, and once a
-#: canopy's angle of attack leaves the cubic part of the curve its negative damping
-#: outweighs the flat tail's (docs/montecarlo.md).
+#: jumps there), with the default unsteady form (the lag); the US Standard Atmosphere
+#: 1976. With these none of the shipped example's first 1,000 samples (seed 1, from
+#: 4,500 ft) stops; with the unsteady term added to the curve most of them do
+#: (docs/montecarlo.md, "Modelling choices").
 OPTIONS = ModelOptions(aero=DEFAULT_AERO, density="us1976")
 
 #: The built-in runners' solver settings: rtol = atol = :data:`TOLERANCE`, the compiled
