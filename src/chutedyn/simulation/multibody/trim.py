@@ -252,7 +252,9 @@ def gauss_newton(x0, M, altitude, wind, length, iterations, tol, ftol):
             _residual(xp, M, altitude, wind, length, y, dy, diag, fp)
             _residual(xm, M, altitude, wind, length, y, dy, diag, fm)
             jac[:, j] = (fp - fm) / (2 * step)
-        dx = np.linalg.lstsq(jac, -fun)[0]
+        # rcond = -1: singular values cut at machine precision, numba's default and the
+        # same for NumPy 1 and 2 (NumPy 1 warns without it)
+        dx = np.linalg.lstsq(jac, -fun, rcond=-1.0)[0]
         norm0 = np.sqrt(np.sum(fun * fun))
         accepted = False
         for _halving in range(30):
