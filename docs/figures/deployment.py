@@ -35,7 +35,7 @@ from chutedyn.model.params import DeploymentParameters, DeploymentStage
 from chutedyn.simulation.multibody import physics as ph
 from chutedyn.simulation.multibody.model import build_model
 from chutedyn.simulation.multibody.simulate import fly
-from chutedyn.simulation.plots import plot_deployment, plot_opening_loads
+from chutedyn.simulation.plots import plot_deployment, plot_opening_loads, stage_starts
 
 IMAGES = Path(__file__).resolve().parents[2] / "docs" / "images"
 OUT, OUT_TWO = IMAGES / "deployment.png", IMAGES / "deployment_two.png"
@@ -152,7 +152,8 @@ def main() -> None:
         print(run.loads.to_pandas("us").round(3).to_string())
         print(f"trim descent rate {run.trim.descent_rate / 0.3048:.2f} ft/s, at 60 s "
               f"{run.series['v_PL_n3'][-1] / 0.3048:.2f} ft/s")
-        plot_deployment(run.series, out, "us", title=title)
+        plot_deployment(run.series, out, "us", title=title,
+                        stage_starts=stage_starts(run.loads.start))
     draw_opening_loads()
 
 

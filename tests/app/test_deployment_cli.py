@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from chutedyn.model.config import scenario_to_toml
 from chutedyn.model.params import DeploymentParameters, DeploymentStage
 from chutedyn.model.presets import preset
@@ -89,3 +91,44 @@ def test_an_altitude_trigger_and_a_run_from_a_stage(cli, tmp_path):
     code, _, err = cli("simulate", str(config), "--model", "multibody", "--until", "6",
                        "--from", "line-stretch", "--out", str(out))
     assert code == 2 and "first_stage = 3 is not allowed with start = 'line-stretch'" in err
+
+
+def test_a_deployment_run_plots_its_stages(cli, tmp_path, monkeypatch):
+    """``--plot`` of a run with a [deployment] section draws the deployment's figure (drag
+    areas, riser tensions, swing) with each stage's start marked, and beside the whole run
+    the first three times the last fill's end; a run without the section draws the run's
+    figure."""
+    import chutedyn.simulation.plots as plots
+
+    drawn = {}
+    real = plots.plot_deployment
+
+    def recording(series, path, units, title="", stage_starts=(), window=None):
+        drawn.update(stage_starts=stage_starts, window=window, t_end=series.t[-1])
+        return real(series, path, units, title, stage_starts, window)
+
+    monkeypatch.setattr(plots, "plot_deployment", recording)
+    config, out, png = _config(tmp_path), tmp_path / "run.csv", tmp_path / "run.png"
+    code, text, err = cli("simulate", str(config), "--model", "multibody", "--until", "40",
+                          "--from", "line-stretch", "--speed0", "150 ft/s", "--out", str(out),
+                          "--plot", str(png), "--format", "json")
+    assert code == 0, err
+    loads = json.loads(text)["loads"]
+    assert loads["start"]["unit"] == "s"
+    ends = [s + f for row_s, row_f in zip(loads["start"]["value"], loads["fill_time"]["value"],
+                                          strict=True) for s, f in zip(row_s, row_f, strict=True)]
+    assert drawn["stage_starts"] == [(1, 0.0), (2, 4.0)]
+    assert drawn["window"] == pytest.approx(3.0 * max(ends))
+    assert drawn["window"] < drawn["t_end"]  # so the figure has two columns
+    wide = _width(png)
+    code, _, err = cli("simulate", "--case", "a", "--model", "multibody", "--until", "40",
+                       "--out", str(out), "--plot", str(png))  # no [deployment] section
+    assert code == 0, err
+    assert _width(png) < wide
+
+
+def _width(path) -> int:
+    """Width of the PNG at ``path`` [pixels]."""
+    import matplotlib.image
+
+    return matplotlib.image.imread(path).shape[1]

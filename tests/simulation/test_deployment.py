@@ -236,3 +236,12 @@ def test_line_stretch_starts_the_risers_taut_and_unloaded_on_the_output_grid():
     assert s["T_1"][0] == pytest.approx(0.0, abs=1e-6) and s["T_1"].max() > 1e4
     run = _line_stretch(_case_a(DeploymentParameters(stages=_stages("0.5 s"))), 10.0)
     np.testing.assert_allclose(run.t, np.arange(len(run.t)) * SOLVER.dt_out, atol=1e-9)
+
+
+def test_the_stages_marked_on_a_figure_are_each_stages_first_start():
+    """:func:`chutedyn.simulation.plots.stage_starts`: per stage the earliest canopy's start;
+    a stage no canopy reaches (``inf``) is not marked."""
+    from chutedyn.simulation.plots import stage_starts
+
+    start = np.array([[0.0, 6.5, np.inf], [0.0, 6.0, np.inf]])
+    assert stage_starts(start) == [(1, 0.0), (2, 6.0)]

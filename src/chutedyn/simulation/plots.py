@@ -61,18 +61,41 @@ def plot_run(series: TimeSeries, path, units: str = DEFAULT_UNITS, title: str = 
 
 
 def plot_deployment(series: TimeSeries, path, units: str = DEFAULT_UNITS,
-                    title: str = "") -> Path:
+                    title: str = "", stage_starts=(), window: float | None = None) -> Path:
     """Write a PNG of a deployment: each canopy's drag area (a fraction of the full), each
     riser's tension and the swing angle, against time.
 
     Columns used (:mod:`chutedyn.simulation.multibody.outputs`): ``CDS_frac_1`` ...,
-    ``T_1`` ... and ``theta``, ``swing``.
+    ``T_1`` ... and ``theta``, ``swing``. ``stage_starts``: ``(stage, t [s])`` pairs, each
+    drawn as a dotted line across the panels and numbered at the top (the first canopy's
+    start of each stage: :func:`stage_starts`). ``window`` [s]: if the run is longer, the
+    panels are drawn twice, from 0 to ``window`` (the deployment) on the left and the whole
+    run on the right.
     """
     from chutedyn.base.plotting import finish, new_figure
 
+    t = series.t
+    split = window is not None and window < t[-1]
+    fig, ax = new_figure(3, 2 if split else 1, width=12.0 if split else 8.0,
+                         height_per_row=2.4, sharex="col", sharey="row" if split else False)
+    columns = [ax[0::2], ax[1::2]] if split else [ax]
+    for col in columns:
+        _deployment_panels(series, col, units, stage_starts, labels=col is columns[0])
+    if split:
+        columns[0][0].set_xlim(0.0, window)
+        columns[0][0].set_title("the deployment", fontsize=10)
+        columns[1][0].set_title("line stretch to the end of the run", fontsize=10)
+        for a in columns[1]:
+            a.set_ylabel("")  # the row's, shared
+    for a in columns[-1]:
+        a.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    return finish(fig, path, title or "deployment")
+
+
+def _deployment_panels(series, ax, units, stage_starts, labels):
+    """:func:`plot_deployment`'s three panels on the axes ``ax``."""
     fractions = [n for n in series.names if n.startswith("CDS_frac_")]
     tension = [n for n in series.names if n.startswith("T_")]
-    fig, ax = new_figure(3, 1, width=8.0, height_per_row=2.4)
     t = series.t
     for i, (f, T) in enumerate(zip(fractions, tension, strict=True)):
         style = {"lw": max(2.4 - 0.8 * i, 1.0), "ls": "-" if i == 0 else (0, (4, 2 + i))}
@@ -87,8 +110,21 @@ def plot_deployment(series: TimeSeries, path, units: str = DEFAULT_UNITS,
     ax[-1].set_xlabel("t [s]")
     for a in ax:
         a.grid(True, alpha=0.3)
-        a.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-    return finish(fig, path, title or "deployment")
+        for _, start in stage_starts:
+            a.axvline(start, color="0.45", lw=0.8, ls=":")
+    for stage, start in stage_starts if labels else ():
+        ax[0].annotate(f"stage {stage}", (start, 1.0), xycoords=("data", "axes fraction"),
+                       xytext=(2, -2), textcoords="offset points", ha="left", va="top",
+                       fontsize=7, color="0.3")
+
+
+def stage_starts(start) -> list[tuple[int, float]]:
+    """``(stage, t [s])`` of each stage's first start over the canopies, from a run's
+    :attr:`~chutedyn.simulation.multibody.deployment.DeploymentLoads.start` (``(N, K)``,
+    ``inf`` where a canopy does not reach the stage); stages no canopy reaches are left
+    out."""
+    first = np.min(np.asarray(start, dtype=float), axis=0)
+    return [(k + 1, float(t)) for k, t in enumerate(first) if np.isfinite(t)]
 
 
 def plot_opening_loads(ratios, curves, flown, path, title: str = "") -> Path:

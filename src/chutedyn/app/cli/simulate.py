@@ -178,6 +178,31 @@ def _start(args):
     return InitialCondition.si(values["altitude"], values["theta0"], values["theta_dot0"], velocity)
 
 
+#: A deployment figure's left column spans this many times the time from line stretch to
+#: the end of the last fill (its settling after the last stage: a drawing choice).
+DEPLOYMENT_WINDOW = 3.0
+
+
+def _plot(result, path, units: str, title: str) -> None:
+    """The run's figure: a deployment's (drag areas, riser tensions and swing, the stages
+    marked; the first :data:`DEPLOYMENT_WINDOW` times the last fill's end beside the whole
+    run) for a run with a [deployment] section, else the run's (swing, speeds,
+    tensions)."""
+    import numpy as np
+
+    from chutedyn.simulation.plots import plot_deployment, plot_run, stage_starts
+
+    if result.loads is None:
+        plot_run(result.series, path, units, title=title)
+    else:
+        loads = result.loads
+        filled = loads.start + np.nan_to_num(loads.fill_time)
+        end = float(np.max(filled[np.isfinite(filled)], initial=0.0))
+        plot_deployment(result.series, path, units, title=f"{title}: deployment",
+                        stage_starts=stage_starts(loads.start),
+                        window=DEPLOYMENT_WINDOW * end if end > 0 else None)
+
+
 def run(args):
     scenario = scenario_from_args(args)
     until = _until(args.until)
@@ -201,9 +226,7 @@ def run(args):
     summary = result.landing.to_dict(args.units) if result.landing else {}
     series.write(out, units=args.units)
     if args.plot:
-        from chutedyn.simulation.plots import plot_run
-
-        plot_run(series, args.plot, args.units, title=f"{scenario.name} ({args.model})")
+        _plot(result, args.plot, args.units, f"{scenario.name} ({args.model})")
     if args.format == "json":
         written = [str(out)] + ([str(args.plot)] if args.plot else [])
         d = result.to_dict(args.units)
