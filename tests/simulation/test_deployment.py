@@ -240,8 +240,10 @@ def test_line_stretch_starts_the_risers_taut_and_unloaded_on_the_output_grid():
 
 def test_the_stages_marked_on_a_figure_are_each_stages_first_start():
     """:func:`chutedyn.simulation.plots.stage_starts`: per stage the earliest canopy's start;
-    a stage no canopy reaches (``inf``) is not marked."""
+    a stage no canopy reaches (``inf``) is not marked, nor one that starts with the next."""
     from chutedyn.simulation.plots import stage_starts
 
     start = np.array([[0.0, 6.5, np.inf], [0.0, 6.0, np.inf]])
     assert stage_starts(start) == [(1, 0.0), (2, 6.0)]
+    # a run from stage 2: stage 1 "starts" with it, at t = 0, and is not flown
+    assert stage_starts(np.array([[0.0, 0.0, 5.0], [0.0, 0.5, 5.0]])) == [(2, 0.0), (3, 5.0)]

@@ -84,7 +84,7 @@ def plot_deployment(series: TimeSeries, path, units: str = DEFAULT_UNITS,
     if split:
         columns[0][0].set_xlim(0.0, window)
         columns[0][0].set_title("the deployment", fontsize=10)
-        columns[1][0].set_title("line stretch to the end of the run", fontsize=10)
+        columns[1][0].set_title("the whole run", fontsize=10)
         for a in columns[1]:
             a.set_ylabel("")  # the row's, shared
     for a in columns[-1]:
@@ -121,10 +121,13 @@ def _deployment_panels(series, ax, units, stage_starts, labels):
 def stage_starts(start) -> list[tuple[int, float]]:
     """``(stage, t [s])`` of each stage's first start over the canopies, from a run's
     :attr:`~chutedyn.simulation.multibody.deployment.DeploymentLoads.start` (``(N, K)``,
-    ``inf`` where a canopy does not reach the stage); stages no canopy reaches are left
-    out."""
+    ``inf`` where a canopy does not reach the stage). Stages no canopy reaches are left
+    out, and of stages that start together only the last, the one flown from there (a
+    run from stage ``K`` starts the stages before it at ``t = 0`` too)."""
     first = np.min(np.asarray(start, dtype=float), axis=0)
-    return [(k + 1, float(t)) for k, t in enumerate(first) if np.isfinite(t)]
+    kept = [(k + 1, float(t)) for k, t in enumerate(first) if np.isfinite(t)]
+    return [pair for pair, after in zip(kept, kept[1:] + [None], strict=True)
+            if after is None or after[1] != pair[1]]
 
 
 def plot_opening_loads(ratios, curves, flown, path, title: str = "") -> Path:
