@@ -15,14 +15,14 @@ from chutedyn.base.errors import ChutedynError
 
 def test_messages_in_order_then_the_result():
     seen = []
-    with Background(helpers.counts, 3, what="counting") as job:
+    with Background(helpers.counts, 3, what="counting", entry="test") as job:
         assert job.result(seen.append) == [0, 1, 2]
     assert seen == ["step 0", "step 1", "step 2"]
 
 
 def test_relay_passes_what_has_come_without_waiting():
     seen = []
-    with Background(helpers.counts, 2, what="counting") as job:
+    with Background(helpers.counts, 2, what="counting", entry="test") as job:
         job.relay(seen.append)  # maybe nothing yet
         assert job.result(seen.append) == [0, 1]
         job.relay(seen.append)  # after the result: nothing more
@@ -32,7 +32,7 @@ def test_relay_passes_what_has_come_without_waiting():
 def test_an_exception_in_the_second_process_is_a_chutedyn_error_naming_it():
     seen = []
     t0 = time.monotonic()
-    with Background(helpers.fails, what="Sec. IV.A (Figs. 4-10)") as job:
+    with Background(helpers.fails, what="Sec. IV.A (Figs. 4-10)", entry="test") as job:
         with pytest.raises(ChutedynError) as err:
             job.result(seen.append)
     message = str(err.value)
@@ -45,14 +45,14 @@ def test_an_exception_in_the_second_process_is_a_chutedyn_error_naming_it():
 
 
 def test_a_chutedyn_error_keeps_its_message():
-    with Background(helpers.refuses, what="Sec. IV.A") as job:
+    with Background(helpers.refuses, what="Sec. IV.A", entry="test") as job:
         with pytest.raises(ChutedynError, match=r"^t_end = -1 s is not allowed: must be "
                                                 r"positive$"):
             job.result()
 
 
 def test_a_process_that_dies_is_reported_with_its_exit_code():
-    with Background(helpers.dies, what="Sec. IV.A") as job:
+    with Background(helpers.dies, what="Sec. IV.A", entry="test") as job:
         with pytest.raises(ChutedynError, match=r"^Sec. IV.A: the second process ended "
                                                 r"\(exit code 3\) before it finished$"):
             job.result()
@@ -61,7 +61,7 @@ def test_a_process_that_dies_is_reported_with_its_exit_code():
 def test_sigint_is_blocked_in_the_second_process_only():
     import signal
 
-    with Background(helpers.sigint_is_blocked, what="mask") as job:
+    with Background(helpers.sigint_is_blocked, what="mask", entry="test") as job:
         assert job.result() is True
     assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])
 
@@ -70,7 +70,7 @@ def test_leaving_early_stops_it_and_leaves_no_half_written_file(tmp_path):
     target = tmp_path / "fig04.png"
     seen = []
     with pytest.raises(KeyboardInterrupt):
-        with Background(helpers.writes_slowly, target, what="writing") as job:
+        with Background(helpers.writes_slowly, target, what="writing", entry="test") as job:
             while not seen:
                 job.relay(seen.append)
                 time.sleep(0.02)

@@ -33,6 +33,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from chutedyn.base.errors import ChutedynError
+from chutedyn.base.spawning import refusal, unguarded_script
 
 #: Seconds the second process has to end after SIGTERM before it is killed.
 STOP_S = 10.0
@@ -110,9 +111,22 @@ class Background:
         Its positional arguments (they must pickle).
     what : str
         What it computes, for the error messages (``"Sec. IV.A (Figs. 4-10)"``).
+    entry : str
+        The public function that starts it (``"chutedyn.app.reproduce.reproduce"``),
+        named in the refusal of a call from a script's unguarded top level.
+
+    Raises
+    ------
+    ChutedynError
+        Called from a script's top level outside ``if __name__ == "__main__":``, whose
+        code the second process would run again (:mod:`chutedyn.base.spawning`).
     """
 
-    def __init__(self, fn, *args, what: str):
+    def __init__(self, fn, *args, what: str, entry: str):
+        script = unguarded_script()
+        if script is not None:
+            raise ChutedynError(refusal(f"{entry} (computing {what} in a second process)",
+                                        script, entry))
         context = multiprocessing.get_context("spawn")
         self.what = what
         self._conn, child = context.Pipe(duplex=False)

@@ -34,15 +34,17 @@ import os
 import sys
 import threading
 import time
+import warnings
 from collections import deque
 from dataclasses import dataclass
 
 from chutedyn import __version__
-from chutedyn.base.errors import ChutedynError, named, setting
+from chutedyn.base.errors import ChutedynError, ChutedynWarning, named, setting
 from chutedyn.base.extras import require
 from chutedyn.base.limits import check_size
 from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import quantity_entry, table_row
+from chutedyn.base.spawning import refusal, unguarded_script
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.montecarlo.choices import AUTO_CLUSTER_SECONDS, CHUNK_SIZE, SCHEDULER, SCHEDULERS
 from chutedyn.montecarlo.sampling import columns, evaluate_chunk
@@ -227,11 +229,18 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
 def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
     """Evaluate ``chunks`` where ``scheduler`` says, writing each as it finishes; returns
     (start time of the computation, threads, the scheduler as the report names it)."""
-    if scheduler == "serial" or not chunks:
+    script = unguarded_script() if scheduler in ("auto", "local") and chunks else None
+    if script is not None and scheduler == "local":
+        raise ChutedynError(refusal("run_montecarlo(scheduler='local')", script,
+                                    "run_montecarlo", "use scheduler='serial'"))
+    if script is not None:
+        warnings.warn("the chunks run in this process: " + refusal(
+            "a local cluster", script, "run_montecarlo"), ChutedynWarning, stacklevel=4)
+    if scheduler == "serial" or not chunks or script is not None:
         t1 = time.perf_counter()
         for start, stop in chunks:
             write(start, stop, evaluate_chunk(study, seed, start, stop))
-        return t1, 1, scheduler
+        return t1, 1, "auto (serial)" if scheduler == "auto" else scheduler
     if scheduler == "auto":
         t1, threads, used = _run_auto(study, seed, chunks, workers, dashboard, write)
         return t1, threads, f"auto ({used})"

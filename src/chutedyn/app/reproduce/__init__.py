@@ -88,7 +88,8 @@ def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = n
 
     start = time.perf_counter()
     out = output_folder(out_dir)
-    with Background(_section_4a, out, t_end, what="Sec. IV.A (Figs. 4-10)") as sec4a:
+    with Background(_section_4a, out, t_end, what="Sec. IV.A (Figs. 4-10)",
+                    entry="chutedyn.app.reproduce.reproduce") as sec4a:
         return _beside_section_4a(out, sec4a, progress, start)
 
 
