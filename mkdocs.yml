@@ -135,6 +135,7 @@ nav:
           - chutedyn.base.limits: api/base/limits.md
           - chutedyn.base.progress: api/base/progress.md
           - chutedyn.base.results: api/base/results.md
+          - chutedyn.base.spawning: api/base/spawning.md
           - chutedyn.base.unit_systems: api/base/unit_systems.md
           - chutedyn.base.units: api/base/units.md
       - Numeric core:
