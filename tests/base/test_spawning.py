@@ -87,7 +87,7 @@ with warnings.catch_warnings(record=True) as seen:
     warnings.simplefilter("always")
     report = run_montecarlo(study, "auto.parquet", 30, 1, chunk_size=10)
 print(report.scheduler, report.computed)
-print(*[str(w.message) for w in seen], sep="\\n")
+print(*[f"{{w.filename}}: {{w.message}}" for w in seen], sep="\\n")
 run_montecarlo(study, "local.parquet", 30, 1, chunk_size=10, scheduler="local")
 '''
 
@@ -99,7 +99,7 @@ def test_monte_carlo_from_an_unguarded_script(tmp_path):
     code, out, err = _run(tmp_path, MONTE_CARLO.format(config=config_text()))
     lines = out.splitlines()
     assert lines[0] == "auto (serial) 30", err
-    assert "the chunks run in this process" in lines[1]
+    assert lines[1].startswith(f"{tmp_path / 'script.py'}: the chunks run in this process")
     assert "call run_montecarlo under 'if __name__ == \"__main__\":'" in lines[1]
     assert code == 1 and "ChutedynError: run_montecarlo(scheduler='local') starts" in err
     assert "use scheduler='serial'" in err and "bootstrapping" not in err

@@ -235,7 +235,7 @@ def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
                                     "run_montecarlo", "use scheduler='serial'"))
     if script is not None:
         warnings.warn("the chunks run in this process: " + refusal(
-            "a local cluster", script, "run_montecarlo"), ChutedynWarning, stacklevel=4)
+            "a local cluster", script, "run_montecarlo"), ChutedynWarning, stacklevel=3)
     if scheduler == "serial" or not chunks or script is not None:
         t1 = time.perf_counter()
         for start, stop in chunks:
