@@ -11,7 +11,7 @@ the caller can refuse it with one clear line or stay in this process.
 The check looks at the outermost frame of the main module's top-level code: if it runs a
 file (``python script.py``, ``python -m module``) and its current line is not inside an
 ``if __name__ == "__main__":`` block of that file, the script is unguarded. Without such a
-frame (an interactive session, a notebook, ``python -c``, a call from a thread of its own),
+frame (the interactive prompt, a notebook, ``python -c``, a call from a thread of its own),
 and for a package's ``__main__`` (``python -m chutedyn``), which ``spawn`` does not run
 again, the check passes.
 """
