@@ -94,21 +94,29 @@ def test_area_fraction_follows_the_stages():
     assert frac(math.inf, P, 0, 2) == (0.2, 0.0)
 
 
+def _heavy_payload_doc(parachute_mass: str, damping: str, stage: dict) -> dict:
+    """The scenario document of one canopy of 10 m^2 (C_A = 0.85, no normal force at
+    alpha = 0; ``parachute_mass`` its mass with its entrapped air, 0.1 N dry) under a
+    capsule of 1e7 kg, with a gravity of 1e-3 m/s^2 so that no weight matters, a stiff
+    riser with ``damping``, and one deployment stage from packed to open (``stage``: its
+    fill)."""
+    return {"system": {"parachute_count": 1, "reference_area": "10 m^2",
+                       "riser_length": "20 m", "capsule_weight": "1e4 N",
+                       "parachute_dry_weight": "0.1 N", "parachute_mass": parachute_mass,
+                       "gravity": "1e-3 m/s^2"},
+            "aero": {"axial_force_coefficient": 0.85, "normal_force_slope": "0.85 1/rad",
+                     "damping_total": "0 s/rad", "trim_angle": "0 deg"},
+            "flight": {"airspeed": "44 m/s"},  # rho about 1.2 kg/m^3
+            "riser": {"stiffness": "1e6 N/m", "damping": damping},
+            "cluster": {"flyout_angle": "0 deg"},
+            "deployment": {"stages": [{"drag_area": 1.0, "trigger_time": "0 s", **stage}]}}
+
+
 def _step_scenario(damping: str):
     """One canopy (no entrapped air, no normal force at alpha = 0) under a capsule of 1e7
     kg, with a gravity of 1e-3 m/s^2 so that neither weight matters."""
-    doc = {"system": {"parachute_count": 1, "reference_area": "10 m^2",
-                      "riser_length": "20 m", "capsule_weight": "1e4 N",
-                      "parachute_dry_weight": "0.1 N", "parachute_mass": "100 kg",
-                      "gravity": "1e-3 m/s^2"},
-           "aero": {"axial_force_coefficient": 0.85, "normal_force_slope": "0.85 1/rad",
-                    "damping_total": "0 s/rad", "trim_angle": "0 deg"},
-           "flight": {"airspeed": "44 m/s"},  # rho about 1.2 kg/m^3
-           "riser": {"stiffness": "1e6 N/m", "damping": damping},
-           "cluster": {"flyout_angle": "0 deg"},
-           "deployment": {"stages": [{"drag_area": 1.0, "trigger_time": "0 s",
-                                      "fill_constant": 0.0}]}}
-    return scenario_from_dict(doc, source="step")
+    return scenario_from_dict(_heavy_payload_doc("100 kg", damping, {"fill_constant": 0.0}),
+                              source="step")
 
 
 @pytest.mark.parametrize("damping", ["0 N*s/m", "2000 N*s/m"])

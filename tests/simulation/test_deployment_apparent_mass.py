@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from test_deployment import SOLVER, _case_a, _line_stretch, _stages
+from test_deployment import SOLVER, _case_a, _heavy_payload_doc, _line_stretch, _stages
 from test_deployment_pflanz import FIG, _aerodynamic_forces, _trapezoid
 
 from chutedyn.core.apparent_mass import fluid_kinetic_energy, fluid_momentum
@@ -31,19 +31,9 @@ def _heavy_payload(fill_constant: float, exponent: float):
     entrapped air when open (about a hemisphere's of its radius) and the reference
     coefficients, under a capsule of 1e7 kg, gravity 1e-3 m/s^2 so that no weight matters,
     a stiff undamped riser; one stage from packed to open over ``n D_0 / V``."""
-    doc = {"system": {"parachute_count": 1, "reference_area": "10 m^2",
-                      "riser_length": "20 m", "capsule_weight": "1e4 N",
-                      "parachute_dry_weight": "0.1 N", "parachute_mass": "114 kg",
-                      "gravity": "1e-3 m/s^2"},
-           "aero": {"axial_force_coefficient": 0.85, "normal_force_slope": "0.85 1/rad",
-                    "damping_total": "0 s/rad", "trim_angle": "0 deg"},
-           "flight": {"airspeed": "44 m/s"},  # rho about 1.2 kg/m^3
-           "riser": {"stiffness": "1e6 N/m", "damping": "0 N*s/m"},
-           "cluster": {"flyout_angle": "0 deg"},
-           "apparent_mass": {"axial_coefficient": K_A, "normal_coefficient": K_N},
-           "deployment": {"stages": [{"drag_area": 1.0, "trigger_time": "0 s",
-                                      "fill_constant": fill_constant,
-                                      "exponent": exponent}]}}
+    doc = _heavy_payload_doc("114 kg", "0 N*s/m", {"fill_constant": fill_constant,
+                                                    "exponent": exponent})
+    doc["apparent_mass"] = {"axial_coefficient": K_A, "normal_coefficient": K_N}
     return scenario_from_dict(doc, source="heavy payload")
 
 

@@ -349,16 +349,16 @@ def schedule(scenario: Scenario, n: int) -> np.ndarray:
     opened = dep.opened_stages or (len(dep.stages),) * n
     table = np.full((n, len(dep.stages), ph.NS), math.nan)
     table[:, :, ph.S_START] = trigger_starts(dep, n, {})
+    first = max(first_index(dep), 0)  # the stages before it are held at their end
     for i in range(n):
         for k, stage in enumerate(dep.stages):
             row = table[i, k]
             row[ph.S_TO], row[ph.S_EXP] = stage.drag_area, stage.exponent
             row[ph.S_DIST] = stage.fill_constant * diameter
         _skips(table[i], dep, i, diameter)
-        past = table[i, :max(first_index(dep), 0)]  # held at their end from the run's start
+        past = table[i, :first]  # held at their end from the run's start
         past[:, ph.S_FILL], past[:, ph.S_FROM] = 0.0, past[:, ph.S_TO]
-        starts = table[i, :opened[i], ph.S_START]
-        starts = starts[max(first_index(dep), 0):]
+        starts = table[i, first:opened[i], ph.S_START]
         starts = starts[starts < math.inf]  # those an altitude does not wait on
         if np.any(np.diff(starts) <= 0.0):
             raise ConfigError(f"{scenario.name or 'scenario'}: deployment: canopy {i + 1}'s "

@@ -396,15 +396,11 @@ def evaluate_at(t, y, M, dy, diag):
             dy[b + 3], dy[b + 4], dy[b + 5] = gx * inv_m, gy * inv_m, gz * inv_m
         else:  # the apparent mass in Lagrange's form (core.apparent_mass)
             volume = _enclosed_volume(P[P_MAIR], P[P_RHOREF])
-            filling = 0.0
-            if stages > 0:  # the volume of the filling canopy: mu grows by rho V phi_rate
-                filling = rho * volume * phi_rate
-                volume *= phi
+            filling = rho * volume * phi_rate  # mu's growth with the filling volume (0 open)
+            volume *= phi  # the filling canopy's volume (phi = 1 open)
             mu = rho * volume
             dmu_dz = -volume * density_slope_at(-pz, P[P_H0], P[P_DH], env)  # n3 is down
-            mu_dot = dmu_dz * vz
-            if stages > 0:
-                mu_dot += filling
+            mu_dot = dmu_dz * vz + filling
             c1 = (cx, cy, cz)
             u = (ux, uy, uz)
             c1_dot = _axis_rate(c1, (bx, by, bz), (vx, vy, vz), length)

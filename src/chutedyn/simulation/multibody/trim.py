@@ -37,6 +37,7 @@ from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.core.atmosphere import environment_at
 from chutedyn.model.params import copy_with
+from chutedyn.simulation.multibody.deployment import drag_area_fractions
 from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.model import MultibodyModel
 from chutedyn.simulation.multibody.physics import (
@@ -47,9 +48,7 @@ from chutedyn.simulation.multibody.physics import (
     P_K,
     P_ML,
     P_N,
-    P_NSTAGE,
     P_RIGID,
-    area_fraction,
     canopy_mass,
     evaluate,
 )
@@ -295,16 +294,13 @@ GAUSS_NEWTON = (50, 1e-13, 1e-12)
 #: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
 #: a single run then compiles nothing more (the compiled solver costs about 12 s cold).
 _gauss_newton_interpreted = python_version(gauss_newton, {evaluate: evaluate})
-_area_fraction = python_version(area_fraction)
 
 
 def _steady_fraction(model: MultibodyModel) -> float:
     """The canopies' mean drag area at ``t = inf`` as a fraction of the full
-    (:func:`.physics.area_fraction`): that of the steady descent of a model whose schedule
-    holds them reefed (:meth:`.model.MultibodyModel.steady_model`)."""
-    stages = int(model.P[P_NSTAGE])
-    return sum(_area_fraction(math.inf, model.P, i, stages)[0]
-               for i in range(model.n)) / model.n
+    (:func:`.deployment.drag_area_fractions`): that of the steady descent of a model whose
+    schedule holds them reefed (:meth:`.model.MultibodyModel.steady_model`)."""
+    return float(np.mean(drag_area_fractions(model.P, [math.inf])))
 
 
 def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
