@@ -64,7 +64,8 @@ def reproduce(out_dir, *, t_end: float = REPRODUCE_T_END, progress: Progress = n
     process (:class:`chutedyn.base.background.Background`) while this one writes Table 3,
     runs the simulations of Sec. IV.B and draws Figs. 11-12. That process is started with
     multiprocessing's ``spawn``, which imports the main module: a script that calls this
-    calls it under ``if __name__ == "__main__":``.
+    calls it under ``if __name__ == "__main__":`` (from its top level outside that block
+    the call is refused, :mod:`chutedyn.base.spawning`).
 
     Parameters
     ----------
