@@ -311,9 +311,9 @@ def test_none_of_the_examples_first_thousand_samples_stops():
 @pytest.mark.slow
 def test_a_sample_sensitive_to_the_integration_itself():
     """docs/montecarlo.md: sample 7's largest in-plane swing over the last 10 s is 0.0059
-    rad at 1e-5, 0.0061 rad at 1e-6 and 0.0142 rad at 1e-8."""
+    rad at 1e-5, 0.0103 rad at 1e-6 and 0.0113 rad at 1e-8."""
     study = load_study(EXAMPLE)
-    for tol, swing in ((1e-5, 0.0059), (1e-6, 0.0061), (1e-8, 0.0142)):
+    for tol, swing in ((1e-5, 0.0059), (1e-6, 0.0103), (1e-8, 0.0113)):
         runner = multibody_runner("t", OPTIONS, SOLVER.replace(rtol=tol, atol=tol))
         row = evaluate(_with_runner(study, runner), 1, 7)
         assert row["max_swing_in_plane_final [rad]"] == pytest.approx(swing, abs=5e-5), tol

@@ -53,6 +53,10 @@ from chutedyn.core.signals import upward_crossings
 #: Model names, indexed by the integer code the compiled core uses.
 MODELS = ("linear", "cubic", "table")
 
+#: The cubic's index in :data:`MODELS`.
+CUBIC = MODELS.index("cubic")
+
+
 @kernel(inline="always")
 def bracket(table, a):
     """Row ``k`` and weight ``f`` of the linear interpolation at ``a`` in a table whose
@@ -340,33 +344,35 @@ def trim_coefficients(model: AeroModel, step: float = TRIM_STEP) -> tuple[float,
 
 
 def _cubic_tail(alpha_0: float, slope: float, c_n_max: float) -> np.ndarray:
-    """The cubic's tail row ``(alpha_b, C_N,max, c'(alpha_b))``: ``alpha_b > alpha_0``
-    solves ``c(alpha_b) = C_N,max / 2`` (module docstring) by bisection in
-    ``[alpha_0, alpha_0 + h / C_N_alpha]`` (``c(alpha_0 + x) >= C_N_alpha x`` for
-    ``x >= 0``); a zero slope gives ``C_N = 0`` everywhere and ``alpha_b = inf``."""
-    h = 0.5 * c_n_max
+    """The cubic's tail row ``(alpha_b, C_N,max, c'(alpha_b))``, read-only: ``alpha_b >
+    alpha_0`` solves ``c(alpha_b) = C_N,max / 2`` (module docstring,
+    :func:`_tail_angle`); a zero slope gives ``C_N = 0`` everywhere and ``alpha_b = inf``."""
     if slope == 0:  # C_N = 0 at every angle (the paper's case c): no tail
         tail = np.array([[math.inf, c_n_max, 0.0]])
-        tail.setflags(write=False)
-        return tail
+    else:
+        a_b = _tail_angle(float(alpha_0), float(slope), 0.5 * float(c_n_max))
+        g = slope * (3.0 * a_b * a_b - alpha_0 * alpha_0) / (2.0 * alpha_0 * alpha_0)
+        tail = np.array([[a_b, c_n_max, g]])
+    tail.setflags(write=False)
+    return tail
 
-    def cubic(a):
-        return slope * a * (a * a - alpha_0 * alpha_0) / (2.0 * alpha_0 * alpha_0)
 
+@kernel()
+def _tail_angle(alpha_0, slope, h):
+    """The angle ``alpha_b > alpha_0`` [rad] where the cubic reaches ``h``, by bisection in
+    ``[alpha_0, alpha_0 + h / C_N_alpha]`` (``c(alpha_0 + x) >= C_N_alpha x`` for ``x >=
+    0``) to 4e-16 relative (compiled: a Monte Carlo sample builds one curve)."""
+    untailed = np.array([[np.inf, 0.0, 0.0]])  # the cubic at every angle
     lo, hi = alpha_0, alpha_0 + h / slope
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if cubic(mid) < h:
+        if coefficients(mid, CUBIC, alpha_0, slope, 0.0, untailed)[0] < h:
             lo = mid
         else:
             hi = mid
         if hi - lo <= 4e-16 * hi:
             break
-    a_b = 0.5 * (lo + hi)
-    g = slope * (3.0 * a_b * a_b - alpha_0 * alpha_0) / (2.0 * alpha_0 * alpha_0)
-    tail = np.array([[a_b, c_n_max, g]])
-    tail.setflags(write=False)
-    return tail
+    return 0.5 * (lo + hi)
 
 
 def check_table(table, name: str) -> np.ndarray:

@@ -1,9 +1,11 @@
 """The multibody descent to the ground as a Monte Carlo runner.
 
-Each sample flies the multibody model as :func:`chutedyn.simulate` does
-(:func:`chutedyn.simulation.multibody.simulate.fly`: trim, compiled integration, landing record,
-without the derived time history) and nothing else: the runner only turns the map
-inputs into the model's frame and its results into landing quantities.
+Each sample flies the multibody model as :func:`chutedyn.simulate` does and nothing else:
+the runner only turns the map inputs into the model's frame and its results into landing
+quantities. A descent from the trim is
+:func:`chutedyn.simulation.multibody.touchdown.descend` (trim, start, compiled integration
+and the touchdown's measures in two compiled calls, no time history); a run from line
+stretch is :func:`chutedyn.simulation.multibody.simulate.fly`.
 
 - **Start**: the sample's scenario trimmed at ``altitude`` (the altitude of the system's
   mass centre B*, :class:`~chutedyn.InitialCondition`), turned by
@@ -71,6 +73,7 @@ from chutedyn.montecarlo.runners import Quantity, Runner
 from chutedyn.simulation.multibody.model import build_model
 from chutedyn.simulation.multibody.outputs import attitude_to_motion, plane_angles, swing_angle
 from chutedyn.simulation.multibody.simulate import fly
+from chutedyn.simulation.multibody.touchdown import descend
 
 #: The starts of a runner (:data:`chutedyn.model.choices.STARTS` but a run from a stage,
 #: which :func:`chutedyn.simulate` flies).
@@ -186,43 +189,57 @@ def landing(scenario, inputs: dict, seed: int, *, options: ModelOptions,
         On a scenario the model cannot fly, no steady descent, or an integration that
         stops (its message gives time and cause).
     """
-    e1, e2 = plane_axes(inputs["swing_azimuth"])
+    axes = plane_axes(inputs["swing_azimuth"])
+    air = sample_air(options, inputs, axes, seed)
     if start == "trim":
-        velocity = None
         if scenario.deployment is not None:  # the descent only
             scenario = scenario.replace(deployment=None)
-    else:
-        velocity = (0.0, inputs["line_stretch_speed"])
-        scenario = opening.sample_deployment(scenario, inputs)
+        initial = InitialCondition.si(inputs["altitude"], inputs["initial_swing_angle"],
+                                      inputs["initial_swing_rate"],
+                                      cross_rate=inputs["initial_cross_rate"])
+        down = descend(scenario, air, solver, initial, inputs["final_window"])
+        return _record(down.landing, down.max_swing, down.max_in_plane,
+                       down.max_out_of_plane, down.start, down.end, axes,
+                       options.capsule == "rigid")
     initial = InitialCondition.si(inputs["altitude"], inputs["initial_swing_angle"],
-                                  inputs["initial_swing_rate"], velocity,
+                                  inputs["initial_swing_rate"],
+                                  (0.0, inputs["line_stretch_speed"]),
                                   cross_rate=inputs["initial_cross_rate"])
-    run = fly(scenario, sample_air(options, inputs, (e1, e2), seed), solver, initial, "ground",
+    run = fly(opening.sample_deployment(scenario, inputs), air, solver, initial, "ground",
               start=start)
-    land, Y = run.landing, run.states
     # the rows with t >= touchdown - final_window (t increases)
-    last = Y[run.t.searchsorted(land.time - inputs["final_window"]):]
-    final = swing_angle(run.model, last)
+    last = run.states[run.t.searchsorted(run.landing.time - inputs["final_window"]):]
     in_plane, out_of_plane = plane_angles(run.model, last)
-    d1, d2 = Y[-1, 0] - Y[0, 0], Y[-1, 1] - Y[0, 1]  # over the ground, along n1 and n2
+    out = _record(run.landing, float(np.max(swing_angle(run.model, last))),
+                  float(np.max(np.abs(in_plane))), float(np.max(np.abs(out_of_plane))),
+                  run.states[0], run.states[-1], axes, options.capsule == "rigid")
+    out.update(opening.opening_record(run.loads))
+    return out
+
+
+def _record(land, max_swing, max_in_plane, max_out_of_plane, start, end, axes,
+            rigid: bool) -> dict:
+    """:data:`OUTPUTS` (and a ``rigid`` capsule's :data:`ATTITUDE`) of a descent that landed
+    with the record ``land``, from the state ``start`` to ``end``, in the swing frame
+    ``axes``."""
+    e1, e2 = axes
+    d1, d2 = end[0] - start[0], end[1] - start[1]  # over the ground, along n1 and n2
     out = {
         "time_to_ground": land.time,
         "horizontal_speed": land.horizontal_speed,
         "vertical_speed": land.vertical_speed,
         "swing_angle": land.swing_angle,
         "swing_rate": land.swing_rate,
-        "max_swing_final": float(np.maximum.reduce(final)),
-        "max_swing_in_plane_final": float(np.max(np.abs(in_plane))),
-        "max_swing_out_of_plane_final": float(np.max(np.abs(out_of_plane))),
+        "max_swing_final": max_swing,
+        "max_swing_in_plane_final": max_in_plane,
+        "max_swing_out_of_plane_final": max_out_of_plane,
         "peak_riser_tension": land.peak_tension,
         "landing_east": float(d1 * e1[0] + d2 * e2[0]),
         "landing_north": float(d1 * e1[1] + d2 * e2[1]),
     }
-    if run.loads is not None:
-        out.update(opening.opening_record(run.loads))
-    if options.capsule == "rigid":
+    if rigid:
         out["tilt"] = land.tilt
-        out["pitch"], out["roll"] = attitude_to_motion(Y[-1])
+        out["pitch"], out["roll"] = attitude_to_motion(end)
     return out
 
 
@@ -336,10 +353,10 @@ def multibody_runner(name: str, options: ModelOptions, solver: SolverOptions | N
 #: Integrator tolerance (rtol = atol) of the built-in runners. Against rtol = atol = 1e-8,
 #: over the first 200 samples of the shipped example from 4,500 ft, every landing
 #: quantity's median error is <= 1.3e-4 of its spread across samples (peak_riser_tension,
-#: sampled at the steps), its 90th percentile <= 2.7e-3, and the 5/50/95 % points agree
-#: within 1.9e-2 of the spread, for about 16 % less time per sample than 1e-6; 4 of the
+#: sampled at the steps), its 90th percentile <= 2.8e-3, and the 5/50/95 % points agree
+#: within 1.8e-2 of the spread, for about 15 % less time per sample than 1e-6; 4 of the
 #: 199 samples that land at both are sensitive to the integration (a quantity off by > 5 %
-#: of its spread; 1 at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
+#: of its spread; none at 1e-6): docs/montecarlo.md, "Integration tolerance"; tested.
 TOLERANCE = 1e-5
 
 #: The built-in runners' modelling choices: the default canopy model

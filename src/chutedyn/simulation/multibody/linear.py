@@ -8,7 +8,7 @@ eigenvalues of that Jacobian are the model's small-motion modes.
 The *pendulum* mode is the complex pair that carries the cluster's swing: the swing angle
 ``theta = atan2(d1, d3)`` of the line ``d`` from the canopies' centroid to the capsule,
 projected on the pendulum plane n1-n3 (the angle the multibody runs report,
-:func:`.results.line_angles`). Released from the trim turned by a small swing angle
+:func:`.outputs.line_angles`). Released from the trim turned by a small swing angle
 about the mass centre B* (the start of Sec. IV.B, :func:`.trim.initial_state`), the
 swing is ``theta(t) = sum_k (c . v_k)(w_k . d) exp(lambda_k t)`` with ``c = dtheta/dy``,
 ``d = dy/dtheta_0``, ``v_k`` the right and ``w_k`` the left eigenvectors; the pendulum
@@ -36,6 +36,7 @@ from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core.jacobian import FD_STEP, jacobian
 from chutedyn.simulation.multibody.model import MultibodyModel
+from chutedyn.simulation.multibody.outputs import plane_angles
 from chutedyn.simulation.multibody.physics import ND, evaluate
 from chutedyn.simulation.multibody.trim import Trim, initial_state, solve_trim
 
@@ -150,12 +151,10 @@ class MultibodyLinearisation:
         return df
 
 
-def swing_angle(model: MultibodyModel, y) -> float:
+def in_plane_angle(model: MultibodyModel, y) -> float:
     """In-plane swing angle ``atan2(d1, d3)`` [rad] of the line from the canopies'
-    centroid to the capsule (:func:`.results.line_angles`)."""
-    centroid = np.mean([y[model.base(i):model.base(i) + 3] for i in range(model.n)], axis=0)
-    d = np.asarray(y[0:3]) - centroid
-    return math.atan2(d[0], d[2])
+    centroid to the capsule at the state ``y`` (:func:`.outputs.plane_angles`)."""
+    return float(plane_angles(model, np.asarray(y, dtype=float)[None, :])[0][0])
 
 
 def state_scale(model: MultibodyModel, trim: Trim) -> np.ndarray:
@@ -205,7 +204,8 @@ def linearise(model: MultibodyModel, altitude: float, *, step: float = FD_STEP
     lam, vec = np.linalg.eig(J)
     # c = dtheta/dy and d = dy/dtheta_0 (the Sec. IV.B start turned by theta_0), by the
     # same central differences
-    c = np.array([(swing_angle(model, y0 + h * e) - swing_angle(model, y0 - h * e)) / (2 * h)
+    c = np.array([(in_plane_angle(model, y0 + h * e) - in_plane_angle(model, y0 - h * e))
+                  / (2 * h)
                   for h, e in zip(step * scale, np.eye(y0.size), strict=True)])
     h = 1e-4
     alt = altitude_of_mass_centre(trim)

@@ -36,6 +36,7 @@ from chutedyn.simulation.multibody.physics import (
     P_N,
     P_NSTAGE,
     P_RHOREF,
+    P_RIGID,
     canopy_mass,
     evaluate,
     evaluate_at,
@@ -47,16 +48,19 @@ from chutedyn.simulation.multibody.physics import (
 _canopy_masses = python_version(canopy_mass)
 
 
+@kernel()
 def _from_vertical(d):
-    """Angle of the lines ``d`` from the vertical, ``arccos(d3 / |d|)`` [rad]; ``|d|``;
-    ``d3 / |d|``."""
-    norm = np.sqrt(np.add.reduce(d * d, axis=-1))  # np.linalg.norm's sum, without its checks
-    u = d[..., 2] / norm
+    """Angle of the lines ``d`` (rows of 3) from the vertical, ``arccos(d3 / |d|)`` [rad];
+    ``|d|``; ``d3 / |d|``."""
+    norm = np.sqrt(np.sum(d * d, axis=1))
+    u = d[:, 2] / norm
     return np.arccos(np.minimum(np.maximum(u, -1.0), 1.0)), norm, u
 
 
+@kernel()
 def line_angles(d, dd):
-    """Swing angles and rates of the line ``d`` (capsule minus centroid) with rate ``dd``.
+    """Swing angles and rates of the lines ``d`` (capsule minus centroid, rows of 3) with
+    rates ``dd``.
 
     Returns
     -------
@@ -64,11 +68,11 @@ def line_angles(d, dd):
         In-plane angle ``atan2(d1, d3)`` [rad] and its rate [rad/s]; 3-D angle from the
         vertical ``arccos(d3 / |d|)`` [rad] and its rate [rad/s].
     """
-    d1, d3 = d[..., 0], d[..., 2]
+    d1, d3 = d[:, 0], d[:, 2]
     theta = np.arctan2(d1, d3)
-    theta_dot = (d3 * dd[..., 0] - d1 * dd[..., 2]) / (d1**2 + d3**2)
+    theta_dot = (d3 * dd[:, 0] - d1 * dd[:, 2]) / (d1**2 + d3**2)
     swing, norm, u = _from_vertical(d)
-    u_dot = dd[..., 2] / norm - d3 * np.add.reduce(d * dd, axis=-1) / norm**3
+    u_dot = dd[:, 2] / norm - d3 * np.sum(d * dd, axis=1) / norm**3
     sin_s = np.sqrt(np.maximum(1.0 - u**2, 0.0))
     moving = sin_s > 1e-12
     swing_rate = np.where(moving, -u_dot / np.where(moving, sin_s, 1.0), 0.0)
@@ -82,18 +86,43 @@ def tilt_angles(Y):
     return np.arccos(np.clip(r33, -1.0, 1.0))
 
 
-def _canopy_mean(model, Y, width: int):
-    """Mean over the canopies of their first ``width`` state columns at the rows of ``Y``."""
-    c = np.zeros((len(Y), width))
-    for i in range(model.n):
-        b = model.base(i)
-        c += Y[:, b:b + width] / model.n
+@kernel()
+def canopy_means(Y, P, width):
+    """Mean over the canopies of the model with parameters ``P`` (:mod:`.physics`) of
+    their first ``width`` state columns at the rows of ``Y``."""
+    n = int(P[P_N])
+    base = 13 if P[P_RIGID] > 0.5 else 6
+    c = np.zeros((Y.shape[0], width))
+    for i in range(n):
+        b = base + 6 * i
+        c += Y[:, b:b + width] / n
     return c
+
+
+@kernel()
+def swing_rows(Y, P):
+    """:func:`swing_angle` of the compiled model's parameters ``P``."""
+    return _from_vertical(Y[:, 0:3] - canopy_means(Y, P, 3))[0]  # positions alone
+
+
+@kernel()
+def plane_rows(Y, P):
+    """:func:`plane_angles` of the compiled model's parameters ``P``."""
+    d = Y[:, 0:3] - canopy_means(Y, P, 3)
+    return np.arctan2(d[:, 0], d[:, 2]), np.arctan2(d[:, 1], d[:, 2])
+
+
+#: The interpreted twins (NumPy's arithmetic on whole columns, nothing to compile): what
+#: a single run's outputs use; the Monte Carlo descent calls the compiled functions.
+_line_angles = python_version(line_angles)
+_canopy_means = python_version(canopy_means)
+_swing_rows = python_version(swing_rows)
+_plane_rows = python_version(plane_rows)
 
 
 def centroid(model, Y):
     """Position and velocity of the canopies' centroid at the rows of ``Y`` [m, m/s]."""
-    c = _canopy_mean(model, Y, 6)
+    c = _canopy_means(Y, model.P, 6)
     return c[:, 0:3], c[:, 3:6]
 
 
@@ -106,13 +135,13 @@ def swing_angles(model, Y):
         [rad], [rad/s], [rad], [rad/s] (the series' columns of the same names).
     """
     rc, vc = centroid(model, Y)
-    return line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
+    return _line_angles(Y[:, 0:3] - rc, Y[:, 3:6] - vc)
 
 
 def swing_angle(model, Y):
     """``swing`` alone of :func:`swing_angles` at the rows of ``Y`` [rad] (a third of the
     cost of all four)."""
-    return _from_vertical(Y[:, 0:3] - _canopy_mean(model, Y, 3))[0]  # positions alone
+    return _swing_rows(Y, model.P)
 
 
 def plane_angles(model, Y):
@@ -120,8 +149,7 @@ def plane_angles(model, Y):
     of ``Y``: ``atan2(d1, d3)`` in the n1-n3 plane (the pendulum plane of the start,
     ``theta``) and ``atan2(d2, d3)`` in the n2-n3 plane across it [rad]; for small swings
     the 3-D angle from the vertical is ``sqrt(in^2 + out^2)``."""
-    d = Y[:, 0:3] - _canopy_mean(model, Y, 3)
-    return np.arctan2(d[:, 0], d[:, 2]), np.arctan2(d[:, 1], d[:, 2])
+    return _plane_rows(Y, model.P)
 
 
 def attitude_to_motion(y) -> tuple[float, float]:

@@ -126,15 +126,32 @@ def _prepared(scenario, options, initial, compiled_trim, start):
     if start not in STARTS:
         raise ChutedynError(f"start = {start!r} is not allowed: must be one of "
                             f"{', '.join(map(repr, STARTS))}")
-    _check_first_stage(scenario, start)
-    l_max = scenario.system.riser_length * 3
-    model = build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
+    model = built_model(scenario, options, initial, start)
     trim = solve_trim(model.steady_model(), initial.altitude, compiled=compiled_trim)
     placed = at_line_stretch(trim) if start == "line-stretch" else trim
     y0 = initial_state(placed, altitude=initial.altitude, theta=initial.theta,
                        theta_dot=initial.theta_dot, velocity=initial.velocity,
                        cross_rate=initial.cross_rate)
     return copy_with(trim.model, {"P": model.P}), trim, y0
+
+
+def built_model(scenario: Scenario, options: ModelOptions | None, initial: InitialCondition,
+                start: str) -> MultibodyModel:
+    """The model of a run from ``start`` (:func:`fly`), its environment table up to three
+    riser lengths and 500 m above the start's ``initial.altitude``."""
+    _check_first_stage(scenario, start)
+    l_max = scenario.system.riser_length * 3
+    return build_model(scenario, options, h_max=initial.altitude + l_max + 500.0)
+
+
+def check_status(status: int, t_stop: float, ground: bool) -> None:
+    """Raise ChutedynError for an integration that stopped (``status`` >= 2,
+    :data:`STATUS`) or, in a run to the ``ground``, ended in the air."""
+    if status >= 2:
+        raise ChutedynError(f"multibody simulation stopped at t = {t_stop:.6g} s: "
+                            f"{STATUS[status]}")
+    if ground and status != 1:
+        raise ChutedynError(f"the capsule did not reach the ground by t = {t_stop:.6g} s")
 
 
 def _check_first_stage(scenario: Scenario, start: str) -> None:
@@ -191,11 +208,7 @@ def fly(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
                       y0.size + series_width(model))
     t, Y, status, t_stop, peak, counts, model, segments = _integrate(model, y0, t_end,
                                                                      solver, ground)
-    if status >= 2:
-        raise ChutedynError(f"multibody simulation stopped at t = {t_stop:.6g} s: "
-                            f"{STATUS[status]}")
-    if ground and status != 1:
-        raise ChutedynError(f"the capsule did not reach the ground by t = {t_stop:.6g} s")
+    check_status(status, t_stop, ground)
     options = model.options
     spin = spin_rate(model, t, Y)
     if spin > SPIN_WARNING_RATE:

@@ -44,7 +44,9 @@ from chutedyn.simulation.multibody.physics import (
     D_ALPHA,
     D_TENSION,
     ND,
+    P_DH,
     P_G,
+    P_H0,
     P_K,
     P_ML,
     P_N,
@@ -178,14 +180,6 @@ def _place(y, altitude, velocity, offsets, M):
         y[b + 2] -= altitude
 
 
-def _state(model: MultibodyModel, altitude, velocity, offsets) -> np.ndarray:
-    """State with the capsule's attachment point at ``altitude``, all bodies at ``velocity``."""
-    y = np.empty(model.state_size)
-    _place.py_func(y, float(altitude), np.asarray(velocity, dtype=float),
-                   np.asarray(offsets, dtype=float), model.compiled)
-    return y
-
-
 @kernel()
 def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     """Trim equations at unknowns ``x = (V1, V3, offsets, l0)`` into ``out``.
@@ -290,10 +284,63 @@ def glide_guesses(model: MultibodyModel) -> list[float]:
 #: :func:`gauss_newton`'s ``iterations``, ``tol`` and ``ftol`` in :func:`solve_trim`.
 GAUSS_NEWTON = (50, 1e-13, 1e-12)
 
-#: The interpreted twin of :func:`gauss_newton` and :func:`_residual` (the same source),
-#: calling the compiled model :func:`.physics.evaluate` that the integrator needs anyway:
-#: a single run then compiles nothing more (the compiled solver costs about 12 s cold).
-_gauss_newton_interpreted = python_version(gauss_newton, {evaluate: evaluate})
+#: Largest acceleration a trim may leave, in g [-]: a guess whose solution leaves at most
+#: this ends the search (:func:`trim_search`), and a search that leaves more finds no
+#: steady descent.
+TRIM_RESIDUAL = 1e-7
+
+
+@kernel()
+def trim_search(x0s, M, altitude, wind, length, iterations, tol, ftol):
+    """The trim (:func:`gauss_newton`) from each row of ``x0s`` in turn, until one leaves
+    at most :data:`TRIM_RESIDUAL` g.
+
+    Returns
+    -------
+    x, fun : ndarray
+        The solution that leaves the smallest acceleration, and its residual.
+    worst : float
+        Its largest residual [m/s^2]; ``inf`` where the solution or a residual is not
+        finite (no steady descent from that guess).
+    """
+    best_x, best_fun, best = x0s[0].copy(), np.full(3 + 4 * int(M.P[P_N]), np.inf), np.inf
+    for g in range(x0s.shape[0]):
+        x, fun = gauss_newton(x0s[g], M, altitude, wind, length, iterations, tol, ftol)
+        worst = np.max(np.abs(fun))
+        if not (np.all(np.isfinite(x)) and np.isfinite(worst)):
+            worst = np.inf
+        if g == 0 or worst < best:
+            best_x, best_fun, best = x, fun, worst
+        if worst <= TRIM_RESIDUAL * M.P[P_G]:
+            break
+    return best_x, best_fun, best
+
+
+@kernel()
+def trimmed_state(x, M, altitude, wind, y, dy, diag):
+    """The steady descent of the trim solution ``x`` (:func:`trim_search`): ``M.l0`` set
+    to its unstretched lengths, ``y`` its state with the attachment point at ``altitude``
+    [m] (:func:`_place`), ``diag`` its diagnostics (:func:`.physics.evaluate`: the riser
+    tensions and angles of attack). Returns the common velocity over the ground [m/s]:
+    ``(V1, 0, V3)`` through the air plus the ``wind``."""
+    n = int(M.P[P_N])
+    M.l0[:] = x[2 + 3 * n:]
+    offsets = np.empty((n, 3))
+    for i in range(n):
+        for k in range(3):
+            offsets[i, k] = x[2 + 3 * i + k]
+    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
+    _place(y, altitude, velocity, offsets, M)
+    evaluate(y, M, dy, diag)
+    return velocity
+
+
+#: The interpreted twins of :func:`trim_search` and :func:`trimmed_state` (the same
+#: source), calling the compiled model :func:`.physics.evaluate` that the integrator needs
+#: anyway: a single run then compiles nothing more (the compiled solver costs about 12 s
+#: cold).
+_trim_search_interpreted = python_version(trim_search, {evaluate: evaluate})
+_trimmed_state_interpreted = python_version(trimmed_state, {evaluate: evaluate})
 
 
 def _steady_fraction(model: MultibodyModel) -> float:
@@ -314,6 +361,55 @@ def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
     return uniform
 
 
+def trim_problem(model: MultibodyModel, altitude: float):
+    """What :func:`trim_search` solves for ``model`` at ``altitude`` [m].
+
+    Returns
+    -------
+    x0s : ndarray
+        One starting point per glide guess (:func:`glide_guesses`): the speed of the
+        equilibrium dynamic pressure along the guess, the symmetric canopy offsets and
+        each riser's ``l0`` stretched by its share of the weight.
+    work : physics.Model
+        The compiled model with its own copy of ``l0`` (an unknown) and air that moves with
+        the wind at ``altitude`` everywhere (module docstring).
+    wind : ndarray
+        That wind [m/s].
+    density : float
+        The air density at ``altitude`` [kg/m^3].
+    """
+    n = model.n
+    length = model.riser_length
+    air = model.environment.at(altitude)
+    rho, wind = air[0], air[1:]
+    tension = model.total_weight / (n * math.cos(model.flyout))
+    area = model.scenario.system.reference_area * (_steady_fraction(model) if model.deployed
+                                                   else 1.0)
+    guesses = []
+    for glide in glide_guesses(model):
+        c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
+        c_a = c_a * model.efficiency  # the cluster's drag loss
+        # each riser carries the weight's share along its flyout angle
+        speed = float(equilibrium_airspeed(model.total_weight, rho, area,
+                                           c_a * math.cos(model.flyout), n))
+        guesses.append(np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
+                                       model.canopy_offsets.ravel(),
+                                       [length - tension / model.P[P_K]] * n]))
+    M = model.compiled
+    work = M._replace(l0=M.l0.copy(), env=_uniform_wind(M.env, wind))
+    return np.array(guesses), work, wind, rho
+
+
+def no_trim(altitude: float, worst: float) -> ChutedynError:
+    """The error of a trim search that leaves ``worst`` [m/s^2] at ``altitude`` [m]."""
+    return ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
+                         f"(largest acceleration left {worst:.3g} m/s^2)")
+
+
+#: The error of a trim whose riser is slack.
+SLACK_TRIM = "the steady descent found has a slack riser"
+
+
 def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
 
@@ -326,60 +422,45 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
         If no steady descent is found.
     """
     n = model.n
-    length = model.riser_length
-    air = model.environment.at(altitude)
-    rho, wind = air[0], air[1:]
-    sysp = model.scenario.system
-    tension = model.total_weight / (n * math.cos(model.flyout))
-    M = model.compiled
-    best = None
-    area = sysp.reference_area * (_steady_fraction(model) if model.deployed else 1.0)
-    for glide in glide_guesses(model):
-        c_a = model.aero(math.acos(math.cos(glide) * math.cos(model.flyout)))[1]
-        c_a = c_a * model.efficiency  # the cluster's drag loss
-        # each riser carries the weight's share along its flyout angle
-        speed = float(equilibrium_airspeed(model.total_weight, rho, area,
-                                           c_a * math.cos(model.flyout), n))
-        x0 = np.concatenate([[-speed * math.sin(glide), speed * math.cos(glide)],
-                             model.canopy_offsets.ravel(),
-                             [length - tension / model.P[P_K]] * n])
-        # l0 is an unknown; the air moves with the trim altitude's wind everywhere
-        work = M._replace(l0=M.l0.copy(), env=_uniform_wind(M.env, wind))
-        solver = gauss_newton if compiled else _gauss_newton_interpreted
-        x, fun = solver(x0, work, float(altitude), wind, length, *GAUSS_NEWTON)
-        finite = all(map(math.isfinite, x.tolist()))
-        # fun.max()'s reduction (NaN wins), without its Python wrapper
-        worst = float(np.maximum.reduce(np.abs(fun))) if finite else math.inf
-        if best is None or worst < best[2]:
-            best = (x, fun, worst)
-        if worst <= 1e-7 * sysp.gravity:
-            break
-    x, fun, worst = best
-    if worst > 1e-7 * sysp.gravity:
-        raise ChutedynError(f"no steady descent found at altitude {altitude:.6g} m "
-                            f"(largest acceleration left {worst:.3g} m/s^2)")
+    x0s, work, wind, rho = trim_problem(model, altitude)
+    search = trim_search if compiled else _trim_search_interpreted
+    x, fun, worst = search(x0s, work, float(altitude), wind, model.riser_length,
+                           *GAUSS_NEWTON)
+    if not worst <= TRIM_RESIDUAL * model.P[P_G]:
+        raise no_trim(altitude, worst)
     trimmed = model.with_l0(x[2 + 3 * n:])
-    offsets = x[2:2 + 3 * n].reshape(n, 3)
-    velocity = np.array([x[0], 0.0, x[1]]) + wind
-    dy = np.empty(model.state_size)
+    y, dy = np.empty(model.state_size), np.empty(model.state_size)
     diag = np.empty((n, ND))
-    y = _state(trimmed, altitude, velocity, offsets)
-    evaluate(y, trimmed.compiled, dy, diag)
+    velocity = _trimmed_state_interpreted(x, trimmed.compiled, float(altitude), wind, y, dy,
+                                          diag)
     if any(t <= 0 for t in diag[:, D_TENSION].tolist()):
-        raise ChutedynError("the steady descent found has a slack riser")
+        raise ChutedynError(SLACK_TRIM)
     y.setflags(write=False)
-    return Trim(trimmed, altitude, velocity, wind, offsets, diag[:, D_TENSION].copy(),
-                diag[:, D_ALPHA].copy(), worst, rho, y)
+    return Trim(trimmed, altitude, velocity, wind, x[2:2 + 3 * n].reshape(n, 3),
+                diag[:, D_TENSION].copy(), diag[:, D_ALPHA].copy(), worst, rho, y)
+
+
+@kernel()
+def _mass_centre(y, M):
+    """:func:`mass_centre` of the compiled model ``M``."""
+    P = M.P
+    base = 13 if P[P_RIGID] > 0.5 else 6
+    total = P[P_ML]
+    r = np.empty(3)
+    for k in range(3):
+        r[k] = P[P_ML] * y[k]
+    for i in range(int(P[P_N])):
+        b = base + 6 * i
+        m = canopy_mass(environment_at(-y[b + 2], P[P_H0], P[P_DH], M.env)[0], P)
+        total += m
+        for k in range(3):
+            r[k] += m * y[b + k]
+    return r / total
 
 
 def mass_centre(model: MultibodyModel, y: np.ndarray) -> np.ndarray:
     """Position of the system's mass centre B* [m] (canopy masses at local density)."""
-    env, P = model.environment, model.P
-    bases = [0] + [model.base(i) for i in range(model.n)]
-    rho = [environment_at.py_func(-y[b + 2], env.h0, env.dh, env.values)[0] for b in bases[1:]]
-    masses = [P[P_ML]] + [canopy_mass.py_func(r, P) for r in rho]
-    positions = y[[b + k for b in bases for k in range(3)]].reshape(-1, 3)
-    return np.dot(masses, positions) / sum(masses)
+    return _mass_centre_interpreted(np.asarray(y, dtype=float), model.compiled)
 
 
 def at_line_stretch(trim: Trim) -> Trim:
@@ -395,6 +476,34 @@ def at_line_stretch(trim: Trim) -> Trim:
         y[b:b + 3] = att + d * (model.l0[i] / np.linalg.norm(d))
     y.setflags(write=False)
     return copy_with(trim, {"state": y})
+
+
+@kernel()
+def perturb(y, M, altitude, theta, theta_dot, v_b, cross_rate):
+    """:func:`initial_state` of the steady state ``y`` of the compiled model ``M``, in place:
+    ``v_b`` is the velocity of every body before the turn [m/s]; the other arguments as
+    there."""
+    b_star = _mass_centre(y, M)
+    c, s = math.cos(theta), math.sin(theta)
+    base = 13 if M.P[P_RIGID] > 0.5 else 6
+    for j in range(int(M.P[P_N]) + 1):
+        b = 0 if j == 0 else base + 6 * (j - 1)
+        d1, d2, d3 = y[b] - b_star[0], y[b + 1] - b_star[1], y[b + 2] - b_star[2]
+        # turned about n2 by theta about B*, B* moved to (0, 0, -altitude)
+        r1, r2, r3 = c * d1 + s * d3, d2, -s * d1 + c * d3
+        y[b], y[b + 1], y[b + 2] = r1, r2, r3 - altitude
+        # v_b + omega x r, omega = (cross_rate, theta_dot, 0)
+        y[b + 3] = v_b[0] + theta_dot * r3
+        y[b + 4] = v_b[1] - cross_rate * r3
+        y[b + 5] = v_b[2] + cross_rate * r2 - theta_dot * r1
+    if base == 13:
+        y[6], y[7], y[8], y[9] = math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0
+        # omega in body axes: the transpose of the turn about n2 applied to it
+        y[10], y[11], y[12] = c * cross_rate, theta_dot, s * cross_rate
+
+
+_mass_centre_interpreted = python_version(_mass_centre)
+_perturb_interpreted = python_version(perturb)
 
 
 def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot: float = 0.0,
@@ -421,24 +530,9 @@ def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot:
     ndarray
         The state vector.
     """
-    model = trim.model
     y = trim.state.copy()
-    b_star = mass_centre(model, y)
-    shift = np.array([0.0, 0.0, -altitude]) - b_star
-    centre = b_star + shift
-    c, s = math.cos(theta), math.sin(theta)
-    rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about n2 by theta
     v_b = trim.velocity if velocity is None else (
         np.array([velocity[0], 0.0, velocity[1]]) + trim.wind)
-    bodies = [0] + [model.base(i) for i in range(model.n)]
-    for b in bodies:
-        rel = rot @ (y[b:b + 3] - b_star)
-        y[b:b + 3] = centre + rel
-        # v_b + omega x rel, omega = (cross_rate, theta_dot, 0)
-        y[b + 3], y[b + 4], y[b + 5] = (v_b[0] + theta_dot * rel[2],
-                                        v_b[1] - cross_rate * rel[2],
-                                        v_b[2] + cross_rate * rel[1] - theta_dot * rel[0])
-    if model.rigid:
-        y[6:10] = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
-        y[10:13] = rot.T @ np.array([cross_rate, theta_dot, 0.0])  # omega, body axes
+    _perturb_interpreted(y, trim.model.compiled, float(altitude), float(theta),
+                         float(theta_dot), np.asarray(v_b, dtype=float), float(cross_rate))
     return y
