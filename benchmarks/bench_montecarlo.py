@@ -13,9 +13,10 @@ shipped multibody study, 10,000 two-canopy descents to the ground::
 
 1. per-sample cost ``c``: one process evaluates chunks of the config serially
    (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`: seeds, draws, runner, Arrow table);
-   for a multibody runner flown from its trim, its split into the compiled integration
-   and the trim (its compiled solver and the Python around it; timed around the calls the
-   run makes) and the rest, Python;
+   for a multibody runner flown from its trim, its split into the two compiled calls of
+   :mod:`chutedyn.simulation.multibody.touchdown` (the integration with the touchdown's
+   measures, and the trim with the start; timed around the calls the run makes) and the
+   rest, Python;
 2. a local-cluster run of ``--samples`` samples into a results folder: wall time, start-up,
    throughput;
 3. the Dask scheduler's own cost per task ``s``: many no-op tasks through the same cluster;
@@ -60,13 +61,14 @@ def _noop(i):
 
 
 def cost_split(study, seed: int, samples: int):
-    """Seconds per sample in the multibody run's compiled integration and its trim, timed
-    around :func:`chutedyn.simulation.multibody.simulate`'s calls of ``integrate`` and
-    ``solve_trim`` over ``samples`` samples; ``None`` if the runner makes neither call."""
-    import chutedyn.simulation.multibody.simulate as sim
+    """Seconds per sample in the compiled calls of a multibody descent from the trim
+    (:mod:`chutedyn.simulation.multibody.touchdown`): ``fly_down`` (the integration and the
+    touchdown's measures) and ``start_state`` (the trim and the start), timed around
+    their calls over ``samples`` samples; ``None`` if the runner makes neither call."""
+    import chutedyn.simulation.multibody.touchdown as td
 
-    spent = {"integrate": 0.0, "solve_trim": 0.0}
-    real = {name: getattr(sim, name) for name in spent}
+    spent = {"fly_down": 0.0, "start_state": 0.0}
+    real = {name: getattr(td, name) for name in spent}
 
     def timed(name):
         def call(*args, **kwargs):
@@ -79,14 +81,14 @@ def cost_split(study, seed: int, samples: int):
 
     try:
         for name in spent:
-            setattr(sim, name, timed(name))
+            setattr(td, name, timed(name))
         evaluate_chunk(study, seed, 0, samples)
     finally:
         for name, function in real.items():
-            setattr(sim, name, function)
-    if not spent["integrate"]:
+            setattr(td, name, function)
+    if not spent["fly_down"]:
         return None
-    return spent["integrate"] / samples, spent["solve_trim"] / samples
+    return spent["fly_down"] / samples, spent["start_state"] / samples
 
 
 def scheduler_cost(address: str, tasks: int = 2000) -> float:
@@ -150,10 +152,10 @@ def main(argv=None):
               f"{c * 1e3:.3f} ms  ({1 / c:.0f} samples/s per core)")
         split = cost_split(study, 1, args.serial_samples)
         if split is not None:
-            print(f"  of which compiled integration {split[0] * 1e3:.3f} ms, trim "
-                  f"{split[1] * 1e3:.3f} ms, the rest (Python: model build, initial state, "
-                  f"landing record, swing measures, seeds and draws) "
-                  f"{(c - sum(split)) * 1e3:.3f} ms")
+            print(f"  of which compiled integration and touchdown measures "
+                  f"{split[0] * 1e3:.3f} ms, compiled trim and start {split[1] * 1e3:.3f} ms, "
+                  f"the rest (Python: seeds and draws, scenario, model build, trim guesses, "
+                  f"results) {(c - sum(split)) * 1e3:.3f} ms")
 
         out = Path(tmp) / "results.parquet"
         report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,

@@ -29,6 +29,8 @@ def test_constant_density_and_constant_wind():
     env = make_environment("constant", rho=1.05, wind=(3.0, -1.0, 0.0), h_max=2000.0)
     for h in (-500.0, 0.0, 777.7, 5000.0):
         assert env.at(h) == pytest.approx([1.05, 3.0, -1.0, 0.0])
+    assert env.steady_wind
+    assert make_environment("constant", rho=1.05, h_max=2000.0).steady_wind  # calm
 
 
 def test_wind_table_is_interpolated_and_held_beyond_its_ends():
@@ -36,6 +38,7 @@ def test_wind_table_is_interpolated_and_held_beyond_its_ends():
     env = make_environment("constant", rho=1.0, wind=wind, h_max=2000.0)
     assert env.at(250.0)[1:] == pytest.approx([2.5, 1.0, 0.0])
     assert env.at(1500.0)[1:] == pytest.approx([10.0, 4.0, 0.0])
+    assert not env.steady_wind
 
 
 @pytest.mark.parametrize("kwargs, words", [

@@ -128,11 +128,14 @@ class EnvironmentTable:
     values : ndarray, shape (n, 4)
         Columns: density [kg/m^3] and wind velocity components along n1, n2, n3 [m/s]
         (the velocity of the air in N). Beyond the grid the end rows hold.
+    steady_wind : bool
+        The wind is the same at every altitude (calm or a constant vector).
     """
 
     h0: float
     dh: float
     values: np.ndarray
+    steady_wind: bool = False
 
     def at(self, h):
         """``(rho, w1, w2, w3)`` at altitude ``h`` [m] (scalar), by linear interpolation."""
@@ -185,9 +188,11 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=TAB
                             f"'us1976' or a table (h, rho)")
     values = np.empty((h.size, 4))
     values[:, 0] = rho_h
-    values[:, 1:] = wind_on_grid(h, wind)
+    w = wind_on_grid(h, wind)
+    values[:, 1:] = w
     values.setflags(write=False)
-    return EnvironmentTable(float(h[0]), float(dh), values)
+    return EnvironmentTable(float(h[0]), float(dh), values,
+                            steady_wind=wind is None or w.ndim == 1)
 
 
 def wind_on_grid(h, wind):

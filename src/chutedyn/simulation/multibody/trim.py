@@ -35,7 +35,7 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.aerodynamics import equilibrium_airspeed
-from chutedyn.core.atmosphere import environment_at
+from chutedyn.core.atmosphere import EnvironmentTable, environment_at
 from chutedyn.model.params import copy_with
 from chutedyn.simulation.multibody.deployment import drag_area_fractions
 from chutedyn.simulation.multibody.interpreted import python_version
@@ -350,13 +350,12 @@ def _steady_fraction(model: MultibodyModel) -> float:
     return float(np.mean(drag_area_fractions(model.P, [math.inf])))
 
 
-def _uniform_wind(env: np.ndarray, wind: np.ndarray) -> np.ndarray:
-    """The environment table ``env`` (:class:`~chutedyn.core.atmosphere.EnvironmentTable`
-    values) with the wind ``wind`` [m/s] at every altitude (the table itself where its
-    wind is that already: a constant wind's)."""
-    if (env[:, 1:] == wind).all():
-        return env
-    uniform = env.copy()
+def _uniform_wind(env: EnvironmentTable, wind: np.ndarray) -> np.ndarray:
+    """The values of the environment table ``env`` with the wind ``wind`` [m/s] at every
+    altitude (the table's own where its wind is steady)."""
+    if env.steady_wind:
+        return env.values
+    uniform = env.values.copy()
     uniform[:, 1:] = wind
     return uniform
 
@@ -396,7 +395,7 @@ def trim_problem(model: MultibodyModel, altitude: float):
                                        model.canopy_offsets.ravel(),
                                        [length - tension / model.P[P_K]] * n]))
     M = model.compiled
-    work = M._replace(l0=M.l0.copy(), env=_uniform_wind(M.env, wind))
+    work = M._replace(l0=M.l0.copy(), env=_uniform_wind(model.environment, wind))
     return np.array(guesses), work, wind, rho
 
 
