@@ -62,7 +62,7 @@ class MultibodyRun:
     states : ndarray, shape (len(t), state size)
         The state vector at ``t`` (SI, :mod:`.physics`).
     series : TimeSeries
-        States and derived outputs (:mod:`.results`), built on first access (they cost
+        States and derived outputs (:mod:`.outputs`), built on first access (they cost
         more than the run itself; a Monte Carlo sample needs only ``landing``).
     landing : Landing or None
         Ground-contact conditions (``None`` if the run ended in the air).
@@ -87,7 +87,7 @@ class MultibodyRun:
 
     @cached_property
     def series(self) -> TimeSeries:
-        """States and derived outputs (:func:`.results.build_series`), built once, on first
+        """States and derived outputs (:func:`.outputs.build_series`), built once, on first
         access."""
         return build_series(self.model, self.t, self.states, self.meta)
 
