@@ -134,6 +134,23 @@ def test_parquet_is_written_without_pandas_and_reads_back(tmp_path):
     assert json.loads(pq.read_schema(path).metadata[b"chutedyn"]) == {"model": "test"}
 
 
+def test_a_monte_carlo_chunk_and_its_part_are_written_without_pandas(tmp_path):
+    """A worker builds its chunk's table, and the client writes it, without importing
+    pandas (0.5 s of every process); the part reads back as the rows."""
+    from chutedyn.montecarlo import ResultStore
+    from mc_helpers import write_config
+
+    config, out = write_config(tmp_path), tmp_path / "r.parquet"
+    code = ("import sys\n"
+            "from chutedyn.montecarlo import load_study, run_montecarlo\n"
+            f"run_montecarlo(load_study({str(config)!r}), {str(out)!r}, 30, 1, chunk_size=10, "
+            "scheduler='serial')\n"
+            "print('pandas' in sys.modules)\n")
+    assert python(code).strip() == "False"
+    rows = ResultStore(out).read()
+    assert list(rows["sample"]) == list(range(30)) and (rows["status"] == "ok").all()
+
+
 def test_a_particle_run_compiles_no_rigid_body_code():
     # the capsule kind is resolved at compile time (J is None): docs/multibody.md
     out = python("from chutedyn import InitialCondition, preset, simulate; "

@@ -77,3 +77,28 @@ def test_a_table_row_names_each_unit():
     df = table_row(d)
     assert list(df) == ["L [ft]", "L_sigma [ft]", "n", "model.b [1/s]", "model.note"]
     assert df["L [ft]"].iloc[0] == 1.5 and df["n"].iloc[0] == 3 and len(df) == 1
+
+
+@pytest.mark.parametrize("values, type_name", [
+    ([0.5, math.nan, -math.inf, 1e300], "float64"), ([0, -3, 2**62], "int64"),
+    ([0, 2**64 - 1], "uint64"), (["ok", "", "a sample's reason: é"], "string"), ([], "string"),
+    ([], "float64")])
+def test_an_arrow_array_built_over_buffers_is_pyarrows(values, type_name):
+    import pyarrow as pa
+
+    from chutedyn.base.results import arrow_array
+
+    got = arrow_array(values, type_name)
+    want = pa.array(values, type=pa.type_for_alias(type_name))
+    assert got.type == want.type and got.null_count == 0 and len(got) == len(values)
+    if type_name == "string":
+        assert got.to_pylist() == want.to_pylist()
+    else:  # NaN stays a NaN value
+        np.testing.assert_array_equal(got.to_numpy(), want.to_numpy())
+
+
+def test_an_arrow_array_of_another_type_is_refused():
+    from chutedyn.base.results import arrow_array
+
+    with pytest.raises(ValueError, match="'int32' is not one of float64, int64, uint64"):
+        arrow_array([1], "int32")

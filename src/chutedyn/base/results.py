@@ -294,6 +294,41 @@ def write_table(path, table, meta: Mapping | None = None, *, name: str = "out") 
     return path
 
 
+#: The NumPy type of each numeric Arrow type :func:`arrow_array` builds.
+_ARROW_NUMBERS = {"float64": np.float64, "int64": np.int64, "uint64": np.uint64}
+
+
+def arrow_array(values, type_name: str):
+    """An Arrow array of ``values`` of the type ``type_name`` (``"float64"``, ``"int64"``,
+    ``"uint64"`` or ``"string"``), built over its buffers (no nulls; NaN stays a NaN
+    value).
+
+    ``pyarrow.array`` would import pandas to check what it is given (0.3-0.5 s of every
+    process that writes a table: ``chutedyn simulate``, each Monte Carlo worker), so the
+    arrays are put together from their buffers with :meth:`pyarrow.Array.from_buffers`.
+
+    Raises
+    ------
+    ValueError
+        For another type, or strings of 2 GiB or more in all.
+    """
+    import pyarrow as pa
+
+    if type_name == "string":
+        data = [str(v).encode() for v in values]
+        offsets = np.zeros(len(data) + 1, dtype=np.int64)
+        np.cumsum([len(b) for b in data], out=offsets[1:])
+        if offsets[-1] >= 2**31:
+            raise ValueError("arrow_array: strings of 2 GiB or more do not fit a string array")
+        return pa.Array.from_buffers(pa.string(), len(data), [
+            None, pa.py_buffer(offsets.astype(np.int32)), pa.py_buffer(b"".join(data))])
+    if type_name not in _ARROW_NUMBERS:
+        raise ValueError(f"arrow_array: type {type_name!r} is not one of "
+                         f"{', '.join(sorted(_ARROW_NUMBERS))} or string")
+    a = np.ascontiguousarray(values, dtype=_ARROW_NUMBERS[type_name])
+    return pa.Array.from_buffers(pa.type_for_alias(type_name), a.size, [None, pa.py_buffer(a)])
+
+
 def _write_parquet(path, table, meta: Mapping) -> None:
     import json
 
@@ -301,12 +336,8 @@ def _write_parquet(path, table, meta: Mapping) -> None:
     import pyarrow.parquet as pq
 
     if isinstance(table, Mapping):
-        # Arrow arrays over the columns' memory: pa.array() or pandas would import
-        # pandas (0.3 s of ``chutedyn simulate``); NaN stays NaN, as in the CSV
-        columns = [np.ascontiguousarray(v, dtype=float) for v in table.values()]
-        arrays = [pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)])
-                  for v in columns]
-        arrow = pa.Table.from_arrays(arrays, names=list(table))
+        arrow = pa.Table.from_arrays([arrow_array(v, "float64") for v in table.values()],
+                                     names=list(table))
     else:
         arrow = pa.Table.from_pandas(table, preserve_index=False)
     schema_meta = dict(arrow.schema.metadata or {})

@@ -18,7 +18,7 @@ from chutedyn.base.results import jsonable
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.montecarlo.sampling import column, evaluate
 from chutedyn.montecarlo.spec import recorded_study
-from chutedyn.montecarlo.store import ResultStore, part_schema
+from chutedyn.montecarlo.store import ResultStore, part_table
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,10 +91,7 @@ class Rerun:
     def table(self):
         """The sample as a one-row :class:`pyarrow.Table` of the store's part schema (SI):
         the row a part of the store holds for it."""
-        import pyarrow as pa
-
-        schema = part_schema(list(self.row))
-        return pa.table({f.name: pa.array([self.row[f.name]], type=f.type) for f in schema})
+        return part_table(list(self.row), [self.row])
 
 
 def _same(a, b) -> bool:

@@ -21,7 +21,7 @@ from chutedyn.base.errors import ChutedynError, ChutedynWarning
 from chutedyn.base.units import SI_UNITS, pretty_unit
 from chutedyn.model.keys import KEYS, apply_values
 from chutedyn.montecarlo.spec import Study
-from chutedyn.montecarlo.store import part_schema
+from chutedyn.montecarlo.store import part_table
 
 
 def sample_seed(seed: int, index: int) -> int:
@@ -144,10 +144,7 @@ def _run(study: Study, layout: _Layout, values: dict, s: int, index: int) -> dic
 
 def _table(layout: _Layout, rows):
     """``rows`` as a :class:`pyarrow.Table` of the columns of ``layout``."""
-    import pyarrow as pa
-
-    schema = part_schema(layout.columns)
-    return pa.table({f.name: pa.array([r[f.name] for r in rows], type=f.type) for f in schema})
+    return part_table(layout.columns, rows)
 
 
 def evaluate_chunk(study: Study, seed: int, start: int, stop: int):

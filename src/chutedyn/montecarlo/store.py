@@ -35,6 +35,7 @@ from typing import NamedTuple
 from chutedyn import __version__
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.files import output_folder, read_text
+from chutedyn.base.results import arrow_array
 
 MANIFEST = "_chutedyn.json"
 FORMAT = "chutedyn-montecarlo/1"
@@ -59,12 +60,27 @@ def part_name(start: int, stop: int) -> str:
     return f"part-{start:010d}-{stop:010d}.parquet"
 
 
+def column_type(column: str) -> str:
+    """Arrow type of a part's ``column``: ``sample`` int64, ``seed`` uint64, ``status``
+    string, the others float64."""
+    return _TYPES.get(column, "float64")
+
+
 def part_schema(columns):
-    """Arrow schema of a part: ``sample`` int64, ``seed`` uint64, ``status`` string, the
-    other ``columns`` float64."""
+    """Arrow schema of a part (:func:`column_type` of each of its ``columns``)."""
     import pyarrow as pa
 
-    return pa.schema([(c, _TYPES.get(c, "float64")) for c in columns])
+    return pa.schema([(c, column_type(c)) for c in columns])
+
+
+def part_table(columns, rows):
+    """The part of ``rows`` (dicts of every one of ``columns``) as a
+    :class:`pyarrow.Table` of :func:`part_schema` (built over buffers without pandas:
+    :func:`chutedyn.base.results.arrow_array`)."""
+    import pyarrow as pa
+
+    return pa.Table.from_arrays([arrow_array([r[c] for r in rows], column_type(c))
+                                 for c in columns], schema=part_schema(columns))
 
 
 class Damaged(NamedTuple):
