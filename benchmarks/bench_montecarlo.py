@@ -61,10 +61,11 @@ def _noop(i):
 
 
 def cost_split(study, seed: int, samples: int):
-    """Seconds per sample in the compiled calls of a multibody descent from the trim
-    (:mod:`chutedyn.simulation.multibody.touchdown`): ``fly_down`` (the integration and the
-    touchdown's measures) and ``start_state`` (the trim and the start), timed around
-    their calls over ``samples`` samples; ``None`` if the runner makes neither call."""
+    """Seconds per sample of ``samples`` samples, and of them in the compiled calls of a
+    multibody descent from the trim (:mod:`chutedyn.simulation.multibody.touchdown`):
+    ``fly_down`` (the integration and the touchdown's measures) and ``start_state`` (the
+    trim and the start), timed around their calls in the same run; ``None`` if the runner
+    makes neither call."""
     import chutedyn.simulation.multibody.touchdown as td
 
     spent = {"fly_down": 0.0, "start_state": 0.0}
@@ -82,13 +83,15 @@ def cost_split(study, seed: int, samples: int):
     try:
         for name in spent:
             setattr(td, name, timed(name))
+        t = time.perf_counter()
         evaluate_chunk(study, seed, 0, samples)
+        total = time.perf_counter() - t
     finally:
         for name, function in real.items():
             setattr(td, name, function)
     if not spent["fly_down"]:
         return None
-    return spent["fly_down"] / samples, spent["start_state"] / samples
+    return total / samples, spent["fly_down"] / samples, spent["start_state"] / samples
 
 
 def scheduler_cost(address: str, tasks: int = 2000) -> float:
@@ -152,10 +155,12 @@ def main(argv=None):
               f"{c * 1e3:.3f} ms  ({1 / c:.0f} samples/s per core)")
         split = cost_split(study, 1, args.serial_samples)
         if split is not None:
-            print(f"  of which compiled integration and touchdown measures "
-                  f"{split[0] * 1e3:.3f} ms, compiled trim and start {split[1] * 1e3:.3f} ms, "
-                  f"the rest (Python: seeds and draws, scenario, model build, trim guesses, "
-                  f"results) {(c - sum(split)) * 1e3:.3f} ms")
+            total, fly, start = split
+            print(f"  split (a second run, {total * 1e3:.3f} ms a sample): compiled "
+                  f"integration and touchdown measures {fly * 1e3:.3f} ms, compiled trim "
+                  f"and start {start * 1e3:.3f} ms, the rest (Python: seeds and draws, "
+                  f"scenario, model build, trim guesses, results) "
+                  f"{(total - fly - start) * 1e3:.3f} ms")
 
         out = Path(tmp) / "results.parquet"
         report = run_montecarlo(study, out, args.samples, 1, chunk_size=args.chunk_size,
