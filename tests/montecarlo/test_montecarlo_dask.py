@@ -63,21 +63,50 @@ def test_two_dask_workers_give_the_serial_results(tmp_path, serial, capfd):
     _assert_quiet(capfd.readouterr().err)
 
 
-def test_auto_hands_a_long_run_to_a_local_cluster_started_meanwhile(tmp_path, serial, capfd,
+def test_auto_hands_a_long_run_to_a_local_cluster_started_meanwhile(tmp_path, capfd,
                                                                    monkeypatch):
     """A run long enough (here: any, with the threshold at 0 s) computes its first chunks
-    in this process while a local cluster starts, then the rest on the cluster: the
+    in this process while a local cluster of ``workers - 1`` starts, then goes on beside
+    the cluster: the cluster takes chunks from the front, this process from the back. The
     serial results, every sample once, nothing on standard error."""
     import chutedyn.montecarlo.engine as engine
 
     monkeypatch.setattr(engine, "AUTO_CLUSTER_SECONDS", 0.0)
-    study = load_study(write_config(tmp_path))
+    real_chunk, real_start = engine.evaluate_chunk, engine._ClusterStart
+    here, started_with, up = [], [], []
+
+    def local_chunk(study, seed, start, stop):  # pickled by value to the worker, too
+        here.append((start, time.monotonic()))
+        return real_chunk(study, seed, start, stop)
+
+    class Start(real_start):
+        def __init__(self, workers, dashboard):
+            started_with.append(workers)
+            super().__init__(workers, dashboard)
+
+        def client(self):
+            c = super().client()
+            up.append(time.monotonic())
+            return c
+
+    n = 6 * N  # 12 s of the slowed runner: the cluster is up long before the end
+    run_montecarlo(load_study(write_config(tmp_path, name="fast.toml")),
+                   tmp_path / "serial.parquet", n, SEED, scheduler="serial")
+    monkeypatch.setattr(engine, "evaluate_chunk", local_chunk)
+    monkeypatch.setattr(engine, "_ClusterStart", Start)
+    study = load_study(write_config(tmp_path, runner="mc_helpers:SLOW"))
     done = []
-    report = run_montecarlo(study, tmp_path / "auto.parquet", N, SEED, chunk_size=CHUNK,
+    report = run_montecarlo(study, tmp_path / "auto.parquet", n, SEED, chunk_size=CHUNK,
                             workers=2, on_chunk=lambda a, b: done.append((a, b)))
-    assert report.scheduler == "auto (local)" and report.computed == N
+    assert report.scheduler == "auto (local)" and report.computed == n
+    assert started_with == [1] and report.workers == 2  # one worker and this process
     assert done[0] == (0, CHUNK)  # the first chunk, in this process
-    _assert_complete_and_equal(ResultStore(tmp_path / "auto.parquet").read(), serial)
+    beside = [start for start, t in here if t > up[0]]
+    assert beside and min(beside) > n // 2 - CHUNK  # from the back, once the cluster is up
+    got = ResultStore(tmp_path / "auto.parquet").read()
+    assert got["sample"].tolist() == list(range(n)) and (got["status"] == "ok").all()
+    pd.testing.assert_frame_equal(got, ResultStore(tmp_path / "serial.parquet").read(),
+                                  check_exact=True)
     _assert_quiet(capfd.readouterr().err)
 
 

@@ -10,12 +10,14 @@
   HTTP server, workers deaf to Ctrl-C);
 - ``scheduler="auto"`` (the default): the first chunk in this process, which measures the
   cost of a sample (after one sample that loads the compiled model, whose time a run pays
-  once, not per sample); if a local cluster of ``workers`` would save less than
+  once, not per sample); if ``workers`` processes would save less than
   :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left, ``1 - 1 /
   workers`` of their time here (or Dask is not installed), the rest too; otherwise a
-  local cluster starts in a thread while this process goes on with the next chunks, and
-  takes the chunks left once it is up. A small run pays for no cluster, a large one loses
-  no time to the cluster's start;
+  local cluster of ``workers - 1`` starts in a thread while this process goes on with the
+  next chunks, and once it is up the cluster takes the chunks left from the front while
+  this process, already warm, goes on from the back. A small run pays for no cluster, a
+  large one loses no time to the cluster's start nor a worker's warm-up to this
+  process's;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
 At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
@@ -270,39 +272,7 @@ def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):
 
     with connect(scheduler, workers, dashboard) as client:
         t1 = time.perf_counter()
-        return t1, _on_client(client, study, seed, chunks, write)
-
-
-def _on_client(client, study, seed, chunks, write) -> int:
-    """Evaluate ``chunks`` on ``client``'s cluster, at most two a thread in flight, writing
-    each as it finishes; returns the cluster's threads."""
-    from distributed import as_completed
-
-    threads = max(1, sum(client.nthreads().values()))
-    tag = study.digest()[:16]
-    todo = iter(chunks)
-    inflight = {}
-    pending = as_completed()
-
-    def submit():
-        for start, stop in todo:
-            f = client.submit(evaluate_chunk, study, seed, start, stop, retries=RETRIES,
-                              key=f"chutedyn-chunk-{tag}-{seed}-{start}-{stop}")
-            inflight[f.key] = (f, start, stop)
-            pending.add(f)
-            return
-
-    try:
-        for _ in range(2 * threads):
-            submit()
-        for f in pending:
-            _, start, stop = inflight.pop(f.key)
-            write(start, stop, f.result())
-            f.release()
-            submit()
-    finally:
-        client.cancel([f for f, _, _ in inflight.values()])
-    return threads
+        return t1, _on_cluster(client, study, seed, deque(chunks), write, here=False)
 
 
 def _run_auto(study, seed, chunks, workers, dashboard, write):
@@ -317,21 +287,64 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
     write(start, stop, evaluate_chunk(study, seed, start, stop))
     cost = (time.perf_counter() - t2) / (stop - start)
     left = sum(b - a for a, b in todo)
-    saved = left * cost * (1.0 - 1.0 / (workers or os.cpu_count() or 1))
-    if saved < AUTO_CLUSTER_SECONDS or importlib.util.find_spec("distributed") is None:
+    processes = workers or os.cpu_count() or 1
+    saved = left * cost * (1.0 - 1.0 / processes)
+    if (saved < AUTO_CLUSTER_SECONDS or processes < 2
+            or importlib.util.find_spec("distributed") is None):
         for start, stop in todo:
             write(start, stop, evaluate_chunk(study, seed, start, stop))
         return t1, 1, "serial"
-    starting = _ClusterStart(workers, dashboard)
+    starting = _ClusterStart(processes - 1, dashboard)  # this process is the last one
     try:
         while todo and not starting.ready.is_set():
             start, stop = todo.popleft()
             write(start, stop, evaluate_chunk(study, seed, start, stop))
-        client = starting.client()
-        threads = _on_client(client, study, seed, list(todo), write) if todo else 1
+        threads = (_on_cluster(starting.client(), study, seed, todo, write, here=True)
+                   if todo else 1)
     finally:
         starting.close()
     return t1, threads, "local"
+
+
+def _on_cluster(client, study, seed, todo: deque, write, *, here: bool) -> int:
+    """Evaluate the chunks ``todo`` on ``client``'s cluster, at most two a thread in flight,
+    taken from the front, and (``here``) in this process at once, taken from the back;
+    each is written as it finishes. Returns the threads that computed (the cluster's, and
+    this process)."""
+    from distributed import wait
+
+    threads = max(1, sum(client.nthreads().values()))
+    tag = study.digest()[:16]
+    inflight = {}
+
+    def submit():
+        if todo:
+            start, stop = todo.popleft()
+            f = client.submit(evaluate_chunk, study, seed, start, stop, retries=RETRIES,
+                              key=f"chutedyn-chunk-{tag}-{seed}-{start}-{stop}")
+            inflight[f.key] = (f, start, stop)
+
+    def collect(block: bool):
+        if block:
+            wait([f for f, _, _ in inflight.values()], return_when="FIRST_COMPLETED")
+        for key in [k for k, (f, _, _) in inflight.items() if f.done()]:
+            f, start, stop = inflight.pop(key)
+            write(start, stop, f.result())
+            f.release()
+            submit()
+
+    try:
+        for _ in range(2 * threads):
+            submit()
+        while here and todo:
+            start, stop = todo.pop()
+            write(start, stop, evaluate_chunk(study, seed, start, stop))
+            collect(block=False)
+        while inflight:
+            collect(block=True)
+    finally:
+        client.cancel([f for f, _, _ in inflight.values()])
+    return threads + (1 if here else 0)
 
 
 class _ClusterStart:

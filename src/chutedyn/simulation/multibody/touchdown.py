@@ -13,7 +13,9 @@ the work that :func:`~.simulate.fly` does in Python between its compiled parts:
    measures of the touchdown (:func:`.outputs.line_angles`) and of the final window
    (:func:`.outputs.swing_rows`, :func:`.outputs.plane_rows`, :func:`.physics.peak_tension`).
 
-Between them Python sizes the run (:func:`chutedyn.model.options.end_time`,
+Both release the GIL: a thread of this process (a Dask cluster starting beside a Monte
+Carlo run, :mod:`chutedyn.montecarlo.engine`) runs while they compute. Between them
+Python sizes the run (:func:`chutedyn.model.options.end_time`,
 :func:`chutedyn.base.limits.check_output_grid`), so the limits are those of
 :func:`~.simulate.fly`. The results agree with :func:`~.simulate.fly`'s to round-off
 (its single run computes the same functions interpreted: NumPy's and the compiled
@@ -81,7 +83,7 @@ STARTED, NO_TRIM, SLACK = 0, 1, 2
 NM = 12
 
 
-@kernel()
+@kernel(nogil=True)
 def start_state(x0s, work, M, altitude, wind, length, iterations, tol, ftol, theta,
                 theta_dot, v_air, cross_rate):
     """The trim of ``work`` from the guesses ``x0s`` and the start on it.
@@ -121,7 +123,7 @@ def start_state(x0s, work, M, altitude, wind, length, iterations, tol, ftol, the
     return STARTED, worst, y, velocity[2]
 
 
-@kernel()
+@kernel(nogil=True)
 def fly_down(y0, M, t_end, dt_out, rtol, atol, h0, max_steps, window):
     """Fly ``M`` from ``y0`` to the ground (:func:`.physics.integrate`) and measure the
     touchdown and the output rows of its last ``window`` seconds.
