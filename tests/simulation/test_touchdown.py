@@ -27,9 +27,12 @@ def _both(scenario, options, initial, solver=SOLVER):
 
 
 @pytest.mark.parametrize("capsule", ["particle", pytest.param("rigid", marks=pytest.mark.slow)])
+@pytest.mark.filterwarnings("ignore:the cluster turned about the vertical")
 def test_the_compiled_descent_is_flys_run_to_the_ground(capsule):
     """From a swing and cross rate in a wind, the start, the end and every measure agree
-    with fly's run to round-off (the same functions, compiled and interpreted)."""
+    with fly's run to round-off (the same functions, compiled and interpreted). The cross
+    rate turns the cluster about the vertical, of which fly warns (descend does not: a
+    Monte Carlo sample's warnings are not shown)."""
     options = ModelOptions(capsule=capsule).with_wind_si((2.0, -3.0, 0.0))
     initial = InitialCondition.si(250.0, 0.05, 0.03, cross_rate=0.02)
     down, run = _both(preset("a"), options, initial)

@@ -189,6 +189,9 @@ def descend(scenario: Scenario, options: ModelOptions, solver: SolverOptions,
             initial: InitialCondition, window: float) -> Touchdown:
     """Fly ``scenario`` from its trim to the ground and measure the touchdown.
 
+    Unlike :func:`~.simulate.fly` it computes no spin rate and so does not warn of a
+    cluster that turns about the vertical (a Monte Carlo sample's warnings are not shown).
+
     Parameters
     ----------
     scenario : Scenario
