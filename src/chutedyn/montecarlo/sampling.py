@@ -128,10 +128,8 @@ def _run(study: Study, layout: _Layout, values: dict, s: int, index: int) -> dic
         row[col] = values[name]
     try:
         scenario = apply_values(study.scenario, {k: values[k] for k in layout.keys})
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", ChutedynWarning)
-            result = runner(scenario, {k: study.spec.runner_value(k, values[k])
-                                       for k in layout.runner_inputs}, s)
+        result = runner(scenario, {k: study.spec.runner_value(k, values[k])
+                                   for k in layout.runner_inputs}, s)
         status = "ok"
     except ChutedynError as exc:
         result = dict.fromkeys(runner.outputs, math.nan)
