@@ -79,7 +79,8 @@ class RunReport:
         Wall time from the first submitted chunk to the last written one [s].
     scheduler : str
     workers : int
-        Worker threads that ran the chunks (1 for serial).
+        Worker threads that ran the chunks (1 for serial; with ``auto``'s cluster, its
+        threads and this process).
     damaged : tuple of Damaged
         Damaged parts found in the store, set aside and computed again.
     """
