@@ -64,15 +64,21 @@ def test_a_given_start_velocity_is_flown_as_fly_flies_it():
     assert down.landing.time == pytest.approx(run.landing.time, rel=1e-9)
 
 
-def test_an_integration_that_stops_is_flys_error():
-    solver = SOLVER.replace(max_steps=20)
-    initial = InitialCondition.si(250.0, 0.05, 0.03)
+def _same_error(solver, initial) -> str:
+    """The message with which both descend and fly refuse case a (asserted the same)."""
     with pytest.raises(ChutedynError) as compiled:
         descend(preset("a"), ModelOptions(), solver, initial, WINDOW)
     with pytest.raises(ChutedynError) as interpreted:
         fly(preset("a"), ModelOptions(), solver, initial, "ground")
     assert str(compiled.value) == str(interpreted.value)
-    assert "multibody simulation stopped at t = " in str(compiled.value)
+    return str(compiled.value)
+
+
+def test_an_integration_that_stops_is_flys_error():
+    solver = SOLVER.replace(max_steps=20)
+    initial = InitialCondition.si(250.0, 0.05, 0.03)
+    message = _same_error(solver, initial)
+    assert "multibody simulation stopped at t = " in message
 
 
 def test_no_trim_is_flys_error(monkeypatch):
@@ -83,12 +89,7 @@ def test_no_trim_is_flys_error(monkeypatch):
     for module in (touchdown, trim):
         monkeypatch.setattr(module, "GAUSS_NEWTON", (0, *trim.GAUSS_NEWTON[1:]))
     initial = InitialCondition.si(250.0, 0.0, 0.0)
-    with pytest.raises(ChutedynError) as compiled:
-        descend(preset("a"), ModelOptions(), SOLVER, initial, WINDOW)
-    with pytest.raises(ChutedynError) as interpreted:
-        fly(preset("a"), ModelOptions(), SOLVER, initial, "ground")
-    assert str(compiled.value) == str(interpreted.value)
-    assert str(compiled.value).startswith("no steady descent found at altitude")
+    assert _same_error(SOLVER, initial).startswith("no steady descent found at altitude")
 
 
 def test_a_deployment_is_refused():

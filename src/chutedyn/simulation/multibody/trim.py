@@ -181,6 +181,26 @@ def _place(y, altitude, velocity, offsets, M):
 
 
 @kernel()
+def trimmed_state(x, M, altitude, wind, y, dy, diag):
+    """The state of the trim unknowns ``x`` (:func:`_residual`'s; a solution of
+    :func:`trim_search` gives the steady descent): ``M.l0`` set to its unstretched
+    lengths, ``y`` its state with the attachment point at ``altitude``
+    [m] (:func:`_place`), ``diag`` its diagnostics (:func:`.physics.evaluate`: the riser
+    tensions and angles of attack). Returns the common velocity over the ground [m/s]:
+    ``(V1, 0, V3)`` through the air plus the ``wind``."""
+    n = int(M.P[P_N])
+    M.l0[:] = x[2 + 3 * n:]
+    offsets = np.empty((n, 3))
+    for i in range(n):
+        for k in range(3):
+            offsets[i, k] = x[2 + 3 * i + k]
+    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
+    _place(y, altitude, velocity, offsets, M)
+    evaluate(y, M, dy, diag)
+    return velocity
+
+
+@kernel()
 def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     """Trim equations at unknowns ``x = (V1, V3, offsets, l0)`` into ``out``.
 
@@ -190,21 +210,16 @@ def _residual(x, M, altitude, wind, length, y, dy, diag, out):
     """
     P = M.P
     n = int(P[P_N])
-    M.l0[:] = x[2 + 3 * n:]  # the work copy of l0 (solve_trim); M keeps evaluate's types
-    offsets = np.empty((n, 3))
-    for i in range(n):
-        for k in range(3):
-            offsets[i, k] = x[2 + 3 * i + k]
-    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
-    _place(y, altitude, velocity, offsets, M)
-    evaluate(y, M, dy, diag)
+    # M's l0 is the work copy of the unknowns (trim_problem); M keeps evaluate's types
+    trimmed_state(x, M, altitude, wind, y, dy, diag)
     base = 13 if P[P_RIGID] > 0.5 else 6
     for k in range(3):
         out[k] = dy[3 + k]
         for i in range(n):
             out[3 + 3 * i + k] = dy[base + 6 * i + 3 + k]
     for i in range(n):
-        d = math.sqrt(offsets[i, 0] ** 2 + offsets[i, 1] ** 2 + offsets[i, 2] ** 2)
+        b = 2 + 3 * i  # canopy i's offset in x
+        d = math.sqrt(x[b] ** 2 + x[b + 1] ** 2 + x[b + 2] ** 2)
         out[3 + 3 * n + i] = (d - length) * (P[P_G] / length)
 
 
@@ -314,25 +329,6 @@ def trim_search(x0s, M, altitude, wind, length, iterations, tol, ftol):
         if worst <= TRIM_RESIDUAL * M.P[P_G]:
             break
     return best_x, best_fun, best
-
-
-@kernel()
-def trimmed_state(x, M, altitude, wind, y, dy, diag):
-    """The steady descent of the trim solution ``x`` (:func:`trim_search`): ``M.l0`` set
-    to its unstretched lengths, ``y`` its state with the attachment point at ``altitude``
-    [m] (:func:`_place`), ``diag`` its diagnostics (:func:`.physics.evaluate`: the riser
-    tensions and angles of attack). Returns the common velocity over the ground [m/s]:
-    ``(V1, 0, V3)`` through the air plus the ``wind``."""
-    n = int(M.P[P_N])
-    M.l0[:] = x[2 + 3 * n:]
-    offsets = np.empty((n, 3))
-    for i in range(n):
-        for k in range(3):
-            offsets[i, k] = x[2 + 3 * i + k]
-    velocity = np.array([x[0] + wind[0], wind[1], x[1] + wind[2]])
-    _place(y, altitude, velocity, offsets, M)
-    evaluate(y, M, dy, diag)
-    return velocity
 
 
 #: The interpreted twins of :func:`trim_search` and :func:`trimmed_state` (the same
