@@ -65,13 +65,15 @@ def test_two_dask_workers_give_the_serial_results(tmp_path, serial, capfd):
 
 def test_auto_hands_a_long_run_to_a_local_cluster_started_meanwhile(tmp_path, capfd,
                                                                    monkeypatch):
-    """A run long enough (here: any, with the threshold at 0 s) computes its first chunks
-    in this process while a local cluster of ``workers - 1`` starts, then goes on beside
-    the cluster: the cluster takes chunks from the front, this process from the back. The
-    serial results, every sample once, nothing on standard error."""
+    """A run long enough (here: any, with the thresholds below every gain) computes its
+    first chunks in this process, on one thread and then on two, while a local cluster of
+    ``workers - 1`` starts, then goes on beside the cluster: the cluster takes chunks from
+    the front, this process from the back. The serial results, every sample once, nothing
+    on standard error."""
     import chutedyn.montecarlo.engine as engine
 
-    monkeypatch.setattr(engine, "AUTO_CLUSTER_SECONDS", 0.0)
+    monkeypatch.setattr(engine, "AUTO_THREADS_SECONDS", 0.0)
+    monkeypatch.setattr(engine, "AUTO_CLUSTER_SECONDS", float("-inf"))
     real_chunk, real_start = engine.evaluate_chunk, engine._ClusterStart
     here, started_with, up = [], [], []
 

@@ -12,18 +12,30 @@ parser; the module imports nothing, so building the parser stays light.
 #: Samples per task and per part file of a run (``run_montecarlo``'s ``chunk_size``).
 CHUNK_SIZE = 200
 
-#: Where a run computes (``run_montecarlo``'s ``scheduler``): ``"auto"``, this process
-#: while a cluster of worker processes on this machine starts, if the run is long enough
-#: to pay for one (``"serial"``: this process only; ``"local"``: the cluster for every
-#: chunk; or a scheduler address).
+#: Where a run computes (``run_montecarlo``'s ``scheduler``): ``"auto"``, this process,
+#: on threads where they are faster, and a cluster of worker processes on this machine
+#: if the run is long enough to pay for one (``"serial"``: this process only,
+#: ``"threads"``: threads of this process, ``"local"``: the cluster for every chunk; or
+#: a scheduler address).
 SCHEDULER = "auto"
-SCHEDULERS = ("auto", "serial", "local")
+SCHEDULERS = ("auto", "serial", "threads", "local")
+
+#: Seconds that threads must be able to save for ``"auto"`` to try them: ``W`` threads
+#: save at most ``1 - 1 / W`` of the serial work left after the first chunk; below this the
+#: run is over before their speed-up is worth measuring.
+AUTO_THREADS_SECONDS = 0.5
+
+#: Speed-up over this process alone that ``W`` threads must reach for ``"auto"`` to run on
+#: them: a runner in Python holds the GIL and gains nothing (or loses to the threads'
+#: contention).
+AUTO_THREADS_SPEEDUP = 1.2
 
 #: Seconds a local cluster must save for ``"auto"`` to start one: about what starting one
 #: and loading the compiled model in its workers takes on a 2-core machine (1.4 s for the
-#: cluster, 1 to 1.5 s for each worker's first sample). ``W`` workers save ``1 - 1 / W`` of
-#: the serial work left after the first chunk, so on 2 cores the cluster starts for more
-#: than 6 s of it, and never on one.
+#: cluster, 1 to 1.5 s for each worker's first sample). ``W`` processes save ``1 / S - 1 /
+#: W`` of the serial work left over ``W`` threads with speed-up ``S``: for a runner in
+#: Python (``S`` = 1) on 2 cores the cluster starts for more than 6 s of it, and never on
+#: one.
 AUTO_CLUSTER_SECONDS = 3.0
 
 #: The two-sided confidence intervals of an exceedance probability: Clopper-Pearson (exact,

@@ -5,22 +5,32 @@
 (:func:`chutedyn.montecarlo.sampling.evaluate_chunk`):
 
 - ``scheduler="serial"``: in this process, one chunk after the other;
+- ``scheduler="threads"``: in ``workers`` threads of this process (default: the number of
+  CPUs), this one among them. A runner whose samples run in compiled code that releases
+  the GIL (the multibody runners: :mod:`chutedyn.simulation.multibody.touchdown`) computes
+  on every thread at once but for its Python, with nothing to start; a runner in Python
+  computes one thread at a time;
 - ``scheduler="local"``: on a :class:`distributed.LocalCluster` of ``workers``
   single-threaded worker processes on this machine (:mod:`chutedyn.montecarlo.cluster`: no
   HTTP server, workers deaf to Ctrl-C);
 - ``scheduler="auto"`` (the default): the first chunk in this process, which measures the
   cost of a sample (after one sample that loads the compiled model, whose time a run pays
-  once, not per sample); if ``workers`` processes would save less than
-  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left, ``1 - 1 /
-  workers`` of their time here (or Dask is not installed), the rest too; otherwise a
-  local cluster of ``workers - 1`` starts in a thread while this process goes on with the
-  next chunks, and once it is up the cluster takes the chunks left from the front while
-  this process, already warm, goes on from the back. A small run pays for no cluster, a
-  large one loses no time to the cluster's start nor a worker's warm-up to this
-  process's;
+  once, not per sample). If ``workers`` (``W``) threads could save less than
+  :data:`~chutedyn.montecarlo.choices.AUTO_THREADS_SECONDS` of the chunks left, ``1 - 1
+  / W`` of their time here, the rest run here, serially. Otherwise the next ``W`` chunks
+  run on ``W`` threads (as ``threads``), which measures their speed-up ``S`` over this
+  process alone. If a local cluster of ``W`` processes would save at least
+  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left over the
+  threads, ``1 / S - 1 / W`` of their serial time (and Dask is installed), a local
+  cluster of ``W - 1`` starts in a thread while this process goes on with the next
+  chunks, and once it is up the cluster takes the chunks left from the front while this
+  process, already warm, goes on from the back; otherwise the rest run on the threads if
+  they were at least :data:`~chutedyn.montecarlo.choices.AUTO_THREADS_SPEEDUP` times
+  faster, and here, serially, if not. A small run pays for no cluster, a long one loses
+  no time to the cluster's start nor a worker's warm-up to this process's;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
-At most ``2 x threads`` chunks are in flight, and each finished chunk is written at once as
+At most ``2 x threads`` chunks are in flight on a cluster (one a thread on threads), and each finished chunk is written at once as
 its own part (:mod:`chutedyn.montecarlo.store`), so memory stays bounded whatever the
 number of samples. A worker that dies costs a retry of the chunks it held: the scheduler
 reruns them elsewhere, and since a chunk's key names its sample range and the client writes
@@ -38,6 +48,9 @@ import threading
 import time
 import warnings
 from collections import deque
+from contextlib import contextmanager
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor
+from concurrent.futures import wait as wait_threads
 from dataclasses import dataclass
 
 from chutedyn import __version__
@@ -48,10 +61,23 @@ from chutedyn.base.progress import Progress, no_progress
 from chutedyn.base.results import quantity_entry, table_row
 from chutedyn.base.spawning import refusal, unguarded_script
 from chutedyn.base.units import DEFAULT_UNITS
-from chutedyn.montecarlo.choices import AUTO_CLUSTER_SECONDS, CHUNK_SIZE, SCHEDULER, SCHEDULERS
-from chutedyn.montecarlo.sampling import columns, evaluate_chunk
+from chutedyn.montecarlo.choices import (
+    AUTO_CLUSTER_SECONDS,
+    AUTO_THREADS_SECONDS,
+    AUTO_THREADS_SPEEDUP,
+    CHUNK_SIZE,
+    SCHEDULER,
+    SCHEDULERS,
+)
+from chutedyn.montecarlo.sampling import columns, evaluate_chunk, quiet, quiet_chunk
 from chutedyn.montecarlo.spec import Study
 from chutedyn.montecarlo.store import ResultStore, pending_chunks
+
+#: The interpreter's thread switch interval [s] while chunks run on threads: a thread
+#: back from compiled code that released the GIL waits for it until the thread running
+#: Python lets it go, after at most this long (Python's default is 5 ms, five samples of
+#: the multibody model).
+SWITCH_INTERVAL = 2e-4
 
 #: Each chunk is retried this many times if its task raises (a worker's death is handled
 #: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
@@ -79,8 +105,8 @@ class RunReport:
         Wall time from the first submitted chunk to the last written one [s].
     scheduler : str
     workers : int
-        Worker threads that ran the chunks (1 for serial; with ``auto``'s cluster, its
-        threads and this process).
+        Worker threads that ran the chunks after ``auto``'s first (1 for serial; the
+        threads of ``threads``; with ``auto``'s cluster, its threads and this process).
     damaged : tuple of Damaged
         Damaged parts found in the store, set aside and computed again.
     """
@@ -143,9 +169,9 @@ def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
     if workers is not None and not (isinstance(workers, int) and workers >= 1):
         raise ChutedynError(f"{setting('workers', repr(workers))}: must be a whole number >= 1")
     if not (isinstance(scheduler, str) and (scheduler in SCHEDULERS or "://" in scheduler)):
-        raise ChutedynError(f"{setting('scheduler', repr(scheduler))}: use auto, serial, local "
-                            "or an address such as tcp://HOST:PORT")
-    if scheduler not in ("serial", "auto"):
+        raise ChutedynError(f"{setting('scheduler', repr(scheduler))}: use auto, serial, "
+                            "threads, local or an address such as tcp://HOST:PORT")
+    if scheduler not in ("serial", "auto", "threads"):
         require("montecarlo", "a Monte Carlo run on Dask (--scheduler serial runs without it)")
     if dashboard and scheduler not in ("local", "auto"):
         raise ChutedynError(f"scheduler {scheduler!r}: a dashboard is opened only for the local "
@@ -176,10 +202,11 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
     chunk_size : int
         Samples per task and per part file.
     scheduler : str
-        ``"auto"``, ``"serial"``, ``"local"`` or a Dask scheduler address (module
-        docstring).
+        ``"auto"``, ``"serial"``, ``"threads"``, ``"local"`` or a Dask scheduler address
+        (module docstring).
     workers : int, optional
-        Worker processes of the local cluster (default: the number of CPUs).
+        Threads of ``threads``, worker processes of the local cluster, and both of
+        ``auto`` (default: the number of CPUs).
     dashboard : bool
         Open the local cluster's dashboard on 127.0.0.1 (its address is printed on
         standard error).
@@ -244,6 +271,11 @@ def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
         for start, stop in chunks:
             write(start, stop, evaluate_chunk(study, seed, start, stop))
         return t1, 1, "auto (serial)" if scheduler == "auto" else scheduler
+    if scheduler == "threads":
+        t1 = time.perf_counter()
+        threads = workers or os.cpu_count() or 1
+        _on_threads(study, seed, deque(chunks), write, threads)
+        return t1, threads, scheduler
     if scheduler == "auto":
         t1, threads, used = _run_auto(study, seed, chunks, workers, dashboard, write)
         return t1, threads, f"auto ({used})"
@@ -278,7 +310,7 @@ def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):
 
 def _run_auto(study, seed, chunks, workers, dashboard, write):
     """``scheduler="auto"`` (module docstring): returns (start time of the computation,
-    threads, the scheduler that ran the chunks after the first: ``"serial"`` or
+    threads, what ran the chunks after the first ones: ``"serial"``, ``"threads"`` or
     ``"local"``)."""
     todo = deque(chunks)
     t1 = time.perf_counter()
@@ -287,14 +319,37 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
     t2 = time.perf_counter()
     write(start, stop, evaluate_chunk(study, seed, start, stop))
     cost = (time.perf_counter() - t2) / (stop - start)
-    left = sum(b - a for a, b in todo)
     processes = workers or os.cpu_count() or 1
-    saved = left * cost * (1.0 - 1.0 / processes)
-    if (saved < AUTO_CLUSTER_SECONDS or processes < 2
-            or importlib.util.find_spec("distributed") is None):
-        for start, stop in todo:
-            write(start, stop, evaluate_chunk(study, seed, start, stop))
-        return t1, 1, "serial"
+
+    def work_left():
+        return sum(b - a for a, b in todo) * cost
+
+    if processes < 2 or work_left() * (1.0 - 1.0 / processes) < AUTO_THREADS_SECONDS:
+        return t1, 1, _serially(study, seed, todo, write)
+    batch = deque(todo.popleft() for _ in range(min(processes, len(todo))))
+    done = sum(b - a for a, b in batch)
+    t3 = time.perf_counter()
+    _on_threads(study, seed, batch, write, processes)
+    speedup = max(1.0, done * cost / (time.perf_counter() - t3))
+    if (work_left() * (1.0 / speedup - 1.0 / processes) >= AUTO_CLUSTER_SECONDS
+            and importlib.util.find_spec("distributed") is not None):
+        return t1, *_beside_cluster(study, seed, todo, processes, dashboard, write)
+    if speedup >= AUTO_THREADS_SPEEDUP:
+        _on_threads(study, seed, todo, write, processes)
+        return t1, processes, "threads"
+    return t1, 1, _serially(study, seed, todo, write)
+
+
+def _serially(study, seed, todo, write) -> str:
+    """Evaluate and write the chunks ``todo`` one after the other in this process."""
+    for start, stop in todo:
+        write(start, stop, evaluate_chunk(study, seed, start, stop))
+    return "serial"
+
+
+def _beside_cluster(study, seed, todo, processes, dashboard, write):
+    """The chunks ``todo`` in this process while a local cluster of ``processes - 1``
+    starts, then on it and here (:func:`_on_cluster`); returns (threads, ``"local"``)."""
     starting = _ClusterStart(processes - 1, dashboard)  # this process is the last one
     try:
         while todo and not starting.ready.is_set():
@@ -304,7 +359,58 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
                    if todo else 1)
     finally:
         starting.close()
-    return t1, threads, "local"
+    return threads, "local"
+
+
+def _on_threads(study, seed, todo: deque, write, threads: int) -> None:
+    """Evaluate the chunks ``todo`` on ``threads`` threads of this process: ``threads - 1``
+    take them from the front, one at a time each, and this thread from the back; each
+    is written here as it finishes. The warnings filters are set once for all of them
+    (:func:`~chutedyn.montecarlo.sampling.quiet`). On Ctrl-C the chunks not begun are
+    dropped and the helpers' current ones finished (at most one chunk's time), so that
+    no thread is left computing. Meanwhile the interpreter's switch interval is
+    :data:`SWITCH_INTERVAL`."""
+    inflight = {}
+    with (quiet(), _switch_interval(SWITCH_INTERVAL),
+          ThreadPoolExecutor(max(1, threads - 1), "chutedyn-chunk") as pool):
+
+        def submit():
+            if todo:
+                start, stop = todo.popleft()
+                inflight[pool.submit(quiet_chunk, study, seed, start, stop)] = (start, stop)
+
+        def collect(block: bool):
+            if block:
+                wait_threads(list(inflight), return_when=FIRST_COMPLETED)
+            for f in [f for f in inflight if f.done()]:
+                start, stop = inflight.pop(f)
+                write(start, stop, f.result())
+                submit()
+
+        try:
+            for _ in range(threads - 1):
+                submit()
+            while todo:
+                start, stop = todo.pop()
+                write(start, stop, quiet_chunk(study, seed, start, stop))
+                collect(block=False)
+            while inflight:
+                collect(block=True)
+        finally:
+            for f in inflight:
+                f.cancel()
+
+
+@contextmanager
+def _switch_interval(seconds: float):
+    """The interpreter's thread switch interval (:func:`sys.setswitchinterval`) set to
+    ``seconds`` meanwhile."""
+    before = sys.getswitchinterval()
+    sys.setswitchinterval(seconds)
+    try:
+        yield
+    finally:
+        sys.setswitchinterval(before)
 
 
 def _on_cluster(client, study, seed, todo: deque, write, *, here: bool) -> int:

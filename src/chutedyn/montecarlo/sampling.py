@@ -74,7 +74,7 @@ def evaluate(study: Study, seed: int, index: int) -> dict:
     A sample whose values are not allowed (e.g. a negative C_A drawn from a normal) or that
     the runner cannot evaluate gets NaN outputs and the reason as its status.
     """
-    with _quiet():
+    with quiet():
         return _evaluate(study, _layout(study), seed, index)
 
 
@@ -101,19 +101,21 @@ def evaluate_values(study: Study, values, seeds, start: int):
         The ``sample`` of the first.
     """
     layout = _layout(study)
-    with _quiet():
+    with quiet():
         rows = [_run(study, layout, v, s, start + i)
                 for i, (v, s) in enumerate(zip(values, seeds, strict=True))]
     return _table(layout, rows)
 
 
 @contextmanager
-def _quiet():
+def quiet():
     """The model's warnings about a sample (:class:`~chutedyn.base.errors.ChutedynWarning`:
     a cluster that turns about the vertical, ...) not shown meanwhile: a study of thousands
     of samples would print them by the hundred in this process, and a worker's go nowhere,
     so a sample's result is the same quiet row wherever it is computed. Entered once per
-    chunk, not per sample."""
+    chunk, not per sample, and once in all around chunks computed by threads of one
+    process (:func:`quiet_chunk`): the warnings filters are the process's, and
+    :func:`warnings.catch_warnings` entered by two threads at once restores them wrongly."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ChutedynWarning)
         yield
@@ -121,7 +123,7 @@ def _quiet():
 
 def _run(study: Study, layout: _Layout, values: dict, s: int, index: int) -> dict:
     """The row of the sample ``index`` with seed ``s`` at the input ``values`` [SI]
-    (called inside :func:`_quiet`)."""
+    (called inside :func:`quiet`)."""
     runner = study.spec.runner
     row = {"sample": index, "seed": s}
     for name, col in layout.inputs:
@@ -147,7 +149,12 @@ def _table(layout: _Layout, rows):
 
 def evaluate_chunk(study: Study, seed: int, start: int, stop: int):
     """Samples ``start .. stop - 1`` as a :class:`pyarrow.Table` (columns of :func:`columns`)."""
+    with quiet():
+        return quiet_chunk(study, seed, start, stop)
+
+
+def quiet_chunk(study: Study, seed: int, start: int, stop: int):
+    """:func:`evaluate_chunk` called inside :func:`quiet`, which it leaves to its caller: a
+    chunk computed in a thread of a process whose other threads compute others."""
     layout = _layout(study)
-    with _quiet():
-        rows = [_evaluate(study, layout, seed, i) for i in range(start, stop)]
-    return _table(layout, rows)
+    return _table(layout, [_evaluate(study, layout, seed, i) for i in range(start, stop)])
