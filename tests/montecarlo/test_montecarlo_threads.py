@@ -112,8 +112,9 @@ def test_auto_measures_threads_only_for_a_run_they_could_shorten(tmp_path, study
 def test_ctrl_c_on_threads_keeps_the_finished_chunks_and_leaves_no_thread(tmp_path, study):
     out = tmp_path / "r"
     sleeping = _sleeping(study)
+    written = []
 
-    def stop_after_two(start, stop, written=[]):
+    def stop_after_two(start, stop):
         written.append(start)
         if len(written) == 2:
             raise KeyboardInterrupt

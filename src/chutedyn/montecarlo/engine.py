@@ -30,13 +30,14 @@
   no time to the cluster's start nor a worker's warm-up to this process's;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
-At most ``2 x threads`` chunks are in flight on a cluster (one a thread on threads), and each finished chunk is written at once as
-its own part (:mod:`chutedyn.montecarlo.store`), so memory stays bounded whatever the
-number of samples. A worker that dies costs a retry of the chunks it held: the scheduler
-reruns them elsewhere, and since a chunk's key names its sample range and the client writes
-each range once, no sample is lost or duplicated; each task carries the study, so no
-worker holds data that the others need. Ctrl-C stops the run with every finished chunk on
-disk; the same command continues it, after checking every part it finds.
+At most ``2 x threads`` chunks are in flight on a cluster (one a thread on threads), and
+each finished chunk is written at once as its own part (:mod:`chutedyn.montecarlo.store`),
+so memory stays bounded whatever the number of samples. A worker that dies costs a retry
+of the chunks it held: the scheduler reruns them elsewhere, and since a chunk's key names
+its sample range and the client writes each range once, no sample is lost or duplicated;
+each task carries the study, so no worker holds data that the others need. Ctrl-C stops
+the run with every finished chunk on disk; the same command continues it, after checking
+every part it finds.
 """
 
 from __future__ import annotations
@@ -48,9 +49,9 @@ import threading
 import time
 import warnings
 from collections import deque
-from contextlib import contextmanager
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor
 from concurrent.futures import wait as wait_threads
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from chutedyn import __version__

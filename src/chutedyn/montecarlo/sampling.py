@@ -5,7 +5,9 @@ Sample ``i`` of a run with seed ``S`` has its own seed
 the sorted order of their names, from ``default_rng(SeedSequence(sample_seed,
 spawn_key=(0,)))``, and the runner receives ``sample_seed``. Nothing depends on which
 other samples a chunk holds, so results are identical for any chunk size, number of
-workers or scheduler, and a sample can be recomputed from its recorded seed alone.
+workers or scheduler, and a sample can be recomputed from its recorded seed alone. A chunk
+computes its samples' seeds and generator states at once (:mod:`.seeding`), the same
+numbers as those NumPy objects (tested).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import numpy as np
 from chutedyn.base.errors import ChutedynError, ChutedynWarning
 from chutedyn.base.units import SI_UNITS, pretty_unit
 from chutedyn.model.keys import KEYS, apply_values
+from chutedyn.montecarlo.seeding import pcg64_states, sample_seeds
 from chutedyn.montecarlo.spec import Study
 from chutedyn.montecarlo.store import part_table
 
@@ -32,7 +35,12 @@ def sample_seed(seed: int, index: int) -> int:
 
 def draw_inputs(study: Study, seed_of_sample: int) -> dict:
     """SI value of every input of ``study`` for the sample with seed ``seed_of_sample``."""
-    rng = np.random.default_rng(np.random.SeedSequence(seed_of_sample, spawn_key=(0,)))
+    return _draws(study, np.random.default_rng(np.random.SeedSequence(seed_of_sample,
+                                                                      spawn_key=(0,))))
+
+
+def _draws(study: Study, rng: np.random.Generator) -> dict:
+    """Every input of ``study`` drawn from ``rng``, in the sorted order of their names."""
     return {name: dist.draw(rng) for name, dist in study.spec.inputs.items()}
 
 
@@ -155,6 +163,18 @@ def evaluate_chunk(study: Study, seed: int, start: int, stop: int):
 
 def quiet_chunk(study: Study, seed: int, start: int, stop: int):
     """:func:`evaluate_chunk` called inside :func:`quiet`, which it leaves to its caller: a
-    chunk computed in a thread of a process whose other threads compute others."""
+    chunk computed in a thread of a process whose other threads compute others.
+
+    The seeds and the generators' states of all the chunk's samples are computed at once
+    (:mod:`.seeding`, NumPy's numbers bit for bit), and each sample draws from one
+    generator of the chunk set to its state: what :func:`sample_seed` and
+    :func:`draw_inputs` give one sample at a time."""
     layout = _layout(study)
-    return _table(layout, [_evaluate(study, layout, seed, i) for i in range(start, stop)])
+    seeds = sample_seeds(seed, start, stop)
+    rng = np.random.Generator(np.random.PCG64(0))  # its state is set for each sample
+    rows = []
+    for index, s, state in zip(range(start, stop), seeds.tolist(), pcg64_states(seeds),
+                               strict=True):
+        rng.bit_generator.state = state
+        rows.append(_run(study, layout, _draws(study, rng), s, index))
+    return _table(layout, rows)
