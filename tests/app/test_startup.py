@@ -65,6 +65,20 @@ def test_package_names_are_imported_on_first_use():
         chutedyn.nothing  # noqa: B018
 
 
+def test_units_import_no_dask_and_leave_it_importable():
+    """pint's optional Dask support is not imported with the units (0.1 to 0.2 s of every
+    start); Dask imports afterwards as usual, and a process that imported it first keeps
+    pint's support."""
+    out = python("import sys; from chutedyn.base.units import parse_quantity, pint; "
+                 "print('dask' in sys.modules, pint.compat.HAS_DASK, "
+                 "parse_quantity('1 lbf', 'force')); "
+                 "import dask.array; print(dask.array.ones(3).sum().compute())")
+    assert out.split() == ["False", "False", "4.4482216152605005", "3.0"]
+    out = python("import dask, sys; from chutedyn.base.units import pint; "
+                 "print(pint.compat.HAS_DASK)")
+    assert out.split() == ["True"]
+
+
 def test_unit_registry_works_where_its_cache_cannot_be_written(tmp_path):
     blocker = tmp_path / "not_a_folder"
     blocker.write_text("")  # pint's cache folder would have to be created inside a file

@@ -17,15 +17,40 @@ import math
 import numbers
 import pickle
 import re
+import sys
 import tokenize
 
 import numpy as np
-import pint
 
 from chutedyn.base.errors import ChutedynError
 
 # the unit systems and the default of every output, re-exported here
 from chutedyn.base.unit_systems import DEFAULT_UNITS, UNIT_SYSTEMS  # noqa: F401
+
+
+def _import_pint():
+    """pint, imported without its optional Dask support unless Dask is imported already.
+
+    pint imports ``dask.base`` whenever Dask is installed (``pint.compat``, to wrap Dask
+    arrays in quantities, which this package never does), and that costs 0.1 to 0.2 s of
+    every command's start. While pint is imported, ``sys.modules["dask"]`` is ``None``,
+    which Python's import system reads as "not installed"; the entry is then removed, so
+    Dask itself (the Monte Carlo clusters) imports as usual afterwards. In a process that
+    has imported Dask before this package, pint finds it and keeps its support.
+    """
+    if "pint" in sys.modules or "dask" in sys.modules:
+        import pint
+        return pint
+    sys.modules["dask"] = None
+    try:
+        import pint
+    finally:
+        if sys.modules.get("dask", 0) is None:
+            del sys.modules["dask"]
+    return pint
+
+
+pint = _import_pint()
 
 
 def _make_registry() -> pint.UnitRegistry:
