@@ -1,7 +1,9 @@
 """Monte Carlo runs of growing size from the shell: throughput and memory against the size.
 
-Each size is one ``python -m chutedyn montecarlo CONFIG --samples N --seed 1 --out DIR``
-in a subprocess, as a user runs it (the local Dask cluster of the ``auto`` scheduler).
+Each size is one ``python -m chutedyn montecarlo CONFIG --samples N --seed 1 --out DIR
+--scheduler SCHEDULER`` in a subprocess, as a user runs it; ``--scheduler`` is ``local``
+by default, so that every size runs on the same local Dask cluster (``auto`` would run a
+small run on threads and a large one on the cluster).
 Meanwhile the resident memory of that process and of all its children (the scheduler's
 threads live in the first, the workers are its children) is sampled every
 ``--interval`` seconds, and so is the number of samples on disk (the part files'
@@ -57,10 +59,10 @@ def tree_rss(proc: psutil.Process) -> int:
     return total
 
 
-def run(config: str, samples: int, folder: Path, interval: float):
+def run(config: str, samples: int, folder: Path, interval: float, scheduler: str):
     """One run; returns (wall [s], [(t [s], samples on disk, rss [bytes])])."""
     cmd = [sys.executable, "-m", "chutedyn", "montecarlo", config, "--samples", str(samples),
-           "--seed", "1", "--out", str(folder)]
+           "--seed", "1", "--out", str(folder), "--scheduler", scheduler]
     trace = []
     t0 = time.perf_counter()
     child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -93,6 +95,7 @@ def main(argv=None) -> int:
     parser.add_argument("--config", required=True, help="a Monte Carlo config file")
     parser.add_argument("--samples", type=int, nargs="+", default=[10_000, 1_000_000])
     parser.add_argument("--interval", type=float, default=0.5, help="sampling period [s]")
+    parser.add_argument("--scheduler", default="local", help="the runs' --scheduler")
     args = parser.parse_args(argv)
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} CPUs, "
           f"load average {os.getloadavg()[0]:.2f}")
@@ -100,7 +103,8 @@ def main(argv=None) -> int:
           f"{'MiB at 10%':>11} {'at 50%':>7} {'at 90%':>7} {'largest':>8}")
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.samples:
-            wall, trace = run(args.config, n, Path(tmp) / f"run-{n}.parquet", args.interval)
+            wall, trace = run(args.config, n, Path(tmp) / f"run-{n}.parquet", args.interval,
+                              args.scheduler)
             first = at_fraction(trace, n, 0.1)
             steady = (n - first[1]) / (wall - first[0]) if wall > first[0] else float("nan")
             mib = [at_fraction(trace, n, f)[2] / 2**20 for f in (0.1, 0.5, 0.9)]

@@ -76,11 +76,9 @@ def register(sub):
     run.add_argument("--distributions", metavar="FILE",
                      help="TOML file with the [montecarlo] section (default: CONFIG's)")
     run.add_argument("--scheduler", metavar="ADDRESS",
-                     help="'auto' (this process, on threads where they are faster, and a "
-                          "LocalCluster of processes started meanwhile if the run is long "
-                          "enough to pay for one), 'serial' (this process), 'threads' "
-                          "(threads of this process), 'local' (a LocalCluster for every "
-                          "chunk) or a Dask scheduler address tcp://HOST:PORT")
+                     help="'auto' (this process, on threads where faster, and a LocalCluster "
+                          "if the run pays for one), 'serial' (this process), 'threads' (of "
+                          "this process), 'local' (a LocalCluster) or tcp://HOST:PORT")
     run.add_argument("--workers", type=whole_number(1), metavar="W",
                      help="threads of 'threads' and worker processes of the local cluster "
                           "(default: one a CPU, as Dask's LocalCluster counts them)")
