@@ -81,6 +81,7 @@ from pathlib import Path
 import chutedyn.montecarlo.engine as engine
 from chutedyn.montecarlo import load_study, run_montecarlo
 engine.AUTO_CLUSTER_SECONDS = 0.0  # auto would start a cluster for any run
+engine.can_fork = lambda: False  # where auto starts one: it forks no process here
 Path("mc.toml").write_text({config!r})
 study = load_study("mc.toml")
 with warnings.catch_warnings(record=True) as seen:

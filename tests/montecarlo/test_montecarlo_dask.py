@@ -65,14 +65,15 @@ def test_two_dask_workers_give_the_serial_results(tmp_path, serial, capfd):
 
 def test_auto_hands_a_long_run_to_a_local_cluster_started_meanwhile(tmp_path, capfd,
                                                                    monkeypatch):
-    """A run long enough (here: any, with the thresholds below every gain) computes its
-    first chunks in this process, on one thread and then on two, while a local cluster of
-    ``workers - 1`` starts, then goes on beside the cluster: the cluster takes chunks from
-    the front, this process from the back. The serial results, every sample once, nothing
-    on standard error."""
+    """Where this process cannot fork, a run long enough (here: any, with the thresholds
+    below every gain) computes its first chunks in this process, on two threads, while a
+    local cluster of ``workers - 1`` starts, then goes on beside the cluster: the cluster
+    takes chunks from the front, this process from the back. The serial results, every
+    sample once, nothing on standard error."""
     import chutedyn.montecarlo.engine as engine
 
-    monkeypatch.setattr(engine, "AUTO_THREADS_SECONDS", 0.0)
+    monkeypatch.setattr(engine, "can_fork", lambda: False)  # where auto starts a cluster
+    monkeypatch.setattr(engine, "AUTO_PARALLEL_SECONDS", 0.0)
     monkeypatch.setattr(engine, "AUTO_CLUSTER_SECONDS", float("-inf"))
     real_chunk, real_start = engine.evaluate_chunk, engine._ClusterStart
     here, started_with, up = [], [], []
@@ -102,7 +103,7 @@ def test_auto_hands_a_long_run_to_a_local_cluster_started_meanwhile(tmp_path, ca
                             workers=2, on_chunk=lambda a, b: done.append((a, b)))
     assert report.scheduler == "auto (local)" and report.computed == n
     assert started_with == [1] and report.workers == 2  # one worker and this process
-    assert done[0] == (0, CHUNK)  # the first chunk, in this process
+    assert (0, CHUNK) in done[:2]  # the first chunks, on this process's threads
     beside = [start for start, t in here if t > up[0]]
     assert beside and min(beside) > n // 2 - CHUNK  # from the back, once the cluster is up
     got = ResultStore(tmp_path / "auto.parquet").read()

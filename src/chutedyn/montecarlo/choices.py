@@ -12,22 +12,27 @@ parser; the module imports nothing, so building the parser stays light.
 #: Samples per task and per part file of a run (``run_montecarlo``'s ``chunk_size``).
 CHUNK_SIZE = 200
 
-#: Where a run computes (``run_montecarlo``'s ``scheduler``): ``"auto"``, this process,
-#: on threads where they are faster, and a cluster of worker processes on this machine
-#: if the run is long enough to pay for one (``"serial"``: this process only,
-#: ``"threads"``: threads of this process, ``"local"``: the cluster for every chunk; or
-#: a scheduler address).
+#: Where a run computes (``run_montecarlo``'s ``scheduler``): ``"auto"``, this process and,
+#: for a run long enough, processes forked from it (elsewhere than Linux: threads where
+#: they are faster, and a cluster of worker processes if the run pays for one);
+#: ``"serial"``: this process only; ``"processes"``: this process and processes forked from
+#: it; ``"threads"``: threads of this process; ``"local"``: a Dask cluster of worker
+#: processes on this machine for every chunk; or a scheduler address.
 SCHEDULER = "auto"
-SCHEDULERS = ("auto", "serial", "threads", "local")
+SCHEDULERS = ("auto", "serial", "processes", "threads", "local")
 
-#: Seconds that threads must be able to save for ``"auto"`` to try them: ``W`` threads
-#: save at most ``1 - 1 / W`` of the serial work left after the first chunk; below this the
-#: run is over before their speed-up is worth measuring.
-AUTO_THREADS_SECONDS = 0.5
+#: Seconds that ``W`` processes or threads must be able to save for ``"auto"`` to use them:
+#: they save at most ``1 - 1 / W`` of the serial work left after the first chunk; below this
+#: the run is over before they would matter.
+AUTO_PARALLEL_SECONDS = 0.5
 
-#: Speed-up over this process alone that ``W`` threads must reach for ``"auto"`` to run on
-#: them: a runner in Python holds the GIL and gains nothing (or loses to the threads'
-#: contention).
+#: Samples that ``"auto"`` times, after the one that loads the compiled model, to know what
+#: a sample costs (their chunk computes them again).
+AUTO_PROBE_SAMPLES = 5
+
+#: Speed-up over this process alone that ``W`` threads must reach for ``"auto"`` (where it
+#: cannot fork) to run on them: a runner in Python holds the GIL and gains nothing (or
+#: loses to the threads' contention).
 AUTO_THREADS_SPEEDUP = 1.2
 
 #: Seconds a local cluster must save for ``"auto"`` to start one: about what starting one

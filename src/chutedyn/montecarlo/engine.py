@@ -1,4 +1,4 @@
-"""The Monte Carlo engine: chunks of samples, serially or on a Dask cluster, into a store.
+"""The Monte Carlo engine: chunks of samples, serially, in parallel here or on Dask, stored.
 
 :func:`run_montecarlo` splits the samples no finished part holds into chunks of
 ``chunk_size`` consecutive indices and evaluates each chunk
@@ -13,24 +13,27 @@
 - ``scheduler="local"``: on a :class:`distributed.LocalCluster` of ``workers``
   single-threaded worker processes on this machine (:mod:`chutedyn.montecarlo.cluster`: no
   HTTP server, workers deaf to Ctrl-C);
-- ``scheduler="auto"`` (the default): the first chunk in this process, which measures the
-  cost of a sample (after one sample that loads the compiled model, whose time a run pays
-  once, not per sample). If ``workers`` (``W``) threads could save less than
-  :data:`~chutedyn.montecarlo.choices.AUTO_THREADS_SECONDS` of the chunks left, ``1 - 1
-  / W`` of their time here, the rest run here, serially. Otherwise the next ``W`` chunks
-  run on ``W`` threads (as ``threads``), which measures their speed-up ``S`` over this
-  process alone. If a local cluster of ``W`` processes would save at least
-  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` of the chunks left over the
-  threads, ``1 / S - 1 / W`` of their serial time (and Dask is installed), a local
-  cluster of ``W - 1`` starts in a thread while this process goes on with the next
-  chunks, and once it is up the cluster takes the chunks left from the front while this
-  process, already warm, goes on from the back; otherwise the rest run on the threads if
-  they were at least :data:`~chutedyn.montecarlo.choices.AUTO_THREADS_SPEEDUP` times
-  faster, and here, serially, if not. A small run pays for no cluster, a long one loses
-  no time to the cluster's start nor a worker's warm-up to this process's;
+- ``scheduler="processes"`` (Linux): in this process and ``workers - 1`` processes forked
+  from it (default: one a CPU), which inherit its imports and its loaded compiled model
+  and so start in milliseconds; a worker that dies leaves its chunks to this process;
+- ``scheduler="auto"`` (the default): one sample in this process loads the compiled model
+  (a process pays that once, not per sample) and the next
+  :data:`~chutedyn.montecarlo.choices.AUTO_PROBE_SAMPLES` measure what a sample costs
+  (their chunk computes them again). If ``workers`` (``W``, default one a CPU) could save
+  less than :data:`~chutedyn.montecarlo.choices.AUTO_PARALLEL_SECONDS` of the run, ``1 -
+  1 / W`` of its time here, it runs here, serially. Otherwise, on Linux, as
+  ``processes``. Elsewhere ``W`` chunks run on ``W`` threads (as ``threads``), which
+  measures their speed-up ``S``; if a local cluster of ``W`` processes would save at least
+  :data:`~chutedyn.montecarlo.choices.AUTO_CLUSTER_SECONDS` over the threads, ``1 / S - 1
+  / W`` of the chunks' serial time (and Dask is installed), a local cluster of ``W - 1``
+  starts in a thread while this process goes on with the next chunks, and once it is up
+  the cluster takes the chunks left from the front while this process goes on from the
+  back; otherwise the rest run on the threads if they were at least
+  :data:`~chutedyn.montecarlo.choices.AUTO_THREADS_SPEEDUP` times as fast, and here,
+  serially, if not;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
-At most ``2 x threads`` chunks are in flight on a cluster (one a thread on threads), and
+At most ``2 x threads`` chunks are in flight on a cluster or a pool, and
 each finished chunk is written at once as its own part (:mod:`chutedyn.montecarlo.store`),
 so memory stays bounded whatever the number of samples. A worker that dies costs a retry
 of the chunks it held: the scheduler reruns them elsewhere, and since a chunk's key names
@@ -43,18 +46,25 @@ every part it finds.
 from __future__ import annotations
 
 import importlib.util
+import multiprocessing
 import os
 import sys
 import threading
 import time
 import warnings
 from collections import deque
-from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor
-from concurrent.futures import wait as wait_threads
-from contextlib import contextmanager
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    BrokenExecutor,
+    ProcessPoolExecutor,
+    ThreadPoolExecutor,
+)
+from concurrent.futures import wait as wait_pool
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 
 from chutedyn import __version__
+from chutedyn.base.background import sigint_blocked
 from chutedyn.base.errors import ChutedynError, ChutedynWarning, named, setting
 from chutedyn.base.extras import require
 from chutedyn.base.limits import check_size
@@ -64,7 +74,8 @@ from chutedyn.base.spawning import refusal, unguarded_script
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.montecarlo.choices import (
     AUTO_CLUSTER_SECONDS,
-    AUTO_THREADS_SECONDS,
+    AUTO_PARALLEL_SECONDS,
+    AUTO_PROBE_SAMPLES,
     AUTO_THREADS_SPEEDUP,
     CHUNK_SIZE,
     SCHEDULER,
@@ -171,8 +182,13 @@ def _check(samples, seed, chunk_size, workers, scheduler, dashboard):
         raise ChutedynError(f"{setting('workers', repr(workers))}: must be a whole number >= 1")
     if not (isinstance(scheduler, str) and (scheduler in SCHEDULERS or "://" in scheduler)):
         raise ChutedynError(f"{setting('scheduler', repr(scheduler))}: use auto, serial, "
-                            "threads, local or an address such as tcp://HOST:PORT")
-    if scheduler not in ("serial", "auto", "threads"):
+                            "processes, threads, local or an address such as "
+                            "tcp://HOST:PORT")
+    if scheduler == "processes" and not can_fork():
+        raise ChutedynError(f"scheduler 'processes' forks worker processes, which this "
+                            f"platform ({sys.platform}) does not allow safely; use threads, "
+                            "local or serial")
+    if scheduler not in ("serial", "auto", "threads", "processes"):
         require("montecarlo", "a Monte Carlo run on Dask (--scheduler serial runs without it)")
     if dashboard and scheduler not in ("local", "auto"):
         raise ChutedynError(f"scheduler {scheduler!r}: a dashboard is opened only for the local "
@@ -260,7 +276,8 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
 def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
     """Evaluate ``chunks`` where ``scheduler`` says, writing each as it finishes; returns
     (start time of the computation, threads, the scheduler as the report names it)."""
-    script = unguarded_script() if scheduler in ("auto", "local") and chunks else None
+    spawns = scheduler == "local" or (scheduler == "auto" and not can_fork())
+    script = unguarded_script() if spawns and chunks else None
     if script is not None and scheduler == "local":
         raise ChutedynError(refusal("run_montecarlo(scheduler='local')", script,
                                     "run_montecarlo", "use scheduler='serial'"))
@@ -272,11 +289,16 @@ def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
         for start, stop in chunks:
             write(start, stop, evaluate_chunk(study, seed, start, stop))
         return t1, 1, "auto (serial)" if scheduler == "auto" else scheduler
-    if scheduler == "threads":
+    if scheduler in ("threads", "processes"):
         t1 = time.perf_counter()
-        threads = workers or os.cpu_count() or 1
-        _on_threads(study, seed, deque(chunks), write, threads)
-        return t1, threads, scheduler
+        count = workers or os.cpu_count() or 1
+        if scheduler == "threads":
+            _on_threads(study, seed, deque(chunks), write, count)
+        elif count > 1:
+            _on_processes(study, seed, deque(chunks), write, count)
+        else:
+            _serially(study, seed, deque(chunks), write)
+        return t1, count, scheduler
     if scheduler == "auto":
         t1, threads, used = _run_auto(study, seed, chunks, workers, dashboard, write)
         return t1, threads, f"auto ({used})"
@@ -311,22 +333,26 @@ def _run_dask(study, seed, chunks, scheduler, workers, dashboard, write):
 
 def _run_auto(study, seed, chunks, workers, dashboard, write):
     """``scheduler="auto"`` (module docstring): returns (start time of the computation,
-    threads, what ran the chunks after the first ones: ``"serial"``, ``"threads"`` or
-    ``"local"``)."""
+    threads, what ran the chunks after the first ones: ``"serial"``, ``"processes"``,
+    ``"threads"`` or ``"local"``)."""
     todo = deque(chunks)
     t1 = time.perf_counter()
-    start, stop = todo.popleft()
+    start, stop = todo[0]
     evaluate_chunk(study, seed, start, start + 1)  # loads the compiled model, once a process
+    probe = min(AUTO_PROBE_SAMPLES, stop - start)
     t2 = time.perf_counter()
-    write(start, stop, evaluate_chunk(study, seed, start, stop))
-    cost = (time.perf_counter() - t2) / (stop - start)
+    evaluate_chunk(study, seed, start, start + probe)  # what a sample costs, loaded
+    cost = (time.perf_counter() - t2) / probe
     processes = workers or os.cpu_count() or 1
 
     def work_left():
         return sum(b - a for a, b in todo) * cost
 
-    if processes < 2 or work_left() * (1.0 - 1.0 / processes) < AUTO_THREADS_SECONDS:
+    if processes < 2 or work_left() * (1.0 - 1.0 / processes) < AUTO_PARALLEL_SECONDS:
         return t1, 1, _serially(study, seed, todo, write)
+    if can_fork():
+        _on_processes(study, seed, todo, write, processes)
+        return t1, processes, "processes"
     batch = deque(todo.popleft() for _ in range(min(processes, len(todo))))
     done = sum(b - a for a, b in batch)
     t3 = time.perf_counter()
@@ -364,42 +390,84 @@ def _beside_cluster(study, seed, todo, processes, dashboard, write):
 
 
 def _on_threads(study, seed, todo: deque, write, threads: int) -> None:
-    """Evaluate the chunks ``todo`` on ``threads`` threads of this process: ``threads - 1``
-    take them from the front, one at a time each, and this thread from the back; each
-    is written here as it finishes. The warnings filters are set once for all of them
-    (:func:`~chutedyn.montecarlo.sampling.quiet`). On Ctrl-C the chunks not begun are
-    dropped and the helpers' current ones finished (at most one chunk's time), so that
-    no thread is left computing. Meanwhile the interpreter's switch interval is
-    :data:`SWITCH_INTERVAL`."""
-    inflight = {}
+    """Evaluate the chunks ``todo`` on ``threads`` threads of this process
+    (:func:`_beside_pool`). The warnings filters are the process's: they are set once for
+    all the threads (:func:`~chutedyn.montecarlo.sampling.quiet`), and the interpreter's
+    switch interval is :data:`SWITCH_INTERVAL` meanwhile."""
     with (quiet(), _switch_interval(SWITCH_INTERVAL),
           ThreadPoolExecutor(max(1, threads - 1), "chutedyn-chunk") as pool):
+        _beside_pool(pool, quiet_chunk, quiet_chunk, study, seed, todo, write, threads - 1)
 
-        def submit():
-            if todo:
-                start, stop = todo.popleft()
-                inflight[pool.submit(quiet_chunk, study, seed, start, stop)] = (start, stop)
 
-        def collect(block: bool):
-            if block:
-                wait_threads(list(inflight), return_when=FIRST_COMPLETED)
-            for f in [f for f in inflight if f.done()]:
-                start, stop = inflight.pop(f)
-                write(start, stop, f.result())
-                submit()
+def can_fork() -> bool:
+    """Whether ``scheduler="processes"`` can run here: worker processes forked from this
+    one (Linux; on macOS forking a process that has loaded the system's frameworks is
+    unsafe, and Windows has no fork)."""
+    return sys.platform.startswith("linux")
 
-        try:
-            for _ in range(threads - 1):
-                submit()
-            while todo:
-                start, stop = todo.pop()
-                write(start, stop, quiet_chunk(study, seed, start, stop))
-                collect(block=False)
-            while inflight:
-                collect(block=True)
-        finally:
-            for f in inflight:
-                f.cancel()
+
+def _on_processes(study, seed, todo: deque, write, processes: int) -> None:
+    """Evaluate the chunks ``todo`` in this process and ``processes - 1`` processes forked
+    from it (:func:`_beside_pool`), which inherit its imports and loaded compiled model and
+    so start in milliseconds. They are forked with SIGINT blocked, so Ctrl-C reaches this
+    process only. If one dies (killed, out of memory), the chunks it had not delivered and
+    those left run here, with a warning."""
+    context = multiprocessing.get_context("fork")
+    try:
+        with ProcessPoolExecutor(processes - 1, mp_context=context) as pool:
+            _beside_pool(pool, evaluate_chunk, evaluate_chunk, study, seed, todo, write,
+                         processes - 1, launch=sigint_blocked())
+    except BrokenExecutor:
+        warnings.warn(f"a worker process died; the {len(todo)} chunks left run in this "
+                      "process", ChutedynWarning, stacklevel=4)
+        _serially(study, seed, todo, write)
+
+
+def _beside_pool(pool, there, here, study, seed, todo: deque, write, helpers: int, *,
+                 launch=None) -> None:
+    """Evaluate the chunks ``todo`` on the executor ``pool`` and in this thread: up to two
+    chunks a worker in flight on ``pool`` (``there(study, seed, start, stop)``; the second
+    waits in its queue, so that a worker never waits for this thread to hand it the
+    next), taken from the front, and one at a time here (``here``), taken from the back
+    (the last chunk left is always this thread's); each is written here as
+    it finishes. ``launch`` (a context manager) is entered around the first submissions,
+    which start the pool's workers. On Ctrl-C the chunks not begun are cancelled and the
+    pool's current ones finished (at most one chunk's time), so that no worker is left
+    computing. If the pool breaks, the chunks it had not delivered go back to ``todo``
+    before :class:`~concurrent.futures.BrokenExecutor` is raised."""
+    inflight = {}
+
+    def top_up():
+        # at most two a worker, and the last chunk left for this thread
+        while len(todo) > 1 and len(inflight) < 2 * helpers:
+            start, stop = todo.popleft()
+            inflight[pool.submit(there, study, seed, start, stop)] = (start, stop)
+
+    def collect(block: bool):
+        if block:
+            wait_pool(list(inflight), return_when=FIRST_COMPLETED)
+        for f in [f for f in inflight if f.done()]:
+            table = f.result()
+            start, stop = inflight.pop(f)
+            write(start, stop, table)
+        top_up()
+
+    try:
+        with launch or nullcontext():
+            top_up()
+        while todo:
+            start, stop = todo.pop()
+            write(start, stop, here(study, seed, start, stop))
+            collect(block=False)
+        while inflight:
+            collect(block=True)
+    except BrokenExecutor:
+        todo.extend(inflight.values())
+        inflight.clear()
+        raise
+    finally:
+        for f in inflight:
+            f.cancel()
 
 
 @contextmanager

@@ -76,12 +76,12 @@ def register(sub):
     run.add_argument("--distributions", metavar="FILE",
                      help="TOML file with the [montecarlo] section (default: CONFIG's)")
     run.add_argument("--scheduler", metavar="ADDRESS",
-                     help="'auto' (this process, on threads where faster, and a LocalCluster "
-                          "if the run pays for one), 'serial' (this process), 'threads' (of "
-                          "this process), 'local' (a LocalCluster) or tcp://HOST:PORT")
+                     help="'auto' (this process, and processes forked from it for a long "
+                          "run), 'serial', 'processes' (forked), 'threads', 'local' (a Dask "
+                          "LocalCluster) or a Dask scheduler tcp://HOST:PORT")
     run.add_argument("--workers", type=whole_number(1), metavar="W",
-                     help="threads of 'threads' and worker processes of the local cluster "
-                          "(default: one a CPU, as Dask's LocalCluster counts them)")
+                     help="processes, threads or local-cluster workers (default: one a "
+                          "CPU, as Dask's LocalCluster counts them)")
     run.add_argument("--chunk-size", type=whole_number(1), metavar="K",
                      help="samples per task and part file")
     run.add_argument("--half-width", type=_half_width, metavar="H",
