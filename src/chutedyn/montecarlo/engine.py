@@ -33,14 +33,14 @@
   serially, if not;
 - ``scheduler="tcp://HOST:PORT"``: on an existing Dask cluster.
 
-At most ``2 x threads`` chunks are in flight on a cluster or a pool, and
-each finished chunk is written at once as its own part (:mod:`chutedyn.montecarlo.store`),
-so memory stays bounded whatever the number of samples. A worker that dies costs a retry
-of the chunks it held: the scheduler reruns them elsewhere, and since a chunk's key names
-its sample range and the client writes each range once, no sample is lost or duplicated;
-each task carries the study, so no worker holds data that the others need. Ctrl-C stops
-the run with every finished chunk on disk; the same command continues it, after checking
-every part it finds.
+At most ``2 x threads`` chunks are in flight on a cluster or a pool, and each finished
+chunk is written at once as its own part (:mod:`chutedyn.montecarlo.store`), so memory
+stays bounded whatever the number of samples. On Dask, a worker that dies costs a retry of
+the chunks it held: the scheduler reruns them elsewhere, and since a chunk's key names its
+sample range and the client writes each range once, no sample is lost or duplicated; each
+task carries the study, so no worker holds data that the others need. Ctrl-C stops the run
+with every finished chunk on disk; the same command continues it, after checking every
+part it finds.
 """
 
 from __future__ import annotations
@@ -117,8 +117,9 @@ class RunReport:
         Wall time from the first submitted chunk to the last written one [s].
     scheduler : str
     workers : int
-        Worker threads that ran the chunks after ``auto``'s first (1 for serial; the
-        threads of ``threads``; with ``auto``'s cluster, its threads and this process).
+        Workers that ran the chunks (1 for serial; the processes of ``processes`` and
+        the threads of ``threads``, this process among them; with ``auto``'s cluster, its
+        threads and this process).
     damaged : tuple of Damaged
         Damaged parts found in the store, set aside and computed again.
     """
@@ -219,11 +220,12 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
     chunk_size : int
         Samples per task and per part file.
     scheduler : str
-        ``"auto"``, ``"serial"``, ``"threads"``, ``"local"`` or a Dask scheduler address
-        (module docstring).
+        ``"auto"``, ``"serial"``, ``"processes"``, ``"threads"``, ``"local"`` or a Dask
+        scheduler address (module docstring).
     workers : int, optional
-        Threads of ``threads``, worker processes of the local cluster, and both of
-        ``auto`` (default: the number of CPUs).
+        Processes of ``processes`` (this one among them), threads of ``threads``, worker
+        processes of the local cluster, and each of them for ``auto`` (default: the
+        number of CPUs).
     dashboard : bool
         Open the local cluster's dashboard on 127.0.0.1 (its address is printed on
         standard error).
