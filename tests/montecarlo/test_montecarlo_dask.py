@@ -242,12 +242,17 @@ def _interrupted(cmd, out, parts=3):
     return proc.returncode, err.decode()
 
 
-@pytest.mark.parametrize("scheduler", ["serial", "local"])
+@pytest.mark.parametrize("scheduler", ["serial", "local", "processes", "threads", "auto"])
 def test_sigint_says_what_is_saved_and_the_same_command_completes_it(tmp_path, serial,
                                                                       scheduler):
+    """Ctrl-C on every scheduler of this machine (``auto`` forks here, on Linux: the
+    slowed runner's 200 samples are worth it)."""
+    if scheduler == "processes" and not sys.platform.startswith("linux"):
+        pytest.skip("forked worker processes run on Linux only")
     config = write_config(tmp_path, runner="mc_helpers:SLOW")
     out = tmp_path / "interrupted.parquet"
-    cmd = _command(config, out, scheduler) + (["--workers", "2"] if scheduler == "local" else [])
+    cmd = _command(config, out, scheduler) + (["--workers", "2"] if scheduler != "serial"
+                                              else [])
     code, err = _interrupted(cmd, out)
     assert code == 130, err
     [line] = err.splitlines()  # one line: no traceback of the client or of a worker
