@@ -112,6 +112,27 @@ def test_processes_give_the_serial_results(tmp_path, study, forking, recwarn):
     assert not [w for w in recwarn if issubclass(w.category, ChutedynWarning)]
 
 
+def test_processes_run_a_runner_that_cannot_be_pickled(tmp_path, study, forking):
+    """A forked worker finds the study in the memory it was forked with, and a task
+    carries only its sample range: a runner built from a local function, which pickle
+    cannot send, runs in the worker too."""
+    pids = tmp_path / "pids"
+    pids.mkdir()
+
+    def signed(scenario, inputs, seed):
+        (pids / str(os.getpid())).touch()
+        time.sleep(0.002)
+        return landing(scenario, inputs, seed)
+
+    report = run_montecarlo(_with(study, signed), tmp_path / "c", N, SEED, chunk_size=CHUNK,
+                            scheduler="processes", workers=2)
+    assert report.computed == N
+    assert len(list(pids.iterdir())) == 2  # this process and the forked one
+    pd.testing.assert_frame_equal(ResultStore(tmp_path / "c").read(),
+                                  _serial(study, tmp_path), check_exact=True)
+    assert not engine._FORKED  # the run's entry is gone
+
+
 def test_auto_forks_for_a_run_worth_it(tmp_path, study, forking, monkeypatch):
     """With the threshold lowered for this short run, auto forks a second process (its
     compiled model, imports and study already loaded) and computes beside it."""

@@ -62,6 +62,7 @@ from concurrent.futures import (
 from concurrent.futures import wait as wait_pool
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
+from functools import partial
 
 from chutedyn import __version__
 from chutedyn.base.background import sigint_blocked
@@ -396,9 +397,10 @@ def _on_threads(study, seed, todo: deque, write, threads: int) -> None:
     (:func:`_beside_pool`). The warnings filters are the process's: they are set once for
     all the threads (:func:`~chutedyn.montecarlo.sampling.quiet`), and the interpreter's
     switch interval is :data:`SWITCH_INTERVAL` meanwhile."""
+    chunk = partial(quiet_chunk, study, seed)
     with (quiet(), _switch_interval(SWITCH_INTERVAL),
           ThreadPoolExecutor(max(1, threads - 1), "chutedyn-chunk") as pool):
-        _beside_pool(pool, quiet_chunk, quiet_chunk, study, seed, todo, write, threads - 1)
+        _beside_pool(pool, chunk, chunk, todo, write, threads - 1)
 
 
 def can_fork() -> bool:
@@ -408,33 +410,51 @@ def can_fork() -> bool:
     return sys.platform.startswith("linux")
 
 
+#: The runs on forked processes under way in this process: token -> (study, seed). A forked
+#: worker finds its run's study here, in the memory it was forked with, so that a task
+#: carries only its token and sample range (a runner need not be picklable, and no task
+#: pickles the study).
+_FORKED: dict = {}
+
+
+def _forked_chunk(token: str, start: int, stop: int):
+    """In a forked worker: :func:`~chutedyn.montecarlo.sampling.evaluate_chunk` of the run
+    ``token`` (:data:`_FORKED`)."""
+    study, seed = _FORKED[token]
+    return evaluate_chunk(study, seed, start, stop)
+
+
 def _on_processes(study, seed, todo: deque, write, processes: int) -> None:
     """Evaluate the chunks ``todo`` in this process and ``processes - 1`` processes forked
-    from it (:func:`_beside_pool`), which inherit its imports and loaded compiled model and
-    so start in milliseconds. They are forked with SIGINT blocked, so Ctrl-C reaches this
-    process only. If one dies (killed, out of memory), the chunks it had not delivered and
-    those left run here, with a warning."""
-    context = multiprocessing.get_context("fork")
+    from it (:func:`_beside_pool`), which inherit its imports, the study and the loaded
+    compiled model and so start in milliseconds. They are forked with SIGINT blocked, so
+    Ctrl-C reaches this process only. If one dies (killed, out of memory), the chunks it had
+    not delivered and those left run here, with a warning."""
+    token = f"{os.getpid()}-{id(todo)}-{time.monotonic_ns()}"
+    _FORKED[token] = (study, seed)
     try:
-        with ProcessPoolExecutor(processes - 1, mp_context=context) as pool:
-            _beside_pool(pool, evaluate_chunk, evaluate_chunk, study, seed, todo, write,
-                         processes - 1, launch=sigint_blocked())
+        with ProcessPoolExecutor(processes - 1,
+                                 mp_context=multiprocessing.get_context("fork")) as pool:
+            _beside_pool(pool, partial(_forked_chunk, token), partial(evaluate_chunk, study, seed),
+                         todo, write, processes - 1, launch=sigint_blocked())
     except BrokenExecutor:
         warnings.warn(f"a worker process died; the {len(todo)} chunks left run in this "
                       "process", ChutedynWarning, stacklevel=4)
         _serially(study, seed, todo, write)
+    finally:
+        del _FORKED[token]
 
 
-def _beside_pool(pool, there, here, study, seed, todo: deque, write, helpers: int, *,
+def _beside_pool(pool, there, here, todo: deque, write, helpers: int, *,
                  launch=None) -> None:
     """Evaluate the chunks ``todo`` on the executor ``pool`` and in this thread: up to two
-    chunks a worker in flight on ``pool`` (``there(study, seed, start, stop)``; the second
-    waits in its queue, so that a worker never waits for this thread to hand it the
-    next), taken from the front, and one at a time here (``here``), taken from the back
-    (the last chunk left is always this thread's); each is written here as
-    it finishes. ``launch`` (a context manager) is entered around the first submissions,
-    which start the pool's workers. On Ctrl-C the chunks not begun are cancelled and the
-    pool's current ones finished (at most one chunk's time), so that no worker is left
+    chunks a worker in flight on ``pool`` (``there(start, stop)``; the second waits in its
+    queue, so that a worker never waits for this thread to hand it the next), taken from
+    the front, and one at a time here (``here(start, stop)``), taken from the back (the
+    last chunk left is always this thread's); each is written here as it finishes.
+    ``launch`` (a context manager) is entered around the first submissions, which start
+    the pool's workers. On Ctrl-C the chunks not begun are cancelled and the pool's
+    current ones finished (at most one chunk's time), so that no worker is left
     computing. If the pool breaks, the chunks it had not delivered go back to ``todo``
     before :class:`~concurrent.futures.BrokenExecutor` is raised."""
     inflight = {}
@@ -443,7 +463,7 @@ def _beside_pool(pool, there, here, study, seed, todo: deque, write, helpers: in
         # at most two a worker, and the last chunk left for this thread
         while len(todo) > 1 and len(inflight) < 2 * helpers:
             start, stop = todo.popleft()
-            inflight[pool.submit(there, study, seed, start, stop)] = (start, stop)
+            inflight[pool.submit(there, start, stop)] = (start, stop)
 
     def collect(block: bool):
         if block:
@@ -459,7 +479,7 @@ def _beside_pool(pool, there, here, study, seed, todo: deque, write, helpers: in
             top_up()
         while todo:
             start, stop = todo.pop()
-            write(start, stop, here(study, seed, start, stop))
+            write(start, stop, here(start, stop))
             collect(block=False)
         while inflight:
             collect(block=True)
