@@ -95,7 +95,7 @@ def us1976_altitude(rho: float) -> float:
 
 
 @lru_cache(maxsize=16)
-def _grid(h0: float, dh: float, n: int) -> np.ndarray:
+def table_grid(h0: float, dh: float, n: int) -> np.ndarray:
     """The altitudes ``h0 + dh k``, ``k = 0 .. n - 1``, of an environment table, read-only
     (cached: a Monte Carlo run builds one table per sample on one grid)."""
     grid = h0 + dh * np.arange(n)
@@ -110,7 +110,7 @@ def _us1976_on_grid(h0: float, dh: float, n: int) -> np.ndarray:
     Cached: tabulating the 1976 model costs about a millisecond, more than a trim, and a
     Monte Carlo run builds one model per sample on the same grid.
     """
-    rho = us1976_density(_grid(h0, dh, n))
+    rho = us1976_density(table_grid(h0, dh, n))
     rho.setflags(write=False)
     return rho
 
@@ -143,12 +143,23 @@ class EnvironmentTable:
 
     def density(self, h) -> np.ndarray:
         """Density [kg/m^3] at altitudes ``h`` [m] (array), the rule of :func:`environment_at`."""
-        grid = _grid(self.h0, self.dh, self.values.shape[0])
+        grid = table_grid(self.h0, self.dh, self.values.shape[0])
         return np.interp(np.asarray(h, dtype=float), grid, self.values[:, 0])
 
 
+#: Bottom of the environment table's default grid [m] (:func:`make_environment`).
+TABLE_BOTTOM = -200.0
+
+
+def us1976_grid() -> tuple[float, float, int]:
+    """``(h0, dh, n)``: the default grid of :func:`make_environment` (:data:`TABLE_BOTTOM`,
+    :data:`TABLE_STEP`) up to the top of :data:`US1976_RANGE`, the grid on which the
+    model layer ships the 1976 density (:func:`chutedyn.model.us1976_table.us1976_table`)."""
+    return TABLE_BOTTOM, TABLE_STEP, int((US1976_RANGE[1] - TABLE_BOTTOM) // TABLE_STEP) + 1
+
+
 def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=TABLE_STEP,
-                     h_min=-200.0) -> EnvironmentTable:
+                     h_min=TABLE_BOTTOM, us1976=None) -> EnvironmentTable:
     """Tabulate the density model and the wind on a uniform grid.
 
     Parameters
@@ -165,6 +176,11 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=TAB
     h_max, dh, h_min : float
         Grid top, spacing and bottom [m]. The default spacing keeps the interpolation
         error of the 1976 density below 3e-7 relative.
+    us1976 : (float, float, ndarray), optional
+        ``(h0, dh, rho)``: the 1976 density :func:`us1976_density` already tabulated at
+        the altitudes ``h0 + dh k`` (the model layer's shipped table, which spares a run
+        ambiance's import and the tabulation). Used for ``"us1976"`` where its grid is
+        this table's and reaches ``h_max``; otherwise the model is tabulated here.
 
     Returns
     -------
@@ -172,7 +188,7 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=TAB
     """
     # the points h_min + dh k up to the first at or above h_max (np.arange's count)
     grid = (float(h_min), float(dh), math.ceil((h_max + dh - h_min) / dh))
-    h = _grid(*grid)
+    h = table_grid(*grid)
     if isinstance(density, tuple):
         rho_h = _table_on_grid(h, density, 1, "density")[:, 0]
         if not np.all(rho_h > 0):
@@ -182,7 +198,8 @@ def make_environment(density: str, *, rho=None, wind=None, h_max=12000.0, dh=TAB
             raise ChutedynError(f"constant density needs a finite density > 0, not {rho!r}")
         rho_h = np.full(h.shape, float(rho))
     elif density == "us1976":
-        rho_h = _us1976_on_grid(*grid)
+        given = us1976 is not None and us1976[:2] == grid[:2] and us1976[2].size >= grid[2]
+        rho_h = us1976[2][:grid[2]] if given else _us1976_on_grid(*grid)
     else:
         raise ChutedynError(f"density model {density!r} is not known; use 'constant', "
                             f"'us1976' or a table (h, rho)")

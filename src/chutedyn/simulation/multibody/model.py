@@ -38,6 +38,7 @@ from chutedyn.core.atmosphere import EnvironmentTable, make_environment
 from chutedyn.model.aero_tables import canopy_model, capsule_table
 from chutedyn.model.options import ModelOptions
 from chutedyn.model.params import ParameterError, Scenario, copy_with
+from chutedyn.model.us1976_table import us1976_table
 from chutedyn.simulation.multibody import physics as ph
 
 
@@ -267,7 +268,8 @@ def build_model(scenario: Scenario, options: ModelOptions | None = None, *,
                                scenario.aero.normal_force_slope,
                                scenario.aero.axial_force_coefficient, 0.0)
     unsteady = kappa * unsteady_plane
-    env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max)
+    env = make_environment(options.density, rho=rho_ref, wind=options.wind, h_max=h_max,
+                           us1976=us1976_table() if options.density == "us1976" else None)
     inertia, inertia_inv, r_att, r_mrp, cds = _capsule(scenario, options.capsule)
     table = capsule_table()
     P = np.zeros(ph.NP)
