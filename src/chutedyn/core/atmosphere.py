@@ -153,8 +153,9 @@ TABLE_BOTTOM = -200.0
 
 def us1976_grid() -> tuple[float, float, int]:
     """``(h0, dh, n)``: the default grid of :func:`make_environment` (:data:`TABLE_BOTTOM`,
-    :data:`TABLE_STEP`) up to the top of :data:`US1976_RANGE`, the grid on which the
-    model layer ships the 1976 density (:func:`chutedyn.model.us1976_table.us1976_table`)."""
+    :data:`TABLE_STEP`) up to the top of the US Standard Atmosphere 1976 in ambiance
+    (:data:`US1976_RANGE`), the grid on which the model layer ships its density
+    (:func:`chutedyn.model.us1976_table.us1976_table`)."""
     return TABLE_BOTTOM, TABLE_STEP, int((US1976_RANGE[1] - TABLE_BOTTOM) // TABLE_STEP) + 1
 
 
