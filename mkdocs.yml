@@ -171,6 +171,7 @@ nav:
           - chutedyn.model.presets: api/model/presets.md
           - chutedyn.model.soundings: api/model/soundings.md
           - chutedyn.model.starts: api/model/starts.md
+          - chutedyn.model.us1976_table: api/model/us1976_table.md
       - Linear analysis:
           - chutedyn.linear: api/linear/index.md
           - chutedyn.linear.analysis: api/linear/analysis.md
