@@ -67,12 +67,12 @@ def _sleeping(study, seconds=0.005):
     return _with(study, run)
 
 
-def _busy(study, seconds=0.003):
-    """A runner that spends ``seconds`` a sample in Python, holding the GIL."""
+def _busy(study, work=200_000):
+    """A runner that holds the GIL through a fixed amount of work a sample (a few ms):
+    a sum in one call, which no other thread can interleave with (a wait on the clock
+    could, and would let two threads' samples overlap)."""
     def run(scenario, inputs, seed):
-        end = time.perf_counter() + seconds
-        while time.perf_counter() < end:
-            pass
+        sum(range(work))
         return study.spec.runner.function(scenario, inputs, seed)
     return _with(study, run)
 
@@ -158,29 +158,6 @@ def test_a_worker_that_dies_leaves_its_chunks_to_this_process(tmp_path, study, f
     assert not multiprocessing.active_children()
 
 
-def test_ctrl_c_on_processes_keeps_the_finished_chunks_and_leaves_no_process(
-        tmp_path, study, forking):
-    out = tmp_path / "r"
-    written = []
-
-    def stop_after_two(start, stop):
-        written.append(start)
-        if len(written) == 2:
-            raise KeyboardInterrupt
-
-    sleeping = _with(study, SLEEPING)
-    with pytest.raises(KeyboardInterrupt, match="20 of 60 samples saved"):
-        run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler="processes",
-                       workers=2, on_chunk=stop_after_two)
-    assert not multiprocessing.active_children()
-    assert len(ResultStore(out).done_ranges()) == 2
-    report = run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler="processes",
-                            workers=2)
-    assert (report.done_before, report.computed) == (20, 40)
-    pd.testing.assert_frame_equal(ResultStore(out).read(), _serial(study, tmp_path),
-                                  check_exact=True)
-
-
 def test_processes_are_refused_where_this_process_cannot_fork(tmp_path, study, no_fork):
     with pytest.raises(ChutedynError, match="scheduler 'processes' forks worker processes"):
         run_montecarlo(study, tmp_path / "x", N, SEED, scheduler="processes")
@@ -239,9 +216,16 @@ def test_auto_goes_parallel_only_for_a_run_it_could_shorten(tmp_path, study, mon
     assert report.scheduler == "auto (serial)" and not tried
 
 
-def test_ctrl_c_on_threads_keeps_the_finished_chunks_and_leaves_no_thread(tmp_path, study):
+@pytest.mark.parametrize("scheduler", ["processes", "threads"])
+def test_ctrl_c_keeps_the_finished_chunks_and_leaves_nothing_computing(tmp_path, study,
+                                                                      scheduler):
+    """Ctrl-C on processes and on threads: the finished parts stay, no worker process or
+    chunk thread is left, the warnings filters are as they were, and the same run
+    continued gives the serial results."""
+    if scheduler == "processes" and not engine.can_fork():
+        pytest.skip("forked worker processes run on Linux only")
     out = tmp_path / "r"
-    sleeping = _sleeping(study)
+    sleeping = _with(study, SLEEPING)
     written = []
 
     def stop_after_two(start, stop):
@@ -251,11 +235,12 @@ def test_ctrl_c_on_threads_keeps_the_finished_chunks_and_leaves_no_thread(tmp_pa
 
     filters = list(warnings.filters)
     with pytest.raises(KeyboardInterrupt, match="20 of 60 samples saved"):
-        run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler="threads",
+        run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler=scheduler,
                        workers=2, on_chunk=stop_after_two)
-    assert not _chunk_threads() and warnings.filters == filters
+    assert not multiprocessing.active_children() and not _chunk_threads()
+    assert warnings.filters == filters
     assert len(ResultStore(out).done_ranges()) == 2
-    report = run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler="threads",
+    report = run_montecarlo(sleeping, out, N, SEED, chunk_size=CHUNK, scheduler=scheduler,
                             workers=2)
     assert (report.done_before, report.computed) == (20, 40)
     pd.testing.assert_frame_equal(ResultStore(out).read(), _serial(study, tmp_path),

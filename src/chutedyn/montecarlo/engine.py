@@ -289,8 +289,7 @@ def _compute(study, seed, chunks, scheduler, workers, dashboard, write):
             "a local cluster", script, "run_montecarlo"), ChutedynWarning, stacklevel=3)
     if scheduler == "serial" or not chunks or script is not None:
         t1 = time.perf_counter()
-        for start, stop in chunks:
-            write(start, stop, evaluate_chunk(study, seed, start, stop))
+        _serially(study, seed, chunks, write)
         return t1, 1, "auto (serial)" if scheduler == "auto" else scheduler
     if scheduler in ("threads", "processes"):
         t1 = time.perf_counter()

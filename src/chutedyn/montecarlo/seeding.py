@@ -98,11 +98,13 @@ def _spawned_pools(root: int, keys: np.ndarray) -> np.ndarray:
     zeros to the pool size, then the key's one word (two from 2**32 on)."""
     keys = np.asarray(keys, dtype=np.uint64)
     pools = np.empty((keys.size, _POOL), dtype=np.uint32)
+    head = _words(root)
+    head += [0] * (_POOL - len(head))
     for wide in (False, True):
         rows = (keys > np.uint64(_MASK32)) == wide
         if rows.any():
             entropy = np.empty((int(rows.sum()), _POOL + 1 + wide), dtype=np.uint32)
-            entropy[:, :_POOL] = _words(root) + [0] * (_POOL - len(_words(root)))
+            entropy[:, :_POOL] = head
             entropy[:, _POOL] = (keys[rows] & np.uint64(_MASK32)).astype(np.uint32)
             if wide:
                 entropy[:, _POOL + 1] = (keys[rows] >> np.uint64(32)).astype(np.uint32)
