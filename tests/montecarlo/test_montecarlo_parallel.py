@@ -77,6 +77,19 @@ def _busy(study, work=200_000):
     return _with(study, run)
 
 
+def _measured_speedup(monkeypatch, speedup: float):
+    """auto's threaded round computes its chunks as it does, and measures ``speedup``:
+    the choice it makes is tested, not the timing of a machine that other tests share
+    (the speed-ups themselves are the benchmarks')."""
+    real = engine._threads_speedup
+
+    def pinned(*args):
+        real(*args)
+        return speedup
+
+    monkeypatch.setattr(engine, "_threads_speedup", pinned)
+
+
 def _serial(study, tmp_path):
     run_montecarlo(study, tmp_path / "serial", N, SEED, chunk_size=7, scheduler="serial")
     return ResultStore(tmp_path / "serial").read()
@@ -177,11 +190,11 @@ def test_auto_runs_on_threads_a_runner_that_releases_the_gil(tmp_path, study, mo
                                                               recwarn, no_fork):
     """Two threads run a runner that waits without the GIL about twice as fast as one:
     where it cannot fork, auto, with the threshold lowered for this short run, goes on on
-    them (and starts no
-    cluster, which would save nothing over them). The serial results; the warnings
-    filters as they were, no sample's warning shown."""
+    them (and starts no cluster, which would save nothing over them). The serial results;
+    the warnings filters as they were, no sample's warning shown."""
     sleeping = _sleeping(study)
     monkeypatch.setattr(engine, "AUTO_PARALLEL_SECONDS", 0.05)
+    _measured_speedup(monkeypatch, 2.0)
     filters = list(warnings.filters)
     report = run_montecarlo(sleeping, tmp_path / "a", N, SEED, chunk_size=CHUNK, workers=2)
     assert (report.scheduler, report.workers, report.computed) == ("auto (threads)", 2, N)
@@ -194,10 +207,11 @@ def test_auto_runs_on_threads_a_runner_that_releases_the_gil(tmp_path, study, mo
 
 def test_auto_stays_serial_for_a_runner_that_holds_the_gil(tmp_path, study, monkeypatch,
                                                            no_fork):
-    """A runner in Python gains nothing from threads: where it cannot fork, auto measures
-    that on its first threaded chunks and runs the rest serially."""
+    """A runner in Python gains nothing from threads: where it cannot fork and the first
+    threaded chunks measure that, auto runs the rest serially."""
     monkeypatch.setattr(engine, "AUTO_PARALLEL_SECONDS", 0.0)
     monkeypatch.setattr(engine, "AUTO_THREADS_SPEEDUP", 1.5)
+    _measured_speedup(monkeypatch, 1.0)
     report = run_montecarlo(_busy(study), tmp_path / "a", N, SEED, chunk_size=CHUNK,
                             workers=2)
     assert (report.scheduler, report.workers, report.computed) == ("auto (serial)", 1, N)

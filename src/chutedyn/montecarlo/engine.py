@@ -356,10 +356,7 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
         _on_processes(study, seed, todo, write, processes)
         return t1, processes, "processes"
     batch = deque(todo.popleft() for _ in range(min(processes, len(todo))))
-    done = sum(b - a for a, b in batch)
-    t3 = time.perf_counter()
-    _on_threads(study, seed, batch, write, processes)
-    speedup = max(1.0, done * cost / (time.perf_counter() - t3))
+    speedup = _threads_speedup(study, seed, batch, write, processes, cost)
     if (work_left() * (1.0 / speedup - 1.0 / processes) >= AUTO_CLUSTER_SECONDS
             and importlib.util.find_spec("distributed") is not None):
         return t1, *_beside_cluster(study, seed, todo, processes, dashboard, write)
@@ -367,6 +364,15 @@ def _run_auto(study, seed, chunks, workers, dashboard, write):
         _on_threads(study, seed, todo, write, processes)
         return t1, processes, "threads"
     return t1, 1, _serially(study, seed, todo, write)
+
+
+def _threads_speedup(study, seed, batch, write, threads: int, cost: float) -> float:
+    """Evaluate the chunks ``batch`` on ``threads`` threads (:func:`_on_threads`); returns
+    their speed-up over ``cost`` [s] a sample in this process alone (at least 1)."""
+    done = sum(b - a for a, b in batch)
+    t = time.perf_counter()
+    _on_threads(study, seed, batch, write, threads)
+    return max(1.0, done * cost / (time.perf_counter() - t))
 
 
 def _serially(study, seed, todo, write) -> str:
