@@ -173,3 +173,15 @@ def test_a_particle_run_compiles_no_rigid_body_code():
                  "until=1.0); print(len(physics.evaluate.signatures), "
                  "len(physics.rotation.signatures))")
     assert out.split() == ["1", "0"]
+
+
+def test_modes_loads_no_numba():
+    """``chutedyn modes`` (the dumbbell's modes and the linearised multibody model beside
+    them) runs its few evaluations interpreted: numba is neither imported nor started
+    (about 0.5 s of the command, :mod:`chutedyn.base.compiled`)."""
+    out = python("import sys, io, contextlib\n"
+                 "from chutedyn.app.cli import main\n"
+                 "with contextlib.redirect_stdout(io.StringIO()) as text:\n"
+                 "    main(['modes', '--case', 'a'])\n"
+                 "print('numba' in sys.modules, 'multibody model' in text.getvalue())\n")
+    assert out.split() == ["False", "True"]

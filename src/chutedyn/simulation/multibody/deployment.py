@@ -27,15 +27,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chutedyn.base.compiled import interpreted
 from chutedyn.base.results import quantity_entry
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
 from chutedyn.core.opening_load import ballistic_mass_ratio, opening_load_factor
 from chutedyn.simulation.multibody import physics as ph
-from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.model import first_index, trigger_starts
 
 #: :func:`.physics.area_fraction` interpreted (a few calls per event).
-_area_fraction = python_version(ph.area_fraction)
+_area_fraction = interpreted(ph.area_fraction)
 
 
 def stage_table(P: np.ndarray) -> np.ndarray:

@@ -1,7 +1,7 @@
 """The same physics interpreted: plain Python and NumPy, from the compiled functions' source.
 
-:func:`python_version` rebuilds a compiled function and every compiled function it
-calls from their Python source (numba's ``py_func``), so the interpreted model runs the
+:func:`chutedyn.base.compiled.interpreted` rebuilds a compiled function and every
+compiled function it calls from their Python source, so the interpreted model runs the
 *same code* as the compiled one -- there is no second copy of the physics to drift.
 Uses: the benchmark's baseline, :func:`solve_ivp_run`, which integrates it with
 ``scipy.integrate.solve_ivp`` (RK45, the same Dormand-Prince 5(4) pair) to the ground,
@@ -10,33 +10,13 @@ and the tests that check the compiled and interpreted physics agree.
 
 from __future__ import annotations
 
-import types
-
 import numpy as np
-from numba.core.registry import CPUDispatcher
 
+from chutedyn.base.compiled import interpreted
 from chutedyn.simulation.multibody.physics import ND, P_N, evaluate
 
-
-def python_version(dispatcher, _memo=None):
-    """The interpreted twin of a numba-compiled function (its calls interpreted too)."""
-    memo = {} if _memo is None else _memo
-    if dispatcher in memo:
-        return memo[dispatcher]
-    func = dispatcher.py_func
-    globs = dict(func.__globals__)
-    twin = types.FunctionType(func.__code__, globs, func.__name__, func.__defaults__,
-                              func.__closure__)
-    memo[dispatcher] = twin
-    for name in func.__code__.co_names:
-        obj = globs.get(name)
-        if isinstance(obj, CPUDispatcher):
-            globs[name] = python_version(obj, memo)
-    return twin
-
-
 #: The interpreted :func:`.physics.evaluate`.
-evaluate_py = python_version(evaluate)
+evaluate_py = interpreted(evaluate)
 
 
 def solve_ivp_run(M, y0, *, rtol, atol, t_end, first_step=0.01):

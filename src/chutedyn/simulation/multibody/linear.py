@@ -1,9 +1,11 @@
 """The multibody model linearised about its steady descent: eigenvalues and the pendulum mode.
 
-The compiled right-hand side (:func:`.physics.evaluate`, the model's one source of
-physics) is differentiated by central differences about the trim of
-:func:`.trim.solve_trim` (the scheme of :func:`chutedyn.core.jacobian.jacobian`), and the
-eigenvalues of that Jacobian are the model's small-motion modes.
+The right-hand side (:func:`.physics.evaluate`, the model's one source of physics; its
+interpreted twin unless asked for compiled: a linearisation evaluates it a few dozen
+times, which costs less than starting numba, :mod:`chutedyn.base.compiled`) is
+differentiated by central differences about the trim of :func:`.trim.solve_trim` (the
+scheme of :func:`chutedyn.core.jacobian.jacobian`), and the eigenvalues of that Jacobian
+are the model's small-motion modes.
 
 The *pendulum* mode is the complex pair that carries the cluster's swing: the swing angle
 ``theta = atan2(d1, d3)`` of the line ``d`` from the canopies' centroid to the capsule,
@@ -35,6 +37,7 @@ from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry, readonly
 from chutedyn.base.units import DEFAULT_UNITS
 from chutedyn.core.jacobian import FD_STEP, jacobian
+from chutedyn.simulation.multibody.interpreted import evaluate_py
 from chutedyn.simulation.multibody.model import MultibodyModel
 from chutedyn.simulation.multibody.outputs import plane_angles
 from chutedyn.simulation.multibody.physics import ND, evaluate
@@ -173,21 +176,27 @@ def state_scale(model: MultibodyModel, trim: Trim) -> np.ndarray:
     return scale
 
 
-def rhs(model: MultibodyModel):
-    """``f(y) = dy/dt`` of the compiled model (:func:`.physics.evaluate`) as a function."""
+def rhs(model: MultibodyModel, *, compiled: bool = True):
+    """``f(y) = dy/dt`` of the model (:func:`.physics.evaluate`, compiled or its
+    interpreted twin) as a function."""
     M = model.compiled
+    model_rhs = evaluate if compiled else evaluate_py
 
     def fun(y):
         dy = np.empty_like(y)
-        evaluate(np.ascontiguousarray(y, dtype=float), M, dy, np.empty((model.n, ND)))
+        model_rhs(np.ascontiguousarray(y, dtype=float), M, dy, np.empty((model.n, ND)))
         return dy
 
     return fun
 
 
-def linearise(model: MultibodyModel, altitude: float, *, step: float = FD_STEP
-              ) -> MultibodyLinearisation:
+def linearise(model: MultibodyModel, altitude: float, *, step: float = FD_STEP,
+              compiled: bool = False) -> MultibodyLinearisation:
     """Linearise ``model`` about its steady descent at ``altitude`` [m] (module docstring).
+
+    The few dozen evaluations of the model run interpreted (about 50 ms in all, without
+    loading numba: :mod:`chutedyn.base.compiled`) unless ``compiled`` (about 3 ms once
+    numba is loaded, for many linearisations in one process).
 
     Raises
     ------
@@ -195,10 +204,10 @@ def linearise(model: MultibodyModel, altitude: float, *, step: float = FD_STEP
         If no steady descent is found (:func:`.trim.solve_trim`) or no oscillatory mode
         carries the swing.
     """
-    trim = solve_trim(model, altitude)
+    trim = solve_trim(model, altitude, interpreted_model=not compiled)
     model = trim.model
     y0 = np.array(trim.state)
-    fun = rhs(model)
+    fun = rhs(model, compiled=compiled)
     scale = state_scale(model, trim)
     J = jacobian(fun, y0, scale, step)
     lam, vec = np.linalg.eig(J)

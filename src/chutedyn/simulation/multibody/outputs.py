@@ -18,12 +18,11 @@ import math
 
 import numpy as np
 
-from chutedyn.base.compiled import kernel
+from chutedyn.base.compiled import interpreted, kernel
 from chutedyn.base.results import TimeSeries
 from chutedyn.core.dynamics import mass_at_density, volume_fraction
 from chutedyn.model.outputs import Landing, point_columns, swing_columns
 from chutedyn.simulation.multibody.deployment import drag_area_fractions
-from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.physics import (
     D_ALPHA,
     D_LENGTH,
@@ -45,7 +44,7 @@ from chutedyn.simulation.multibody.physics import (
 
 #: :func:`.physics.canopy_mass` interpreted, for arrays of densities: NumPy's arithmetic,
 #: where the compiled function would need an array overload (0.4 s to compile cold).
-_canopy_masses = python_version(canopy_mass)
+_canopy_masses = interpreted(canopy_mass)
 
 
 @kernel()
@@ -114,10 +113,10 @@ def plane_rows(Y, P):
 
 #: The interpreted twins (NumPy's arithmetic on whole columns, nothing to compile): what
 #: a single run's outputs use; the Monte Carlo descent calls the compiled functions.
-_line_angles = python_version(line_angles)
-_canopy_means = python_version(canopy_means)
-_swing_rows = python_version(swing_rows)
-_plane_rows = python_version(plane_rows)
+_line_angles = interpreted(line_angles)
+_canopy_means = interpreted(canopy_means)
+_swing_rows = interpreted(swing_rows)
+_plane_rows = interpreted(plane_rows)
 
 
 def centroid(model, Y):

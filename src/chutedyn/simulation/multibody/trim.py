@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chutedyn.base.compiled import kernel
+from chutedyn.base.compiled import interpreted, kernel
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import quantity_entry
 from chutedyn.base.units import DEFAULT_UNITS, from_si, unit_label
@@ -38,7 +38,6 @@ from chutedyn.core.aerodynamics import equilibrium_airspeed
 from chutedyn.core.atmosphere import EnvironmentTable, environment_at
 from chutedyn.model.params import copy_with
 from chutedyn.simulation.multibody.deployment import drag_area_fractions
-from chutedyn.simulation.multibody.interpreted import python_version
 from chutedyn.simulation.multibody.model import MultibodyModel
 from chutedyn.simulation.multibody.physics import (
     D_ALPHA,
@@ -335,8 +334,11 @@ def trim_search(x0s, M, altitude, wind, length, iterations, tol, ftol):
 #: source), calling the compiled model :func:`.physics.evaluate` that the integrator needs
 #: anyway: a single run then compiles nothing more (the compiled solver costs about 12 s
 #: cold).
-_trim_search_interpreted = python_version(trim_search, {evaluate: evaluate})
-_trimmed_state_interpreted = python_version(trimmed_state, {evaluate: evaluate})
+_trim_search_interpreted = interpreted(trim_search, {evaluate: evaluate})
+_trimmed_state_interpreted = interpreted(trimmed_state, {evaluate: evaluate})
+#: The same with the model interpreted too: a trim without numba (a linearisation's).
+_trim_search_python = interpreted(trim_search)
+_trimmed_state_python = interpreted(trimmed_state)
 
 
 def _steady_fraction(model: MultibodyModel) -> float:
@@ -405,20 +407,30 @@ def no_trim(altitude: float, worst: float) -> ChutedynError:
 SLACK_TRIM = "the steady descent found has a slack riser"
 
 
-def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False) -> Trim:
+def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False,
+               interpreted_model: bool = False) -> Trim:
     """Solve the steady descent of ``model`` at ``altitude`` (module docstring).
 
     ``compiled`` chooses the compiled Gauss-Newton solver (about 0.15 ms a trim, after
-    about 12 s of compilation once per machine) over its interpreted twin (about 3 ms).
+    about 12 s of compilation once per machine) over its interpreted twin (about 3 ms),
+    which calls the compiled model; ``interpreted_model`` runs the model interpreted too
+    (about 30 ms a trim, and no numba: :mod:`chutedyn.base.compiled`).
 
     Raises
     ------
     ChutedynError
-        If no steady descent is found.
+        If no steady descent is found, or both ``compiled`` and ``interpreted_model``
+        are set.
     """
+    if compiled and interpreted_model:
+        raise ChutedynError("solve_trim: compiled = True and interpreted_model = True are "
+                            "not allowed together: the compiled solver calls the compiled "
+                            "model")
     n = model.n
     x0s, work, wind, rho = trim_problem(model, altitude)
-    search = trim_search if compiled else _trim_search_interpreted
+    search = (trim_search if compiled else
+              _trim_search_python if interpreted_model else _trim_search_interpreted)
+    steady = _trimmed_state_python if interpreted_model else _trimmed_state_interpreted
     x, fun, worst = search(x0s, work, float(altitude), wind, model.riser_length,
                            *GAUSS_NEWTON)
     if not worst <= TRIM_RESIDUAL * model.P[P_G]:
@@ -426,8 +438,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     trimmed = model.with_l0(x[2 + 3 * n:])
     y, dy = np.empty(model.state_size), np.empty(model.state_size)
     diag = np.empty((n, ND))
-    velocity = _trimmed_state_interpreted(x, trimmed.compiled, float(altitude), wind, y, dy,
-                                          diag)
+    velocity = steady(x, trimmed.compiled, float(altitude), wind, y, dy, diag)
     if any(t <= 0 for t in diag[:, D_TENSION].tolist()):
         raise ChutedynError(SLACK_TRIM)
     y.setflags(write=False)
@@ -497,8 +508,8 @@ def perturb(y, M, altitude, theta, theta_dot, v_b, cross_rate):
         y[10], y[11], y[12] = c * cross_rate, theta_dot, s * cross_rate
 
 
-_mass_centre_interpreted = python_version(_mass_centre)
-_perturb_interpreted = python_version(perturb)
+_mass_centre_interpreted = interpreted(_mass_centre)
+_perturb_interpreted = interpreted(perturb)
 
 
 def initial_state(trim: Trim, *, altitude: float, theta: float = 0.0, theta_dot: float = 0.0,

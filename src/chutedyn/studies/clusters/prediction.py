@@ -146,7 +146,7 @@ def _linearised(model) -> tuple[float, float]:
     from chutedyn.simulation.multibody.linear import linearise
 
     try:
-        lin = linearise(model, InitialCondition().altitude)
+        lin = linearise(model, InitialCondition().altitude, compiled=True)
     except ChutedynError:
         return math.nan, math.nan
     return float(lin.pendulum.real), float(lin.period)
