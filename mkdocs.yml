@@ -156,6 +156,7 @@ nav:
           - chutedyn.core.linear: api/core/linear.md
           - chutedyn.core.opening_load: api/core/opening_load.md
           - chutedyn.core.periodic: api/core/periodic.md
+          - chutedyn.core.periodogram: api/core/periodogram.md
           - chutedyn.core.pivot: api/core/pivot.md
           - chutedyn.core.signals: api/core/signals.md
           - chutedyn.core.turbulence: api/core/turbulence.md

@@ -109,8 +109,7 @@ def scheduler_cost(address: str, tasks: int = 2000) -> float:
 def fresh_worker(study_bytes: bytes) -> tuple[float, float, int, int]:
     """In a fresh worker: seconds to unpickle the study and to run its first sample, and
     the cache hits and misses of chutedyn's numba functions there."""
-    from numba.core.registry import CPUDispatcher
-
+    from chutedyn.base.compiled import Kernel
     from chutedyn.montecarlo.sampling import evaluate
 
     t = time.perf_counter()
@@ -123,7 +122,7 @@ def fresh_worker(study_bytes: bytes) -> tuple[float, float, int, int]:
     for name, module in list(sys.modules.items()):
         if name.startswith("chutedyn"):
             for obj in vars(module).values():
-                if isinstance(obj, CPUDispatcher):
+                if isinstance(obj, Kernel) and obj._dispatcher is not None:
                     hits += sum(obj.stats.cache_hits.values())
                     misses += sum(obj.stats.cache_misses.values())
     return t_load, t_first, hits, misses

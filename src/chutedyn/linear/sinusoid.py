@@ -27,6 +27,7 @@ from scipy.optimize import least_squares
 from chutedyn.base.errors import ChutedynError
 from chutedyn.base.results import jsonable, quantity_entry, table_row
 from chutedyn.base.units import DEFAULT_UNITS, SI_UNITS
+from chutedyn.core.periodogram import lomb_scargle
 
 #: Parameter order of :attr:`DampedSinusoidFit.params`.
 PARAMS = ("c0", "C1", "C2", "b", "omega_d")
@@ -184,7 +185,8 @@ class DampedSinusoidFit:
 def dominant_frequency(t, y) -> float:
     """Angular frequency [rad/s] of the highest Lomb-Scargle peak of ``y(t)``.
 
-    The periodogram of unevenly sampled data (Lomb, 1976; Scargle, 1982).
+    The periodogram of unevenly sampled data (Lomb, 1976; Scargle, 1982:
+    :func:`chutedyn.core.periodogram.lomb_scargle`).
 
     The search runs from one cycle per record to the lower of the mean Nyquist frequency
     (of the samples searched) and 2 Hz (pendulum periods of parachute systems are seconds
@@ -192,8 +194,6 @@ def dominant_frequency(t, y) -> float:
     :data:`COARSE_SAMPLES` evenly picked samples), then at ten per peak width around the
     best three, on all samples.
     """
-    from scipy.signal import lombscargle  # 0.7 s to import: only where a fit needs it
-
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     y = y - y.mean()
@@ -201,10 +201,10 @@ def dominant_frequency(t, y) -> float:
     width = 2.0 * np.pi / span
     k = max(1, len(t) // COARSE_SAMPLES)
     coarse = np.arange(width, min(np.pi * (len(t[::k]) - 1) / span, 4.0 * np.pi), width / 2.0)
-    best = coarse[np.argsort(lombscargle(t[::k], y[::k], coarse))[-3:]]
+    best = coarse[np.argsort(lomb_scargle(t[::k], y[::k], coarse))[-3:]]
     fine = np.concatenate([np.linspace(w - width / 2.0, w + width / 2.0, 11) for w in best])
     fine = fine[fine > 0]
-    return float(fine[np.argmax(lombscargle(t, y, fine))])
+    return float(fine[np.argmax(lomb_scargle(t, y, fine))])
 
 
 def fit_damped_sinusoid(t, y, omega0: float | None = None, *,
