@@ -158,6 +158,7 @@ nav:
           - chutedyn.core.periodic: api/core/periodic.md
           - chutedyn.core.periodogram: api/core/periodogram.md
           - chutedyn.core.pivot: api/core/pivot.md
+          - chutedyn.core.quadrature: api/core/quadrature.md
           - chutedyn.core.signals: api/core/signals.md
           - chutedyn.core.turbulence: api/core/turbulence.md
       - Model layer:

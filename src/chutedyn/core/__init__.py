@@ -13,8 +13,8 @@ effective curve of a cluster of flown-out canopies in its swing plane), :mod:`.a
 :mod:`.turbulence` (Dryden gusts, MIL-F-8785C), :mod:`.opening_load` (Pflanz's opening
 load, Knacke's manual) and :mod:`.dumbbell_rhs`; and the numerics
 the layers above share: :mod:`.jacobian` (linearisation), :mod:`.signals` (upward
-crossings), :mod:`.periodogram` (Lomb-Scargle), :mod:`.periodic` (periodic orbits) and
-:mod:`.harmonic_balance`.
+crossings), :mod:`.periodogram` (Lomb-Scargle), :mod:`.quadrature` (a known acceleration
+integrated twice), :mod:`.periodic` (periodic orbits) and :mod:`.harmonic_balance`.
 
 Nothing here knows about units, files or plots; every function broadcasts. The core
 imports only its own modules, numerics (NumPy, SciPy, numba, ambiance) and two leaf modules

@@ -5,11 +5,15 @@
 are those of the linear analysis: ``A_x = W_tot`` (Eq. 17 at the equilibrium dynamic
 pressure) and ``A_z`` from Eq. 26. The acceleration of B* follows from Eq. 12, those of
 Q, P_C and P_L from Eqs. 37, 7 and 8. The trajectory of B* integrates Eq. 13 from r(0),
-v(0); the points' positions and velocities follow from Eqs. 5-6 and Table 1. The columns
-are the simulations' (:mod:`chutedyn.model.outputs`, :func:`chutedyn.model.outputs.line_points`).
+v(0): B*'s acceleration is a known function of time, so it is a quadrature, to round-off
+(:func:`chutedyn.core.quadrature.integrate_twice`); the points' positions and velocities
+follow from Eqs. 5-6 and Table 1. The columns are the simulations'
+(:mod:`chutedyn.model.outputs`, :func:`chutedyn.model.outputs.line_points`).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -18,6 +22,7 @@ from chutedyn.base.results import TimeSeries
 from chutedyn.base.units import checked_quantity
 from chutedyn.core import linear
 from chutedyn.core.dynamics import acceleration_mass_centre_n
+from chutedyn.core.quadrature import integrate_twice
 from chutedyn.linear.analysis import analyze, swing_model
 from chutedyn.model import outputs
 from chutedyn.model.options import FT, InitialCondition
@@ -40,7 +45,7 @@ SEC4A_R0_N1 = -10 * FT
 
 
 def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None = None, *,
-                         r0_n1=None, rtol: float = 1e-11) -> TimeSeries:
+                         r0_n1=None) -> TimeSeries:
     """Swing angle, accelerations, velocities and trajectories of the dumbbell's points.
 
     Parameters
@@ -57,8 +62,6 @@ def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None
     r0_n1 : str or pint.Quantity, optional
         Position of B* along n1 at ``t = 0`` (a length: text such as ``"-10 ft"`` or a pint
         quantity); default Sec. IV.A's -10 ft (:data:`SEC4A_R0_N1`).
-    rtol : float
-        Relative tolerance of the integration of Eq. 13 for the trajectory.
 
     Returns
     -------
@@ -89,18 +92,11 @@ def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None
         raise ChutedynError("t must be increasing sample times starting at 0 s")
     model = swing_model(scenario)
 
-    def trajectory_rhs(tt, y):
+    def acceleration(tt):
         th, _, _, A_x, A_z, _, _ = linear.swing_response(tt, theta0, theta_dot0, model)
-        a1, a3 = acceleration_mass_centre_n(th, A_x, A_z, model.W_tot, model.m_tot)  # Eq. 13
-        return [y[2], y[3], a1, a3]
+        return acceleration_mass_centre_n(th, A_x, A_z, model.W_tot, model.m_tot)  # Eq. 13
 
-    from scipy.integrate import solve_ivp  # 0.7 s to import: only where SciPy integrates
-
-    sol = solve_ivp(trajectory_rhs, (t[0], t[-1]), [r0[0], r0[1], v0[0], v0[1]],
-                    method="DOP853", t_eval=t, rtol=rtol, atol=1e-9)
-    if not sol.success:
-        raise ChutedynError(f"integration of Eq. 13 failed: {sol.message}")
-    xB, zB, vxB, vzB = sol.y
+    (xB, zB), (vxB, vzB) = integrate_twice(acceleration, t, r0, v0, _fastest_rate(model))
 
     th, thd, thdd, A_x, A_z, aB1, aB3 = linear.swing_response(t, theta0, theta_dot0, model)
     cols = outputs.swing_columns(th, thd, *outputs.planar_swing(th, thd), equation="Eq. 33")
@@ -114,6 +110,13 @@ def closed_form_response(scenario: Scenario, t, initial: InitialCondition | None
     meta = {"scenario": scenario.name, "model": "closed form (Sec. IV.A)",
             "theta0 [rad]": theta0, "theta_dot0 [rad/s]": theta_dot0}
     return TimeSeries(t, cols, meta)
+
+
+def _fastest_rate(model) -> float:
+    """The fastest rate [1/s] of the closed-form swing (Eqs. 31-34): ``omega_n``, ``|b|``
+    and ``sqrt(|omega_n^2 - b^2|)``, the scale of the trajectory's quadrature."""
+    b2 = model.b * model.b
+    return math.sqrt(max(abs(model.omega_n2), b2, abs(model.omega_n2 - b2)))
 
 
 def _steady_descent(scenario: Scenario) -> tuple[float, float]:
