@@ -259,3 +259,23 @@ def test_ctrl_c_keeps_the_finished_chunks_and_leaves_nothing_computing(tmp_path,
     assert (report.done_before, report.computed) == (20, 40)
     pd.testing.assert_frame_equal(ResultStore(out).read(), _serial(study, tmp_path),
                                   check_exact=True)
+
+
+@pytest.mark.parametrize("helpers", [1, 3])
+def test_the_last_chunks_are_halved_so_that_the_workers_finish_together(helpers):
+    """The pool's and this thread's chunks cover every sample once; once fewer chunks are
+    left than places for them, each taken is halved, down to ``LEAST_PIECE`` samples."""
+    from collections import deque
+    from concurrent.futures import ThreadPoolExecutor
+
+    size, chunks = 200, 12
+    todo = deque((a, a + size) for a in range(0, size * chunks, size))
+    written = []
+    with ThreadPoolExecutor(helpers) as pool:
+        engine._beside_pool(pool, lambda a, b: (a, b), lambda a, b: (a, b), todo,
+                            lambda a, b, table: written.append(table), helpers)
+    pieces = sorted(written)
+    assert [p[0] for p in pieces] == [0] + [p[1] for p in pieces[:-1]]  # no gap, no overlap
+    assert pieces[-1][1] == size * chunks
+    sizes = [b - a for a, b in written]
+    assert min(sizes) >= engine.LEAST_PIECE and len(written) > chunks

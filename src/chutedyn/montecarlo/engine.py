@@ -92,6 +92,10 @@ from chutedyn.montecarlo.store import ResultStore, pending_chunks
 #: the multibody model).
 SWITCH_INTERVAL = 2e-4
 
+#: The smallest piece [samples] a chunk is halved into at the end of a run on processes or
+#: threads (:func:`_beside_pool`): each piece is written as its own part.
+LEAST_PIECE = 25
+
 #: Each chunk is retried this many times if its task raises (a worker's death is handled
 #: by the scheduler, up to ``distributed.scheduler.allowed-failures`` times).
 RETRIES = 2
@@ -111,7 +115,8 @@ class RunReport:
     computed : int
         Samples computed by this run.
     chunks : int
-        Chunks computed by this run.
+        Parts computed and written by this run: its chunks, the last ones in pieces on
+        processes or threads (:data:`LEAST_PIECE`).
     elapsed : float
         Wall time [s], cluster start-up included.
     compute_time : float
@@ -254,13 +259,15 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
     t0 = time.perf_counter()
     store, found = _open_store(study, out, seed, samples)
     saved = done_before = found.count
+    parts = 0
     chunks = pending_chunks(found.ranges, samples, chunk_size)
     progress(min(done_before, samples), samples, "")
 
     def write(start, stop, table):
-        nonlocal saved
+        nonlocal saved, parts
         store.write_part(table, start, stop)
         saved += stop - start
+        parts += 1
         progress(min(saved, samples), samples, "")
         if on_chunk is not None:
             on_chunk(start, stop)
@@ -272,7 +279,7 @@ def run_montecarlo(study: Study, out, samples: int, seed: int, *,
         raise KeyboardInterrupt(f"{saved} of {samples} samples saved in {out}") from None
     t2 = time.perf_counter()
     computed = sum(b - a for a, b in chunks)
-    return RunReport(str(out), samples, done_before, computed, len(chunks), t2 - t0, t2 - t1,
+    return RunReport(str(out), samples, done_before, computed, parts, t2 - t0, t2 - t1,
                      scheduler, threads, tuple(found.damaged))
 
 
@@ -457,17 +464,24 @@ def _beside_pool(pool, there, here, todo: deque, write, helpers: int, *,
     queue, so that a worker never waits for this thread to hand it the next), taken from
     the front, and one at a time here (``here(start, stop)``), taken from the back (the
     last chunk left is always this thread's); each is written here as it finishes.
+    Once fewer chunks are left than there are places for them (two a worker and one
+    here), a worker gets its next chunk only when it has finished the one before (a
+    queued chunk cannot be taken back), and each chunk taken is halved (down to
+    :data:`LEAST_PIECE` samples), its other half left in ``todo``: the pieces shrink as
+    the run ends, so that this thread and the workers finish together instead of one
+    waiting up to a chunk's time.
     ``launch`` (a context manager) is entered around the first submissions, which start
     the pool's workers. On Ctrl-C the chunks not begun are cancelled and the pool's
     current ones finished (at most one chunk's time), so that no worker is left
     computing. If the pool breaks, the chunks it had not delivered go back to ``todo``
     before :class:`~concurrent.futures.BrokenExecutor` is raised."""
     inflight = {}
+    places = 2 * helpers + 1
 
     def top_up():
-        # at most two a worker, and the last chunk left for this thread
-        while len(todo) > 1 and len(inflight) < 2 * helpers:
-            start, stop = todo.popleft()
+        # at most two a worker (one at the end), and the last chunk left for this thread
+        while len(todo) > 1 and len(inflight) < (2 if len(todo) >= places else 1) * helpers:
+            start, stop = _taken(todo, places, front=True)
             inflight[pool.submit(there, start, stop)] = (start, stop)
 
     def collect(block: bool):
@@ -483,7 +497,7 @@ def _beside_pool(pool, there, here, todo: deque, write, helpers: int, *,
         with launch or nullcontext():
             top_up()
         while todo:
-            start, stop = todo.pop()
+            start, stop = _taken(todo, places, front=False)
             write(start, stop, here(start, stop))
             collect(block=False)
         while inflight:
@@ -495,6 +509,20 @@ def _beside_pool(pool, there, here, todo: deque, write, helpers: int, *,
     finally:
         for f in inflight:
             f.cancel()
+
+
+def _taken(todo: deque, places: int, *, front: bool) -> tuple[int, int]:
+    """The next chunk of ``todo`` from its front or back; halved, the other half left in
+    its place, once fewer than ``places`` chunks are left (:func:`_beside_pool`)."""
+    start, stop = todo.popleft() if front else todo.pop()
+    if len(todo) + 1 < places and stop - start >= 2 * LEAST_PIECE:
+        mid = (start + stop) // 2
+        if front:
+            todo.appendleft((mid, stop))
+            return start, mid
+        todo.append((start, mid))
+        return mid, stop
+    return start, stop
 
 
 @contextmanager
