@@ -66,3 +66,23 @@ def test_a_linearisation_runs_without_numba_and_matches_the_compiled_one():
     out = subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": SRC},
                          check=True, capture_output=True, text=True).stdout
     assert out.split() == ["False", "True", "True"]
+
+
+def test_threads_that_first_call_a_kernel_together_share_its_dispatcher():
+    import threading
+
+    k = Kernel(_square.py_func, {})
+    barrier = threading.Barrier(4)
+    seen = []
+
+    def first_call():
+        barrier.wait()
+        seen.append(k.dispatcher)
+        k(2.0)
+
+    threads = [threading.Thread(target=first_call) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len({id(d) for d in seen}) == 1 and k(3.0) == 9.0

@@ -42,7 +42,7 @@ CORE_THIRD_PARTY = {"numpy", "scipy", "numba", "ambiance"}
 #: Standard-library modules the core may import: none of them reads or writes files.
 CORE_STDLIB = {"__future__", "abc", "cmath", "collections", "contextlib", "contextvars",
                "dataclasses", "enum", "functools", "itertools", "math", "numbers", "operator",
-               "types", "typing", "warnings"}
+               "threading", "types", "typing", "warnings"}
 
 
 

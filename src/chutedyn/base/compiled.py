@@ -23,10 +23,15 @@ few evaluations run interpreted (:func:`interpreted`) -- does not pay.
 from __future__ import annotations
 
 import functools
+import threading
 import types
 
 #: The package's ``njit`` options (module docstring).
 OPTIONS = {"cache": True, "error_model": "numpy"}
+
+#: Held while a kernel's dispatcher is created: threads that first call a kernel together
+#: share one.
+_CREATING = threading.Lock()
 
 
 class Kernel:
@@ -53,9 +58,11 @@ class Kernel:
     def dispatcher(self):
         """numba's dispatcher of the function (created, not compiled, on first use)."""
         if self._dispatcher is None:
-            from numba import njit
+            with _CREATING:
+                if self._dispatcher is None:
+                    from numba import njit
 
-            self._dispatcher = njit(**self._options)(self.py_func)
+                    self._dispatcher = njit(**self._options)(self.py_func)
         return self._dispatcher
 
     @property
