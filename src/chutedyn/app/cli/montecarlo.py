@@ -198,7 +198,7 @@ def _run(args):
           f"{settings.get('unsteady_form', '-')}")
     print(f"{report.path}: {report.done_before + report.computed} samples "
           f"({report.done_before} already done, {report.computed} computed in "
-          f"{report.chunks} chunks on {report.workers} workers, {report.scheduler}); "
+          f"{report.chunks} parts on {report.workers} workers, {report.scheduler}); "
           f"{report.elapsed:.1f} s total, {rate:.0f} samples/s while computing")
     if stopped is not None:
         print(stopped.message)
