@@ -194,7 +194,7 @@ def linearise(model: MultibodyModel, altitude: float, *, step: float = FD_STEP,
               compiled: bool = False) -> MultibodyLinearisation:
     """Linearise ``model`` about its steady descent at ``altitude`` [m] (module docstring).
 
-    The few dozen evaluations of the model run interpreted (about 50 ms in all, without
+    The few dozen evaluations of the model run interpreted (about 7 ms in all, without
     loading numba: :mod:`chutedyn.base.compiled`) unless ``compiled`` (about 3 ms once
     numba is loaded, for many linearisations in one process).
 

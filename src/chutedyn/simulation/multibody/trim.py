@@ -414,7 +414,7 @@ def solve_trim(model: MultibodyModel, altitude: float, *, compiled: bool = False
     ``compiled`` chooses the compiled Gauss-Newton solver (about 0.15 ms a trim, after
     about 12 s of compilation once per machine) over its interpreted twin (about 3 ms),
     which calls the compiled model; ``interpreted_model`` runs the model interpreted too
-    (about 30 ms a trim, and no numba: :mod:`chutedyn.base.compiled`).
+    (about 5 ms a trim, and no numba: :mod:`chutedyn.base.compiled`).
 
     Raises
     ------
